@@ -1,0 +1,72 @@
+//! The headless command line. One file per subcommand, each thin over the library.
+//! Exit codes: 0 ok, 1 findings (validate), 2 error.
+
+mod export;
+mod import;
+mod info;
+mod validate;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser, Debug)]
+#[command(name = "footing", version, about = "Ground truth for tracking people's bodies and faces in robot video", long_about = None)]
+pub struct Cli {
+    /// No progress bars.
+    #[arg(long, short, global = true)]
+    pub quiet: bool,
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Import CVAT XML, a MOT file, a MOT sequence folder or a TrackEval GT folder into a project.
+    Import(import::Args),
+    /// Export a project as MOT Challenge GT (TrackEval layout), CVAT for video 1.1 or CVAT for images 1.1.
+    Export(export::Args),
+    /// Check a project for annotation problems; exit 1 when any is found.
+    Validate(validate::Args),
+    /// Summarise a project: sequences, frames, persons, boxes, tags.
+    Info(info::Args),
+}
+
+/// An error for the user: printed as `error: …`, exit code 2.
+pub type CliResult = anyhow::Result<ExitCode>;
+
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let quiet = cli.quiet;
+    let result = match cli.command {
+        Some(Command::Import(a)) => import::run(a, quiet),
+        Some(Command::Export(a)) => export::run(a, quiet),
+        Some(Command::Validate(a)) => validate::run(a),
+        Some(Command::Info(a)) => info::run(a),
+        None => {
+            eprintln!("footing was built without the desktop app; run `footing --help` for the headless commands");
+            Ok(ExitCode::from(2))
+        }
+    };
+    result.unwrap_or_else(|e| {
+        eprintln!("error: {e:#}");
+        ExitCode::from(2)
+    })
+}
+
+/// A spinner on stderr for long work; hidden with `--quiet` or when stderr is not a terminal.
+pub(crate) fn spinner(quiet: bool, message: impl Into<String>) -> indicatif::ProgressBar {
+    if quiet {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new_spinner().with_message(message.into());
+    bar.enable_steady_tick(std::time::Duration::from_millis(120));
+    bar
+}
+
+pub(crate) fn load_project(path: &PathBuf) -> anyhow::Result<footing_model::Dataset> {
+    Ok(crate::project::load(path)?)
+}
+
+pub(crate) use crate::model as footing_model;

@@ -1,0 +1,491 @@
+//! Reading CVAT for video 1.1 and CVAT for images 1.1 XML, following CVAT's own import rules:
+//! only keyframes are kept (the rest re-interpolated), frame numbers are absolute
+//! (`start_frame + i * step`), frames increase within a track, unknown labels or attributes are
+//! refused with their line.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use quick_xml::Reader;
+use quick_xml::events::{BytesStart, Event};
+
+use crate::model::{BBox, Keyframe, Person, PersonId, Sequence, Source, Target, Track};
+
+use super::{FormatError, error::line_col};
+
+#[derive(Default)]
+struct Meta {
+    name: Option<String>,
+    size: Option<u32>,
+    start_frame: u32,
+    step: u32,
+    width: Option<u32>,
+    height: Option<u32>,
+    labels: Vec<(String, usize)>,
+}
+
+struct RawBox {
+    frame: u32,
+    keyframe: bool,
+    outside: bool,
+    occluded: bool,
+    bbox: BBox,
+    person_id: Option<u32>,
+    track_id: Option<u32>,
+    group_id: Option<u32>,
+    label: Option<Target>,
+    line: usize,
+}
+
+struct RawTrack {
+    label: Target,
+    group_id: Option<u32>,
+    line: usize,
+    boxes: Vec<RawBox>,
+}
+
+struct Parser<'a> {
+    text: &'a [u8],
+    path: &'a Path,
+}
+
+impl Parser<'_> {
+    fn err(&self, offset: usize, message: impl Into<String>) -> FormatError {
+        let (line, col) = line_col(self.text, offset);
+        FormatError::at(self.path, line, Some(col), message)
+    }
+
+    fn attrs(&self, e: &BytesStart, offset: usize) -> Result<Vec<(String, String)>, FormatError> {
+        e.attributes()
+            .map(|a| {
+                let a = a.map_err(|x| self.err(offset, format!("bad attribute: {x}")))?;
+                let key = String::from_utf8_lossy(a.key.as_ref()).into_owned();
+                let value = a
+                    .unescape_value()
+                    .map_err(|x| self.err(offset, format!("bad value of '{key}': {x}")))?
+                    .into_owned();
+                Ok((key, value))
+            })
+            .collect()
+    }
+}
+
+fn get<'v>(attrs: &'v [(String, String)], key: &str) -> Option<&'v str> {
+    attrs.iter().find(|(k, _)| k == key).map(|(_, v)| v.as_str())
+}
+
+/// Parsed CVAT dump, before identities are assigned.
+pub struct Parsed {
+    pub sequence: Sequence,
+    pub mode_images: bool,
+}
+
+pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
+    let p = Parser { text, path };
+    let mut reader = Reader::from_reader(text);
+    reader.config_mut().trim_text(true);
+    let mut meta = Meta { step: 1, ..Default::default() };
+    let mut stack: Vec<String> = Vec::new();
+    let mut tracks: Vec<RawTrack> = Vec::new();
+    let mut image_boxes: Vec<RawBox> = Vec::new();
+    let mut image_frame: Option<(u32, usize)> = None;
+    let mut images_seen = 0usize;
+    let mut image_size: Option<(u32, u32)> = None;
+    let mut current_box: Option<RawBox> = None;
+    let mut current_attr: Option<(String, usize)> = None;
+    let mut saw_root = false;
+    let mut buf = Vec::new();
+    loop {
+        let offset = reader.buffer_position() as usize;
+        let event = reader.read_event_into(&mut buf).map_err(|e| {
+            let at = reader.error_position() as usize;
+            p.err(at, format!("broken XML: {e}"))
+        })?;
+        let is_empty = matches!(event, Event::Empty(_));
+        match event {
+            Event::Start(ref e) | Event::Empty(ref e) => {
+                let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+                let parent = stack.last().map(String::as_str);
+                match (parent, name.as_str()) {
+                    (None, "annotations") => saw_root = true,
+                    (None, other) => return Err(p.err(offset, format!("root element is <{other}>, expected <annotations>"))),
+                    (Some("annotations"), "track") => {
+                        let a = p.attrs(e, offset)?;
+                        let label = parse_label(&p, get(&a, "label"), offset)?;
+                        let group_id = opt_u32(&p, &a, "group_id", offset)?.filter(|g| *g != 0);
+                        tracks.push(RawTrack { label, group_id, line: line_col(text, offset).0, boxes: Vec::new() });
+                    }
+                    (Some("annotations"), "image") => {
+                        let a = p.attrs(e, offset)?;
+                        let id = req_u32(&p, &a, "id", offset)?;
+                        let frame = meta.relative(&p, id, offset)?;
+                        if let (Some(w), Some(h)) = (opt_u32(&p, &a, "width", offset)?, opt_u32(&p, &a, "height", offset)?) {
+                            image_size.get_or_insert((w, h));
+                        }
+                        images_seen += 1;
+                        image_frame = Some((frame, offset));
+                    }
+                    (Some("track"), "box") => {
+                        let a = p.attrs(e, offset)?;
+                        let abs = req_u32(&p, &a, "frame", offset)?;
+                        let frame = meta.relative(&p, abs, offset)?;
+                        let keyframe = flag(&p, &a, "keyframe", offset)?
+                            .ok_or_else(|| p.err(offset, "<box> in a track needs keyframe=\"0|1\""))?;
+                        current_box = Some(RawBox {
+                            frame,
+                            keyframe,
+                            outside: flag(&p, &a, "outside", offset)?.unwrap_or(false),
+                            occluded: flag(&p, &a, "occluded", offset)?.unwrap_or(false),
+                            bbox: corners(&p, &a, offset)?,
+                            person_id: None,
+                            track_id: None,
+                            group_id: None,
+                            label: None,
+                            line: line_col(text, offset).0,
+                        });
+                    }
+                    (Some("image"), "box") => {
+                        let a = p.attrs(e, offset)?;
+                        let (frame, _) = image_frame.expect("inside <image>");
+                        current_box = Some(RawBox {
+                            frame,
+                            keyframe: true,
+                            outside: false,
+                            occluded: flag(&p, &a, "occluded", offset)?.unwrap_or(false),
+                            bbox: corners(&p, &a, offset)?,
+                            person_id: None,
+                            track_id: None,
+                            group_id: opt_u32(&p, &a, "group_id", offset)?.filter(|g| *g != 0),
+                            label: Some(parse_label(&p, get(&a, "label"), offset)?),
+                            line: line_col(text, offset).0,
+                        });
+                    }
+                    (Some("track" | "image"), other @ ("polygon" | "polyline" | "points" | "ellipse" | "cuboid" | "mask" | "skeleton" | "tag")) => {
+                        return Err(p.err(offset, format!("<{other}> is not supported: Footing reads rectangles (<box>) only")));
+                    }
+                    (Some("box"), "attribute") => {
+                        let a = p.attrs(e, offset)?;
+                        let n = get(&a, "name").ok_or_else(|| p.err(offset, "<attribute> without name"))?;
+                        if !matches!(n, "person_id" | "track_id") {
+                            return Err(p.err(offset, format!("unknown attribute '{n}' (Footing knows person_id and track_id)")));
+                        }
+                        current_attr = Some((n.to_string(), offset));
+                    }
+                    _ => {}
+                }
+                if is_empty {
+                    close(&p, &name, &mut current_box, &mut tracks, &mut image_boxes, &mut image_frame, offset)?;
+                    if name == "attribute" {
+                        if let Some((n, at)) = current_attr.take() {
+                            return Err(p.err(at, format!("attribute '{n}' has no value")));
+                        }
+                    }
+                } else {
+                    stack.push(name);
+                }
+            }
+            Event::Text(t) => {
+                let value = t.unescape().map_err(|e| p.err(offset, format!("bad text: {e}")))?.into_owned();
+                let path_now: Vec<&str> = stack.iter().map(String::as_str).collect();
+                match path_now.as_slice() {
+                    [.., "task" | "job", "name"] => meta.name = Some(value),
+                    [.., "task" | "job", "size"] => meta.size = Some(num(&p, "size", &value, offset)?),
+                    [.., "task" | "job", "start_frame"] => meta.start_frame = num(&p, "start_frame", &value, offset)?,
+                    [.., "task" | "job", "frame_filter"] => meta.step = parse_step(&p, &value, offset)?,
+                    [.., "original_size", "width"] => meta.width = Some(num(&p, "width", &value, offset)?),
+                    [.., "original_size", "height"] => meta.height = Some(num(&p, "height", &value, offset)?),
+                    [.., "labels", "label", "name"] => meta.labels.push((value, offset)),
+                    [.., "box", "attribute"] => {
+                        let (n, at) = current_attr.take().expect("attribute start seen");
+                        let v = num(&p, &n, &value, at)?;
+                        let b = current_box.as_mut().expect("attribute inside box");
+                        match n.as_str() {
+                            "person_id" => b.person_id = Some(v),
+                            _ => b.track_id = Some(v),
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            Event::End(e) => {
+                let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+                stack.pop();
+                if name == "labels" {
+                    if let Some((l, at)) = meta.labels.iter().find(|(l, _)| Target::parse(l).is_none()) {
+                        return Err(p.err(*at, format!("unknown label '{l}' (Footing knows body and face)")));
+                    }
+                }
+                if name == "attribute" {
+                    if let Some((n, at)) = current_attr.take() {
+                        return Err(p.err(at, format!("attribute '{n}' has no value")));
+                    }
+                }
+                close(&p, &name, &mut current_box, &mut tracks, &mut image_boxes, &mut image_frame, offset)?;
+            }
+            Event::Eof => break,
+            _ => {}
+        }
+        buf.clear();
+    }
+    if !saw_root {
+        return Err(FormatError::file(path, "no <annotations> element: not a CVAT XML file"));
+    }
+    if let Some(open) = stack.last() {
+        return Err(p.err(text.len(), format!("file ends inside <{open}>: truncated?")));
+    }
+    let mode_images = tracks.is_empty() && images_seen > 0;
+    let max_frame = tracks.iter().flat_map(|t| t.boxes.iter()).chain(&image_boxes).map(|b| b.frame + 1).max().unwrap_or(0);
+    let frame_count = meta.size.unwrap_or(max_frame.max(images_seen as u32));
+    let (width, height) = match (meta.width, meta.height, image_size) {
+        (Some(w), Some(h), _) => (w, h),
+        (_, _, Some(wh)) => wh,
+        _ => {
+            let all = tracks.iter().flat_map(|t| t.boxes.iter()).chain(&image_boxes);
+            let w = all.clone().map(|b| b.bbox.right()).fold(1.0f64, f64::max).ceil() as u32;
+            let h = all.map(|b| b.bbox.bottom()).fold(1.0f64, f64::max).ceil() as u32;
+            (w, h)
+        }
+    };
+    let name = meta.name.clone().unwrap_or_else(|| {
+        path.file_stem().map_or_else(|| "sequence".into(), |s| s.to_string_lossy().into_owned())
+    });
+    let mut seq = Sequence::new(name, width, height, frame_count, 25.0);
+    if mode_images {
+        assemble_images(&p, &mut seq, image_boxes)?;
+    } else {
+        assemble_tracks(&p, &mut seq, tracks)?;
+    }
+    Ok(Parsed { sequence: seq, mode_images })
+}
+
+fn close(
+    p: &Parser,
+    name: &str,
+    current_box: &mut Option<RawBox>,
+    tracks: &mut [RawTrack],
+    image_boxes: &mut Vec<RawBox>,
+    image_frame: &mut Option<(u32, usize)>,
+    offset: usize,
+) -> Result<(), FormatError> {
+    match name {
+        "box" => {
+            let b = current_box.take().expect("box start seen");
+            match (tracks.last_mut(), b.label) {
+                (_, Some(_)) => image_boxes.push(b),
+                (Some(t), None) => {
+                    if let Some(prev) = t.boxes.last().filter(|prev| prev.frame >= b.frame) {
+                        return Err(p.err(
+                            offset,
+                            format!("frame {} after frame {} (line {}): frames must increase within a track", b.frame, prev.frame, prev.line),
+                        ));
+                    }
+                    t.boxes.push(b);
+                }
+                (None, None) => unreachable!("track boxes only open inside a track"),
+            }
+        }
+        "image" => *image_frame = None,
+        _ => {}
+    }
+    Ok(())
+}
+
+impl Meta {
+    /// CVAT's rel_frame_id: absolute frame number to 0-based index in the task.
+    fn relative(&self, p: &Parser, abs: u32, offset: usize) -> Result<u32, FormatError> {
+        let unknown = || {
+            p.err(offset, format!("unknown frame {abs} (task frames are start_frame {} + i·{}, i < {})", self.start_frame, self.step, self.size.map_or("?".into(), |s| s.to_string())))
+        };
+        let d = abs.checked_sub(self.start_frame).ok_or_else(unknown)?;
+        if d % self.step != 0 {
+            return Err(unknown());
+        }
+        let rel = d / self.step;
+        if self.size.is_some_and(|s| rel >= s) {
+            return Err(unknown());
+        }
+        Ok(rel)
+    }
+}
+
+fn parse_step(p: &Parser, value: &str, offset: usize) -> Result<u32, FormatError> {
+    let v = value.trim();
+    if v.is_empty() {
+        return Ok(1);
+    }
+    let rest = v.strip_prefix("step").map(str::trim_start).and_then(|r| r.strip_prefix('='));
+    rest.and_then(|r| r.trim().parse::<u32>().ok())
+        .filter(|s| *s >= 1)
+        .ok_or_else(|| p.err(offset, format!("frame_filter '{v}' is not 'step=N' with N ≥ 1")))
+}
+
+fn parse_label(p: &Parser, label: Option<&str>, offset: usize) -> Result<Target, FormatError> {
+    let l = label.ok_or_else(|| p.err(offset, "missing label"))?;
+    Target::parse(l).ok_or_else(|| p.err(offset, format!("unknown label '{l}' (Footing knows body and face)")))
+}
+
+fn num<T: std::str::FromStr>(p: &Parser, what: &str, value: &str, offset: usize) -> Result<T, FormatError> {
+    value.trim().parse().map_err(|_| p.err(offset, format!("{what}: '{value}' is not a valid number")))
+}
+
+fn req_u32(p: &Parser, a: &[(String, String)], key: &str, offset: usize) -> Result<u32, FormatError> {
+    let v = get(a, key).ok_or_else(|| p.err(offset, format!("missing attribute '{key}'")))?;
+    num(p, key, v, offset)
+}
+
+fn opt_u32(p: &Parser, a: &[(String, String)], key: &str, offset: usize) -> Result<Option<u32>, FormatError> {
+    get(a, key).map(|v| num(p, key, v, offset)).transpose()
+}
+
+fn flag(p: &Parser, a: &[(String, String)], key: &str, offset: usize) -> Result<Option<bool>, FormatError> {
+    match get(a, key) {
+        None => Ok(None),
+        Some("0") => Ok(Some(false)),
+        Some("1") => Ok(Some(true)),
+        Some(v) => Err(p.err(offset, format!("{key}=\"{v}\": expected 0 or 1"))),
+    }
+}
+
+fn corners(p: &Parser, a: &[(String, String)], offset: usize) -> Result<BBox, FormatError> {
+    let mut c = [0.0f64; 4];
+    for (slot, key) in c.iter_mut().zip(["xtl", "ytl", "xbr", "ybr"]) {
+        let v = get(a, key).ok_or_else(|| p.err(offset, format!("<box> without '{key}'")))?;
+        *slot = num::<f64>(p, key, v, offset)?;
+        if !slot.is_finite() {
+            return Err(p.err(offset, format!("{key}=\"{v}\" is not finite")));
+        }
+    }
+    if let Some(r) = get(a, "rotation").and_then(|r| r.parse::<f64>().ok()).filter(|r| *r != 0.0) {
+        return Err(p.err(offset, format!("rotated box ({r}°): Footing boxes are axis-aligned")));
+    }
+    let b = BBox::new(c[0], c[1], c[2] - c[0], c[3] - c[1]);
+    if !b.is_valid() {
+        return Err(p.err(offset, format!("box with xbr ≤ xtl or ybr ≤ ytl ({} {} {} {})", c[0], c[1], c[2], c[3])));
+    }
+    Ok(b)
+}
+
+/// Identity of a track or box: its `person_id` attribute, else its group, else a fresh id.
+fn identities(explicit: &[Option<u32>]) -> Vec<PersonId> {
+    let mut next = explicit.iter().flatten().max().map_or(1, |m| m + 1);
+    explicit
+        .iter()
+        .map(|e| {
+            e.unwrap_or_else(|| {
+                next += 1;
+                next - 1
+            })
+        })
+        .collect()
+}
+
+fn assemble_tracks(p: &Parser, seq: &mut Sequence, tracks: Vec<RawTrack>) -> Result<(), FormatError> {
+    let mut explicit = Vec::with_capacity(tracks.len());
+    for t in &tracks {
+        let mut id = None;
+        for b in &t.boxes {
+            match (id, b.person_id) {
+                (Some(a), Some(x)) if a != x => {
+                    return Err(FormatError::at(p.path, b.line, None, format!("person_id {x} differs from {a} earlier in the same track")));
+                }
+                (None, Some(x)) => id = Some(x),
+                _ => {}
+            }
+        }
+        explicit.push(id.or(t.group_id));
+    }
+    let ids = identities(&explicit);
+    let mut parts: BTreeMap<(PersonId, Target), Vec<(Track, usize)>> = BTreeMap::new();
+    for (t, id) in tracks.into_iter().zip(ids) {
+        if !t.boxes.iter().any(|b| b.keyframe) {
+            return Err(FormatError::at(p.path, t.line, None, "track without any keyframe"));
+        }
+        let mut keyframes: Vec<Keyframe> = t
+            .boxes
+            .iter()
+            .filter(|b| b.keyframe)
+            .map(|b| Keyframe { frame: b.frame, bbox: b.bbox, occluded: b.occluded, outside: b.outside, source: Source::Imported })
+            .collect();
+        // CVAT extends a track whose last keyframe is visible to the end of the task.
+        if let Some(last) = keyframes.last().filter(|k| !k.outside && k.frame + 1 < seq.frame_count).cloned() {
+            keyframes.push(Keyframe { frame: seq.frame_count - 1, ..last });
+        }
+        // An outside keyframe right after the last visible one only closes the track: drop it.
+        if let [.., a, b] = keyframes.as_slice() {
+            if b.outside && !a.outside && b.frame == a.frame + 1 {
+                keyframes.pop();
+            }
+        }
+        // Leading outside keyframes carry nothing.
+        while keyframes.first().is_some_and(|k| k.outside) {
+            keyframes.remove(0);
+        }
+        if !keyframes.is_empty() {
+            parts.entry((id, t.label)).or_default().push((Track { keyframes }, t.line));
+        }
+    }
+    for ((id, target), mut list) in parts {
+        list.sort_by_key(|(t, _)| t.span().map(|s| s.0));
+        let mut merged = Track::default();
+        let mut last_line = 0;
+        for (part, line) in list {
+            let first = part.span().map_or(0, |s| s.0);
+            if merged.keyframes.last().is_some_and(|k| k.frame >= first) {
+                return Err(FormatError::at(
+                    p.path,
+                    line,
+                    None,
+                    format!("P{id} {target}: this track overlaps the one on line {last_line} (one box per person and target per frame)"),
+                ));
+            }
+            merged.append(part);
+            last_line = line;
+        }
+        *seq.person_entry(id).track_slot(target) = Some(merged);
+    }
+    Ok(())
+}
+
+fn assemble_images(p: &Parser, seq: &mut Sequence, boxes: Vec<RawBox>) -> Result<(), FormatError> {
+    // A box's track: (person_id or group_id or track_id, label); boxes with none of them stand alone.
+    let explicit: Vec<Option<u32>> = boxes.iter().map(|b| b.person_id.or(b.group_id)).collect();
+    let by_track: Vec<Option<u32>> = boxes.iter().map(|b| b.track_id).collect();
+    let mut track_person: BTreeMap<u32, PersonId> = BTreeMap::new();
+    let mut next = explicit.iter().flatten().max().map_or(1, |m| m + 1);
+    let mut rows: BTreeMap<(PersonId, Target), Vec<RawBox>> = BTreeMap::new();
+    for ((b, e), t) in boxes.into_iter().zip(explicit).zip(by_track) {
+        let id = match (e, t) {
+            (Some(id), _) => id,
+            (None, Some(t)) => *track_person.entry(t).or_insert_with(|| {
+                next += 1;
+                next - 1
+            }),
+            (None, None) => {
+                next += 1;
+                next - 1
+            }
+        };
+        rows.entry((id, b.label.expect("image boxes carry a label"))).or_default().push(b);
+    }
+    for ((id, target), mut list) in rows {
+        list.sort_by_key(|b| b.frame);
+        let mut keyframes = Vec::with_capacity(list.len());
+        for (i, b) in list.iter().enumerate() {
+            if i > 0 && list[i - 1].frame == b.frame {
+                return Err(FormatError::at(
+                    p.path,
+                    b.line,
+                    None,
+                    format!("P{id} {target} has two boxes in frame {} (the other on line {})", b.frame, list[i - 1].line),
+                ));
+            }
+            keyframes.push(Keyframe { frame: b.frame, bbox: b.bbox, occluded: b.occluded, outside: false, source: Source::Imported });
+            if list.get(i + 1).is_some_and(|n| n.frame > b.frame + 1) {
+                keyframes.push(Keyframe::outside(b.frame + 1, b.bbox));
+            }
+        }
+        let person: &mut Person = seq.person_entry(id);
+        *person.track_slot(target) = Some(Track { keyframes });
+    }
+    Ok(())
+}

@@ -1,0 +1,240 @@
+//! MOT Challenge text files (gt, results, detections) and the TrackEval folder layout.
+//!
+//! Rows are `frame,id,left,top,width,height,conf[,class,visibility[,...]]` with 1-based frames.
+//! Inside Footing frames are 0-based; the conversion happens here and nowhere else.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::Path;
+
+use crate::model::{BBox, Dataset, Keyframe, MediaRef, PersonId, Sequence, Source, Target, Track};
+
+use super::FormatError;
+use super::seqinfo::SeqInfo;
+
+/// One parsed row. `extra` holds columns past the 10th (appearance vectors in embedding files).
+#[derive(Clone, Debug, PartialEq)]
+pub struct MotRow {
+    /// 1-based, as in the file.
+    pub frame: u32,
+    pub id: i64,
+    pub bbox: BBox,
+    pub conf: f64,
+    pub class: Option<f64>,
+    pub visibility: Option<f64>,
+    pub extra: Vec<f64>,
+    /// 1-based line in the file, for later messages.
+    pub line: usize,
+}
+
+/// Parse a MOT file. Every row needs at least the 6 box columns; a 7th (confidence) defaults to 1.
+pub fn parse(text: &str, path: &Path) -> Result<Vec<MotRow>, FormatError> {
+    let mut rows = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let line = i + 1;
+        let content = raw.trim();
+        if content.is_empty() {
+            continue;
+        }
+        let mut values = Vec::with_capacity(10);
+        let mut col = 1;
+        for field in content.split(',') {
+            let f = field.trim();
+            let v: f64 = f.parse().map_err(|_| {
+                let what = if f.is_empty() { "an empty field".to_string() } else { format!("'{f}'") };
+                FormatError::at(path, line, Some(col), format!("{what} is not a number (column {})", values.len() + 1))
+            })?;
+            if !v.is_finite() {
+                return Err(FormatError::at(path, line, Some(col), format!("'{f}' is not a finite number")));
+            }
+            values.push(v);
+            col += field.len() + 1;
+        }
+        if values.len() < 6 {
+            return Err(FormatError::at(
+                path,
+                line,
+                None,
+                format!("{} columns; a MOT row needs at least frame,id,left,top,width,height", values.len()),
+            ));
+        }
+        let frame = values[0];
+        if frame < 1.0 || frame.fract() != 0.0 || frame > f64::from(u32::MAX) {
+            return Err(FormatError::at(path, line, Some(1), format!("frame {frame} is not a whole number ≥ 1 (MOT frames start at 1)")));
+        }
+        if values[1].fract() != 0.0 {
+            return Err(FormatError::at(path, line, None, format!("id {} is not a whole number", values[1])));
+        }
+        rows.push(MotRow {
+            frame: frame as u32,
+            id: values[1] as i64,
+            bbox: BBox::new(values[2], values[3], values[4], values[5]),
+            conf: values.get(6).copied().unwrap_or(1.0),
+            class: values.get(7).copied(),
+            visibility: values.get(8).copied(),
+            extra: values.get(10..).map(<[f64]>::to_vec).unwrap_or_default(),
+            line,
+        });
+    }
+    Ok(rows)
+}
+
+pub fn read(path: &Path) -> Result<Vec<MotRow>, FormatError> {
+    let text = std::fs::read_to_string(path).map_err(|e| FormatError::io(path, e))?;
+    parse(&text, path)
+}
+
+/// What an imported MOT file holds, and how rows were filtered.
+#[derive(Debug)]
+pub struct MotImport {
+    pub sequence: Sequence,
+    /// Rows left out: GT rows marked "ignore" (conf 0) or of a class other than pedestrian.
+    pub skipped: usize,
+}
+
+/// Turn MOT rows into persons of `target`: every row a keyframe, gaps closed by `outside`.
+/// `info` gives the sequence's size and length; without it they come from the boxes.
+pub fn import_rows(
+    rows: &[MotRow],
+    target: Target,
+    name: &str,
+    info: Option<&SeqInfo>,
+    path: &Path,
+) -> Result<MotImport, FormatError> {
+    let is_gt = rows.first().is_some_and(|r| r.class.is_some() && r.visibility.is_some() && r.extra.is_empty())
+        && rows.iter().all(|r| r.class.is_some_and(|c| c >= 0.0));
+    let mut skipped = 0;
+    let mut by_id: BTreeMap<i64, Vec<&MotRow>> = BTreeMap::new();
+    for r in rows {
+        // TrackEval scores only class-1 rows not marked zero; keep the same ones.
+        if is_gt && (r.conf == 0.0 || r.class.is_some_and(|c| c != 1.0)) {
+            skipped += 1;
+            continue;
+        }
+        if r.id < 0 {
+            return Err(FormatError::at(
+                path,
+                r.line,
+                Some(1),
+                "row without identity (id -1): link detections into tracks first with `footing track`",
+            ));
+        }
+        if r.id > i64::from(u32::MAX) {
+            return Err(FormatError::at(path, r.line, None, format!("id {} is too large", r.id)));
+        }
+        by_id.entry(r.id).or_default().push(r);
+    }
+    let last_frame = rows.iter().map(|r| r.frame).max().unwrap_or(0);
+    let (width, height, frame_count, fps) = match info {
+        Some(i) => (i.width, i.height, i.length, i.frame_rate),
+        None => {
+            let w = rows.iter().map(|r| r.bbox.right()).fold(1.0f64, f64::max).ceil() as u32;
+            let h = rows.iter().map(|r| r.bbox.bottom()).fold(1.0f64, f64::max).ceil() as u32;
+            (w, h, last_frame, 25.0)
+        }
+    };
+    if let Some(r) = rows.iter().find(|r| r.frame > frame_count) {
+        return Err(FormatError::at(path, r.line, Some(1), format!("frame {} is past the sequence's length {frame_count}", r.frame)));
+    }
+    let mut seq = Sequence::new(name, width, height, frame_count, fps);
+    if let Some(i) = info {
+        seq.media = MediaRef::ImageFolder { path: i.im_dir.clone() };
+    }
+    let image = seq.image_rect();
+    for (id, mut list) in by_id {
+        list.sort_by_key(|r| r.frame);
+        if let Some(w) = list.windows(2).find(|w| w[0].frame == w[1].frame) {
+            return Err(FormatError::at(
+                path,
+                w[1].line,
+                None,
+                format!("id {id} has two boxes in frame {} (the other on line {})", w[1].frame, w[0].line),
+            ));
+        }
+        let mut keyframes = Vec::with_capacity(list.len() + 1);
+        for (i, r) in list.iter().enumerate() {
+            if !r.bbox.is_valid() {
+                return Err(FormatError::at(path, r.line, None, format!("box {}x{} needs a positive width and height", r.bbox.w, r.bbox.h)));
+            }
+            let source = if is_gt { Source::Imported } else { Source::Detector { model: "mot".into(), score: r.conf } };
+            let occluded = r.visibility.is_some_and(|v| is_gt && v < occluded_below(&r.bbox, &image));
+            // (A box wholly off the image has visibility 0 either way: it reads as not occluded.)
+            keyframes.push(Keyframe { frame: r.frame - 1, bbox: r.bbox, occluded, outside: false, source });
+            if let Some(next) = list.get(i + 1).filter(|n| n.frame > r.frame + 1) {
+                let _ = next;
+                keyframes.push(Keyframe::outside(r.frame, r.bbox));
+            }
+        }
+        let person = seq.person_entry(id as PersonId);
+        *person.track_slot(target) = Some(Track { keyframes });
+    }
+    Ok(MotImport { sequence: seq, skipped })
+}
+
+/// Visibility written for a box: the share of it inside the image, halved when occluded.
+/// The importer inverts it (below 3/4 of the in-image share means occluded).
+pub fn visibility(bbox: &BBox, image: &BBox, occluded: bool) -> f64 {
+    let inside = bbox.fraction_inside(image);
+    if occluded { inside * 0.5 } else { inside }
+}
+
+fn occluded_below(bbox: &BBox, image: &BBox) -> f64 {
+    bbox.fraction_inside(image) * 0.75
+}
+
+/// gt.txt text of one target of a sequence: a row for every frame where the target is present.
+pub fn gt_text(seq: &Sequence, target: Target) -> String {
+    let image = seq.image_rect();
+    let mut rows: Vec<(u32, PersonId, BBox, f64)> = Vec::new();
+    for p in &seq.persons {
+        if let Some(t) = p.track(target) {
+            rows.extend(t.boxes().map(|b| (b.frame, p.id, b.bbox, visibility(&b.bbox, &image, b.occluded))));
+        }
+    }
+    rows.sort_by_key(|r| (r.0, r.1));
+    let mut out = String::with_capacity(rows.len() * 48);
+    for (frame, id, b, vis) in rows {
+        let _ = writeln!(out, "{},{},{:.2},{:.2},{:.2},{:.2},1,1,{:.6}", frame + 1, id, b.x, b.y, b.w, b.h, vis);
+    }
+    out
+}
+
+/// What an export wrote, for the CLI's summary and the outside checks.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub struct ExportCounts {
+    pub sequences: usize,
+    pub tracks: usize,
+    pub boxes: usize,
+}
+
+/// Write the TrackEval GT layout: `out/<bench>-{body,face}/<seq>/{gt/gt.txt,seqinfo.ini}` and
+/// `out/seqmaps/<bench>-{body,face}.txt`. Each file is written atomically.
+pub fn export(ds: &Dataset, out: &Path, bench: &str) -> std::io::Result<ExportCounts> {
+    let mut counts = ExportCounts::default();
+    for target in Target::ALL {
+        let split = format!("{bench}-{target}");
+        let mut seqmap = String::from("name\n");
+        for seq in &ds.sequences {
+            let dir = out.join(&split).join(&seq.name);
+            let text = gt_text(seq, target);
+            counts.boxes += text.lines().count();
+            counts.tracks += seq.persons.iter().filter(|p| p.track(target).is_some_and(|t| t.present_frames() > 0)).count();
+            super::write_file(&dir.join("gt").join("gt.txt"), text.as_bytes())?;
+            super::write_file(&dir.join("seqinfo.ini"), SeqInfo::of(seq).to_ini().as_bytes())?;
+            seqmap.push_str(&seq.name);
+            seqmap.push('\n');
+        }
+        super::write_file(&out.join("seqmaps").join(format!("{split}.txt")), seqmap.as_bytes())?;
+    }
+    counts.sequences = ds.sequences.len();
+    Ok(counts)
+}
+
+/// The results layout a tracker writes: `frame,id,left,top,width,height,conf,-1,-1,-1`.
+pub fn results_text(rows: &[(u32, i64, BBox, f64)]) -> String {
+    let mut out = String::with_capacity(rows.len() * 64);
+    for (frame, id, b, conf) in rows {
+        let _ = writeln!(out, "{frame},{id},{},{},{},{},{conf},-1,-1,-1", b.x, b.y, b.w, b.h);
+    }
+    out
+}

@@ -1,0 +1,85 @@
+//! `seqinfo.ini`, the MOT Challenge sequence description.
+
+use std::path::Path;
+
+use crate::model::{MediaRef, Sequence};
+
+use super::FormatError;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeqInfo {
+    pub name: String,
+    pub im_dir: String,
+    pub frame_rate: f64,
+    pub length: u32,
+    pub width: u32,
+    pub height: u32,
+    pub im_ext: String,
+}
+
+impl SeqInfo {
+    pub fn of(seq: &Sequence) -> Self {
+        let im_dir = match &seq.media {
+            MediaRef::ImageFolder { path } => Path::new(path)
+                .file_name()
+                .map_or_else(|| "img1".to_string(), |n| n.to_string_lossy().into_owned()),
+            _ => "img1".to_string(),
+        };
+        Self {
+            name: seq.name.clone(),
+            im_dir,
+            frame_rate: seq.fps,
+            length: seq.frame_count,
+            width: seq.width,
+            height: seq.height,
+            im_ext: ".jpg".into(),
+        }
+    }
+
+    /// Exactly the seven standard keys (Datumaro's reader refuses any other).
+    pub fn to_ini(&self) -> String {
+        format!(
+            "[Sequence]\nname={}\nimDir={}\nframeRate={}\nseqLength={}\nimWidth={}\nimHeight={}\nimExt={}\n",
+            self.name, self.im_dir, self.frame_rate, self.length, self.width, self.height, self.im_ext
+        )
+    }
+
+    pub fn parse(text: &str, path: &Path) -> Result<SeqInfo, FormatError> {
+        let mut get = std::collections::HashMap::new();
+        for (i, line) in text.lines().enumerate() {
+            let line_no = i + 1;
+            let l = line.trim();
+            if l.is_empty() || l.starts_with('[') || l.starts_with(';') || l.starts_with('#') {
+                continue;
+            }
+            let (k, v) = l
+                .split_once('=')
+                .ok_or_else(|| FormatError::at(path, line_no, None, format!("'{l}' is not key=value")))?;
+            get.insert(k.trim().to_string(), (v.trim().to_string(), line_no));
+        }
+        let text_of = |k: &str| -> Result<(String, usize), FormatError> {
+            get.get(k).cloned().ok_or_else(|| FormatError::file(path, format!("missing key '{k}'")))
+        };
+        let num = |k: &str| -> Result<f64, FormatError> {
+            let (v, line) = text_of(k)?;
+            v.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite() && *x >= 0.0)
+                .ok_or_else(|| FormatError::at(path, line, None, format!("{k}={v} is not a non-negative number")))
+        };
+        Ok(SeqInfo {
+            name: text_of("name")?.0,
+            im_dir: text_of("imDir").map(|v| v.0).unwrap_or_else(|_| "img1".into()),
+            frame_rate: num("frameRate")?,
+            length: num("seqLength")? as u32,
+            width: num("imWidth")? as u32,
+            height: num("imHeight")? as u32,
+            im_ext: text_of("imExt").map(|v| v.0).unwrap_or_else(|_| ".jpg".into()),
+        })
+    }
+
+    pub fn read(path: &Path) -> Result<SeqInfo, FormatError> {
+        let text = std::fs::read_to_string(path).map_err(|e| FormatError::io(path, e))?;
+        Self::parse(&text, path)
+    }
+}

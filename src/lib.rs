@@ -1,0 +1,12 @@
+//! Footing: ground truth for tracking people's bodies and faces in egocentric robot video.
+//!
+//! The library is GUI-free. `model` holds the data, `edit` is the only way to change it,
+//! `project` and `formats` read and write files, `track` and `eval` run and score trackers.
+
+pub mod edit;
+pub mod formats;
+pub mod generate;
+pub mod model;
+pub mod project;
+pub mod qa;
+pub mod cli;
