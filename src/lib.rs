@@ -9,4 +9,5 @@ pub mod generate;
 pub mod model;
 pub mod project;
 pub mod qa;
+pub mod track;
 pub mod cli;

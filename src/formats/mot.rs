@@ -12,7 +12,8 @@ use crate::model::{BBox, Dataset, Keyframe, MediaRef, PersonId, Sequence, Source
 use super::FormatError;
 use super::seqinfo::SeqInfo;
 
-/// One parsed row. `extra` holds columns past the 10th (appearance vectors in embedding files).
+/// One parsed row. `tail` holds every column after the confidence (class, visibility, … or an
+/// appearance vector in embedding files).
 #[derive(Clone, Debug, PartialEq)]
 pub struct MotRow {
     /// 1-based, as in the file.
@@ -22,7 +23,7 @@ pub struct MotRow {
     pub conf: f64,
     pub class: Option<f64>,
     pub visibility: Option<f64>,
-    pub extra: Vec<f64>,
+    pub tail: Vec<f64>,
     /// 1-based line in the file, for later messages.
     pub line: usize,
 }
@@ -72,7 +73,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Vec<MotRow>, FormatError> {
             conf: values.get(6).copied().unwrap_or(1.0),
             class: values.get(7).copied(),
             visibility: values.get(8).copied(),
-            extra: values.get(10..).map(<[f64]>::to_vec).unwrap_or_default(),
+            tail: values.get(7..).map(<[f64]>::to_vec).unwrap_or_default(),
             line,
         });
     }
@@ -101,7 +102,7 @@ pub fn import_rows(
     info: Option<&SeqInfo>,
     path: &Path,
 ) -> Result<MotImport, FormatError> {
-    let is_gt = rows.first().is_some_and(|r| r.class.is_some() && r.visibility.is_some() && r.extra.is_empty())
+    let is_gt = rows.first().is_some_and(|r| r.class.is_some() && r.visibility.is_some() && r.tail.len() <= 3)
         && rows.iter().all(|r| r.class.is_some_and(|c| c >= 0.0));
     let mut skipped = 0;
     let mut by_id: BTreeMap<i64, Vec<&MotRow>> = BTreeMap::new();

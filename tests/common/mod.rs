@@ -1,6 +1,8 @@
 #![allow(dead_code)]
 //! Helpers shared by the integration tests.
 
+pub mod reference;
+
 use footing::model::{Dataset, Sequence, Target};
 
 /// Assert two datasets hold the same annotations, boxes within `tol` pixels.

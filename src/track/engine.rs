@@ -1,0 +1,324 @@
+//! The association engine both official trackers share, with their differences as switches.
+//! Tracks live in one arena; the tracked/lost lists hold handles in the official list order,
+//! because that order decides matrix rows, tie-breaks and output order.
+
+use std::collections::HashSet;
+
+use super::assign::linear_assignment;
+use super::kalman::{Layout, Mat8, Vec8};
+use super::{TrackerConfig, TrackerKind, iou_plus_one};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum State {
+    Tracked,
+    Lost,
+    Removed,
+}
+
+#[derive(Clone, Debug)]
+struct Track {
+    id: u64,
+    state: State,
+    activated: bool,
+    score: f64,
+    start_frame: u32,
+    frame_id: u32,
+    mean: Vec8,
+    cov: Mat8,
+    smooth_feat: Option<Vec<f64>>,
+}
+
+/// One detection: `left, top, width, height`, score, and an appearance vector when ReID is on.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Detection {
+    pub tlwh: [f64; 4],
+    pub score: f64,
+    pub feature: Option<Vec<f64>>,
+}
+
+/// A track reported for a frame: its Kalman posterior box and the last matched score.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrackOutput {
+    pub id: u64,
+    pub tlwh: [f64; 4],
+    pub score: f64,
+}
+
+/// A detection inside one update: its box as the official code holds it, and its feature.
+struct Det {
+    tlwh: [f64; 4],
+    tlbr: [f64; 4],
+    score: f64,
+    feat: Option<Vec<f64>>,
+}
+
+pub struct Tracker {
+    cfg: TrackerConfig,
+    layout: Layout,
+    arena: Vec<Track>,
+    tracked: Vec<usize>,
+    lost: Vec<usize>,
+    removed_ids: HashSet<u64>,
+    frame_id: u32,
+    next_id: u64,
+    max_time_lost: u32,
+}
+
+fn normalize(v: &mut [f64]) {
+    let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if n > 0.0 {
+        for x in v {
+            *x /= n;
+        }
+    }
+}
+
+fn tlbr(t: &[f64; 4]) -> [f64; 4] {
+    [t[0], t[1], t[0] + t[2], t[1] + t[3]]
+}
+
+impl Tracker {
+    pub fn new(cfg: TrackerConfig) -> Self {
+        let layout = match cfg.kind {
+            TrackerKind::ByteTrack => Layout::Xyah,
+            TrackerKind::BotSort => Layout::Xywh,
+        };
+        let max_time_lost = cfg.max_time_lost();
+        Self { cfg, layout, arena: vec![], tracked: vec![], lost: vec![], removed_ids: HashSet::new(), frame_id: 0, next_id: 0, max_time_lost }
+    }
+
+    fn tlwh_of(&self, h: usize) -> [f64; 4] {
+        self.layout.tlwh(&self.arena[h].mean)
+    }
+
+    fn uses_reid(&self) -> bool {
+        self.cfg.kind == TrackerKind::BotSort && self.cfg.reid
+    }
+
+    /// Cost rows = tracks, cols = dets: 1 − IoU, optionally fused with scores and ReID.
+    fn cost(&self, tracks: &[usize], dets: &[&Det], fuse: bool, reid: bool) -> Vec<f64> {
+        let mut c = Vec::with_capacity(tracks.len() * dets.len());
+        for &t in tracks {
+            let tb = tlbr(&self.tlwh_of(t));
+            for d in dets {
+                let iou_dist = 1.0 - iou_plus_one(&tb, &d.tlbr);
+                let gated = iou_dist > self.cfg.proximity_thresh;
+                let mut cost = if fuse { 1.0 - (1.0 - iou_dist) * d.score } else { iou_dist };
+                if reid {
+                    let emb = match (&self.arena[t].smooth_feat, &d.feat) {
+                        (Some(a), Some(b)) => {
+                            let dot: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+                            let na = a.iter().map(|x| x * x).sum::<f64>().sqrt();
+                            let nb = b.iter().map(|x| x * x).sum::<f64>().sqrt();
+                            (1.0 - dot / (na * nb)).max(0.0) / 2.0
+                        }
+                        _ => 0.0,
+                    };
+                    let emb = if emb > self.cfg.appearance_thresh || gated { 1.0 } else { emb };
+                    cost = cost.min(emb);
+                }
+                c.push(cost);
+            }
+        }
+        c
+    }
+
+    fn update_track(&mut self, h: usize, d: &Det) {
+        let z = self.layout.measure(d.tlwh);
+        let frame = self.frame_id;
+        let t = &mut self.arena[h];
+        self.layout.update(&mut t.mean, &mut t.cov, z);
+        t.state = State::Tracked;
+        t.activated = true;
+        t.frame_id = frame;
+        t.score = d.score;
+        if let Some(f) = &d.feat {
+            let mut f = f.clone();
+            normalize(&mut f);
+            match &mut t.smooth_feat {
+                Some(s) => {
+                    for (x, y) in s.iter_mut().zip(&f) {
+                        *x = 0.9 * *x + (1.0 - 0.9) * y;
+                    }
+                    normalize(s);
+                }
+                None => t.smooth_feat = Some(f),
+            }
+        }
+    }
+
+    fn activate(&mut self, d: &Det) -> usize {
+        self.next_id += 1;
+        let (mean, cov) = self.layout.initiate(self.layout.measure(d.tlwh));
+        self.arena.push(Track {
+            id: self.next_id,
+            state: State::Tracked,
+            activated: self.frame_id == 1,
+            score: d.score,
+            start_frame: self.frame_id,
+            frame_id: self.frame_id,
+            mean,
+            cov,
+            smooth_feat: d.feat.clone(),
+        });
+        self.arena.len() - 1
+    }
+
+    /// One frame. Returns the tracks the official code reports for it.
+    pub fn update(&mut self, detections: &[Detection]) -> Vec<TrackOutput> {
+        self.frame_id += 1;
+        let reid = self.uses_reid();
+        let cfg = self.cfg.clone();
+        let make = |d: &Detection, with_feat: bool| {
+            let tlbr = [d.tlwh[0], d.tlwh[1], d.tlwh[0] + d.tlwh[2], d.tlwh[1] + d.tlwh[3]];
+            let tlwh = [tlbr[0], tlbr[1], tlbr[2] - tlbr[0], tlbr[3] - tlbr[1]];
+            let feat = d.feature.clone().filter(|_| with_feat).map(|mut f| {
+                normalize(&mut f);
+                normalize(&mut f);
+                f
+            });
+            Det { tlwh, tlbr, score: d.score, feat }
+        };
+        let high: Vec<Det> = detections.iter().filter(|d| d.score > cfg.high_thresh).map(|d| make(d, reid)).collect();
+        let low: Vec<Det> = detections
+            .iter()
+            .filter(|d| d.score > cfg.low_thresh && d.score < cfg.high_thresh)
+            .map(|d| make(d, false))
+            .collect();
+
+        let mut activated: Vec<usize> = Vec::new();
+        let mut refind: Vec<usize> = Vec::new();
+        let mut newly_lost: Vec<usize> = Vec::new();
+        let mut newly_removed: Vec<usize> = Vec::new();
+
+        let (unconfirmed, tracked): (Vec<usize>, Vec<usize>) = self.tracked.iter().partition(|h| !self.arena[**h].activated);
+        let pool = joint(&self.arena, &tracked, &self.lost);
+        for &h in &pool {
+            let t = &mut self.arena[h];
+            if t.state != State::Tracked {
+                t.mean[7] = 0.0;
+                if self.layout == Layout::Xywh {
+                    t.mean[6] = 0.0;
+                }
+            }
+            self.layout.predict(&mut t.mean, &mut t.cov);
+        }
+
+        // First association: tracked + lost against high detections.
+        let high_refs: Vec<&Det> = high.iter().collect();
+        let c1 = self.cost(&pool, &high_refs, cfg.fuse_score, reid);
+        let a1 = linear_assignment(&c1, pool.len(), high.len(), cfg.match_thresh);
+        for &(ti, di) in &a1.matches {
+            let h = pool[ti];
+            let was_tracked = self.arena[h].state == State::Tracked;
+            self.update_track(h, &high[di]);
+            if was_tracked { activated.push(h) } else { refind.push(h) }
+        }
+
+        // Second association: the still-tracked against low detections, IoU only.
+        let r_tracked: Vec<usize> = a1.unmatched_rows.iter().map(|&i| pool[i]).filter(|&h| self.arena[h].state == State::Tracked).collect();
+        let low_refs: Vec<&Det> = low.iter().collect();
+        let c2 = self.cost(&r_tracked, &low_refs, false, false);
+        let a2 = linear_assignment(&c2, r_tracked.len(), low.len(), 0.5);
+        for &(ti, di) in &a2.matches {
+            self.update_track(r_tracked[ti], &low[di]);
+            activated.push(r_tracked[ti]);
+        }
+        for &ti in &a2.unmatched_rows {
+            let h = r_tracked[ti];
+            if self.arena[h].state != State::Lost {
+                self.arena[h].state = State::Lost;
+                newly_lost.push(h);
+            }
+        }
+
+        // Unconfirmed tracks (born last frame) against the high detections left over.
+        let rest: Vec<&Det> = a1.unmatched_cols.iter().map(|&i| &high[i]).collect();
+        let c3 = self.cost(&unconfirmed, &rest, cfg.fuse_score, reid);
+        let a3 = linear_assignment(&c3, unconfirmed.len(), rest.len(), 0.7);
+        for &(ti, di) in &a3.matches {
+            self.update_track(unconfirmed[ti], rest[di]);
+            activated.push(unconfirmed[ti]);
+        }
+        for &ti in &a3.unmatched_rows {
+            let h = unconfirmed[ti];
+            self.arena[h].state = State::Removed;
+            newly_removed.push(h);
+        }
+
+        // New tracks.
+        for &di in &a3.unmatched_cols {
+            if rest[di].score < cfg.new_track_thresh {
+                continue;
+            }
+            let h = self.activate(rest[di]);
+            activated.push(h);
+        }
+
+        // Age out lost tracks (the list as it was before this frame).
+        for &h in &self.lost {
+            if self.frame_id - self.arena[h].frame_id > self.max_time_lost {
+                self.arena[h].state = State::Removed;
+                newly_removed.push(h);
+            }
+        }
+
+        // Merge the lists in the official order. Removed ids of this frame apply to the lost
+        // list only from the next frame on, as in the official code.
+        let mut tracked_now: Vec<usize> = self.tracked.iter().copied().filter(|&h| self.arena[h].state == State::Tracked).collect();
+        tracked_now = joint(&self.arena, &tracked_now, &activated);
+        tracked_now = joint(&self.arena, &tracked_now, &refind);
+        let mut lost_now = sub(&self.arena, &self.lost, &tracked_now);
+        lost_now.extend(newly_lost);
+        let removed = &self.removed_ids;
+        lost_now.retain(|&h| !removed.contains(&self.arena[h].id));
+        for &h in &newly_removed {
+            self.removed_ids.insert(self.arena[h].id);
+        }
+        let (t, l) = self.remove_duplicates(&tracked_now, &lost_now);
+        self.tracked = t;
+        self.lost = l;
+
+        self.tracked
+            .iter()
+            .filter(|&&h| cfg.kind == TrackerKind::BotSort || self.arena[h].activated)
+            .map(|&h| TrackOutput { id: self.arena[h].id, tlwh: self.tlwh_of(h), score: self.arena[h].score })
+            .collect()
+    }
+
+    fn remove_duplicates(&self, a: &[usize], b: &[usize]) -> (Vec<usize>, Vec<usize>) {
+        let mut drop_a = vec![false; a.len()];
+        let mut drop_b = vec![false; b.len()];
+        for (p, &ha) in a.iter().enumerate() {
+            let ba = tlbr(&self.tlwh_of(ha));
+            for (q, &hb) in b.iter().enumerate() {
+                if 1.0 - iou_plus_one(&ba, &tlbr(&self.tlwh_of(hb))) < 0.15 {
+                    let (ta, tb) = (&self.arena[ha], &self.arena[hb]);
+                    let age_a = i64::from(ta.frame_id) - i64::from(ta.start_frame);
+                    let age_b = i64::from(tb.frame_id) - i64::from(tb.start_frame);
+                    if age_a > age_b { drop_b[q] = true } else { drop_a[p] = true }
+                }
+            }
+        }
+        let keep = |v: &[usize], d: &[bool]| v.iter().zip(d).filter(|(_, x)| !**x).map(|(h, _)| *h).collect();
+        (keep(a, &drop_a), keep(b, &drop_b))
+    }
+}
+
+/// `a`, then the items of `b` whose id is not in it yet.
+fn joint(arena: &[Track], a: &[usize], b: &[usize]) -> Vec<usize> {
+    let mut seen: HashSet<u64> = a.iter().map(|&h| arena[h].id).collect();
+    let mut out = a.to_vec();
+    for &h in b {
+        if seen.insert(arena[h].id) {
+            out.push(h);
+        }
+    }
+    out
+}
+
+/// `a` without the ids in `b`, order kept.
+fn sub(arena: &[Track], a: &[usize], b: &[usize]) -> Vec<usize> {
+    let ids: HashSet<u64> = b.iter().map(|&h| arena[h].id).collect();
+    a.iter().copied().filter(|&h| !ids.contains(&arena[h].id)).collect()
+}

@@ -1,0 +1,93 @@
+//! Trackers as the official code runs them: ByteTrack (ifzhang/ByteTrack d1bf019) and BoT-SORT
+//! (NirAharon/BoT-SORT 2519854, camera-motion compensation off). Plain boxes in, tracks out.
+
+mod assign;
+mod engine;
+pub mod kalman;
+mod run;
+
+pub use assign::{Assignment, linear_assignment};
+pub use engine::{Detection, TrackOutput, Tracker};
+pub use run::{EmptyFrames, FrameDetections, group_by_frame, run};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TrackerKind {
+    ByteTrack,
+    BotSort,
+}
+
+/// Every knob of both trackers. The defaults are the official ones.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrackerConfig {
+    pub kind: TrackerKind,
+    /// Detections above this are "high" (ByteTrack's track_thresh, BoT-SORT's track_high_thresh).
+    pub high_thresh: f64,
+    /// Detections above this and below `high_thresh` are "low" (hard-coded 0.1 in ByteTrack).
+    pub low_thresh: f64,
+    /// A new track needs at least this score (ByteTrack: track_thresh + 0.1).
+    pub new_track_thresh: f64,
+    pub match_thresh: f64,
+    /// Frames a lost track is kept, at 30 fps (scaled by frame_rate / 30).
+    pub buffer: u32,
+    pub frame_rate: f64,
+    /// Multiply IoU by the detection score in the first association (the official default: mot20 off).
+    pub fuse_score: bool,
+    /// BoT-SORT only: use appearance embeddings.
+    pub reid: bool,
+    /// BoT-SORT ReID gate on 1 − IoU; 1.0 switches spatial gating off.
+    pub proximity_thresh: f64,
+    pub appearance_thresh: f64,
+}
+
+impl TrackerConfig {
+    /// ByteTrack's defaults (track_thresh 0.5, match_thresh 0.8, buffer 30).
+    pub fn bytetrack() -> Self {
+        Self {
+            kind: TrackerKind::ByteTrack,
+            high_thresh: 0.5,
+            low_thresh: 0.1,
+            new_track_thresh: 0.5 + 0.1,
+            match_thresh: 0.8,
+            buffer: 30,
+            frame_rate: 30.0,
+            fuse_score: true,
+            reid: false,
+            proximity_thresh: 0.5,
+            appearance_thresh: 0.25,
+        }
+    }
+
+    /// BoT-SORT's defaults (high 0.6, low 0.1, new 0.7, match 0.8, proximity 0.5, appearance 0.25).
+    pub fn botsort() -> Self {
+        Self { kind: TrackerKind::BotSort, high_thresh: 0.6, new_track_thresh: 0.7, reid: true, ..Self::bytetrack() }
+    }
+
+    /// Set ByteTrack's track_thresh, which also fixes its birth threshold.
+    pub fn with_track_thresh(mut self, t: f64) -> Self {
+        self.high_thresh = t;
+        if self.kind == TrackerKind::ByteTrack {
+            self.new_track_thresh = t + 0.1;
+        }
+        self
+    }
+
+    /// `int(frame_rate / 30 * buffer)`, as both official trackers compute it.
+    pub fn max_time_lost(&self) -> u32 {
+        (self.frame_rate / 30.0 * f64::from(self.buffer)) as u32
+    }
+}
+
+/// IoU with the +1 pixel convention of cython_bbox, on `x1, y1, x2, y2` boxes.
+pub fn iou_plus_one(a: &[f64; 4], b: &[f64; 4]) -> f64 {
+    let iw = a[2].min(b[2]) - a[0].max(b[0]) + 1.0;
+    if iw <= 0.0 {
+        return 0.0;
+    }
+    let ih = a[3].min(b[3]) - a[1].max(b[1]) + 1.0;
+    if ih <= 0.0 {
+        return 0.0;
+    }
+    let b_area = (b[2] - b[0] + 1.0) * (b[3] - b[1] + 1.0);
+    let ua = (a[2] - a[0] + 1.0) * (a[3] - a[1] + 1.0) + b_area - iw * ih;
+    iw * ih / ua
+}

@@ -1,0 +1,57 @@
+//! Running a tracker over a sequence of per-frame detections.
+
+use super::engine::{Detection, Tracker};
+use super::TrackerConfig;
+use crate::formats::mot::MotRow;
+use crate::model::BBox;
+
+/// What to do on frames without any detection.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum EmptyFrames {
+    /// Call `update` on every frame from 1 to the last (what the reference runs do). Default:
+    /// a frame without detections still ages lost tracks.
+    #[default]
+    Update,
+    /// Skip frames without detections, as the official evaluation loops do.
+    Skip,
+}
+
+/// Detections of one 1-based frame.
+#[derive(Clone, Debug, Default)]
+pub struct FrameDetections {
+    pub frame: u32,
+    pub detections: Vec<Detection>,
+}
+
+/// Group MOT rows by frame (file order inside a frame); rows with extra columns carry a feature.
+pub fn group_by_frame(rows: &[MotRow], with_features: bool) -> Vec<FrameDetections> {
+    let last = rows.iter().map(|r| r.frame).max().unwrap_or(0);
+    let mut frames: Vec<FrameDetections> = (1..=last).map(|frame| FrameDetections { frame, detections: vec![] }).collect();
+    for r in rows {
+        // Embedding files: frame,-1,x,y,w,h,score,e0,e1,… (the vector follows the score).
+        let feature = (with_features && !r.tail.is_empty()).then(|| r.tail.clone());
+        frames[(r.frame - 1) as usize].detections.push(Detection {
+            tlwh: [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h],
+            score: r.conf,
+            feature,
+        });
+    }
+    frames
+}
+
+/// One output row: frame (1-based), track id, box, score.
+pub type ResultRow = (u32, i64, BBox, f64);
+
+pub fn run(cfg: &TrackerConfig, frames: &[FrameDetections], empty: EmptyFrames) -> Vec<ResultRow> {
+    let mut tracker = Tracker::new(cfg.clone());
+    let mut out = Vec::new();
+    for f in frames {
+        if empty == EmptyFrames::Skip && f.detections.is_empty() {
+            continue;
+        }
+        for t in tracker.update(&f.detections) {
+            out.push((f.frame, t.id as i64, BBox::new(t.tlwh[0], t.tlwh[1], t.tlwh[2], t.tlwh[3]), t.score));
+        }
+    }
+    out
+}
