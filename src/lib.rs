@@ -4,6 +4,7 @@
 //! `project` and `formats` read and write files, `track` and `eval` run and score trackers.
 
 pub mod edit;
+pub mod eval;
 pub mod formats;
 pub mod generate;
 pub mod model;

@@ -1,0 +1,182 @@
+//! CLEAR MOT (MOTA, MOTP, IDSW, Frag, MT/PT/ML…), as TrackEval's `metrics/clear.py`, plus every
+//! identity switch as an event traced by the same matching, so their number equals IDSW.
+
+use serde::Serialize;
+
+use super::{EPS, SequenceData, lsa};
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Clear {
+    pub mota: f64,
+    pub motp: f64,
+    pub moda: f64,
+    pub clr_re: f64,
+    pub clr_pr: f64,
+    pub mtr: f64,
+    pub ptr: f64,
+    pub mlr: f64,
+    pub smota: f64,
+    pub clr_f1: f64,
+    pub fp_per_frame: f64,
+    pub motal: f64,
+    pub motp_sum: f64,
+    pub clr_tp: i64,
+    pub clr_fn: i64,
+    pub clr_fp: i64,
+    pub idsw: i64,
+    pub mt: i64,
+    pub pt: i64,
+    pub ml: i64,
+    pub frag: f64,
+    pub clr_frames: i64,
+}
+
+/// One identity switch: at `frame` (1-based) ground-truth `person` went from tracker id
+/// `from` to `to`. `takeover`: `to` was matched to another person just before.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct IdSwitch {
+    pub frame: u32,
+    pub person: i64,
+    pub from: i64,
+    pub to: i64,
+    pub takeover: bool,
+}
+
+impl Clear {
+    pub fn eval(d: &SequenceData) -> (Clear, Vec<IdSwitch>) {
+        let mut r = Clear::default();
+        if d.num_tracker_dets == 0 {
+            r.clr_fn = d.num_gt_dets as i64;
+            r.ml = d.num_gt_ids as i64;
+            r.mlr = 1.0;
+            return (r, vec![]);
+        }
+        if d.num_gt_dets == 0 {
+            r.clr_fp = d.num_tracker_dets as i64;
+            r.mlr = 1.0;
+            return (r, vec![]);
+        }
+        let g_n = d.num_gt_ids;
+        let mut gt_count = vec![0u32; g_n];
+        let mut matched_count = vec![0u32; g_n];
+        let mut frag_count = vec![0u32; g_n];
+        let mut prev_tracker: Vec<Option<usize>> = vec![None; g_n];
+        let mut prev_step: Vec<Option<usize>> = vec![None; g_n];
+        // Which person each tracker id was last matched to, for the takeover flag.
+        let mut tracker_owner: Vec<Option<usize>> = vec![None; d.num_tracker_ids];
+        let mut events = Vec::new();
+        for t in 0..d.num_timesteps {
+            let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
+            if g.is_empty() {
+                r.clr_fp += k.len() as i64;
+                continue;
+            }
+            if k.is_empty() {
+                r.clr_fn += g.len() as i64;
+                g.iter().for_each(|&gi| gt_count[gi] += 1);
+                continue;
+            }
+            let m = k.len();
+            let score: Vec<f64> = (0..g.len() * m)
+                .map(|x| {
+                    let (i, j) = (x / m, x % m);
+                    if s[x] < 0.5 - EPS {
+                        0.0
+                    } else {
+                        let bonus = if prev_step[g[i]] == Some(k[j]) { 1000.0 } else { 0.0 };
+                        bonus + s[x]
+                    }
+                })
+                .collect();
+            let neg: Vec<f64> = score.iter().map(|v| -v).collect();
+            let pairs: Vec<(usize, usize)> = lsa(&neg, g.len(), m).into_iter().filter(|(i, j)| score[i * m + j] > 0.0 + EPS).collect();
+            let owners_before = tracker_owner.clone();
+            for &(i, j) in &pairs {
+                let (gi, kj) = (g[i], k[j]);
+                if let Some(prev) = prev_tracker[gi].filter(|p| *p != kj) {
+                    r.idsw += 1;
+                    events.push(IdSwitch {
+                        frame: t as u32 + 1,
+                        person: d.gt_original[gi],
+                        from: d.tracker_original[prev],
+                        to: d.tracker_original[kj],
+                        takeover: owners_before[kj].is_some_and(|o| o != gi),
+                    });
+                }
+            }
+            g.iter().for_each(|&gi| gt_count[gi] += 1);
+            let not_prev: Vec<bool> = prev_step.iter().map(Option::is_none).collect();
+            prev_step.iter_mut().for_each(|p| *p = None);
+            for &(i, j) in &pairs {
+                matched_count[g[i]] += 1;
+                prev_tracker[g[i]] = Some(k[j]);
+                prev_step[g[i]] = Some(k[j]);
+                tracker_owner[k[j]] = Some(g[i]);
+            }
+            for x in 0..g_n {
+                if not_prev[x] && prev_step[x].is_some() {
+                    frag_count[x] += 1;
+                }
+            }
+            let nm = pairs.len() as i64;
+            r.clr_tp += nm;
+            r.clr_fn += g.len() as i64 - nm;
+            r.clr_fp += m as i64 - nm;
+            if nm > 0 {
+                r.motp_sum += pairs.iter().map(|(i, j)| s[i * m + j]).sum::<f64>();
+            }
+        }
+        for x in 0..g_n {
+            if gt_count[x] == 0 {
+                continue;
+            }
+            let ratio = f64::from(matched_count[x]) / f64::from(gt_count[x]);
+            if ratio > 0.8 {
+                r.mt += 1;
+            } else if ratio >= 0.2 {
+                r.pt += 1;
+            }
+        }
+        r.ml = g_n as i64 - r.mt - r.pt;
+        r.frag = frag_count.iter().filter(|c| **c > 0).map(|c| f64::from(c - 1)).sum();
+        r.clr_frames = d.num_timesteps as i64;
+        r.final_fields();
+        (r, events)
+    }
+
+    fn final_fields(&mut self) {
+        let n_ids = (self.mt + self.ml + self.pt) as f64;
+        self.mtr = self.mt as f64 / n_ids.max(1.0);
+        self.mlr = self.ml as f64 / n_ids.max(1.0);
+        self.ptr = self.pt as f64 / n_ids.max(1.0);
+        let (tp, fn_, fp, idsw) = (self.clr_tp as f64, self.clr_fn as f64, self.clr_fp as f64, self.idsw as f64);
+        self.clr_re = tp / (tp + fn_).max(1.0);
+        self.clr_pr = tp / (tp + fp).max(1.0);
+        self.moda = (tp - fp) / (tp + fn_).max(1.0);
+        self.mota = (tp - fp - idsw) / (tp + fn_).max(1.0);
+        self.motp = self.motp_sum / tp.max(1.0);
+        self.smota = (self.motp_sum - fp - idsw) / (tp + fn_).max(1.0);
+        self.clr_f1 = tp / (tp + 0.5 * fn_ + 0.5 * fp).max(1.0);
+        self.fp_per_frame = fp / (self.clr_frames as f64).max(1.0);
+        let safe_log = if idsw > 0.0 { idsw.log10() } else { idsw };
+        self.motal = (tp - fp - safe_log) / (tp + fn_).max(1.0);
+    }
+
+    pub fn combine(all: &[&Clear]) -> Clear {
+        let mut r = Clear {
+            clr_tp: all.iter().map(|c| c.clr_tp).sum(),
+            clr_fn: all.iter().map(|c| c.clr_fn).sum(),
+            clr_fp: all.iter().map(|c| c.clr_fp).sum(),
+            idsw: all.iter().map(|c| c.idsw).sum(),
+            mt: all.iter().map(|c| c.mt).sum(),
+            pt: all.iter().map(|c| c.pt).sum(),
+            ml: all.iter().map(|c| c.ml).sum(),
+            frag: all.iter().map(|c| c.frag).sum(),
+            clr_frames: all.iter().map(|c| c.clr_frames).sum(),
+            motp_sum: all.iter().map(|c| c.motp_sum).sum(),
+            ..Default::default()
+        };
+        r.final_fields();
+        r
+    }
+}

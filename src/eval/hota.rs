@@ -1,0 +1,159 @@
+//! HOTA (Luiten et al.), as TrackEval's `metrics/hota.py`.
+
+use super::{EPS, SequenceData, lsa};
+
+pub const N_ALPHA: usize = 19;
+
+/// 0.05, 0.10, … 0.95, computed as numpy's arange produces them.
+pub const ALPHAS: [f64; N_ALPHA] = {
+    let mut a = [0.0; N_ALPHA];
+    let mut i = 0;
+    while i < N_ALPHA {
+        a[i] = 0.05 + i as f64 * 0.05;
+        i += 1;
+    }
+    a
+};
+
+type Arr = [f64; N_ALPHA];
+
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Hota {
+    pub hota: Arr,
+    pub det_a: Arr,
+    pub ass_a: Arr,
+    pub det_re: Arr,
+    pub det_pr: Arr,
+    pub ass_re: Arr,
+    pub ass_pr: Arr,
+    pub loc_a: Arr,
+    pub owta: Arr,
+    pub tp: Arr,
+    pub fn_: Arr,
+    pub fp: Arr,
+    pub hota0: f64,
+    pub loca0: f64,
+    pub hotaloca0: f64,
+}
+
+impl Hota {
+    pub fn eval(d: &SequenceData) -> Hota {
+        let mut r = Hota::default();
+        if d.num_tracker_dets == 0 || d.num_gt_dets == 0 {
+            let (fnv, fpv) = if d.num_tracker_dets == 0 { (d.num_gt_dets, 0) } else { (0, d.num_tracker_dets) };
+            r.fn_ = [fnv as f64; N_ALPHA];
+            r.fp = [fpv as f64; N_ALPHA];
+            r.loc_a = [1.0; N_ALPHA];
+            r.loca0 = 1.0;
+            return r;
+        }
+        let (g_n, k_n) = (d.num_gt_ids, d.num_tracker_ids);
+        let mut pmc = vec![0.0; g_n * k_n];
+        let mut gt_count = vec![0.0; g_n];
+        let mut tr_count = vec![0.0; k_n];
+        for t in 0..d.num_timesteps {
+            let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
+            let m = k.len();
+            let colsum: Vec<f64> = (0..m).map(|j| (0..g.len()).map(|i| s[i * m + j]).sum()).collect();
+            for (i, &gi) in g.iter().enumerate() {
+                let rowsum: f64 = s[i * m..(i + 1) * m].iter().sum();
+                for (j, &kj) in k.iter().enumerate() {
+                    let denom = colsum[j] + rowsum - s[i * m + j];
+                    let v = if denom > 0.0 + EPS { s[i * m + j] / denom } else { 0.0 };
+                    pmc[gi * k_n + kj] += v;
+                }
+            }
+            for &gi in g {
+                gt_count[gi] += 1.0;
+            }
+            for &kj in k {
+                tr_count[kj] += 1.0;
+            }
+        }
+        let gas: Vec<f64> = (0..g_n * k_n)
+            .map(|x| {
+                let (gi, kj) = (x / k_n, x % k_n);
+                pmc[x] / (gt_count[gi] + tr_count[kj] - pmc[x])
+            })
+            .collect();
+        let mut matches = vec![vec![0.0; g_n * k_n]; N_ALPHA];
+        for t in 0..d.num_timesteps {
+            let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
+            if g.is_empty() {
+                r.fp.iter_mut().for_each(|v| *v += k.len() as f64);
+                continue;
+            }
+            if k.is_empty() {
+                r.fn_.iter_mut().for_each(|v| *v += g.len() as f64);
+                continue;
+            }
+            let m = k.len();
+            let score: Vec<f64> = (0..g.len() * m).map(|x| -(gas[g[x / m] * k_n + k[x % m]] * s[x])).collect();
+            let pairs = lsa(&score, g.len(), m);
+            for a in 0..N_ALPHA {
+                let keep: Vec<&(usize, usize)> = pairs.iter().filter(|(i, j)| s[i * m + j] >= ALPHAS[a] - EPS).collect();
+                let nm = keep.len() as f64;
+                r.tp[a] += nm;
+                r.fn_[a] += g.len() as f64 - nm;
+                r.fp[a] += m as f64 - nm;
+                if !keep.is_empty() {
+                    r.loc_a[a] += keep.iter().map(|(i, j)| s[i * m + j]).sum::<f64>();
+                    for (i, j) in keep {
+                        matches[a][g[*i] * k_n + k[*j]] += 1.0;
+                    }
+                }
+            }
+        }
+        for a in 0..N_ALPHA {
+            let mc = &matches[a];
+            let (mut ass_a, mut ass_re, mut ass_pr) = (0.0, 0.0, 0.0);
+            for x in 0..g_n * k_n {
+                if mc[x] == 0.0 {
+                    continue;
+                }
+                let (gi, kj) = (x / k_n, x % k_n);
+                ass_a += mc[x] * (mc[x] / (gt_count[gi] + tr_count[kj] - mc[x]).max(1.0));
+                ass_re += mc[x] * (mc[x] / gt_count[gi].max(1.0));
+                ass_pr += mc[x] * (mc[x] / tr_count[kj].max(1.0));
+            }
+            let tp = r.tp[a].max(1.0);
+            r.ass_a[a] = ass_a / tp;
+            r.ass_re[a] = ass_re / tp;
+            r.ass_pr[a] = ass_pr / tp;
+            r.loc_a[a] = r.loc_a[a].max(1e-10) / r.tp[a].max(1e-10);
+        }
+        r.final_fields();
+        r
+    }
+
+    fn final_fields(&mut self) {
+        for a in 0..N_ALPHA {
+            let (tp, fn_, fp) = (self.tp[a], self.fn_[a], self.fp[a]);
+            self.det_re[a] = tp / (tp + fn_).max(1.0);
+            self.det_pr[a] = tp / (tp + fp).max(1.0);
+            self.det_a[a] = tp / (tp + fn_ + fp).max(1.0);
+            self.hota[a] = (self.det_a[a] * self.ass_a[a]).sqrt();
+            self.owta[a] = (self.det_re[a] * self.ass_a[a]).sqrt();
+        }
+        self.hota0 = self.hota[0];
+        self.loca0 = self.loc_a[0];
+        self.hotaloca0 = self.hota0 * self.loca0;
+    }
+
+    /// TrackEval's combine_sequences: counts summed, association and localisation weighted by TP.
+    pub fn combine(all: &[&Hota]) -> Hota {
+        let mut r = Hota::default();
+        for a in 0..N_ALPHA {
+            r.tp[a] = all.iter().map(|h| h.tp[a]).sum();
+            r.fn_[a] = all.iter().map(|h| h.fn_[a]).sum();
+            r.fp[a] = all.iter().map(|h| h.fp[a]).sum();
+            let tp = r.tp[a].max(1.0);
+            r.ass_re[a] = all.iter().map(|h| h.ass_re[a] * h.tp[a]).sum::<f64>() / tp;
+            r.ass_pr[a] = all.iter().map(|h| h.ass_pr[a] * h.tp[a]).sum::<f64>() / tp;
+            r.ass_a[a] = all.iter().map(|h| h.ass_a[a] * h.tp[a]).sum::<f64>() / tp;
+            r.loc_a[a] = all.iter().map(|h| h.loc_a[a] * h.tp[a]).sum::<f64>().max(1e-10) / r.tp[a].max(1e-10);
+        }
+        r.final_fields();
+        r
+    }
+}
