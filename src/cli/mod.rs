@@ -1,9 +1,11 @@
 //! The headless command line. One file per subcommand, each thin over the library.
 //! Exit codes: 0 ok, 1 findings (validate), 2 error.
 
+mod eval;
 mod export;
 mod import;
 mod info;
+mod track;
 mod validate;
 
 use std::path::PathBuf;
@@ -31,6 +33,10 @@ pub enum Command {
     Validate(validate::Args),
     /// Summarise a project: sequences, frames, persons, boxes, tags.
     Info(info::Args),
+    /// Run ByteTrack or BoT-SORT on MOT detections, as the official code does.
+    Track(track::Args),
+    /// Score tracker results against ground truth exactly as TrackEval does (HOTA, CLEAR, Identity).
+    Eval(eval::Args),
 }
 
 /// An error for the user: printed as `error: …`, exit code 2.
@@ -44,6 +50,8 @@ pub fn main() -> ExitCode {
         Some(Command::Export(a)) => export::run(a, quiet),
         Some(Command::Validate(a)) => validate::run(a),
         Some(Command::Info(a)) => info::run(a),
+        Some(Command::Track(a)) => track::run(a),
+        Some(Command::Eval(a)) => eval::run(a),
         None => {
             eprintln!("footing was built without the desktop app; run `footing --help` for the headless commands");
             Ok(ExitCode::from(2))

@@ -1,0 +1,86 @@
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use crate::formats::mot;
+use crate::track::{self, EmptyFrames, TrackerConfig};
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Detections in MOT det/gt layout (the id column is ignored).
+    pub dets: PathBuf,
+    /// Results file to write (MOT results layout, full precision).
+    #[arg(short, long)]
+    pub output: PathBuf,
+    #[arg(long, default_value = "bytetrack", value_parser = ["bytetrack", "botsort"])]
+    pub tracker: String,
+    /// Frames a lost track is kept (at 30 fps; scaled by the frame rate).
+    #[arg(long, default_value_t = 30)]
+    pub buffer: u32,
+    /// BoT-SORT: associate with appearance embeddings (from --emb-file).
+    #[arg(long)]
+    pub reid: bool,
+    /// BoT-SORT: no spatial gating of ReID matches (proximity threshold 1.0).
+    #[arg(long)]
+    pub no_gating: bool,
+    /// Embeddings as `frame,-1,x,y,w,h,score,e0,…` lines, one per detection line of DETS.
+    #[arg(long)]
+    pub emb_file: Option<PathBuf>,
+    #[arg(long)]
+    pub track_thresh: Option<f64>,
+    #[arg(long)]
+    pub new_track_thresh: Option<f64>,
+    #[arg(long)]
+    pub match_thresh: Option<f64>,
+    #[arg(long)]
+    pub proximity_thresh: Option<f64>,
+    #[arg(long)]
+    pub appearance_thresh: Option<f64>,
+    #[arg(long, default_value_t = 25.0)]
+    pub frame_rate: f64,
+    /// Skip frames without detections (as the official eval scripts do) instead of updating on them.
+    #[arg(long)]
+    pub skip_empty: bool,
+}
+
+pub fn config(a: &Args) -> TrackerConfig {
+    let mut cfg = if a.tracker == "botsort" { TrackerConfig::botsort() } else { TrackerConfig::bytetrack() };
+    cfg.reid = a.tracker == "botsort" && a.reid;
+    if let Some(t) = a.track_thresh {
+        cfg = cfg.with_track_thresh(t);
+    }
+    cfg.new_track_thresh = a.new_track_thresh.unwrap_or(cfg.new_track_thresh);
+    cfg.match_thresh = a.match_thresh.unwrap_or(cfg.match_thresh);
+    cfg.proximity_thresh = a.proximity_thresh.unwrap_or(cfg.proximity_thresh);
+    if a.no_gating {
+        cfg.proximity_thresh = 1.0;
+    }
+    cfg.appearance_thresh = a.appearance_thresh.unwrap_or(cfg.appearance_thresh);
+    cfg.buffer = a.buffer;
+    cfg.frame_rate = a.frame_rate;
+    cfg
+}
+
+pub fn run(a: Args) -> super::CliResult {
+    let cfg = config(&a);
+    if a.reid && a.tracker != "botsort" {
+        anyhow::bail!("--reid needs --tracker botsort");
+    }
+    let source = a.emb_file.as_ref().unwrap_or(&a.dets);
+    let rows = mot::read(source)?;
+    if a.emb_file.is_some() {
+        let dets = mot::read(&a.dets)?;
+        if dets.len() != rows.len() {
+            anyhow::bail!("{}: {} lines, but {} has {}: an embedding file needs one line per detection", source.display(), rows.len(), a.dets.display(), dets.len());
+        }
+    }
+    if cfg.reid && !rows.iter().any(|r| r.tail.len() > 3) {
+        anyhow::bail!("--reid: {} has no embedding columns (frame,-1,x,y,w,h,score,e0,…); pass --emb-file", source.display());
+    }
+    let frames = track::group_by_frame(&rows, cfg.reid);
+    let empty = if a.skip_empty { EmptyFrames::Skip } else { EmptyFrames::Update };
+    let out = track::run(&cfg, &frames, empty);
+    crate::project::write_atomic(&a.output, mot::results_text(&out).as_bytes())?;
+    let ids: std::collections::BTreeSet<i64> = out.iter().map(|r| r.1).collect();
+    println!("{} rows, {} tracks over {} frames → {}", out.len(), ids.len(), frames.len(), a.output.display());
+    Ok(ExitCode::SUCCESS)
+}
