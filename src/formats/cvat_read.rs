@@ -96,7 +96,11 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
     let mut saw_root = false;
     let mut buf = Vec::new();
     loop {
-        let offset = reader.buffer_position() as usize;
+        // Where the next markup starts (the reader skips the whitespace before it).
+        let mut offset = reader.buffer_position() as usize;
+        while text.get(offset).is_some_and(u8::is_ascii_whitespace) {
+            offset += 1;
+        }
         let event = reader.read_event_into(&mut buf).map_err(|e| {
             let at = reader.error_position() as usize;
             p.err(at, format!("broken XML: {e}"))

@@ -1,0 +1,5 @@
+<?xml version="1.0" encoding="utf-8"?>
+<annotations>
+<version>1.1</version>
+<meta><task><size>10</size><start_frame>0</start_frame><stop_frame>9</stop_frame><frame_filter></frame_filter><labels><label><name>body</name></label><label><name>car</name></label></labels><original_size><width>640</width><height>480</height></original_size></task></meta>
+</annotations>
