@@ -3,6 +3,7 @@
 
 mod eval;
 mod export;
+mod generate;
 mod import;
 mod info;
 mod track;
@@ -37,6 +38,8 @@ pub enum Command {
     Track(track::Args),
     /// Score tracker results against ground truth exactly as TrackEval does (HOTA, CLEAR, Identity).
     Eval(eval::Args),
+    /// Write a generated project (annotations only, deterministic for a seed) for tests and benchmarks.
+    Generate(generate::Args),
 }
 
 /// An error for the user: printed as `error: …`, exit code 2.
@@ -52,6 +55,7 @@ pub fn main() -> ExitCode {
         Some(Command::Info(a)) => info::run(a),
         Some(Command::Track(a)) => track::run(a),
         Some(Command::Eval(a)) => eval::run(a),
+        Some(Command::Generate(a)) => generate::run(a),
         None => {
             eprintln!("footing was built without the desktop app; run `footing --help` for the headless commands");
             Ok(ExitCode::from(2))

@@ -1,0 +1,78 @@
+//! The `footing` binary end to end: import → validate → export → eval, and exit codes 0/1/2.
+
+mod common;
+
+use std::process::Command;
+
+fn footing(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_footing")).args(args).arg("--quiet").output().unwrap();
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
+#[test]
+fn import_export_and_evaluate_the_exported_ground_truth_against_itself() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = |p: &str| dir.path().join(p).to_string_lossy().into_owned();
+    let gt = common::reference::tud("gt.txt");
+    let (code, out, err) = footing(&["import", gt.to_str().unwrap(), "-o", &d("p.footing.json")]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.contains("8 persons"), "{out}");
+    let (code, out, _) = footing(&["info", &d("p.footing.json")]);
+    assert_eq!(code, 0);
+    assert!(out.contains("gt") && out.contains("71"), "{out}");
+    let (code, out, err) = footing(&["export", &d("p.footing.json"), "--format", "mot", "-o", &d("mot")]);
+    assert_eq!(code, 0, "{out}{err}");
+    let exported = d("mot/footing-body/gt/gt/gt.txt");
+    let (code, out, err) = footing(&["eval", &exported, &exported, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["COMBINED"]["summary"]["HOTA"].as_f64(), Some(1.0));
+    assert_eq!(v["COMBINED"]["summary"]["IDSW"].as_i64(), Some(0));
+    assert_eq!(v["COMBINED"]["summary"]["GT_Dets"].as_i64(), Some(359));
+    for fmt in ["cvat-video", "cvat-images"] {
+        let (code, _, err) = footing(&["export", &d("p.footing.json"), "--format", fmt, "-o", &d(fmt)]);
+        assert_eq!(code, 0, "{err}");
+    }
+    let (code, out, err) = footing(&["import", &d("cvat-video/gt.xml"), "-o", &d("back.footing.json")]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.contains("CvatVideo") && out.contains("8 persons"), "{out}");
+}
+
+#[test]
+fn validate_exits_1_on_findings_and_2_on_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("g.footing.json");
+    footing::project::save(&common::generated(200, 4, 4), &p).unwrap();
+    let (code, out, _) = footing(&["validate", p.to_str().unwrap(), "--json"]);
+    assert_eq!(code, 1, "generated data has long interpolations and off-image boxes: {out}");
+    let findings: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(!findings.as_array().unwrap().is_empty());
+    let (code, _, err) = footing(&["validate", "/nonexistent.footing.json"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("/nonexistent.footing.json"), "{err}");
+}
+
+#[test]
+fn a_failed_import_does_not_touch_the_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("keep.footing.json");
+    std::fs::write(&out, b"precious").unwrap();
+    let bad = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/malformed/mot_letters.txt");
+    let (code, _, err) = footing(&["import", bad.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("mot_letters.txt:2:5"), "{err}");
+    assert_eq!(std::fs::read(&out).unwrap(), b"precious");
+}
+
+#[test]
+fn track_reproduces_the_official_bytetrack_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("bt.txt");
+    let dets = common::reference::tud("dets_jitter.txt");
+    let (code, _, err) = footing(&["track", dets.to_str().unwrap(), "-o", out.to_str().unwrap(), "--buffer", "30"]);
+    assert_eq!(code, 0, "{err}");
+    let ours = footing::formats::mot::read(&out).unwrap();
+    let official = footing::formats::mot::read(&common::reference::tud("official/bt_TUD-Campus_jitter_buf30.txt")).unwrap();
+    assert_eq!(ours.len(), official.len());
+    assert!(ours.iter().zip(&official).all(|(a, b)| a.id == b.id && (a.bbox.x - b.bbox.x).abs() < 1e-6));
+}
