@@ -7,6 +7,7 @@ pub mod edit;
 pub mod eval;
 pub mod formats;
 pub mod generate;
+pub mod grid;
 pub mod model;
 pub mod project;
 pub mod qa;

@@ -4,6 +4,7 @@
 mod eval;
 mod export;
 mod generate;
+mod grid;
 mod import;
 mod info;
 mod track;
@@ -38,6 +39,8 @@ pub enum Command {
     Track(track::Args),
     /// Score tracker results against ground truth exactly as TrackEval does (HOTA, CLEAR, Identity).
     Eval(eval::Args),
+    /// The study's experiment grid on a project: Target × Detector × Tracker × Buffer, as Tables II and III.
+    Grid(grid::Args),
     /// Write a generated project (annotations only, deterministic for a seed) for tests and benchmarks.
     Generate(generate::Args),
 }
@@ -56,6 +59,7 @@ pub fn main() -> ExitCode {
         Some(Command::Track(a)) => track::run(a),
         Some(Command::Eval(a)) => eval::run(a),
         Some(Command::Generate(a)) => generate::run(a),
+        Some(Command::Grid(a)) => grid::run(a, quiet),
         None => {
             eprintln!("footing was built without the desktop app; run `footing --help` for the headless commands");
             Ok(ExitCode::from(2))

@@ -174,6 +174,23 @@ pub struct Sequence {
     /// Sorted by id, ids unique.
     #[serde(default)]
     pub tags: Vec<Tag>,
+    /// Raw detector output kept beside the annotations (pre-fill writes it), so trackers can be
+    /// previewed on proposals as well as on the ground truth.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub proposals: Vec<Proposal>,
+}
+
+/// One raw detection: not an identity, just a box with a score (and appearance, if computed).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Proposal {
+    pub target: Target,
+    /// 0-based.
+    pub frame: u32,
+    #[serde(flatten)]
+    pub bbox: BBox,
+    pub score: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub feature: Option<Vec<f32>>,
 }
 
 impl Sequence {
@@ -188,6 +205,7 @@ impl Sequence {
             meta: SequenceMeta::default(),
             persons: Vec::new(),
             tags: Vec::new(),
+            proposals: Vec::new(),
         }
     }
 

@@ -1,0 +1,84 @@
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use crate::grid::{self, DetectorSource, GridResult};
+use crate::model::Target;
+use crate::track::TrackerKind;
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    pub project: PathBuf,
+    /// One JSON object: every cell with per-sequence, combined and per-category results.
+    #[arg(long, conflicts_with = "csv")]
+    pub json: bool,
+    /// CSV: one row per cell and sequence (plus COMBINED).
+    #[arg(long)]
+    pub csv: bool,
+}
+
+fn pct(r: &crate::eval::SequenceResult, k: &str) -> f64 {
+    100.0 * r.summary()[k].as_f64().unwrap_or(0.0)
+}
+
+pub fn run(a: Args, quiet: bool) -> super::CliResult {
+    let ds = super::load_project(&a.project)?;
+    let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(0) };
+    let results = grid::run(&ds, |i, n| {
+        bar.set_length(n as u64);
+        bar.set_position(i as u64);
+    });
+    bar.finish_and_clear();
+    if a.json {
+        let cells: Vec<serde_json::Value> = results
+            .iter()
+            .map(|g| {
+                serde_json::json!({
+                    "name": g.cell.name(),
+                    "combined": g.combined.to_json(),
+                    "sequences": g.sequences.iter().map(|s| (s.name.clone(), s.to_json())).collect::<serde_json::Map<_, _>>(),
+                    "by_category": g.by_category.iter().map(|(k, v)| (k.clone(), v.to_json())).collect::<serde_json::Map<_, _>>(),
+                })
+            })
+            .collect();
+        println!("{}", serde_json::to_string_pretty(&cells)?);
+    } else if a.csv {
+        println!("configuration,sequence,HOTA,IDF1,MOTA,IDSW");
+        for g in &results {
+            for r in g.sequences.iter().chain(std::iter::once(&g.combined)) {
+                let s = r.summary();
+                println!("{},{},{},{},{},{}", g.cell.name(), r.name, s["HOTA"], s["IDF1"], s["MOTA"], s["IDSW"]);
+            }
+        }
+    } else {
+        print_tables(&results);
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_tables(results: &[GridResult]) {
+    println!("Table II — results by configuration (combined over sequences)");
+    println!("{:<16} {:>7} {:>7} {:>6}", "configuration", "HOTA", "IDF1", "IDSW");
+    for target in Target::ALL {
+        println!("-- {target} --");
+        for g in results.iter().filter(|g| g.cell.target == target) {
+            println!("{:<16} {:>7.1} {:>7.1} {:>6}", g.cell.name(), pct(&g.combined, "HOTA"), pct(&g.combined, "IDF1"), g.combined.clear.idsw);
+        }
+    }
+    println!();
+    println!("Table III — by sequence category (GT boxes, ByteTrack, buffer 2500)");
+    println!("{:<24} {:<6} {:>7} {:>7} {:>6}", "category", "target", "HOTA", "IDF1", "IDSW");
+    let cells: Vec<&GridResult> = results
+        .iter()
+        .filter(|g| g.cell.source == DetectorSource::GroundTruth && g.cell.tracker.kind == TrackerKind::ByteTrack && g.cell.tracker.buffer == 2500)
+        .collect();
+    let mut categories: Vec<&String> = cells.iter().flat_map(|g| g.by_category.keys()).collect();
+    categories.sort();
+    categories.dedup();
+    for cat in categories {
+        for g in &cells {
+            if let Some(r) = g.by_category.get(cat) {
+                println!("{:<24} {:<6} {:>7.1} {:>7.1} {:>6}", cat, g.cell.target.name(), pct(r, "HOTA"), pct(r, "IDF1"), r.clear.idsw);
+            }
+        }
+    }
+}
