@@ -8,8 +8,12 @@ pub mod eval;
 pub mod formats;
 pub mod generate;
 pub mod grid;
+#[cfg(feature = "gui")]
+pub mod gui;
+pub mod media;
 pub mod model;
 pub mod project;
 pub mod qa;
+pub mod synth;
 pub mod track;
 pub mod cli;

@@ -7,6 +7,7 @@ mod generate;
 mod grid;
 mod import;
 mod info;
+mod synth;
 mod track;
 mod validate;
 
@@ -35,14 +36,34 @@ pub enum Command {
     Validate(validate::Args),
     /// Summarise a project: sequences, frames, persons, boxes, tags.
     Info(info::Args),
+    /// Open the desktop app on a project, CVAT XML, MOT file or folder, or a folder of frames.
+    Open(OpenArgs),
     /// Run ByteTrack or BoT-SORT on MOT detections, as the official code does.
     Track(track::Args),
     /// Score tracker results against ground truth exactly as TrackEval does (HOTA, CLEAR, Identity).
     Eval(eval::Args),
     /// The study's experiment grid on a project: Target × Detector × Tracker × Buffer, as Tables II and III.
     Grid(grid::Args),
+    /// Render the synthetic sample scene (frames, exact GT, tags, project, MOT and CVAT exports).
+    Synth(synth::Args),
     /// Write a generated project (annotations only, deterministic for a seed) for tests and benchmarks.
     Generate(generate::Args),
+}
+
+#[derive(clap::Args, Debug)]
+pub struct OpenArgs {
+    pub path: PathBuf,
+}
+
+#[cfg(feature = "gui")]
+fn open_app(path: Option<PathBuf>) -> CliResult {
+    crate::gui::run(path)?;
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(not(feature = "gui"))]
+fn open_app(_path: Option<PathBuf>) -> CliResult {
+    anyhow::bail!("this footing was built without the desktop app (feature `gui`); `footing --help` lists the headless commands")
 }
 
 /// An error for the user: printed as `error: …`, exit code 2.
@@ -59,11 +80,10 @@ pub fn main() -> ExitCode {
         Some(Command::Track(a)) => track::run(a),
         Some(Command::Eval(a)) => eval::run(a),
         Some(Command::Generate(a)) => generate::run(a),
+        Some(Command::Synth(a)) => synth::run(a, quiet),
         Some(Command::Grid(a)) => grid::run(a, quiet),
-        None => {
-            eprintln!("footing was built without the desktop app; run `footing --help` for the headless commands");
-            Ok(ExitCode::from(2))
-        }
+        Some(Command::Open(a)) => open_app(Some(a.path)),
+        None => open_app(None),
     };
     result.unwrap_or_else(|e| {
         eprintln!("error: {e:#}");

@@ -1,0 +1,32 @@
+//! The desktop app (feature `gui`): eframe with the wgpu renderer over the GUI-free library.
+
+mod app;
+pub mod canvas;
+mod document;
+mod open;
+mod palette;
+mod panels;
+pub mod preview;
+mod timeline;
+
+pub use app::{App, AUTOSAVE_SECS, Tool, UiCommand};
+pub use document::Document;
+pub use open::{default_path, open};
+pub use panels::SHORTCUTS;
+
+/// Open `path` (or the bundled sample) in a window.
+pub fn run(path: Option<std::path::PathBuf>) -> anyhow::Result<()> {
+    let path = path.unwrap_or_else(default_path);
+    let app = App::open_path(&path).map_err(|e| anyhow::anyhow!(e))?;
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("Footing")
+            .with_app_id("footing")
+            .with_inner_size([1400.0, 900.0])
+            .with_min_inner_size([800.0, 500.0])
+            .with_drag_and_drop(true),
+        ..Default::default()
+    };
+    eframe::run_native("footing", options, Box::new(move |_cc| Ok(Box::new(app))))
+        .map_err(|e| anyhow::anyhow!("could not open a window: {e}"))
+}

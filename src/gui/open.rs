@@ -1,0 +1,57 @@
+//! Turning whatever the user opens (project, CVAT XML, MOT file or folder, image folder) into a
+//! document plus, where there are frames, a frame source.
+
+use std::path::{Path, PathBuf};
+
+use crate::formats;
+use crate::model::{Dataset, MediaRef, Sequence, Target};
+use crate::project;
+
+use super::document::Document;
+
+pub fn open(path: &Path) -> Result<Document, String> {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
+    if name.ends_with(project::EXTENSION) {
+        let ds = project::load(path).map_err(|e| e.to_string())?;
+        return Ok(Document::new(ds, Some(path.to_path_buf()), dir));
+    }
+    if path.is_dir() {
+        // A folder holding exactly one project opens that project (the sample_data/ case).
+        let projects: Vec<PathBuf> = std::fs::read_dir(path)
+            .map_err(|e| format!("{}: {e}", path.display()))?
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.to_string_lossy().ends_with(project::EXTENSION))
+            .collect();
+        if let [only] = projects.as_slice() {
+            return open(only);
+        }
+        if path.join("gt").join("gt.txt").exists() {
+            let imported = formats::import(path, Target::Body).map_err(|e| e.to_string())?;
+            let mut ds = imported.dataset;
+            for s in &mut ds.sequences {
+                s.media = MediaRef::ImageFolder { path: path.join("img1").to_string_lossy().into_owned() };
+            }
+            return Ok(Document::new(ds, None, PathBuf::new()));
+        }
+        // A folder of frames: a new, empty sequence over them.
+        let source = crate::media::open(path).map_err(|e| e.to_string())?;
+        let (w, h) = source.size();
+        let seq_name = name.clone();
+        let mut seq = Sequence::new(if seq_name.is_empty() { "sequence".to_string() } else { seq_name }, w, h, source.len(), source.fps());
+        seq.media = MediaRef::ImageFolder { path: std::path::absolute(path).unwrap_or(path.to_path_buf()).to_string_lossy().into_owned() };
+        return Ok(Document::new(Dataset { name, sequences: vec![seq] }, None, PathBuf::new()));
+    }
+    let imported = formats::import(path, Target::Body).map_err(|e| e.to_string())?;
+    Ok(Document::new(imported.dataset, None, dir))
+}
+
+/// The bundled sample: `sample_data/` in the working folder, else beside the sources.
+pub fn default_path() -> PathBuf {
+    let here = PathBuf::from("sample_data");
+    if here.is_dir() {
+        return here;
+    }
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data")
+}

@@ -1,0 +1,487 @@
+//! Menu, status bar and the side panel (persons and identity tools, tags, sequence, tracker
+//! preview, dataset). Panels only read state and push commands.
+
+use std::path::PathBuf;
+
+use egui::{Color32, RichText};
+
+use crate::edit::Command;
+use crate::formats::ExportFormat;
+use crate::grid::DetectorSource;
+use crate::model::{CATEGORY_PRESETS, Role, Tag, TagCategory, TagTarget, Target};
+use crate::track::TrackerKind;
+
+use super::app::{App, SAVE, Tool, UiCommand};
+use super::palette;
+
+fn pick_open() -> Option<PathBuf> {
+    rfd::FileDialog::new()
+        .add_filter("Footing, CVAT, MOT", &["json", "xml", "txt"])
+        .pick_file()
+}
+
+pub fn menu_bar(app: &mut App, ui: &mut egui::Ui) {
+    egui::Panel::top("menu").show(ui, |ui| {
+        egui::MenuBar::new().ui(ui, |ui| {
+            ui.menu_button("File", |ui| {
+                if ui.button("Open…").clicked() {
+                    if let Some(p) = pick_open() {
+                        app.push(UiCommand::Open(p));
+                    }
+                    ui.close();
+                }
+                if ui.button("Open folder…").clicked() {
+                    if let Some(p) = rfd::FileDialog::new().pick_folder() {
+                        app.push(UiCommand::Open(p));
+                    }
+                    ui.close();
+                }
+                ui.horizontal(|ui| {
+                    let l = ui.label("Path");
+                    ui.text_edit_singleline(&mut app.path_text).labelled_by(l.id);
+                    if ui.button("Open path").clicked() && !app.path_text.is_empty() {
+                        app.push(UiCommand::Open(PathBuf::from(app.path_text.trim())));
+                        ui.close();
+                    }
+                });
+                if !app.recent.is_empty() {
+                    ui.menu_button("Recent", |ui| {
+                        for r in app.recent.clone() {
+                            if ui.button(r.display().to_string()).clicked() {
+                                app.push(UiCommand::Open(r));
+                                ui.close();
+                            }
+                        }
+                    });
+                }
+                ui.separator();
+                if ui.add(egui::Button::new("Save").shortcut_text(ui.ctx().format_shortcut(&SAVE))).clicked() {
+                    if app.doc.path.is_some() {
+                        app.push(UiCommand::Save);
+                    } else if let Some(p) = rfd::FileDialog::new().set_file_name("project.footing.json").save_file() {
+                        app.push(UiCommand::SaveAs(p));
+                    }
+                    ui.close();
+                }
+                if ui.button("Save As…").clicked() {
+                    if let Some(p) = rfd::FileDialog::new().set_file_name("project.footing.json").save_file() {
+                        app.push(UiCommand::SaveAs(p));
+                    }
+                    ui.close();
+                }
+                ui.menu_button("Export", |ui| {
+                    for (label, fmt) in [("MOT Challenge GT…", ExportFormat::Mot), ("CVAT for video 1.1…", ExportFormat::CvatVideo), ("CVAT for images 1.1…", ExportFormat::CvatImages)] {
+                        if ui.button(label).clicked() {
+                            if let Some(p) = rfd::FileDialog::new().pick_folder() {
+                                app.push(UiCommand::Export(fmt, p));
+                            }
+                            ui.close();
+                        }
+                    }
+                });
+                ui.separator();
+                if ui.button("Quit").clicked() {
+                    ui.send_viewport_cmd(egui::ViewportCommand::Close);
+                }
+            });
+            ui.menu_button("Edit", |ui| {
+                let undo = app.doc.history.undo_label().map_or("Undo".to_string(), |l| format!("Undo {l}"));
+                if ui.add_enabled(app.doc.history.can_undo(), egui::Button::new(undo)).clicked() {
+                    app.push(UiCommand::Undo);
+                    ui.close();
+                }
+                let redo = app.doc.history.redo_label().map_or("Redo".to_string(), |l| format!("Redo {l}"));
+                if ui.add_enabled(app.doc.history.can_redo(), egui::Button::new(redo)).clicked() {
+                    app.push(UiCommand::Redo);
+                    ui.close();
+                }
+            });
+            ui.menu_button("View", |ui| {
+                ui.checkbox(&mut app.show_outside_ghosts, "Ghost boxes where outside");
+                if ui.button("Fit frame").clicked() {
+                    app.view.fit = true;
+                    ui.close();
+                }
+            });
+            ui.menu_button("Help", |ui| {
+                if ui.button("Shortcuts (?)").clicked() {
+                    app.show_help = true;
+                    ui.close();
+                }
+            });
+            ui.separator();
+            for (label, tool) in [("Select", Tool::Select), ("Body (B)", Tool::Draw(Target::Body)), ("Face (F)", Tool::Draw(Target::Face))] {
+                if ui.selectable_label(app.tool == tool, label).clicked() {
+                    app.push(UiCommand::SetTool(tool));
+                }
+            }
+        });
+    });
+}
+
+pub fn status_bar(app: &mut App, ui: &mut egui::Ui) {
+    egui::Panel::bottom("status").show(ui, |ui| {
+        ui.horizontal(|ui| {
+            let n = app.sequence_len();
+            let fps = app.doc.sequence(app.seq).map_or(25.0, |s| s.fps);
+            ui.label(format!("frame {} / {}", app.frame + 1, n));
+            ui.separator();
+            let secs = f64::from(app.frame) / fps.max(1.0);
+            ui.label(format!("{:02}:{:05.2}", (secs / 60.0) as u32, secs % 60.0));
+            ui.separator();
+            let zoom = super::canvas::transform(app, app.canvas_rect).scale;
+            ui.label(format!("zoom {:.0}%", zoom * 100.0));
+            if let Some(p) = app.cursor_image_pos {
+                ui.separator();
+                ui.label(format!("x {:.1}  y {:.1}", p.x, p.y));
+            }
+            ui.separator();
+            if app.doc.is_dirty() {
+                ui.label(RichText::new("unsaved").color(Color32::from_rgb(255, 190, 60)));
+            } else {
+                ui.label("saved");
+            }
+            if app.preview_job.is_some() {
+                ui.separator();
+                ui.spinner();
+                ui.label("tracker preview");
+            }
+            if let Some(m) = &app.media {
+                let (frames, bytes) = m.cached();
+                ui.separator();
+                ui.label(format!("cache {frames} frames, {} MiB", bytes >> 20));
+            }
+            ui.separator();
+            ui.label(&app.status);
+        });
+    });
+}
+
+pub fn side_panel(app: &mut App, ui: &mut egui::Ui) {
+    egui::Panel::right("side").resizable(true).default_size(330.0).show(ui, |ui| {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            egui::CollapsingHeader::new("Persons").default_open(true).show(ui, |ui| persons(app, ui));
+            egui::CollapsingHeader::new("Tags").default_open(true).show(ui, |ui| tags(app, ui));
+            egui::CollapsingHeader::new("Tracker preview").default_open(true).show(ui, |ui| preview(app, ui));
+            egui::CollapsingHeader::new("Sequence").default_open(false).show(ui, |ui| sequence(app, ui));
+            egui::CollapsingHeader::new("Dataset").default_open(false).show(ui, |ui| dataset(app, ui));
+        });
+    });
+}
+
+fn persons(app: &mut App, ui: &mut egui::Ui) {
+    let seq = app.seq;
+    let Some(s) = app.doc.sequence(seq).cloned() else { return };
+    egui::Grid::new("persons").num_columns(5).striped(true).show(ui, |ui| {
+        for p in &s.persons {
+            let color = palette::person(p.id);
+            let mut visible = !app.hidden.contains(&p.id);
+            if ui.checkbox(&mut visible, "").on_hover_text(format!("Show P{}", p.id)).changed() {
+                if visible {
+                    app.hidden.remove(&p.id);
+                } else {
+                    app.hidden.insert(p.id);
+                }
+            }
+            let selected = app.selection.is_some_and(|(id, _)| id == p.id);
+            let name = p.name.clone().map_or(format!("P{}", p.id), |n| format!("P{} {n}", p.id));
+            if ui.selectable_label(selected, RichText::new(name).color(color)).clicked() {
+                let t = app.selection.map_or(Target::Body, |s| s.1);
+                let t = if p.track(t).is_some() { t } else { p.tracks().next().map_or(Target::Body, |x| x.0) };
+                app.push(UiCommand::Select(Some((p.id, t))));
+            }
+            let mut role = p.role;
+            egui::ComboBox::from_id_salt(("role", p.id)).selected_text(role.name()).show_ui(ui, |ui| {
+                for r in [Role::MainActor, Role::Bystander, Role::Other] {
+                    ui.selectable_value(&mut role, r, r.name());
+                }
+            });
+            if role != p.role {
+                app.push(UiCommand::Edit(Command::SetPersonInfo { seq, id: p.id, role, name: p.name.clone() }));
+            }
+            let count = |t: Target| p.track(t).map_or(0, |tr| tr.present_frames());
+            ui.label(format!("{} / {}", count(Target::Body), count(Target::Face))).on_hover_text("frames with a body / face box");
+            let here = Target::ALL.iter().filter(|t| p.box_at(**t, app.frame).is_some()).count();
+            ui.label(if here > 0 { "here" } else { "" }).on_hover_text("has a box on this frame");
+            ui.end_row();
+        }
+    });
+    ui.separator();
+    let Some((id, target)) = app.selection else {
+        ui.label("Select a person (click a box or a name) for the identity tools.");
+        return;
+    };
+    ui.label(format!("P{id} selected ({target}) — identity tools act from frame {}", app.frame + 1));
+    let others: Vec<u32> = s.persons.iter().map(|p| p.id).filter(|o| *o != id).collect();
+    if app.other_person.is_none_or(|o| o == id || !others.contains(&o)) {
+        app.other_person = others.first().copied();
+    }
+    ui.horizontal(|ui| {
+        ui.label("other person");
+        egui::ComboBox::from_id_salt("other_person")
+            .selected_text(app.other_person.map_or("—".into(), |o| format!("P{o}")))
+            .show_ui(ui, |ui| {
+                for o in &others {
+                    ui.selectable_value(&mut app.other_person, Some(*o), format!("P{o}"));
+                }
+            });
+    });
+    let frame = app.frame;
+    ui.horizontal_wrapped(|ui| {
+        if ui.button("Split here").on_hover_text("From this frame on, body and face become a new person").clicked() {
+            app.push(UiCommand::Edit(Command::Split { seq, person: id, frame, new_id: s.next_person_id() }));
+        }
+        if let Some(o) = app.other_person {
+            if ui.button(format!("Reassign → P{o}")).on_hover_text("From this frame on, these boxes belong to the other person").clicked() {
+                app.push(UiCommand::Edit(Command::ReassignFrom { seq, from: id, to: o, frame, target: None }));
+            }
+            if ui.button(format!("Swap with P{o}")).on_hover_text("From this frame on, the two exchange identities").clicked() {
+                app.push(UiCommand::Edit(Command::SwapFrom { seq, a: id, b: o, frame, target: None }));
+            }
+            if ui.button(format!("Merge P{o} into P{id}")).clicked() {
+                app.push(UiCommand::Edit(Command::Merge { seq, keep: id, absorb: o }));
+            }
+        }
+    });
+}
+
+fn tags(app: &mut App, ui: &mut egui::Ui) {
+    let seq = app.seq;
+    let Some(s) = app.doc.sequence(seq).cloned() else { return };
+    let names: Vec<String> = TagCategory::PRESETS.iter().map(|c| c.name().to_string()).chain(["Custom…".to_string()]).collect();
+    ui.horizontal(|ui| {
+        egui::ComboBox::from_id_salt("tag_category").selected_text(names[app.tag_category].clone()).show_ui(ui, |ui| {
+            for (i, n) in names.iter().enumerate() {
+                ui.selectable_value(&mut app.tag_category, i, n);
+            }
+        });
+        if app.tag_category == TagCategory::PRESETS.len() {
+            let l = ui.label("name");
+            ui.text_edit_singleline(&mut app.tag_custom).labelled_by(l.id);
+        }
+    });
+    let (first, last) = app.range.unwrap_or((app.frame, app.frame));
+    let persons: Vec<u32> = app.selection.map(|s| vec![s.0]).unwrap_or_default();
+    let label = format!("Tag frames {}–{}{}", first + 1, last + 1, persons.first().map_or(String::new(), |p| format!(" for P{p}")));
+    if ui.button(label).on_hover_text("Drag on the timeline to choose a range").clicked() {
+        let category = TagCategory::PRESETS.get(app.tag_category).cloned().unwrap_or_else(|| TagCategory::Custom(app.tag_custom.trim().to_string()));
+        let target = match app.selection.map(|s| s.1) {
+            Some(Target::Face) => TagTarget::Face,
+            Some(Target::Body) => TagTarget::Body,
+            None => TagTarget::Both,
+        };
+        let tag = Tag { id: s.next_tag_id(), category, first_frame: first, last_frame: last, persons, target, note: String::new() };
+        app.push(UiCommand::Edit(Command::AddTag { seq, tag }));
+    }
+    for t in &s.tags {
+        ui.horizontal(|ui| {
+            let (r, _) = ui.allocate_exact_size(egui::vec2(10.0, 10.0), egui::Sense::hover());
+            ui.painter().rect_filled(r, 2.0, palette::tag(&t.category));
+            let who: Vec<String> = t.persons.iter().map(|p| format!("P{p}")).collect();
+            if ui.link(format!("{} {}–{} {}", t.category, t.first_frame + 1, t.last_frame + 1, who.join(","))).on_hover_text(&t.note).clicked() {
+                app.push(UiCommand::Seek(t.first_frame));
+                app.range = Some((t.first_frame, t.last_frame));
+            }
+            if ui.small_button("remove").on_hover_text("Remove this tag").clicked() {
+                app.push(UiCommand::Edit(Command::RemoveTag { seq, id: t.id }));
+            }
+        });
+    }
+}
+
+fn preview(app: &mut App, ui: &mut egui::Ui) {
+    let has_proposals = app.doc.sequence(app.seq).is_some_and(|s| !s.proposals.is_empty());
+    let st = &mut app.preview_settings;
+    egui::Grid::new("preview_settings").num_columns(2).show(ui, |ui| {
+        ui.label("target");
+        ui.horizontal(|ui| {
+            ui.selectable_value(&mut st.target, Target::Body, "body");
+            ui.selectable_value(&mut st.target, Target::Face, "face");
+        });
+        ui.end_row();
+        ui.label("boxes");
+        ui.horizontal(|ui| {
+            ui.selectable_value(&mut st.source, DetectorSource::GroundTruth, "GT");
+            ui.add_enabled_ui(has_proposals, |ui| ui.selectable_value(&mut st.source, DetectorSource::Proposals, "proposals"));
+        });
+        ui.end_row();
+        ui.label("tracker");
+        ui.horizontal(|ui| {
+            ui.selectable_value(&mut st.kind, TrackerKind::ByteTrack, "ByteTrack");
+            ui.selectable_value(&mut st.kind, TrackerKind::BotSort, "BoT-SORT");
+        });
+        ui.end_row();
+        ui.label("buffer");
+        ui.horizontal(|ui| {
+            for b in crate::grid::BUFFERS {
+                ui.selectable_value(&mut st.buffer, b, b.to_string());
+            }
+            let l = ui.label("custom");
+            ui.add(egui::DragValue::new(&mut st.buffer).range(1..=100_000)).labelled_by(l.id);
+        });
+        ui.end_row();
+        ui.label("ReID");
+        ui.horizontal(|ui| {
+            ui.add_enabled(st.kind == TrackerKind::BotSort, egui::Checkbox::new(&mut st.reid, "appearance"));
+            ui.add_enabled(st.kind == TrackerKind::BotSort, egui::Checkbox::new(&mut st.gating, "spatial gating"));
+        });
+        ui.end_row();
+    });
+    if !has_proposals && st.source == DetectorSource::Proposals {
+        st.source = DetectorSource::GroundTruth;
+    }
+    ui.horizontal(|ui| {
+        if ui.add_enabled(app.preview_job.is_none(), egui::Button::new(format!("Run {}", app.preview_settings.cell().name()))).clicked() {
+            app.push(UiCommand::RunPreview);
+        }
+        if app.preview_job.is_some() {
+            ui.spinner();
+        }
+    });
+    let Some(out) = &app.preview else { return };
+    let s = out.result.summary();
+    let stale = out.revision != app.doc.history.revision();
+    ui.label(
+        RichText::new(format!(
+            "{}  HOTA {:.1}  IDF1 {:.1}  MOTA {:.1}  IDSW {}{}",
+            out.name,
+            100.0 * s["HOTA"].as_f64().unwrap_or(0.0),
+            100.0 * s["IDF1"].as_f64().unwrap_or(0.0),
+            100.0 * s["MOTA"].as_f64().unwrap_or(0.0),
+            s["IDSW"],
+            if stale { "  (edited since: run again)" } else { "" }
+        ))
+        .strong(),
+    );
+    let seq = app.seq;
+    let next_tag = app.doc.sequence(seq).map_or(1, |s| s.next_tag_id());
+    let mut cmds = Vec::new();
+    for (i, e) in out.events().iter().enumerate() {
+        ui.horizontal(|ui| {
+            let text = format!("IDSW frame {}  P{}  T{} → T{}{}", e.frame, e.person, e.from, e.to, if e.takeover { "  takeover" } else { "" });
+            if ui.link(text).clicked() {
+                cmds.push(UiCommand::Seek(e.frame - 1));
+            }
+            if ui.small_button("tag").on_hover_text("Tag this switch as a failure event").clicked() {
+                let category = if e.takeover { TagCategory::IdTakeover } else { TagCategory::Fragmentation };
+                let f = e.frame - 1;
+                let target = if out.target == Target::Face { TagTarget::Face } else { TagTarget::Body };
+                let tag = Tag {
+                    id: next_tag + i as u32,
+                    category,
+                    first_frame: f,
+                    last_frame: f,
+                    persons: vec![e.person as u32],
+                    target,
+                    note: format!("{}: tracker id {} → {}", out.name, e.from, e.to),
+                };
+                cmds.push(UiCommand::Edit(Command::AddTag { seq, tag }));
+            }
+        });
+    }
+    app.commands.extend(cmds);
+}
+
+fn sequence(app: &mut App, ui: &mut egui::Ui) {
+    let seq = app.seq;
+    let Some(s) = app.doc.sequence(seq) else { return };
+    let mut meta = s.meta.clone();
+    ui.label(format!("{} — {}x{}, {} frames at {} fps", s.name, s.width, s.height, s.frame_count, s.fps));
+    egui::ComboBox::from_label("category").selected_text(if meta.category.is_empty() { "—".to_string() } else { meta.category.clone() }).show_ui(ui, |ui| {
+        for c in CATEGORY_PRESETS {
+            ui.selectable_value(&mut meta.category, c.to_string(), c);
+        }
+    });
+    ui.horizontal(|ui| {
+        let l = ui.label("main actors");
+        ui.add(egui::DragValue::new(&mut meta.main_actors).range(0..=20)).labelled_by(l.id);
+        let l = ui.label("bystanders");
+        ui.add(egui::DragValue::new(&mut meta.bystanders).range(0..=50)).labelled_by(l.id);
+    });
+    let l = ui.label("notes");
+    ui.text_edit_multiline(&mut meta.notes).labelled_by(l.id);
+    if meta != s.meta {
+        app.push(UiCommand::Edit(Command::SetSequenceMeta { seq, meta }));
+    }
+}
+
+fn dataset(app: &mut App, ui: &mut egui::Ui) {
+    let rows: Vec<(usize, String, u32, usize, u64, usize)> = app
+        .doc
+        .dataset
+        .sequences
+        .iter()
+        .enumerate()
+        .map(|(i, s)| (i, s.name.clone(), s.frame_count, s.persons.len(), s.box_count(), crate::qa::check_sequence(s).len()))
+        .collect();
+    egui::Grid::new("dataset").num_columns(5).striped(true).show(ui, |ui| {
+        ui.label("sequence");
+        ui.label("frames");
+        ui.label("persons");
+        ui.label("boxes");
+        ui.label("QA");
+        ui.end_row();
+        for (i, name, frames, persons, boxes, qa) in rows {
+            if ui.selectable_label(i == app.seq, name).clicked() {
+                app.push(UiCommand::SwitchSequence(i));
+            }
+            ui.label(frames.to_string());
+            ui.label(persons.to_string());
+            ui.label(boxes.to_string());
+            ui.label(qa.to_string());
+            ui.end_row();
+        }
+    });
+}
+
+pub const SHORTCUTS: [(&str, &str); 20] = [
+    ("Space / L", "play / pause (forward)"),
+    ("J", "play backward"),
+    ("K", "pause while playing; otherwise make keyframe"),
+    ("← / →", "previous / next frame"),
+    ("Shift+← / →", "10 frames back / forward"),
+    ("Home / End", "first / last frame"),
+    ("B / F", "draw body / face box"),
+    ("N", "draw a box of the selected target"),
+    ("Esc", "select tool"),
+    ("Del", "delete the selected box on this frame"),
+    ("O", "toggle occluded"),
+    ("X", "toggle outside (hide from this frame on)"),
+    ("C", "copy the previous frame's box"),
+    ("Ctrl+Z", "undo"),
+    ("Ctrl+Shift+Z", "redo"),
+    ("Ctrl+S", "save"),
+    ("wheel / Ctrl+wheel", "pan / zoom the frame (around the cursor)"),
+    ("middle drag / Space+drag", "pan"),
+    ("timeline: click / drag", "seek / choose a frame range"),
+    ("?", "this help"),
+];
+
+pub fn windows(app: &mut App, ui: &mut egui::Ui) {
+    let ctx = ui.ctx().clone();
+    let mut open = app.show_help;
+    egui::Window::new("Shortcuts").open(&mut open).resizable(false).show(&ctx, |ui| {
+        egui::Grid::new("keys").num_columns(2).striped(true).show(ui, |ui| {
+            for (k, what) in SHORTCUTS {
+                ui.label(RichText::new(k).monospace());
+                ui.label(what);
+                ui.end_row();
+            }
+        });
+    });
+    app.show_help = open;
+    if let Some(auto) = app.recover_offer.clone() {
+        egui::Modal::new(egui::Id::unique("recover")).show(&ctx, |ui| {
+            ui.heading("Recover unsaved work?");
+            ui.label(format!("{} is newer than the project: Footing may have stopped before saving.", auto.display()));
+            ui.horizontal(|ui| {
+                if ui.button("Recover").clicked() {
+                    app.push(UiCommand::Recover(true));
+                }
+                if ui.button("Discard autosave").clicked() {
+                    app.push(UiCommand::Recover(false));
+                }
+            });
+        });
+    }
+}

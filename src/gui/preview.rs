@@ -1,0 +1,94 @@
+//! The tracker preview: one cell of the experiment grid run on a background thread, its scores,
+//! the tracker's boxes per frame (drawn beside the ground truth) and every ID switch.
+
+use std::collections::HashMap;
+use std::sync::mpsc::{Receiver, channel};
+
+use crate::eval::{IdSwitch, SequenceResult};
+use crate::grid::{self, Cell, DetectorSource};
+use crate::model::{BBox, Sequence, Target};
+use crate::track::{TrackerConfig, TrackerKind};
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    pub target: Target,
+    pub source: DetectorSource,
+    pub kind: TrackerKind,
+    pub buffer: u32,
+    pub reid: bool,
+    pub gating: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self { target: Target::Body, source: DetectorSource::GroundTruth, kind: TrackerKind::ByteTrack, buffer: 30, reid: false, gating: true }
+    }
+}
+
+impl Settings {
+    pub fn cell(&self) -> Cell {
+        let base = match self.kind {
+            TrackerKind::ByteTrack => TrackerConfig::bytetrack(),
+            TrackerKind::BotSort => TrackerConfig::botsort(),
+        };
+        let tracker = TrackerConfig {
+            buffer: self.buffer,
+            reid: self.kind == TrackerKind::BotSort && self.reid,
+            proximity_thresh: if self.gating { base.proximity_thresh } else { 1.0 },
+            ..base
+        };
+        Cell { target: self.target, source: self.source, tracker }
+    }
+}
+
+pub struct Outcome {
+    pub name: String,
+    pub target: Target,
+    pub result: SequenceResult,
+    /// Tracker boxes by 0-based frame: (tracker id, box).
+    pub boxes: HashMap<u32, Vec<(i64, BBox)>>,
+    /// The annotation revision it was computed on (markers go stale after edits).
+    pub revision: u64,
+}
+
+impl Outcome {
+    pub fn events(&self) -> &[IdSwitch] {
+        &self.result.idsw_events
+    }
+}
+
+pub struct Job {
+    rx: Receiver<Outcome>,
+}
+
+impl Job {
+    pub fn start(seq: Sequence, settings: &Settings, revision: u64, ctx: Option<egui::Context>) -> Job {
+        let (tx, rx) = channel();
+        let cell = settings.cell();
+        std::thread::Builder::new()
+            .name("footing-preview".into())
+            .spawn(move || {
+                let rows = grid::track_rows(&seq, &cell);
+                let result = grid::run_cell(&seq, &cell);
+                let mut boxes: HashMap<u32, Vec<(i64, BBox)>> = HashMap::new();
+                for r in rows {
+                    boxes.entry(r.frame - 1).or_default().push((r.id, r.bbox));
+                }
+                let _ = tx.send(Outcome { name: cell.name(), target: cell.target, result, boxes, revision });
+                if let Some(ctx) = ctx {
+                    ctx.request_repaint();
+                }
+            })
+            .expect("spawn preview thread");
+        Job { rx }
+    }
+
+    pub fn poll(&self) -> Option<Outcome> {
+        self.rx.try_recv().ok()
+    }
+
+    /// Wait for the result (tests and the CLI path).
+    pub fn wait(self) -> Option<Outcome> {
+        self.rx.recv().ok()
+    }
+}

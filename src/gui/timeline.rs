@@ -1,0 +1,195 @@
+//! The timeline: one lane per person and target (present runs, keyframes, occlusion), a lane of
+//! tags, tracker-preview ID switches and QA findings. Click seeks, drag selects a frame range,
+//! the wheel zooms and shift+wheel scrolls. Only the visible frame window is drawn, so a
+//! 45,000-frame sequence stays fluid.
+
+use egui::{Align2, Color32, FontId, PointerButton, Rect, Sense, Stroke, StrokeKind, pos2, vec2};
+
+use super::app::{App, UiCommand};
+use super::palette;
+
+const LANE: f32 = 16.0;
+const LABEL_W: f32 = 78.0;
+const HEADER: f32 = 18.0;
+
+pub fn show(app: &mut App, ui: &mut egui::Ui) {
+    let lanes = app.doc.sequence(app.seq).map_or(0, |s| s.persons.iter().map(|p| p.tracks().count()).sum::<usize>());
+    let tag_row_count = app.doc.sequence(app.seq).map_or(1, |s| tag_rows(s).into_iter().max().map_or(1, |m| m + 1));
+    let height = HEADER + LANE * (lanes as f32 + 1.0 + tag_row_count as f32 * 0.8) + 8.0;
+    egui::Panel::bottom("timeline").resizable(true).default_size(height.min(320.0)).show(ui, |ui| {
+        egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| draw(app, ui, lanes));
+    });
+}
+
+fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
+    let n = app.sequence_len().max(1);
+    let width = ui.available_width();
+    let tag_row_count = app.doc.sequence(app.seq).map_or(1, |s| tag_rows(s).into_iter().max().map_or(1, |m| m + 1));
+    let height = HEADER + LANE * (lanes as f32 + 1.0 + tag_row_count as f32 * 0.8);
+    let (response, painter) = ui.allocate_painter(vec2(width, height), Sense::click_and_drag());
+    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "Timeline"));
+    let rect = response.rect;
+    app.timeline_rect = rect;
+    let track_rect = Rect::from_min_max(pos2(rect.left() + LABEL_W, rect.top()), rect.max);
+    painter.rect_filled(rect, 0.0, Color32::from_gray(30));
+
+    // Visible window: (first frame, frames shown).
+    let (mut first, mut span) = app.timeline_view;
+    if span <= 0.0 {
+        span = f64::from(n);
+    }
+    if let Some(hover) = response.hover_pos() {
+        let (scroll, shift, zoom) = ui.input(|i| (i.smooth_scroll_delta, i.modifiers.shift, i.zoom_delta()));
+        let at = first + span * f64::from((hover.x - track_rect.left()) / track_rect.width());
+        let factor = if zoom != 1.0 { 1.0 / f64::from(zoom) } else if scroll.y != 0.0 && !shift { (1.0 - f64::from(scroll.y) * 0.002).clamp(0.5, 2.0) } else { 1.0 };
+        if factor != 1.0 {
+            let new_span = (span * factor).clamp(20.0, f64::from(n));
+            first = at - (at - first) * new_span / span;
+            span = new_span;
+        }
+        let dx = if shift { scroll.y + scroll.x } else { scroll.x };
+        if dx != 0.0 {
+            first -= f64::from(dx) / f64::from(track_rect.width()) * span;
+        }
+    }
+    if response.dragged_by(PointerButton::Middle) {
+        first -= f64::from(response.drag_delta().x) / f64::from(track_rect.width()) * span;
+    }
+    first = first.clamp(0.0, (f64::from(n) - span).max(0.0));
+    app.timeline_view = (first, span);
+    let x_of = |f: f64| track_rect.left() + ((f - first) / span) as f32 * track_rect.width();
+    let frame_at = |x: f32| (first + f64::from((x - track_rect.left()) / track_rect.width()) * span).floor().clamp(0.0, f64::from(n - 1)) as u32;
+    let (f0, f1) = (first.floor().max(0.0) as u32, ((first + span).ceil() as u32).min(n));
+
+    // Ruler.
+    let step = nice_step(span / f64::from(track_rect.width() / 70.0));
+    let mut tick = (f64::from(f0) / step).ceil() * step;
+    while tick < f64::from(f1) {
+        let x = x_of(tick);
+        painter.line_segment([pos2(x, rect.top()), pos2(x, rect.top() + 5.0)], Stroke::new(1.0, Color32::GRAY));
+        painter.text(pos2(x + 2.0, rect.top()), Align2::LEFT_TOP, format!("{}", tick as u32), FontId::monospace(10.0), Color32::GRAY);
+        tick += step;
+    }
+
+    let Some(seq) = app.doc.sequence(app.seq) else { return };
+    let mut y = rect.top() + HEADER;
+    // Tags, packed into as many rows as overlaps need.
+    let rows = tag_rows(seq);
+    let row_h = LANE * 0.8;
+    painter.text(pos2(rect.left() + 4.0, y + row_h / 2.0), Align2::LEFT_CENTER, "tags", FontId::proportional(11.0), Color32::LIGHT_GRAY);
+    for (tag, row) in seq.tags.iter().zip(&rows) {
+        if tag.last_frame < f0 || tag.first_frame >= f1 {
+            continue;
+        }
+        let top = y + *row as f32 * row_h;
+        let r = Rect::from_min_max(pos2(x_of(f64::from(tag.first_frame)), top + 1.0), pos2(x_of(f64::from(tag.last_frame) + 1.0), top + row_h - 1.0));
+        painter.rect_filled(r, 2.0, palette::tag(&tag.category).gamma_multiply(0.8));
+        if r.width() > 40.0 {
+            let who: Vec<String> = tag.persons.iter().map(|p| format!("P{p}")).collect();
+            let text = format!("{} {}", tag.category.name(), who.join(","));
+            painter.with_clip_rect(r).text(r.left_center() + vec2(3.0, 0.0), Align2::LEFT_CENTER, text, FontId::proportional(10.0), Color32::BLACK);
+        }
+    }
+    y += row_h * (rows.iter().max().map_or(1, |m| m + 1) as f32);
+    // QA lane.
+    painter.text(pos2(rect.left() + 4.0, y + LANE / 2.0), Align2::LEFT_CENTER, "QA", FontId::proportional(11.0), Color32::LIGHT_GRAY);
+    for f in crate::qa::check_sequence(seq).iter().filter(|f| f.last_frame >= f0 && f.first_frame < f1) {
+        let r = Rect::from_min_max(pos2(x_of(f64::from(f.first_frame)), y + 5.0), pos2(x_of(f64::from(f.last_frame) + 1.0).max(x_of(f64::from(f.first_frame)) + 2.0), y + LANE - 5.0));
+        painter.rect_filled(r, 0.0, Color32::from_rgb(255, 150, 0));
+    }
+    y += LANE;
+    // One lane per person and target.
+    for p in &seq.persons {
+        for (target, track) in p.tracks() {
+            let color = palette::person(p.id);
+            let selected = app.selection == Some((p.id, target));
+            if selected {
+                painter.rect_filled(Rect::from_min_size(pos2(rect.left(), y), vec2(rect.width(), LANE)), 0.0, Color32::from_gray(50));
+            }
+            painter.text(pos2(rect.left() + 4.0, y + LANE / 2.0), Align2::LEFT_CENTER, format!("P{} {}", p.id, target), FontId::proportional(11.0), color);
+            for (a, b) in track.present_runs().into_iter().filter(|(a, b)| *b >= f0 && *a < f1) {
+                let r = Rect::from_min_max(pos2(x_of(f64::from(a)), y + 4.0), pos2(x_of(f64::from(b) + 1.0), y + LANE - 4.0));
+                painter.rect_filled(r, 1.0, color.gamma_multiply(0.45));
+            }
+            let start = track.search(f0).unwrap_or_else(|i| i);
+            let mut last_x = f32::NEG_INFINITY;
+            for k in track.keyframes[start..].iter().take_while(|k| k.frame < f1) {
+                let x = x_of(f64::from(k.frame) + 0.5);
+                if x - last_x < 2.0 {
+                    continue; // one mark per pixel is enough
+                }
+                last_x = x;
+                let c = if k.outside { Color32::from_gray(140) } else if k.occluded { Color32::from_gray(200) } else { color };
+                painter.line_segment([pos2(x, y + 2.0), pos2(x, y + LANE - 2.0)], Stroke::new(1.5, c));
+            }
+            // ID switches of the tracker preview on this person's lane.
+            if let Some(out) = app.preview.as_ref().filter(|o| o.target == target) {
+                for e in out.events().iter().filter(|e| e.person == i64::from(p.id)) {
+                    let f = e.frame - 1;
+                    if (f0..f1).contains(&f) {
+                        let x = x_of(f64::from(f) + 0.5);
+                        let tri = vec![pos2(x, y + LANE - 1.0), pos2(x - 5.0, y + 1.0), pos2(x + 5.0, y + 1.0)];
+                        let c = if e.takeover { Color32::from_rgb(255, 40, 40) } else { Color32::from_rgb(255, 200, 0) };
+                        painter.add(egui::Shape::convex_polygon(tri, c, Stroke::new(1.0, Color32::BLACK)));
+                    }
+                }
+            }
+            y += LANE;
+        }
+    }
+
+    // Selected range and playhead.
+    if let Some((a, b)) = app.range {
+        let r = Rect::from_min_max(pos2(x_of(f64::from(a)), rect.top()), pos2(x_of(f64::from(b) + 1.0), rect.bottom()));
+        painter.rect_filled(r, 0.0, Color32::from_rgba_unmultiplied(120, 160, 255, 40));
+        painter.rect_stroke(r, 0.0, Stroke::new(1.0, Color32::from_rgb(120, 160, 255)), StrokeKind::Inside);
+    }
+    let x = x_of(f64::from(app.frame) + 0.5);
+    painter.line_segment([pos2(x, rect.top()), pos2(x, rect.bottom())], Stroke::new(1.5, Color32::WHITE));
+
+    // Click seeks, drag selects a range.
+    if response.clicked_by(PointerButton::Primary) {
+        if let Some(p) = response.interact_pointer_pos().filter(|p| p.x >= track_rect.left()) {
+            app.range = None;
+            app.push(UiCommand::Seek(frame_at(p.x)));
+        }
+    }
+    if response.dragged_by(PointerButton::Primary) {
+        if let (Some(start), Some(cur)) = (ui.input(|i| i.pointer.press_origin()), response.interact_pointer_pos()) {
+            let (a, b) = (frame_at(start.x), frame_at(cur.x));
+            app.range = Some((a.min(b), a.max(b)));
+            app.push(UiCommand::Seek(frame_at(cur.x)));
+        }
+    }
+}
+
+/// A row for each tag such that tags in one row never overlap (greedy, by start frame).
+fn tag_rows(seq: &crate::model::Sequence) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..seq.tags.len()).collect();
+    order.sort_by_key(|&i| seq.tags[i].first_frame);
+    let mut row_end: Vec<u32> = Vec::new();
+    let mut rows = vec![0; seq.tags.len()];
+    for i in order {
+        let t = &seq.tags[i];
+        let row = row_end.iter().position(|&end| end < t.first_frame).unwrap_or_else(|| {
+            row_end.push(0);
+            row_end.len() - 1
+        });
+        row_end[row] = t.last_frame;
+        rows[i] = row;
+    }
+    rows
+}
+
+/// 1, 2, 5, 10, 20, 50… frames between ruler ticks.
+fn nice_step(raw: f64) -> f64 {
+    let mut step = 1.0;
+    loop {
+        for m in [1.0, 2.0, 5.0] {
+            if step * m >= raw {
+                return step * m;
+            }
+        }
+        step *= 10.0;
+    }
+}

@@ -1,0 +1,185 @@
+//! The real app driven through egui_kittest: draw, move, resize, undo/redo, outside, identity
+//! tools, timeline seek and range tagging, and the tracker preview with its ID-switch list.
+#![cfg(feature = "gui")]
+
+use egui::{Event, Modifiers, PointerButton, Pos2, vec2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use footing::gui::{App, Document};
+use footing::model::{BBox, Dataset, Keyframe, Person, Sequence, Target, Track};
+
+fn doc(seq: Sequence) -> Document {
+    Document::new(Dataset { name: "t".into(), sequences: vec![seq] }, None, std::env::temp_dir())
+}
+
+fn empty_doc() -> Document {
+    doc(Sequence::new("empty", 640, 480, 100, 25.0))
+}
+
+/// Two people walking towards each other and crossing in the middle.
+fn crossing_doc() -> Document {
+    let mut seq = Sequence::new("cross", 640, 480, 120, 25.0);
+    for (id, x0, x1) in [(1, 40.0, 480.0), (2, 480.0, 40.0)] {
+        let mut p = Person::new(id);
+        p.body = Some(Track::new(vec![Keyframe::new(0, BBox::new(x0, 100.0, 100.0, 250.0)), Keyframe::new(119, BBox::new(x1, 100.0, 100.0, 250.0))]));
+        seq.persons.push(p);
+    }
+    doc(seq)
+}
+
+fn harness(app: App) -> Harness<'static, App> {
+    Harness::builder().with_size(vec2(1400.0, 900.0)).with_max_steps(20).build_ui_state(|ui, app: &mut App| app.ui(ui), app)
+}
+
+fn drag(h: &mut Harness<'_, App>, from: Pos2, to: Pos2) {
+    h.event(Event::PointerMoved(from));
+    h.event(Event::PointerButton { pos: from, button: PointerButton::Primary, pressed: true, modifiers: Modifiers::NONE });
+    for k in 1..=6 {
+        h.event(Event::PointerMoved(from.lerp(to, k as f32 / 6.0)));
+    }
+    h.event(Event::PointerButton { pos: to, button: PointerButton::Primary, pressed: false, modifiers: Modifiers::NONE });
+    h.run();
+}
+
+fn click(h: &mut Harness<'_, App>, at: Pos2) {
+    h.event(Event::PointerMoved(at));
+    h.event(Event::PointerButton { pos: at, button: PointerButton::Primary, pressed: true, modifiers: Modifiers::NONE });
+    h.event(Event::PointerButton { pos: at, button: PointerButton::Primary, pressed: false, modifiers: Modifiers::NONE });
+    h.run();
+}
+
+fn screen(h: &Harness<'_, App>, x: f64, y: f64) -> Pos2 {
+    let app = h.state();
+    footing::gui::canvas::transform(app, app.canvas_rect).to_screen(x, y)
+}
+
+fn body(h: &Harness<'_, App>, id: u32, frame: u32) -> Option<BBox> {
+    h.state().doc.dataset.sequences[0].person(id)?.box_at(Target::Body, frame).map(|b| b.bbox)
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() < 1.5
+}
+
+#[test]
+fn draw_move_resize_then_undo_and_redo() {
+    let mut h = harness(App::new(empty_doc()));
+    h.run();
+    h.key_press(egui::Key::B);
+    h.run();
+    drag(&mut h, screen(&h, 100.0, 100.0), screen(&h, 200.0, 300.0));
+    let b = body(&h, 1, 0).expect("a new person with a body box");
+    assert!(close(b.x, 100.0) && close(b.y, 100.0) && close(b.w, 100.0) && close(b.h, 200.0), "{b:?}");
+    assert_eq!(h.state().selection, Some((1, Target::Body)));
+
+    h.key_press(egui::Key::Escape);
+    h.run();
+    drag(&mut h, screen(&h, 150.0, 200.0), screen(&h, 190.0, 230.0));
+    let moved = body(&h, 1, 0).unwrap();
+    assert!(close(moved.x, 140.0) && close(moved.y, 130.0) && close(moved.w, 100.0), "{moved:?}");
+
+    drag(&mut h, screen(&h, moved.right(), moved.bottom()), screen(&h, moved.right() + 50.0, moved.bottom() + 20.0));
+    let resized = body(&h, 1, 0).unwrap();
+    assert!(close(resized.x, 140.0) && close(resized.w, 150.0) && close(resized.h, 220.0), "{resized:?}");
+
+    // A whole drag is one undo step.
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert!(close(body(&h, 1, 0).unwrap().w, 100.0));
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert!(close(body(&h, 1, 0).unwrap().x, 100.0));
+    h.key_press_modifiers(Modifiers::COMMAND.plus(Modifiers::SHIFT), egui::Key::Z);
+    h.run();
+    assert!(close(body(&h, 1, 0).unwrap().x, 140.0));
+}
+
+#[test]
+fn outside_hides_the_target_from_this_frame_on() {
+    let mut h = harness(App::new(crossing_doc()));
+    h.run();
+    click(&mut h, screen(&h, 90.0, 200.0));
+    assert_eq!(h.state().selection, Some((1, Target::Body)));
+    for _ in 0..5 {
+        h.key_press(egui::Key::ArrowRight);
+    }
+    h.run();
+    assert_eq!(h.state().frame, 5);
+    h.key_press(egui::Key::X);
+    h.run();
+    assert!(body(&h, 1, 5).is_none());
+    assert!(body(&h, 1, 60).is_none(), "absent until the next keyframe");
+    assert!(body(&h, 1, 4).is_some());
+    assert!(body(&h, 1, 119).is_some());
+}
+
+#[test]
+fn split_reassign_and_swap_from_the_current_frame() {
+    let mut h = harness(App::new(crossing_doc()));
+    h.run();
+    h.state_mut().frame = 60;
+    h.state_mut().selection = Some((1, Target::Body));
+    h.run();
+    h.get_by_label("Swap with P2").click();
+    h.run();
+    let before59 = body(&h, 1, 59).unwrap();
+    let after = body(&h, 1, 61).unwrap();
+    assert!(before59.x < 300.0 && after.x < 300.0 && after.x > before59.x - 20.0 || after.x > 240.0, "swap happened: {before59:?} {after:?}");
+    h.get_by_label("Split here").click();
+    h.run();
+    let seq = &h.state().doc.dataset.sequences[0];
+    assert_eq!(seq.persons.len(), 3, "split made P3");
+    assert!(seq.person(1).unwrap().box_at(Target::Body, 60).is_none());
+    assert!(seq.person(3).unwrap().box_at(Target::Body, 60).is_some());
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().doc.dataset.sequences[0].persons.len(), 2);
+}
+
+#[test]
+fn clicking_the_timeline_seeks_and_dragging_tags_a_range() {
+    let mut h = harness(App::new(crossing_doc()));
+    h.run();
+    let r = h.state().timeline_rect;
+    let x_of = |f: f32| r.left() + 78.0 + (f + 0.5) / 120.0 * (r.width() - 78.0);
+    click(&mut h, Pos2::new(x_of(30.0), r.top() + 10.0));
+    assert!((h.state().frame as i64 - 30).abs() <= 1, "seeked to {}", h.state().frame);
+    drag(&mut h, Pos2::new(x_of(40.0), r.top() + 10.0), Pos2::new(x_of(80.0), r.top() + 10.0));
+    let (a, b) = h.state().range.expect("a range");
+    assert!((a as i64 - 40).abs() <= 1 && (b as i64 - 80).abs() <= 1, "{a}..{b}");
+    h.state_mut().selection = Some((2, Target::Body));
+    h.run();
+    h.get_by_label_contains("Tag frames").click();
+    h.run();
+    let tags = &h.state().doc.dataset.sequences[0].tags;
+    assert_eq!(tags.len(), 1);
+    assert_eq!(tags[0].persons, vec![2]);
+    assert_eq!((tags[0].first_frame, tags[0].last_frame), (a, b));
+}
+
+#[test]
+fn the_tracker_preview_lists_id_switches_and_seeks_to_them() {
+    // The synthetic sample's faces make ByteTrack switch identities.
+    let seq = footing::synth::ground_truth(&footing::synth::sample_script(1, 250), &footing::synth::Sprite::load_default().unwrap());
+    let mut h = harness(App::new(doc(seq)));
+    h.run();
+    h.state_mut().preview_settings.target = Target::Face;
+    h.run();
+    h.get_by_label("Run F-GT-BT-30").click();
+    for _ in 0..200 {
+        h.step();
+        if h.state().preview.is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    h.run();
+    let out = h.state().preview.as_ref().expect("the preview finished");
+    let n = out.result.clear.idsw;
+    assert!(n > 0, "the sample produces ID switches");
+    let first = out.events()[0].clone();
+    let label = format!("IDSW frame {}  P{}  T{} → T{}", first.frame, first.person, first.from, first.to);
+    h.get_by_label_contains(&label).click();
+    h.run();
+    assert_eq!(h.state().frame, first.frame - 1);
+}
