@@ -14,6 +14,7 @@ pub mod media;
 pub mod model;
 pub mod project;
 pub mod qa;
+pub mod setup;
 pub mod synth;
 pub mod track;
 pub mod cli;

@@ -67,18 +67,21 @@ fn draw_move_resize_then_undo_and_redo() {
     h.run();
     h.key_press(egui::Key::B);
     h.run();
-    drag(&mut h, screen(&h, 100.0, 100.0), screen(&h, 200.0, 300.0));
+    let (a, b) = (screen(&h, 100.0, 100.0), screen(&h, 200.0, 300.0));
+    drag(&mut h, a, b);
     let b = body(&h, 1, 0).expect("a new person with a body box");
     assert!(close(b.x, 100.0) && close(b.y, 100.0) && close(b.w, 100.0) && close(b.h, 200.0), "{b:?}");
     assert_eq!(h.state().selection, Some((1, Target::Body)));
 
     h.key_press(egui::Key::Escape);
     h.run();
-    drag(&mut h, screen(&h, 150.0, 200.0), screen(&h, 190.0, 230.0));
+    let (a, b) = (screen(&h, 150.0, 200.0), screen(&h, 190.0, 230.0));
+    drag(&mut h, a, b);
     let moved = body(&h, 1, 0).unwrap();
     assert!(close(moved.x, 140.0) && close(moved.y, 130.0) && close(moved.w, 100.0), "{moved:?}");
 
-    drag(&mut h, screen(&h, moved.right(), moved.bottom()), screen(&h, moved.right() + 50.0, moved.bottom() + 20.0));
+    let (a, b) = (screen(&h, moved.right(), moved.bottom()), screen(&h, moved.right() + 50.0, moved.bottom() + 20.0));
+    drag(&mut h, a, b);
     let resized = body(&h, 1, 0).unwrap();
     assert!(close(resized.x, 140.0) && close(resized.w, 150.0) && close(resized.h, 220.0), "{resized:?}");
 
@@ -98,7 +101,8 @@ fn draw_move_resize_then_undo_and_redo() {
 fn outside_hides_the_target_from_this_frame_on() {
     let mut h = harness(App::new(crossing_doc()));
     h.run();
-    click(&mut h, screen(&h, 90.0, 200.0));
+    let at = screen(&h, 90.0, 200.0);
+    click(&mut h, at);
     assert_eq!(h.state().selection, Some((1, Target::Body)));
     for _ in 0..5 {
         h.key_press(egui::Key::ArrowRight);
@@ -120,11 +124,11 @@ fn split_reassign_and_swap_from_the_current_frame() {
     h.state_mut().frame = 60;
     h.state_mut().selection = Some((1, Target::Body));
     h.run();
+    let (p1_59, p2_61) = (body(&h, 1, 59).unwrap(), body(&h, 2, 61).unwrap());
     h.get_by_label("Swap with P2").click();
     h.run();
-    let before59 = body(&h, 1, 59).unwrap();
-    let after = body(&h, 1, 61).unwrap();
-    assert!(before59.x < 300.0 && after.x < 300.0 && after.x > before59.x - 20.0 || after.x > 240.0, "swap happened: {before59:?} {after:?}");
+    assert_eq!(body(&h, 1, 59), Some(p1_59), "before the frame nothing changes");
+    assert_eq!(body(&h, 1, 61), Some(p2_61), "from the frame on P1 has P2's boxes");
     h.get_by_label("Split here").click();
     h.run();
     let seq = &h.state().doc.dataset.sequences[0];
@@ -165,7 +169,7 @@ fn the_tracker_preview_lists_id_switches_and_seeks_to_them() {
     h.run();
     h.state_mut().preview_settings.target = Target::Face;
     h.run();
-    h.get_by_label("Run F-GT-BT-30").click();
+    h.get_by_label("Run F-GT-BT-30").click_accesskit();
     for _ in 0..200 {
         h.step();
         if h.state().preview.is_some() {
@@ -178,8 +182,8 @@ fn the_tracker_preview_lists_id_switches_and_seeks_to_them() {
     let n = out.result.clear.idsw;
     assert!(n > 0, "the sample produces ID switches");
     let first = out.events()[0].clone();
-    let label = format!("IDSW frame {}  P{}  T{} → T{}", first.frame, first.person, first.from, first.to);
-    h.get_by_label_contains(&label).click();
+    let label = format!("IDSW frame {}  P{}  T{} -> T{}", first.frame, first.person, first.from, first.to);
+    h.get_by_label_contains(&label).click_accesskit();
     h.run();
     assert_eq!(h.state().frame, first.frame - 1);
 }

@@ -3,12 +3,16 @@ use std::process::ExitCode;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
+    /// A project file, or media (a video file or a folder of frames).
     pub project: PathBuf,
     #[arg(long)]
     pub json: bool,
 }
 
 pub fn run(a: Args) -> super::CliResult {
+    if !a.project.to_string_lossy().ends_with(crate::project::EXTENSION) {
+        return media_info(&a);
+    }
     let ds = super::load_project(&a.project)?;
     let rows: Vec<serde_json::Value> = ds
         .sequences
@@ -37,6 +41,19 @@ pub fn run(a: Args) -> super::CliResult {
             s.tags.len(),
             s.meta.category
         );
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `footing info MEDIA`: frames, fps, size and codec of a video or image folder.
+fn media_info(a: &Args) -> super::CliResult {
+    let src = crate::media::open(&a.project)?;
+    let (w, h) = src.size();
+    if a.json {
+        let v = serde_json::json!({"path": a.project, "frames": src.len(), "fps": src.fps(), "width": w, "height": h, "describe": src.describe()});
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        println!("{}", src.describe());
     }
     Ok(ExitCode::SUCCESS)
 }

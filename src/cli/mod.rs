@@ -3,10 +3,12 @@
 
 mod eval;
 mod export;
+mod frame;
 mod generate;
 mod grid;
 mod import;
 mod info;
+mod setup;
 mod synth;
 mod track;
 mod validate;
@@ -34,8 +36,12 @@ pub enum Command {
     Export(export::Args),
     /// Check a project for annotation problems; exit 1 when any is found.
     Validate(validate::Args),
-    /// Summarise a project: sequences, frames, persons, boxes, tags.
+    /// Summarise a project (sequences, frames, persons, boxes, tags) or media (frames, fps, size, codec).
     Info(info::Args),
+    /// Write one decoded frame of a video or image folder as PNG.
+    Frame(frame::Args),
+    /// Fetch what Footing runs but does not build (a static ffmpeg) into its cache.
+    Setup(setup::Args),
     /// Open the desktop app on a project, CVAT XML, MOT file or folder, or a folder of frames.
     Open(OpenArgs),
     /// Run ByteTrack or BoT-SORT on MOT detections, as the official code does.
@@ -83,6 +89,8 @@ pub fn main() -> ExitCode {
         Some(Command::Synth(a)) => synth::run(a, quiet),
         Some(Command::Grid(a)) => grid::run(a, quiet),
         Some(Command::Open(a)) => open_app(Some(a.path)),
+        Some(Command::Frame(a)) => frame::run(a),
+        Some(Command::Setup(a)) => setup::run(a),
         None => open_app(None),
     };
     result.unwrap_or_else(|e| {

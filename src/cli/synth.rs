@@ -14,6 +14,12 @@ pub struct Args {
     /// Length; the choreography stretches to fit (500 = 20 s at 25 fps).
     #[arg(long, default_value_t = 500)]
     pub frames: u32,
+    /// Write the frames as JPEG images in img1/ (the MOT layout).
+    #[arg(long)]
+    pub images: bool,
+    /// Write an H.264 mp4 (needs ffmpeg; see `footing setup`). Default when --images is not given.
+    #[arg(long)]
+    pub video: bool,
 }
 
 pub fn run(a: Args, quiet: bool) -> super::CliResult {
@@ -22,7 +28,8 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     }
     let script = synth::sample_script(a.seed, a.frames);
     let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(u64::from(a.frames)) };
-    let written = synth::write(&script, &a.output, |i, _| bar.set_position(u64::from(i)))?;
+    let output = synth::Output { frames: a.images, video: a.video || !a.images };
+    let written = synth::write(&script, &a.output, output, |i, _| bar.set_position(u64::from(i)))?;
     bar.finish_and_clear();
     println!("{} frames, {} boxes → {}", written.frames, written.boxes, written.project.display());
     Ok(ExitCode::SUCCESS)

@@ -98,6 +98,7 @@ pub struct App {
     pub recent: Vec<PathBuf>,
     /// The egui context, for background jobs to wake the UI.
     ctx: Option<egui::Context>,
+    title: String,
 }
 
 pub const UNDO: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Z);
@@ -146,6 +147,7 @@ impl App {
             path_text: String::new(),
             recent: Vec::new(),
             ctx: None,
+            title: String::new(),
         };
         app.after_open();
         app
@@ -280,13 +282,13 @@ impl App {
                 Err(e) => self.status = e,
             },
             UiCommand::Export(fmt, p) => match formats::export(&self.doc.dataset, fmt, &p, "footing") {
-                Ok(s) => self.status = format!("exported {} tracks, {} boxes → {}", s.tracks, s.boxes, p.display()),
+                Ok(s) => self.status = format!("exported {} tracks, {} boxes -> {}", s.tracks, s.boxes, p.display()),
                 Err(e) => self.status = e.to_string(),
             },
             UiCommand::RunPreview => {
                 if let Some(s) = self.doc.sequence(seq) {
                     self.preview_job = Some(Job::start(s.clone(), &self.preview_settings, self.doc.history.revision(), self.ctx.clone()));
-                    self.status = format!("running {}…", self.preview_settings.cell().name());
+                    self.status = format!("running {}...", self.preview_settings.cell().name());
                 }
             }
             UiCommand::DeleteBox => {
@@ -587,11 +589,15 @@ impl App {
         self.tick_playback(ui);
         self.autosave(ui);
         let title = format!(
-            "Footing — {}{}",
+            "Footing - {}{}",
             self.doc.path.as_ref().map_or("untitled".to_string(), |p| p.display().to_string()),
-            if self.doc.is_dirty() { " •" } else { "" }
+            if self.doc.is_dirty() { " *" } else { "" }
         );
-        ui.send_viewport_cmd(egui::ViewportCommand::Title(title));
+        // Only on change: a viewport command wakes the window again.
+        if self.title != title {
+            ui.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
+            self.title = title;
+        }
     }
 }
 

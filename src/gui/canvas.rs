@@ -130,13 +130,13 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
         Some((id, _)) => {
             painter.image(id, image_rect, Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0)), Color32::WHITE);
             if !app.texture_is_current() {
-                painter.text(image_rect.right_top() + vec2(-8.0, 8.0), Align2::RIGHT_TOP, "decoding…", FontId::proportional(13.0), Color32::YELLOW);
+                painter.text(image_rect.right_top() + vec2(-8.0, 8.0), Align2::RIGHT_TOP, "decoding...", FontId::proportional(13.0), Color32::YELLOW);
                 ui.ctx().request_repaint();
             }
         }
         None => {
             painter.rect_filled(image_rect, 0.0, Color32::from_gray(60));
-            let msg = app.media_error.clone().unwrap_or_else(|| "decoding…".into());
+            let msg = app.media_error.clone().unwrap_or_else(|| "decoding...".into());
             painter.text(image_rect.center(), Align2::CENTER_CENTER, msg, FontId::proportional(14.0), Color32::LIGHT_GRAY);
         }
     }
@@ -195,7 +195,7 @@ fn draw_boxes(app: &App, painter: &egui::Painter, t: &Transform) {
             } else {
                 painter.rect_stroke(r, 0.0, stroke, StrokeKind::Middle);
             }
-            let label = format!("P{} {}{}", person.id, target, if b.keyframe { "" } else { " ·" });
+            let label = format!("P{} {}{}", person.id, target, if b.keyframe { "" } else { " *" });
             let galley_pos = if target == Target::Body { r.left_top() } else { r.left_bottom() + vec2(0.0, 14.0) };
             painter.text(galley_pos + vec2(1.0, -1.0), Align2::LEFT_BOTTOM, label, FontId::proportional(12.0), c);
             if selected {

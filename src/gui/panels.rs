@@ -24,13 +24,13 @@ pub fn menu_bar(app: &mut App, ui: &mut egui::Ui) {
     egui::Panel::top("menu").show(ui, |ui| {
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button("File", |ui| {
-                if ui.button("Open…").clicked() {
+                if ui.button("Open...").clicked() {
                     if let Some(p) = pick_open() {
                         app.push(UiCommand::Open(p));
                     }
                     ui.close();
                 }
-                if ui.button("Open folder…").clicked() {
+                if ui.button("Open folder...").clicked() {
                     if let Some(p) = rfd::FileDialog::new().pick_folder() {
                         app.push(UiCommand::Open(p));
                     }
@@ -63,14 +63,14 @@ pub fn menu_bar(app: &mut App, ui: &mut egui::Ui) {
                     }
                     ui.close();
                 }
-                if ui.button("Save As…").clicked() {
+                if ui.button("Save As...").clicked() {
                     if let Some(p) = rfd::FileDialog::new().set_file_name("project.footing.json").save_file() {
                         app.push(UiCommand::SaveAs(p));
                     }
                     ui.close();
                 }
                 ui.menu_button("Export", |ui| {
-                    for (label, fmt) in [("MOT Challenge GT…", ExportFormat::Mot), ("CVAT for video 1.1…", ExportFormat::CvatVideo), ("CVAT for images 1.1…", ExportFormat::CvatImages)] {
+                    for (label, fmt) in [("MOT Challenge GT...", ExportFormat::Mot), ("CVAT for video 1.1...", ExportFormat::CvatVideo), ("CVAT for images 1.1...", ExportFormat::CvatImages)] {
                         if ui.button(label).clicked() {
                             if let Some(p) = rfd::FileDialog::new().pick_folder() {
                                 app.push(UiCommand::Export(fmt, p));
@@ -191,11 +191,16 @@ fn persons(app: &mut App, ui: &mut egui::Ui) {
                 app.push(UiCommand::Select(Some((p.id, t))));
             }
             let mut role = p.role;
-            egui::ComboBox::from_id_salt(("role", p.id)).selected_text(role.name()).show_ui(ui, |ui| {
-                for r in [Role::MainActor, Role::Bystander, Role::Other] {
-                    ui.selectable_value(&mut role, r, r.name());
-                }
-            });
+            let pid = p.id;
+            egui::ComboBox::from_id_salt(("role", p.id))
+                .selected_text(role.name())
+                .show_ui(ui, |ui| {
+                    for r in [Role::MainActor, Role::Bystander, Role::Other] {
+                        ui.selectable_value(&mut role, r, r.name());
+                    }
+                })
+                .response
+                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::ComboBox, true, format!("role of P{pid}")));
             if role != p.role {
                 app.push(UiCommand::Edit(Command::SetPersonInfo { seq, id: p.id, role, name: p.name.clone() }));
             }
@@ -211,7 +216,7 @@ fn persons(app: &mut App, ui: &mut egui::Ui) {
         ui.label("Select a person (click a box or a name) for the identity tools.");
         return;
     };
-    ui.label(format!("P{id} selected ({target}) — identity tools act from frame {}", app.frame + 1));
+    ui.label(format!("P{id} selected ({target}) - identity tools act from frame {}", app.frame + 1));
     let others: Vec<u32> = s.persons.iter().map(|p| p.id).filter(|o| *o != id).collect();
     if app.other_person.is_none_or(|o| o == id || !others.contains(&o)) {
         app.other_person = others.first().copied();
@@ -219,12 +224,14 @@ fn persons(app: &mut App, ui: &mut egui::Ui) {
     ui.horizontal(|ui| {
         ui.label("other person");
         egui::ComboBox::from_id_salt("other_person")
-            .selected_text(app.other_person.map_or("—".into(), |o| format!("P{o}")))
+            .selected_text(app.other_person.map_or("-".into(), |o| format!("P{o}")))
             .show_ui(ui, |ui| {
                 for o in &others {
                     ui.selectable_value(&mut app.other_person, Some(*o), format!("P{o}"));
                 }
-            });
+            })
+            .response
+            .widget_info(|| egui::WidgetInfo::labeled(egui::Role::ComboBox, true, "other person"));
     });
     let frame = app.frame;
     ui.horizontal_wrapped(|ui| {
@@ -232,7 +239,7 @@ fn persons(app: &mut App, ui: &mut egui::Ui) {
             app.push(UiCommand::Edit(Command::Split { seq, person: id, frame, new_id: s.next_person_id() }));
         }
         if let Some(o) = app.other_person {
-            if ui.button(format!("Reassign → P{o}")).on_hover_text("From this frame on, these boxes belong to the other person").clicked() {
+            if ui.button(format!("Reassign -> P{o}")).on_hover_text("From this frame on, these boxes belong to the other person").clicked() {
                 app.push(UiCommand::Edit(Command::ReassignFrom { seq, from: id, to: o, frame, target: None }));
             }
             if ui.button(format!("Swap with P{o}")).on_hover_text("From this frame on, the two exchange identities").clicked() {
@@ -248,13 +255,17 @@ fn persons(app: &mut App, ui: &mut egui::Ui) {
 fn tags(app: &mut App, ui: &mut egui::Ui) {
     let seq = app.seq;
     let Some(s) = app.doc.sequence(seq).cloned() else { return };
-    let names: Vec<String> = TagCategory::PRESETS.iter().map(|c| c.name().to_string()).chain(["Custom…".to_string()]).collect();
+    let names: Vec<String> = TagCategory::PRESETS.iter().map(|c| c.name().to_string()).chain(["Custom...".to_string()]).collect();
     ui.horizontal(|ui| {
-        egui::ComboBox::from_id_salt("tag_category").selected_text(names[app.tag_category].clone()).show_ui(ui, |ui| {
-            for (i, n) in names.iter().enumerate() {
-                ui.selectable_value(&mut app.tag_category, i, n);
-            }
-        });
+        egui::ComboBox::from_id_salt("tag_category")
+            .selected_text(names[app.tag_category].clone())
+            .show_ui(ui, |ui| {
+                for (i, n) in names.iter().enumerate() {
+                    ui.selectable_value(&mut app.tag_category, i, n);
+                }
+            })
+            .response
+            .widget_info(|| egui::WidgetInfo::labeled(egui::Role::ComboBox, true, "tag category"));
         if app.tag_category == TagCategory::PRESETS.len() {
             let l = ui.label("name");
             ui.text_edit_singleline(&mut app.tag_custom).labelled_by(l.id);
@@ -262,7 +273,7 @@ fn tags(app: &mut App, ui: &mut egui::Ui) {
     });
     let (first, last) = app.range.unwrap_or((app.frame, app.frame));
     let persons: Vec<u32> = app.selection.map(|s| vec![s.0]).unwrap_or_default();
-    let label = format!("Tag frames {}–{}{}", first + 1, last + 1, persons.first().map_or(String::new(), |p| format!(" for P{p}")));
+    let label = format!("Tag frames {}-{}{}", first + 1, last + 1, persons.first().map_or(String::new(), |p| format!(" for P{p}")));
     if ui.button(label).on_hover_text("Drag on the timeline to choose a range").clicked() {
         let category = TagCategory::PRESETS.get(app.tag_category).cloned().unwrap_or_else(|| TagCategory::Custom(app.tag_custom.trim().to_string()));
         let target = match app.selection.map(|s| s.1) {
@@ -278,7 +289,7 @@ fn tags(app: &mut App, ui: &mut egui::Ui) {
             let (r, _) = ui.allocate_exact_size(egui::vec2(10.0, 10.0), egui::Sense::hover());
             ui.painter().rect_filled(r, 2.0, palette::tag(&t.category));
             let who: Vec<String> = t.persons.iter().map(|p| format!("P{p}")).collect();
-            if ui.link(format!("{} {}–{} {}", t.category, t.first_frame + 1, t.last_frame + 1, who.join(","))).on_hover_text(&t.note).clicked() {
+            if ui.link(format!("{} {}-{} {}", t.category, t.first_frame + 1, t.last_frame + 1, who.join(","))).on_hover_text(&t.note).clicked() {
                 app.push(UiCommand::Seek(t.first_frame));
                 app.range = Some((t.first_frame, t.last_frame));
             }
@@ -358,7 +369,7 @@ fn preview(app: &mut App, ui: &mut egui::Ui) {
     let mut cmds = Vec::new();
     for (i, e) in out.events().iter().enumerate() {
         ui.horizontal(|ui| {
-            let text = format!("IDSW frame {}  P{}  T{} → T{}{}", e.frame, e.person, e.from, e.to, if e.takeover { "  takeover" } else { "" });
+            let text = format!("IDSW frame {}  P{}  T{} -> T{}{}", e.frame, e.person, e.from, e.to, if e.takeover { "  takeover" } else { "" });
             if ui.link(text).clicked() {
                 cmds.push(UiCommand::Seek(e.frame - 1));
             }
@@ -373,7 +384,7 @@ fn preview(app: &mut App, ui: &mut egui::Ui) {
                     last_frame: f,
                     persons: vec![e.person as u32],
                     target,
-                    note: format!("{}: tracker id {} → {}", out.name, e.from, e.to),
+                    note: format!("{}: tracker id {} -> {}", out.name, e.from, e.to),
                 };
                 cmds.push(UiCommand::Edit(Command::AddTag { seq, tag }));
             }
@@ -386,8 +397,8 @@ fn sequence(app: &mut App, ui: &mut egui::Ui) {
     let seq = app.seq;
     let Some(s) = app.doc.sequence(seq) else { return };
     let mut meta = s.meta.clone();
-    ui.label(format!("{} — {}x{}, {} frames at {} fps", s.name, s.width, s.height, s.frame_count, s.fps));
-    egui::ComboBox::from_label("category").selected_text(if meta.category.is_empty() { "—".to_string() } else { meta.category.clone() }).show_ui(ui, |ui| {
+    ui.label(format!("{} - {}x{}, {} frames at {} fps", s.name, s.width, s.height, s.frame_count, s.fps));
+    egui::ComboBox::from_label("category").selected_text(if meta.category.is_empty() { "-".to_string() } else { meta.category.clone() }).show_ui(ui, |ui| {
         for c in CATEGORY_PRESETS {
             ui.selectable_value(&mut meta.category, c.to_string(), c);
         }
@@ -438,8 +449,8 @@ pub const SHORTCUTS: [(&str, &str); 20] = [
     ("Space / L", "play / pause (forward)"),
     ("J", "play backward"),
     ("K", "pause while playing; otherwise make keyframe"),
-    ("← / →", "previous / next frame"),
-    ("Shift+← / →", "10 frames back / forward"),
+    ("Left / Right", "previous / next frame"),
+    ("Shift+Left / Right", "10 frames back / forward"),
     ("Home / End", "first / last frame"),
     ("B / F", "draw body / face box"),
     ("N", "draw a box of the selected target"),

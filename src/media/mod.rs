@@ -3,9 +3,11 @@
 
 mod cache;
 mod folder;
+mod video;
 
 pub use cache::{FrameCache, Prefetcher};
 pub use folder::ImageFolder;
+pub use video::{NO_FFMPEG, Video, find_ffmpeg};
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -34,7 +36,7 @@ pub trait FrameSource: Send + Sync {
     fn describe(&self) -> String;
 }
 
-/// Open a folder of images (a MOT sequence folder with `img1/`, or a folder of frames).
+/// Open a video file, or a folder of images (a MOT sequence folder with `img1/`, or frames).
 pub fn open(path: &Path) -> Result<Box<dyn FrameSource>, MediaError> {
     if path.is_dir() {
         let img1 = path.join("img1");
@@ -42,10 +44,7 @@ pub fn open(path: &Path) -> Result<Box<dyn FrameSource>, MediaError> {
         let fps = crate::formats::seqinfo::SeqInfo::read(&path.join("seqinfo.ini")).map_or(25.0, |i| i.frame_rate);
         return Ok(Box::new(ImageFolder::open(&dir, fps)?));
     }
-    Err(MediaError::Open {
-        path: path.to_path_buf(),
-        message: "video files are not supported yet; open a folder of frames (jpg/png)".into(),
-    })
+    Ok(Box::new(Video::open(path)?))
 }
 
 /// A grey frame with a dark cross, shown where a frame cannot be decoded.

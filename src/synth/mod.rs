@@ -176,6 +176,24 @@ fn push_state(track: &mut Vec<Keyframe>, f: u32, state: Option<(BBox, bool)>) {
     }
 }
 
+/// ffmpeg reading raw RGB frames on stdin and writing H.264. One thread and bit-exact flags
+/// make the file depend only on the frames and the ffmpeg build.
+fn start_encoder(path: &Path, fps: f64) -> anyhow::Result<std::process::Child> {
+    let ffmpeg = crate::media::find_ffmpeg().ok_or_else(|| anyhow::anyhow!(crate::media::NO_FFMPEG))?;
+    let size = format!("{WIDTH}x{HEIGHT}");
+    let rate = format!("{fps}");
+    let child = std::process::Command::new(ffmpeg)
+        .args(["-v", "error", "-nostdin", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", &size, "-r", &rate, "-i", "-"])
+        .args(["-c:v", "libx264", "-preset", "slow", "-crf", "23", "-g", "50", "-bf", "2", "-threads", "1"])
+        .args(["-vf", "scale=out_range=tv,format=yuv420p", "-map_metadata", "-1", "-fflags", "+bitexact", "-flags:v", "+bitexact"])
+        .arg(path)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()?;
+    Ok(child)
+}
+
 /// What `write` produced.
 #[derive(Debug)]
 pub struct Written {
@@ -184,24 +202,54 @@ pub struct Written {
     pub project: std::path::PathBuf,
 }
 
-/// Render the scene into `dir`: `img1/000001.jpg…`, `seqinfo.ini`, `<name>.footing.json`,
-/// and the MOT (`mot/`) and CVAT (`cvat/`) exports of its ground truth.
-pub fn write(script: &Script, dir: &Path, mut progress: impl FnMut(u32, u32)) -> anyhow::Result<Written> {
+/// How `write` stores the frames.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Output {
+    /// JPEG frames in `img1/` (the MOT image layout).
+    pub frames: bool,
+    /// An H.264 `<name>.mp4`, encoded by ffmpeg so that the same ffmpeg gives the same bytes.
+    pub video: bool,
+}
+
+/// Render the scene into `dir`: frames (`img1/000001.jpg…` and/or `<name>.mp4`), `seqinfo.ini`,
+/// `<name>.footing.json`, and the MOT (`mot/`) and CVAT (`cvat/`) exports of its ground truth.
+pub fn write(script: &Script, dir: &Path, output: Output, mut progress: impl FnMut(u32, u32)) -> anyhow::Result<Written> {
+    anyhow::ensure!(output.frames || output.video, "nothing to write: ask for frames, a video or both");
     let sprite = Sprite::load_default()?;
     let bg = background(script.seed);
     let img_dir = dir.join("img1");
-    std::fs::create_dir_all(&img_dir)?;
+    std::fs::create_dir_all(dir)?;
+    let video_path = dir.join(format!("{}.mp4", script.name));
+    let mut encoder = if output.video { Some(start_encoder(&video_path, script.fps)?) } else { None };
     for f in 0..script.frames {
         progress(f, script.frames);
         let frame = render(&bg, &sprite, &script.actors, &script.placements(f));
-        let path = img_dir.join(format!("{:06}.jpg", f + 1));
-        let mut bytes = Vec::new();
-        image::codecs::jpeg::JpegEncoder::new_with_quality(&mut bytes, 60).encode_image(&frame)?;
-        crate::project::write_atomic(&path, &bytes)?;
+        if output.frames {
+            let mut bytes = Vec::new();
+            image::codecs::jpeg::JpegEncoder::new_with_quality(&mut bytes, 75).encode_image(&frame)?;
+            crate::project::write_atomic(&img_dir.join(format!("{:06}.jpg", f + 1)), &bytes)?;
+        }
+        if let Some(child) = &mut encoder {
+            use std::io::Write as _;
+            child.stdin.as_mut().expect("piped").write_all(frame.as_raw())?;
+        }
+    }
+    if let Some(mut child) = encoder {
+        drop(child.stdin.take());
+        let out = child.wait_with_output()?;
+        anyhow::ensure!(out.status.success(), "ffmpeg could not encode {}: {}", video_path.display(), String::from_utf8_lossy(&out.stderr));
     }
     let mut seq = ground_truth(script, &sprite);
-    seq.media = MediaRef::ImageFolder { path: "img1".into() };
-    crate::project::write_atomic(&dir.join("seqinfo.ini"), crate::formats::seqinfo::SeqInfo::of(&seq).to_ini().as_bytes())?;
+    seq.media = if output.video {
+        MediaRef::Video { path: format!("{}.mp4", script.name) }
+    } else {
+        MediaRef::ImageFolder { path: "img1".into() }
+    };
+    if output.frames {
+        let mut info = crate::formats::seqinfo::SeqInfo::of(&seq);
+        info.im_dir = "img1".into();
+        crate::project::write_atomic(&dir.join("seqinfo.ini"), info.to_ini().as_bytes())?;
+    }
     let boxes = seq.box_count();
     let ds = Dataset { name: script.name.clone(), sequences: vec![seq] };
     let project = dir.join(format!("{}{}", script.name, crate::project::EXTENSION));

@@ -1,0 +1,231 @@
+//! Video files through the `ffmpeg` program on a pipe (raw RGB frames on stdout).
+//!
+//! Why a pipe and not the FFmpeg libraries: nothing to build against, one static binary from
+//! a registry package (`footing setup`), and measured here at 670–900 fps sequential decode of
+//! 640×480 H.264 with ~50 ms seeks (docs/media.md). Frame accuracy comes from probing every
+//! packet's presentation time once (`-f framecrc`, no decoding) and seeking to the midpoint
+//! before the wanted frame in two stages (input seek to the GOP's keyframe, output seek to the
+//! frame), which was exact on mp4, mkv, mpegts, avi (MPEG-4 with B-frames, MJPEG) and
+//! variable-frame-rate files.
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::Mutex;
+
+use super::{FrameSource, MediaError};
+
+/// Where to find ffmpeg: `$FOOTING_FFMPEG`, then what `footing setup` installed, then `PATH`.
+pub fn find_ffmpeg() -> Option<PathBuf> {
+    if let Some(p) = std::env::var_os("FOOTING_FFMPEG").map(PathBuf::from).filter(|p| p.is_file()) {
+        return Some(p);
+    }
+    let cached = crate::setup::cache_dir().join("bin").join("ffmpeg");
+    if cached.is_file() {
+        return Some(cached);
+    }
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path).map(|d| d.join("ffmpeg")).find(|p| p.is_file())
+}
+
+pub const NO_FFMPEG: &str = "no ffmpeg found to decode video: run `footing setup` (fetches a static ffmpeg from the PyPI package imageio-ffmpeg), install ffmpeg, or set FOOTING_FFMPEG";
+
+struct Streamer {
+    child: Child,
+    next: u32,
+}
+
+impl Drop for Streamer {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+pub struct Video {
+    path: PathBuf,
+    ffmpeg: PathBuf,
+    width: u32,
+    height: u32,
+    fps: f64,
+    codec: String,
+    /// Presentation times in seconds, ascending: frame k is the k-th.
+    pts: Vec<f64>,
+    /// Whether frame k is a keyframe.
+    key: Vec<bool>,
+    stream: Mutex<Option<Streamer>>,
+}
+
+fn run(ffmpeg: &Path, args: &[&str]) -> std::io::Result<std::process::Output> {
+    Command::new(ffmpeg).args(args).stdin(Stdio::null()).output()
+}
+
+/// The first line of ffmpeg's stderr that says what went wrong.
+fn cause(stderr: &str) -> String {
+    let lines: Vec<&str> = stderr.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
+    let pick = lines
+        .iter()
+        .find(|l| l.contains("No such file") || l.contains("moov atom not found") || l.contains("no decoder found") || l.contains("Invalid data") || l.contains("matches no streams"))
+        .or(lines.last())
+        .copied()
+        .unwrap_or("ffmpeg failed without a message");
+    // Drop the "[in#0 @ 0x…]" prefix.
+    match pick.find("] ") {
+        Some(i) if pick.starts_with('[') => pick[i + 2..].to_string(),
+        _ => pick.to_string(),
+    }
+}
+
+impl Video {
+    pub fn open(path: &Path) -> Result<Video, MediaError> {
+        let err = |message: String| MediaError::Open { path: path.to_path_buf(), message };
+        if !path.is_file() {
+            return Err(err("no such file".into()));
+        }
+        let ffmpeg = find_ffmpeg().ok_or_else(|| err(NO_FFMPEG.into()))?;
+        let p = path.to_string_lossy();
+        let out = run(&ffmpeg, &["-hide_banner", "-nostdin", "-nostats", "-i", &p, "-map", "0:v:0", "-c", "copy", "-f", "framecrc", "-"])
+            .map_err(|e| err(format!("could not run {}: {e}", ffmpeg.display())))?;
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        if !out.status.success() {
+            return Err(err(cause(&stderr)));
+        }
+        let table = String::from_utf8_lossy(&out.stdout);
+        let (mut width, mut height, mut tb, mut codec) = (0, 0, (1i64, 1i64), String::new());
+        let mut packets: Vec<(i64, bool)> = Vec::new();
+        let mut nopts = false;
+        for line in table.lines() {
+            if let Some(rest) = line.strip_prefix("#dimensions 0: ") {
+                let (w, h) = rest.trim().split_once('x').unwrap_or(("0", "0"));
+                width = w.parse().unwrap_or(0);
+                height = h.parse().unwrap_or(0);
+            } else if let Some(rest) = line.strip_prefix("#tb 0: ") {
+                let (a, b) = rest.trim().split_once('/').unwrap_or(("1", "1"));
+                tb = (a.parse().unwrap_or(1), b.parse().unwrap_or(1));
+            } else if let Some(rest) = line.strip_prefix("#codec_id 0: ") {
+                codec = rest.trim().to_string();
+            } else if !line.starts_with('#') {
+                let cols: Vec<&str> = line.split(',').map(str::trim).collect();
+                if cols.len() >= 6 {
+                    let pts: i64 = cols[2].parse().unwrap_or(i64::MIN);
+                    nopts |= pts == i64::MIN;
+                    packets.push((pts, !cols.iter().skip(6).any(|c| c.starts_with("F="))));
+                }
+            }
+        }
+        if width == 0 || height == 0 {
+            return Err(err(format!("no video stream found ({})", cause(&stderr))));
+        }
+        if nopts {
+            // AVI packets carry no presentation times: take them from a decode without pixels.
+            let out = run(
+                &ffmpeg,
+                &["-v", "error", "-nostdin", "-i", &p, "-map", "0:v:0", "-fps_mode", "passthrough", "-enc_time_base", "demux", "-c:v", "wrapped_avframe", "-f", "framecrc", "-"],
+            )
+            .map_err(|e| err(e.to_string()))?;
+            let table = String::from_utf8_lossy(&out.stdout);
+            let keys: Vec<bool> = packets.iter().map(|p| p.1).collect();
+            packets = table
+                .lines()
+                .filter(|l| !l.starts_with('#'))
+                .filter_map(|l| l.split(',').nth(2).and_then(|v| v.trim().parse().ok()))
+                .enumerate()
+                .map(|(i, pts)| (pts, keys.get(i).copied().unwrap_or(false)))
+                .collect();
+            if let Some(rest) = table.lines().find_map(|l| l.strip_prefix("#tb 0: ")) {
+                let (a, b) = rest.trim().split_once('/').unwrap_or(("1", "1"));
+                tb = (a.parse().unwrap_or(1), b.parse().unwrap_or(1));
+            }
+        }
+        packets.sort_by_key(|p| p.0);
+        if packets.is_empty() {
+            return Err(err("the video stream has no frames".into()));
+        }
+        let secs = |t: i64| t as f64 * tb.0 as f64 / tb.1 as f64;
+        let pts: Vec<f64> = packets.iter().map(|p| secs(p.0)).collect();
+        let key: Vec<bool> = packets.iter().map(|p| p.1).collect();
+        let fps = stderr
+            .lines()
+            .find(|l| l.contains("Video:"))
+            .and_then(|l| l.split(',').find_map(|c| c.trim().strip_suffix(" fps").and_then(|v| v.trim().parse::<f64>().ok())))
+            .unwrap_or_else(|| if pts.len() > 1 { (pts.len() - 1) as f64 / (pts[pts.len() - 1] - pts[0]).max(1e-9) } else { 25.0 });
+        Ok(Video { path: path.to_path_buf(), ffmpeg, width, height, fps, codec, pts, key, stream: Mutex::new(None) })
+    }
+
+    pub fn codec(&self) -> &str {
+        &self.codec
+    }
+
+    /// The seek time for frame k: midway between frames k−1 and k (0 for the first).
+    fn seek_time(&self, k: u32) -> f64 {
+        if k == 0 { 0.0 } else { (self.pts[k as usize - 1] + self.pts[k as usize]) / 2.0 }
+    }
+
+    /// Start a decoder that streams frames from `k` on.
+    fn spawn(&self, k: u32) -> Result<Streamer, MediaError> {
+        let kf = (0..=k).rev().find(|&i| self.key[i as usize]).unwrap_or(0);
+        let (t0, t) = (self.seek_time(kf), self.seek_time(k));
+        let mut args: Vec<String> = vec!["-v".into(), "error".into(), "-nostdin".into(), "-noautorotate".into()];
+        if kf > 0 {
+            args.extend(["-ss".into(), format!("{t0:.6}")]);
+        }
+        args.extend(["-i".into(), self.path.to_string_lossy().into_owned(), "-map".into(), "0:v:0".into()]);
+        if k > 0 {
+            args.extend(["-ss".into(), format!("{:.6}", t - t0)]);
+        }
+        args.extend(["-fps_mode", "passthrough", "-enc_time_base", "1/1000000", "-f", "rawvideo", "-pix_fmt", "rgb24", "-"].map(String::from));
+        let child = Command::new(&self.ffmpeg)
+            .args(&args)
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .map_err(|e| MediaError::Frame { path: self.path.clone(), index: k, message: format!("could not run ffmpeg: {e}") })?;
+        Ok(Streamer { child, next: k })
+    }
+}
+
+/// Frames worth decoding and dropping rather than restarting the decoder with a seek.
+const SKIP_AHEAD: u32 = 48;
+
+impl FrameSource for Video {
+    fn len(&self) -> u32 {
+        self.pts.len() as u32
+    }
+
+    fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
+    fn fps(&self) -> f64 {
+        self.fps
+    }
+
+    fn frame(&self, index: u32) -> Result<image::RgbImage, MediaError> {
+        let ferr = |message: String| MediaError::Frame { path: self.path.clone(), index, message };
+        if index >= self.len() {
+            return Err(ferr(format!("past the last frame ({})", self.len())));
+        }
+        let mut guard = self.stream.lock().map_err(|_| ferr("decoder lock poisoned".into()))?;
+        let reuse = guard.as_ref().is_some_and(|s| s.next <= index && index - s.next <= SKIP_AHEAD);
+        if !reuse {
+            *guard = Some(self.spawn(index)?);
+        }
+        let s = guard.as_mut().expect("set above");
+        let size = (self.width * self.height * 3) as usize;
+        let mut buf = vec![0u8; size];
+        let stdout = s.child.stdout.as_mut().expect("piped");
+        while s.next <= index {
+            if let Err(e) = stdout.read_exact(&mut buf) {
+                *guard = None;
+                return Err(ferr(format!("the decoder stopped before this frame ({e}): truncated or damaged file?")));
+            }
+            s.next += 1;
+        }
+        image::RgbImage::from_raw(self.width, self.height, buf).ok_or_else(|| ferr("short frame".into()))
+    }
+
+    fn describe(&self) -> String {
+        format!("{} ({}, {} frames, {}x{}, {:.3} fps)", self.path.display(), self.codec, self.len(), self.width, self.height, self.fps)
+    }
+}

@@ -1,0 +1,171 @@
+//! Frame sources: image folders and videos (through ffmpeg) are frame-accurate, whether a frame
+//! is reached by stepping or by seeking; bad media gives clear errors. Video tests need ffmpeg
+//! (`footing setup` installs one; CI runs it).
+
+use std::io::Write;
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+use footing::media::{self, FrameSource};
+
+const W: u32 = 320;
+const H: u32 = 240;
+
+/// A frame whose 12 blocks of 80×80 spell its index in binary (white = 1).
+fn index_frame(i: u32) -> image::RgbImage {
+    image::RgbImage::from_fn(W, H, |x, y| {
+        let bit = (y / 80) * 4 + x / 80;
+        if (i >> bit) & 1 == 1 { image::Rgb([235, 235, 235]) } else { image::Rgb([20, 20, 20]) }
+    })
+}
+
+fn read_index(img: &image::RgbImage) -> u32 {
+    (0..12).map(|bit| {
+        let (cx, cy) = ((bit % 4) * 80 + 40, (bit / 4) * 80 + 40);
+        u32::from(img.get_pixel(cx, cy).0[1] > 128) << bit
+    }).sum()
+}
+
+fn ffmpeg() -> std::path::PathBuf {
+    media::find_ffmpeg().expect("video tests need ffmpeg: run `footing setup` (or set FOOTING_FFMPEG)")
+}
+
+fn encode(path: &Path, frames: u32, codec_args: &[&str]) {
+    let size = format!("{W}x{H}");
+    let mut child = Command::new(ffmpeg())
+        .args(["-v", "error", "-nostdin", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", &size, "-r", "25", "-i", "-"])
+        .args(codec_args)
+        .arg(path)
+        .stdin(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let stdin = child.stdin.as_mut().unwrap();
+    for i in 0..frames {
+        stdin.write_all(index_frame(i).as_raw()).unwrap();
+    }
+    drop(child.stdin.take());
+    assert!(child.wait().unwrap().success(), "encoding {}", path.display());
+}
+
+fn check_accuracy(path: &Path, frames: u32) {
+    let v = media::Video::open(path).unwrap();
+    assert_eq!(v.len(), frames, "{}: frame count from the container", path.display());
+    assert_eq!(v.size(), (W, H));
+    // Stepping.
+    for k in 0..frames {
+        assert_eq!(read_index(&v.frame(k).unwrap()), k, "{}: step to {k}", path.display());
+    }
+    // Seeking, across keyframe boundaries, backwards and forwards.
+    let v = media::Video::open(path).unwrap();
+    let mut order: Vec<u32> = (0..frames).collect();
+    let mut rng = footing::generate::Rng::new(3);
+    for i in (1..order.len()).rev() {
+        order.swap(i, rng.below(0, i as u32 + 1) as usize);
+    }
+    for &k in order.iter().take(40).chain([0, frames - 1, 12, 11, 13, 24, 1].iter()) {
+        assert_eq!(read_index(&v.frame(k).unwrap()), k, "{}: seek to {k}", path.display());
+    }
+}
+
+#[test]
+fn h264_with_b_frames_is_frame_accurate() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("idx.mp4");
+    encode(&p, 60, &["-c:v", "libx264", "-g", "12", "-bf", "2", "-pix_fmt", "yuv420p"]);
+    check_accuracy(&p, 60);
+}
+
+#[test]
+fn mpeg4_avi_with_b_frames_and_mjpeg_are_frame_accurate() {
+    let dir = tempfile::tempdir().unwrap();
+    let a = dir.path().join("idx.avi");
+    encode(&a, 50, &["-c:v", "mpeg4", "-q:v", "3", "-g", "12", "-bf", "2"]);
+    check_accuracy(&a, 50);
+    let m = dir.path().join("idx_mjpeg.avi");
+    encode(&m, 40, &["-c:v", "mjpeg", "-q:v", "3"]);
+    check_accuracy(&m, 40);
+}
+
+#[test]
+fn variable_frame_rate_is_frame_accurate() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("vfr.mp4");
+    // Every third frame lasts twice as long.
+    encode(&p, 45, &["-vf", "setpts=(N+floor(N/3))/25/TB", "-fps_mode", "passthrough", "-c:v", "libx264", "-g", "10", "-bf", "2", "-pix_fmt", "yuv420p", "-video_track_timescale", "1000"]);
+    check_accuracy(&p, 45);
+}
+
+#[test]
+fn frame_command_writes_exactly_the_decoded_frame() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("idx.mp4");
+    encode(&p, 30, &["-c:v", "libx264", "-g", "10", "-pix_fmt", "yuv420p"]);
+    let png = dir.path().join("f17.png");
+    let out = Command::new(env!("CARGO_BIN_EXE_footing")).args(["frame", p.to_str().unwrap(), "17", "-o", png.to_str().unwrap()]).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let written = image::open(&png).unwrap().into_rgb8();
+    assert_eq!(written, media::Video::open(&p).unwrap().frame(17).unwrap());
+    assert_eq!(read_index(&written), 17);
+}
+
+#[test]
+fn broken_videos_give_clear_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = dir.path().join("notes.mp4");
+    std::fs::write(&text, b"this is not a video").unwrap();
+    let e = media::Video::open(&text).err().expect("not a video").to_string();
+    assert!(e.contains("notes.mp4") && e.contains("Invalid data"), "{e}");
+    let missing = media::Video::open(&dir.path().join("nope.mp4")).err().unwrap().to_string();
+    assert!(missing.contains("no such file"), "{missing}");
+    // A file cut in half (index at the front): the frames past the cut fail, the others decode.
+    let p = dir.path().join("idx.mp4");
+    encode(&p, 60, &["-c:v", "libx264", "-g", "12", "-pix_fmt", "yuv420p", "-movflags", "+faststart"]);
+    let bytes = std::fs::read(&p).unwrap();
+    let cut = dir.path().join("cut.mp4");
+    std::fs::write(&cut, &bytes[..bytes.len() / 2]).unwrap();
+    match media::Video::open(&cut) {
+        Err(e) => assert!(e.to_string().contains("cut.mp4"), "{e}"),
+        Ok(v) => {
+            assert_eq!(read_index(&v.frame(0).unwrap()), 0);
+            let last = v.frame(v.len() - 1);
+            assert!(v.len() < 60 || last.is_err(), "a truncated file must not pretend to be whole");
+        }
+    }
+}
+
+#[test]
+fn image_folders_sort_numerically_and_report_bad_frames() {
+    let dir = tempfile::tempdir().unwrap();
+    for i in [1u32, 2, 9, 10, 11] {
+        index_frame(i).save(dir.path().join(format!("frame_{i}.png"))).unwrap();
+    }
+    let f = media::ImageFolder::open(dir.path(), 25.0).unwrap();
+    let seen: Vec<u32> = (0..f.len()).map(|k| read_index(&f.frame(k).unwrap())).collect();
+    assert_eq!(seen, vec![1, 2, 9, 10, 11]);
+    image::RgbImage::new(10, 10).save(dir.path().join("frame_12.png")).unwrap();
+    std::fs::write(dir.path().join("frame_13.png"), b"broken").unwrap();
+    let f = media::ImageFolder::open(dir.path(), 25.0).unwrap();
+    let mixed = f.frame(5).unwrap_err().to_string();
+    assert!(mixed.contains("frame_12.png is 10x10, the sequence is 320x240"), "{mixed}");
+    assert!(f.frame(6).unwrap_err().to_string().contains("frame_13.png"));
+    let empty = tempfile::tempdir().unwrap();
+    assert!(media::ImageFolder::open(empty.path(), 25.0).err().unwrap().to_string().contains("no jpg or png frames"));
+}
+
+#[test]
+fn the_prefetcher_fills_the_cache_ahead_of_the_playhead() {
+    let dir = tempfile::tempdir().unwrap();
+    for i in 0..30u32 {
+        index_frame(i).save(dir.path().join(format!("{:06}.png", i + 1))).unwrap();
+    }
+    let src: std::sync::Arc<dyn FrameSource> = std::sync::Arc::new(media::ImageFolder::open(dir.path(), 25.0).unwrap());
+    let p = media::Prefetcher::new(src, 64 << 20, 10);
+    p.request(5, 1);
+    let start = std::time::Instant::now();
+    while p.try_get(15).is_none() && start.elapsed() < std::time::Duration::from_secs(20) {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    for k in 5..=15 {
+        assert_eq!(read_index(&p.try_get(k).expect("decoded ahead").unwrap()), k);
+    }
+}
