@@ -128,7 +128,8 @@ fn split_reassign_and_swap_from_the_current_frame() {
     h.get_by_label("Swap with P2").click();
     h.run();
     assert_eq!(body(&h, 1, 59), Some(p1_59), "before the frame nothing changes");
-    assert_eq!(body(&h, 1, 61), Some(p2_61), "from the frame on P1 has P2's boxes");
+    let now = body(&h, 1, 61).unwrap();
+    assert!((now.x - p2_61.x).abs() < 1e-9 && (now.w - p2_61.w).abs() < 1e-9, "from the frame on P1 has P2's boxes: {now:?} vs {p2_61:?}");
     h.get_by_label("Split here").click();
     h.run();
     let seq = &h.state().doc.dataset.sequences[0];

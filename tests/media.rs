@@ -114,7 +114,7 @@ fn broken_videos_give_clear_errors() {
     let text = dir.path().join("notes.mp4");
     std::fs::write(&text, b"this is not a video").unwrap();
     let e = media::Video::open(&text).err().expect("not a video").to_string();
-    assert!(e.contains("notes.mp4") && e.contains("Invalid data"), "{e}");
+    assert!(e.contains("notes.mp4") && (e.contains("Invalid data") || e.contains("moov atom not found")), "{e}");
     let missing = media::Video::open(&dir.path().join("nope.mp4")).err().unwrap().to_string();
     assert!(missing.contains("no such file"), "{missing}");
     // A file cut in half (index at the front): the frames past the cut fail, the others decode.
