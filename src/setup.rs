@@ -47,6 +47,9 @@ fn from_wheel(package: &str, member_prefix: &str, dest: &Path) -> anyhow::Result
     Ok(())
 }
 
+/// Pinned so that everyone (and CI) encodes the sample with the same ffmpeg build.
+pub const FFMPEG_WHEEL: &str = "imageio-ffmpeg==0.8.2";
+
 /// Make sure ffmpeg is available; returns what was done.
 pub fn ensure_ffmpeg(force: bool) -> anyhow::Result<String> {
     let dest = cache_dir().join("bin").join("ffmpeg");
@@ -56,6 +59,6 @@ pub fn ensure_ffmpeg(force: bool) -> anyhow::Result<String> {
         }
     }
     std::fs::create_dir_all(dest.parent().expect("has a parent"))?;
-    from_wheel("imageio-ffmpeg", "imageio_ffmpeg/binaries/ffmpeg-", &dest)?;
-    Ok(format!("ffmpeg: installed {} (from the PyPI package imageio-ffmpeg)", dest.display()))
+    from_wheel(FFMPEG_WHEEL, "imageio_ffmpeg/binaries/ffmpeg-", &dest)?;
+    Ok(format!("ffmpeg: installed {} (from the PyPI package {FFMPEG_WHEEL})", dest.display()))
 }
