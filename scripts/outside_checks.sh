@@ -1,23 +1,53 @@
 #!/usr/bin/env bash
-# Outside checks: formats Footing writes, read by tools nobody here wrote.
+# Outside checks: formats Footing writes, read by tools nobody here wrote (TrackEval, Datumaro).
 # Usage: scripts/outside_checks.sh PYTHON FOOTING_BIN
 set -euo pipefail
 py=$1
 bin=$2
+here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-shared=${FOOTING_SHARED:-$(cd "$(dirname "$0")/../.." && pwd)/shared}
+shared=${FOOTING_SHARED:-$(cd "$here/../.." && pwd)/shared}
 
-check() { # project bench
+counts() { # "exported N tracks, M boxes → …" → "N M"
+  sed -E 's/exported ([0-9]+) tracks, ([0-9]+) boxes.*/\1 \2/' <<<"$1"
+}
+
+trackeval_check() { # project bench
   out=$("$bin" export "$1" --format mot --bench "$2" -o "$work/$2" --quiet)
   echo "footing: $out"
-  tracks=$(sed -E 's/exported ([0-9]+) tracks, ([0-9]+) boxes.*/\1/' <<<"$out")
-  boxes=$(sed -E 's/exported ([0-9]+) tracks, ([0-9]+) boxes.*/\2/' <<<"$out")
-  "$py" "$(dirname "$0")/trackeval_check.py" "$work/$2" "$2" "$boxes" "$tracks"
+  read -r tracks boxes <<<"$(counts "$out")"
+  "$py" "$here/trackeval_check.py" "$work/$2" "$2" "$boxes" "$tracks"
+}
+
+datumaro_check() { # project name
+  for fmt in cvat-video cvat-images; do
+    out=$("$bin" export "$1" --format "$fmt" -o "$work/$2-$fmt.xml" --quiet)
+    echo "footing: $out"
+    read -r tracks boxes <<<"$(counts "$out")"
+    "$py" "$here/datumaro_check.py" cvat "$work/$2-$fmt.xml" "$tracks" "$boxes"
+  done
+  "$bin" export "$1" --format mot --bench DM -o "$work/$2-mot" --quiet >/dev/null
+  for seqdir in "$work/$2-mot"/DM-body/*/; do
+    rows=$(wc -l < "$seqdir/gt/gt.txt")
+    ids=$(cut -d, -f2 "$seqdir/gt/gt.txt" | sort -u | wc -l)
+    "$py" "$here/datumaro_check.py" mot_seq "$seqdir" "$ids" "$rows"
+  done
 }
 
 "$bin" generate -o "$work/gen.footing.json" --sequences 3 --frames 1500 --persons 6 --seed 7 --quiet
-check "$work/gen.footing.json" GEN
+trackeval_check "$work/gen.footing.json" GEN
 "$bin" import "$shared/reference/TUD-Campus/gt.txt" -o "$work/tud.footing.json" --quiet
-check "$work/tud.footing.json" TUD
+trackeval_check "$work/tud.footing.json" TUD
+sample="$here/../sample_data/sample.footing.json"
+trackeval_check "$sample" SAMPLE
+
+if "$py" -c "import datumaro" 2>/dev/null; then
+  "$bin" generate -o "$work/gen1.footing.json" --sequences 1 --frames 800 --persons 5 --seed 3 --quiet
+  datumaro_check "$work/gen1.footing.json" gen
+  datumaro_check "$sample" sample
+else
+  echo "FAIL: datumaro is not installed in $py"
+  exit 1
+fi
 echo "outside checks passed"

@@ -1,6 +1,7 @@
 //! The headless command line. One file per subcommand, each thin over the library.
 //! Exit codes: 0 ok, 1 findings (validate), 2 error.
 
+mod bench;
 mod eval;
 mod export;
 mod frame;
@@ -42,6 +43,8 @@ pub enum Command {
     Frame(frame::Args),
     /// Fetch what Footing runs but does not build (a static ffmpeg) into its cache.
     Setup(setup::Args),
+    /// Time the file formats on a generated 45,000-frame dataset (see docs/benchmarks.md).
+    Bench(bench::Args),
     /// Open the desktop app on a project, CVAT XML, MOT file or folder, or a folder of frames.
     Open(OpenArgs),
     /// Run ByteTrack or BoT-SORT on MOT detections, as the official code does.
@@ -91,6 +94,7 @@ pub fn main() -> ExitCode {
         Some(Command::Open(a)) => open_app(Some(a.path)),
         Some(Command::Frame(a)) => frame::run(a),
         Some(Command::Setup(a)) => setup::run(a),
+        Some(Command::Bench(a)) => bench::run(a),
         None => open_app(None),
     };
     result.unwrap_or_else(|e| {
