@@ -42,6 +42,9 @@ trackeval_check "$work/tud.footing.json" TUD
 sample="$here/../sample_data/sample.footing.json"
 trackeval_check "$sample" SAMPLE
 
+# footing eval against TrackEval itself: py-motmetrics' TUD sequences and generated ones.
+"$py" "$here/trackeval_compare.py" "$bin" "$work/compare"
+
 if "$py" -c "import datumaro" 2>/dev/null; then
   "$bin" generate -o "$work/gen1.footing.json" --sequences 1 --frames 800 --persons 5 --seed 3 --quiet
   datumaro_check "$work/gen1.footing.json" gen

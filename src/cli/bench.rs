@@ -21,6 +21,10 @@ pub struct Args {
     pub dir: Option<PathBuf>,
     #[arg(long)]
     pub json: bool,
+    /// Time decoding this video or image folder instead: sequential fps, random seek latency,
+    /// next frame from the cache.
+    #[arg(long)]
+    pub media: Option<PathBuf>,
 }
 
 fn best<T>(repeats: u32, mut f: impl FnMut() -> anyhow::Result<T>) -> anyhow::Result<(f64, T)> {
@@ -35,7 +39,66 @@ fn best<T>(repeats: u32, mut f: impl FnMut() -> anyhow::Result<T>) -> anyhow::Re
     Ok((best, last.expect("ran at least once")))
 }
 
+fn media_bench(path: &std::path::Path, json: bool) -> super::CliResult {
+    use crate::media::{self, FrameSource};
+    let src: std::sync::Arc<dyn FrameSource> = std::sync::Arc::from(media::open(path)?);
+    let n = src.len();
+    let (w, h) = src.size();
+    // Sequential: every frame in order (the decoder streams).
+    let frames = n.min(1000);
+    let t = Instant::now();
+    for k in 0..frames {
+        src.frame(k)?;
+    }
+    let seq_fps = f64::from(frames) / t.elapsed().as_secs_f64();
+    // Random seeks: a fixed pseudo-random order, each one far from the last.
+    let mut rng = crate::generate::Rng::new(42);
+    let mut seeks: Vec<f64> = (0..20)
+        .map(|_| {
+            let k = rng.below(0, n);
+            let t = Instant::now();
+            src.frame(k).map(|_| t.elapsed().as_secs_f64() * 1e3)
+        })
+        .collect::<Result<_, _>>()?;
+    seeks.sort_by(f64::total_cmp);
+    // Cached next frame: what the UI does while playing, once the prefetcher is ahead.
+    let pre = media::Prefetcher::new(src.clone(), 512 << 20, 32);
+    pre.request(0, 1);
+    let start = Instant::now();
+    while pre.try_get(31.min(n - 1)).is_none() && start.elapsed().as_secs() < 30 {
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    let mut cached: Vec<f64> = (1..32.min(n))
+        .map(|k| {
+            let t = Instant::now();
+            let hit = pre.try_get(k).is_some();
+            (hit, t.elapsed().as_secs_f64() * 1e3)
+        })
+        .filter(|(hit, _)| *hit)
+        .map(|(_, ms)| ms)
+        .collect();
+    cached.sort_by(f64::total_cmp);
+    let median = |v: &[f64]| v.get(v.len() / 2).copied().unwrap_or(f64::NAN);
+    let max = |v: &[f64]| v.last().copied().unwrap_or(f64::NAN);
+    if json {
+        println!(
+            "{}",
+            serde_json::json!({"media": src.describe(), "sequential_fps": seq_fps, "seek_ms_median": median(&seeks), "seek_ms_max": max(&seeks),
+                "cached_next_ms_median": median(&cached), "cached_next_ms_max": max(&cached)})
+        );
+    } else {
+        println!("{} ({w}x{h})", src.describe());
+        println!("sequential decode     {seq_fps:>8.0} fps  ({frames} frames)");
+        println!("random seek           {:>8.1} ms median, {:.1} ms max (20 seeks)", median(&seeks), max(&seeks));
+        println!("cached next frame     {:>8.4} ms median, {:.4} ms max", median(&cached), max(&cached));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
 pub fn run(a: Args) -> super::CliResult {
+    if let Some(m) = &a.media {
+        return media_bench(m, a.json);
+    }
     let tmp = tempfile::tempdir()?;
     let dir = a.dir.clone().unwrap_or_else(|| tmp.path().to_path_buf());
     std::fs::create_dir_all(&dir)?;

@@ -17,6 +17,11 @@ use std::path::{Path, PathBuf};
 use crate::model::{Dataset, Sequence, Target};
 use crate::project;
 
+/// Parse CVAT XML bytes (video or images 1.1) into a sequence; `path` names the source in errors.
+pub fn cvat_parse(bytes: &[u8], path: &Path) -> Result<Sequence, FormatError> {
+    cvat_read::parse(bytes, path).map(|p| p.sequence)
+}
+
 /// Write one output file atomically, creating its folder.
 pub(crate) fn write_file(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     project::write_atomic(path, bytes)
