@@ -6,6 +6,8 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use std::borrow::Cow;
+
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
 
@@ -34,13 +36,15 @@ struct RawBox {
     track_id: Option<u32>,
     group_id: Option<u32>,
     label: Option<Target>,
-    line: usize,
+    /// Byte offset of the element (lines are counted only for error messages).
+    at: usize,
 }
 
 struct RawTrack {
     label: Target,
     group_id: Option<u32>,
-    line: usize,
+    /// Byte offset of the element (lines are counted only for error messages).
+    at: usize,
     boxes: Vec<RawBox>,
 }
 
@@ -50,28 +54,48 @@ struct Parser<'a> {
 }
 
 impl Parser<'_> {
+    fn line(&self, offset: usize) -> usize {
+        line_col(self.text, offset).0
+    }
+
     fn err(&self, offset: usize, message: impl Into<String>) -> FormatError {
         let (line, col) = line_col(self.text, offset);
         FormatError::at(self.path, line, Some(col), message)
     }
 
-    fn attrs(&self, e: &BytesStart, offset: usize) -> Result<Vec<(String, String)>, FormatError> {
-        e.attributes()
-            .map(|a| {
-                let a = a.map_err(|x| self.err(offset, format!("bad attribute: {x}")))?;
-                let key = String::from_utf8_lossy(a.key.as_ref()).into_owned();
-                let value = a
-                    .unescape_value()
-                    .map_err(|x| self.err(offset, format!("bad value of '{key}': {x}")))?
-                    .into_owned();
-                Ok((key, value))
-            })
-            .collect()
+    /// The attributes of an element, borrowed from the input unless they hold entities.
+    fn attrs<'b>(&self, e: &'b BytesStart, offset: usize) -> Result<Vec<(&'b str, Cow<'b, str>)>, FormatError> {
+        let mut out = Vec::with_capacity(10);
+        for a in e.attributes() {
+            let a = a.map_err(|x| self.err(offset, format!("bad attribute: {x}")))?;
+            let key = match a.key.into_inner() {
+                k => std::str::from_utf8(k).map_err(|_| self.err(offset, "attribute name is not UTF-8"))?,
+            };
+            let value = match a.value {
+                Cow::Borrowed(b) if !b.contains(&b'&') => Cow::Borrowed(std::str::from_utf8(b).map_err(|_| self.err(offset, format!("value of '{key}' is not UTF-8")))?),
+                _ => Cow::Owned(a.unescape_value().map_err(|x| self.err(offset, format!("bad value of '{key}': {x}")))?.into_owned()),
+            };
+            out.push((key, value));
+        }
+        Ok(out)
     }
 }
 
-fn get<'v>(attrs: &'v [(String, String)], key: &str) -> Option<&'v str> {
-    attrs.iter().find(|(k, _)| k == key).map(|(_, v)| v.as_str())
+type Attrs<'a> = [(&'a str, Cow<'a, str>)];
+
+/// Element names without an allocation for the ones that repeat.
+fn intern(name: &[u8]) -> Cow<'static, str> {
+    match name {
+        b"box" => Cow::Borrowed("box"),
+        b"attribute" => Cow::Borrowed("attribute"),
+        b"track" => Cow::Borrowed("track"),
+        b"image" => Cow::Borrowed("image"),
+        other => Cow::Owned(String::from_utf8_lossy(other).into_owned()),
+    }
+}
+
+fn get<'v>(attrs: &'v Attrs<'_>, key: &str) -> Option<&'v str> {
+    attrs.iter().find(|(k, _)| *k == key).map(|(_, v)| v.as_ref())
 }
 
 /// Parsed CVAT dump, before identities are assigned.
@@ -85,7 +109,7 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
     let mut reader = Reader::from_reader(text);
     reader.config_mut().trim_text(true);
     let mut meta = Meta { step: 1, ..Default::default() };
-    let mut stack: Vec<String> = Vec::new();
+    let mut stack: Vec<Cow<'static, str>> = Vec::new();
     let mut tracks: Vec<RawTrack> = Vec::new();
     let mut image_boxes: Vec<RawBox> = Vec::new();
     let mut image_frame: Option<(u32, usize)> = None;
@@ -108,16 +132,16 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
         let is_empty = matches!(event, Event::Empty(_));
         match event {
             Event::Start(ref e) | Event::Empty(ref e) => {
-                let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
-                let parent = stack.last().map(String::as_str);
-                match (parent, name.as_str()) {
+                let name = intern(e.name().as_ref());
+                let parent = stack.last().map(|c| c.as_ref());
+                match (parent, name.as_ref()) {
                     (None, "annotations") => saw_root = true,
                     (None, other) => return Err(p.err(offset, format!("root element is <{other}>, expected <annotations>"))),
                     (Some("annotations"), "track") => {
                         let a = p.attrs(e, offset)?;
                         let label = parse_label(&p, get(&a, "label"), offset)?;
                         let group_id = opt_u32(&p, &a, "group_id", offset)?.filter(|g| *g != 0);
-                        tracks.push(RawTrack { label, group_id, line: line_col(text, offset).0, boxes: Vec::new() });
+                        tracks.push(RawTrack { label, group_id, at: offset, boxes: Vec::new() });
                     }
                     (Some("annotations"), "image") => {
                         let a = p.attrs(e, offset)?;
@@ -145,7 +169,7 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
                             track_id: None,
                             group_id: None,
                             label: None,
-                            line: line_col(text, offset).0,
+                            at: offset,
                         });
                     }
                     (Some("image"), "box") => {
@@ -161,7 +185,7 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
                             track_id: None,
                             group_id: opt_u32(&p, &a, "group_id", offset)?.filter(|g| *g != 0),
                             label: Some(parse_label(&p, get(&a, "label"), offset)?),
-                            line: line_col(text, offset).0,
+                            at: offset,
                         });
                     }
                     (Some("track" | "image"), other @ ("polygon" | "polyline" | "points" | "ellipse" | "cuboid" | "mask" | "skeleton" | "tag")) => {
@@ -190,16 +214,17 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
             }
             Event::Text(t) => {
                 let value = t.unescape().map_err(|e| p.err(offset, format!("bad text: {e}")))?.into_owned();
-                let path_now: Vec<&str> = stack.iter().map(String::as_str).collect();
-                match path_now.as_slice() {
-                    [.., "task" | "job", "name"] => meta.name = Some(value),
-                    [.., "task" | "job", "size"] => meta.size = Some(num(&p, "size", &value, offset)?),
-                    [.., "task" | "job", "start_frame"] => meta.start_frame = num(&p, "start_frame", &value, offset)?,
-                    [.., "task" | "job", "frame_filter"] => meta.step = parse_step(&p, &value, offset)?,
-                    [.., "original_size", "width"] => meta.width = Some(num(&p, "width", &value, offset)?),
-                    [.., "original_size", "height"] => meta.height = Some(num(&p, "height", &value, offset)?),
-                    [.., "labels", "label", "name"] => meta.labels.push((value, offset)),
-                    [.., "box", "attribute"] => {
+                let n = stack.len();
+                let up = |i: usize| n.checked_sub(i).map_or("", |j| stack[j].as_ref());
+                match (up(3), up(2), up(1)) {
+                    (_, "task" | "job", "name") => meta.name = Some(value),
+                    (_, "task" | "job", "size") => meta.size = Some(num(&p, "size", &value, offset)?),
+                    (_, "task" | "job", "start_frame") => meta.start_frame = num(&p, "start_frame", &value, offset)?,
+                    (_, "task" | "job", "frame_filter") => meta.step = parse_step(&p, &value, offset)?,
+                    (_, "original_size", "width") => meta.width = Some(num(&p, "width", &value, offset)?),
+                    (_, "original_size", "height") => meta.height = Some(num(&p, "height", &value, offset)?),
+                    ("labels", "label", "name") => meta.labels.push((value, offset)),
+                    (_, "box", "attribute") => {
                         let (n, at) = current_attr.take().expect("attribute start seen");
                         let v = num(&p, &n, &value, at)?;
                         let b = current_box.as_mut().expect("attribute inside box");
@@ -212,7 +237,7 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
                 }
             }
             Event::End(e) => {
-                let name = String::from_utf8_lossy(e.name().as_ref()).into_owned();
+                let name = intern(e.name().as_ref());
                 stack.pop();
                 if name == "labels" {
                     if let Some((l, at)) = meta.labels.iter().find(|(l, _)| Target::parse(l).is_none()) {
@@ -280,7 +305,7 @@ fn close(
                     if let Some(prev) = t.boxes.last().filter(|prev| prev.frame >= b.frame) {
                         return Err(p.err(
                             offset,
-                            format!("frame {} after frame {} (line {}): frames must increase within a track", b.frame, prev.frame, prev.line),
+                            format!("frame {} after frame {} (line {}): frames must increase within a track", b.frame, prev.frame, p.line(prev.at)),
                         ));
                     }
                     t.boxes.push(b);
@@ -332,16 +357,16 @@ fn num<T: std::str::FromStr>(p: &Parser, what: &str, value: &str, offset: usize)
     value.trim().parse().map_err(|_| p.err(offset, format!("{what}: '{value}' is not a valid number")))
 }
 
-fn req_u32(p: &Parser, a: &[(String, String)], key: &str, offset: usize) -> Result<u32, FormatError> {
+fn req_u32(p: &Parser, a: &Attrs<'_>, key: &str, offset: usize) -> Result<u32, FormatError> {
     let v = get(a, key).ok_or_else(|| p.err(offset, format!("missing attribute '{key}'")))?;
     num(p, key, v, offset)
 }
 
-fn opt_u32(p: &Parser, a: &[(String, String)], key: &str, offset: usize) -> Result<Option<u32>, FormatError> {
+fn opt_u32(p: &Parser, a: &Attrs<'_>, key: &str, offset: usize) -> Result<Option<u32>, FormatError> {
     get(a, key).map(|v| num(p, key, v, offset)).transpose()
 }
 
-fn flag(p: &Parser, a: &[(String, String)], key: &str, offset: usize) -> Result<Option<bool>, FormatError> {
+fn flag(p: &Parser, a: &Attrs<'_>, key: &str, offset: usize) -> Result<Option<bool>, FormatError> {
     match get(a, key) {
         None => Ok(None),
         Some("0") => Ok(Some(false)),
@@ -350,7 +375,7 @@ fn flag(p: &Parser, a: &[(String, String)], key: &str, offset: usize) -> Result<
     }
 }
 
-fn corners(p: &Parser, a: &[(String, String)], offset: usize) -> Result<BBox, FormatError> {
+fn corners(p: &Parser, a: &Attrs<'_>, offset: usize) -> Result<BBox, FormatError> {
     let mut c = [0.0f64; 4];
     for (slot, key) in c.iter_mut().zip(["xtl", "ytl", "xbr", "ybr"]) {
         let v = get(a, key).ok_or_else(|| p.err(offset, format!("<box> without '{key}'")))?;
@@ -390,7 +415,7 @@ fn assemble_tracks(p: &Parser, seq: &mut Sequence, tracks: Vec<RawTrack>) -> Res
         for b in &t.boxes {
             match (id, b.person_id) {
                 (Some(a), Some(x)) if a != x => {
-                    return Err(FormatError::at(p.path, b.line, None, format!("person_id {x} differs from {a} earlier in the same track")));
+                    return Err(FormatError::at(p.path, p.line(b.at), None, format!("person_id {x} differs from {a} earlier in the same track")));
                 }
                 (None, Some(x)) => id = Some(x),
                 _ => {}
@@ -402,7 +427,7 @@ fn assemble_tracks(p: &Parser, seq: &mut Sequence, tracks: Vec<RawTrack>) -> Res
     let mut parts: BTreeMap<(PersonId, Target), Vec<(Track, usize)>> = BTreeMap::new();
     for (t, id) in tracks.into_iter().zip(ids) {
         if !t.boxes.iter().any(|b| b.keyframe) {
-            return Err(FormatError::at(p.path, t.line, None, "track without any keyframe"));
+            return Err(FormatError::at(p.path, p.line(t.at), None, "track without any keyframe"));
         }
         let mut keyframes: Vec<Keyframe> = t
             .boxes
@@ -425,25 +450,25 @@ fn assemble_tracks(p: &Parser, seq: &mut Sequence, tracks: Vec<RawTrack>) -> Res
             keyframes.remove(0);
         }
         if !keyframes.is_empty() {
-            parts.entry((id, t.label)).or_default().push((Track { keyframes }, t.line));
+            parts.entry((id, t.label)).or_default().push((Track { keyframes }, t.at));
         }
     }
     for ((id, target), mut list) in parts {
         list.sort_by_key(|(t, _)| t.span().map(|s| s.0));
         let mut merged = Track::default();
-        let mut last_line = 0;
-        for (part, line) in list {
+        let mut last_at = 0;
+        for (part, at) in list {
             let first = part.span().map_or(0, |s| s.0);
             if merged.keyframes.last().is_some_and(|k| k.frame >= first) {
                 return Err(FormatError::at(
                     p.path,
-                    line,
+                    p.line(at),
                     None,
-                    format!("P{id} {target}: this track overlaps the one on line {last_line} (one box per person and target per frame)"),
+                    format!("P{id} {target}: this track overlaps the one on line {} (one box per person and target per frame)", p.line(last_at)),
                 ));
             }
             merged.append(part);
-            last_line = line;
+            last_at = at;
         }
         *seq.person_entry(id).track_slot(target) = Some(merged);
     }
@@ -478,9 +503,9 @@ fn assemble_images(p: &Parser, seq: &mut Sequence, boxes: Vec<RawBox>) -> Result
             if i > 0 && list[i - 1].frame == b.frame {
                 return Err(FormatError::at(
                     p.path,
-                    b.line,
+                    p.line(b.at),
                     None,
-                    format!("P{id} {target} has two boxes in frame {} (the other on line {})", b.frame, list[i - 1].line),
+                    format!("P{id} {target} has two boxes in frame {} (the other on line {})", b.frame, p.line(list[i - 1].at)),
                 ));
             }
             keyframes.push(Keyframe { frame: b.frame, bbox: b.bbox, occluded: b.occluded, outside: false, source: Source::Imported });
