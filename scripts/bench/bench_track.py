@@ -52,7 +52,7 @@ BS_PKG = osp.join(HERE, "botsort_pkg")     # holds tracker/*.py exported from Ni
 
 def default_footing():
     for kind in ("release", "debug"):
-        p = fos.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "target", kind, "footing")
+        p = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "target", kind, "footing")
         if osp.isfile(p) and os.access(p, os.X_OK):
             return p
     return os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "target", "release", "footing")
