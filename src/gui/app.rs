@@ -99,6 +99,8 @@ pub struct App {
     /// The egui context, for background jobs to wake the UI.
     ctx: Option<egui::Context>,
     title: String,
+    /// QA findings of the current sequence and the (sequence, revision) they were computed for.
+    qa_cache: Option<((usize, u64), std::rc::Rc<Vec<crate::qa::Finding>>)>,
 }
 
 pub const UNDO: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Z);
@@ -148,6 +150,7 @@ impl App {
             recent: Vec::new(),
             ctx: None,
             title: String::new(),
+            qa_cache: None,
         };
         app.after_open();
         app
@@ -414,6 +417,20 @@ impl App {
             }
         }
         self.texture.as_ref().map(|t| (t.id(), t.size()))
+    }
+
+    /// QA findings of the current sequence, recomputed only after an edit (the timeline draws
+    /// them every frame; checking 45,000 frames every frame would not be fluid).
+    pub fn qa_findings(&mut self) -> std::rc::Rc<Vec<crate::qa::Finding>> {
+        let key = (self.seq, self.doc.history.revision());
+        if let Some((k, f)) = &self.qa_cache {
+            if *k == key {
+                return f.clone();
+            }
+        }
+        let findings = std::rc::Rc::new(self.doc.sequence(self.seq).map(crate::qa::check_sequence).unwrap_or_default());
+        self.qa_cache = Some((key, findings.clone()));
+        findings
     }
 
     /// Whether the shown texture is the current frame (false while decoding: a spinner shows).

@@ -71,6 +71,7 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
         tick += step;
     }
 
+    let findings = app.qa_findings();
     let Some(seq) = app.doc.sequence(app.seq) else { return };
     let mut y = rect.top() + HEADER;
     // Tags, packed into as many rows as overlaps need.
@@ -93,7 +94,7 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
     y += row_h * (rows.iter().max().map_or(1, |m| m + 1) as f32);
     // QA lane.
     painter.text(pos2(rect.left() + 4.0, y + LANE / 2.0), Align2::LEFT_CENTER, "QA", FontId::proportional(11.0), Color32::LIGHT_GRAY);
-    for f in crate::qa::check_sequence(seq).iter().filter(|f| f.last_frame >= f0 && f.first_frame < f1) {
+    for f in findings.iter().filter(|f| f.last_frame >= f0 && f.first_frame < f1) {
         let r = Rect::from_min_max(pos2(x_of(f64::from(f.first_frame)), y + 5.0), pos2(x_of(f64::from(f.last_frame) + 1.0).max(x_of(f64::from(f.first_frame)) + 2.0), y + LANE - 5.0));
         painter.rect_filled(r, 0.0, Color32::from_rgb(255, 150, 0));
     }
