@@ -188,3 +188,50 @@ fn the_tracker_preview_lists_id_switches_and_seeks_to_them() {
     h.run();
     assert_eq!(h.state().frame, first.frame - 1);
 }
+
+#[test]
+fn autosave_is_offered_after_a_crash_and_restores_the_edits() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("p.footing.json");
+    let seq = Sequence::new("s", 640, 480, 50, 25.0);
+    footing::project::save(&Dataset { name: "t".into(), sequences: vec![seq] }, &path).unwrap();
+    let mut app = App::open_path(&path).unwrap();
+    assert!(app.recover_offer.is_none());
+    app.draw_box(Target::Body, BBox::new(10.0, 10.0, 50.0, 80.0));
+    assert!(app.doc.is_dirty());
+    let written = app.doc.autosave().expect("something to autosave").unwrap();
+    assert_eq!(written, footing::project::autosave_path(&path));
+    // The process dies here: nothing was saved. The next start offers the autosave.
+    drop(app);
+    let mut again = App::open_path(&path).unwrap();
+    assert_eq!(again.recover_offer.as_deref(), Some(written.as_path()));
+    assert!(again.doc.dataset.sequences[0].persons.is_empty());
+    again.push(footing::gui::UiCommand::Recover(true));
+    again.drain();
+    assert_eq!(again.doc.dataset.sequences[0].persons.len(), 1, "the drawn box is back");
+    assert!(again.doc.is_dirty(), "recovered work still needs saving");
+    again.push(footing::gui::UiCommand::Save);
+    again.drain();
+    assert!(!again.doc.is_dirty());
+    assert!(!written.exists(), "a save makes the autosave obsolete");
+    assert_eq!(footing::project::load(&path).unwrap().sequences[0].persons.len(), 1);
+}
+
+#[test]
+fn closing_with_unsaved_changes_asks_first() {
+    let mut h = harness(App::new(crossing_doc()));
+    h.run();
+    h.state_mut().draw_box(Target::Body, BBox::new(300.0, 300.0, 40.0, 40.0));
+    h.run();
+    h.input_mut().viewports.get_mut(&egui::ViewportId::ROOT).unwrap().events.push(egui::ViewportEvent::Close);
+    h.step();
+    assert!(h.output().viewport_output[&egui::ViewportId::ROOT].commands.contains(&egui::ViewportCommand::CancelClose));
+    h.run();
+    h.get_by_label("Discard").click();
+    let mut closed = false;
+    for _ in 0..4 {
+        h.step();
+        closed |= h.output().viewport_output[&egui::ViewportId::ROOT].commands.contains(&egui::ViewportCommand::Close);
+    }
+    assert!(closed, "Discard closes the window");
+}
