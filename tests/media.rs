@@ -26,8 +26,12 @@ fn read_index(img: &image::RgbImage) -> u32 {
     }).sum()
 }
 
+/// ffmpeg for the video tests: the one found, or the pinned one `footing setup` fetches.
 fn ffmpeg() -> std::path::PathBuf {
-    media::find_ffmpeg().expect("video tests need ffmpeg: run `footing setup` (or set FOOTING_FFMPEG)")
+    if media::find_ffmpeg().is_none() {
+        footing::setup::ensure_ffmpeg(false).expect("fetching ffmpeg for the video tests (footing setup)");
+    }
+    media::find_ffmpeg().expect("ffmpeg after setup")
 }
 
 fn encode(path: &Path, frames: u32, codec_args: &[&str]) {
@@ -48,6 +52,7 @@ fn encode(path: &Path, frames: u32, codec_args: &[&str]) {
 }
 
 fn check_accuracy(path: &Path, frames: u32) {
+    ffmpeg();
     let v = media::Video::open(path).unwrap();
     assert_eq!(v.len(), frames, "{}: frame count from the container", path.display());
     assert_eq!(v.size(), (W, H));
@@ -110,6 +115,7 @@ fn frame_command_writes_exactly_the_decoded_frame() {
 
 #[test]
 fn broken_videos_give_clear_errors() {
+    ffmpeg();
     let dir = tempfile::tempdir().unwrap();
     let text = dir.path().join("notes.mp4");
     std::fs::write(&text, b"this is not a video").unwrap();

@@ -9,6 +9,9 @@ fn same_bytes(a: &Path, b: &Path) {
 
 #[test]
 fn sample_data_regenerates_byte_identically() {
+    if footing::media::find_ffmpeg().is_none() {
+        footing::setup::ensure_ffmpeg(false).expect("fetching the pinned ffmpeg (footing setup)");
+    }
     let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("sample_data");
     let dir = tempfile::tempdir().unwrap();
     let script = footing::synth::sample_script(1, 500);
@@ -29,6 +32,9 @@ fn the_sample_holds_every_failure_event_and_validates_clean() {
     let long = seq.tags.iter().filter(|t| t.category == footing::model::TagCategory::ProlongedOcclusion).all(|t| t.last_frame - t.first_frame + 1 > 30);
     assert!(long, "prolonged occlusions last more than 30 frames");
     assert!(footing::qa::check_sequence(seq).is_empty(), "{:?}", footing::qa::check_sequence(seq));
+    if footing::media::find_ffmpeg().is_none() {
+        footing::setup::ensure_ffmpeg(false).expect("fetching the pinned ffmpeg (footing setup)");
+    }
     let v = footing::media::open(&Path::new(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4")).unwrap();
     assert_eq!(v.len(), 500);
 }

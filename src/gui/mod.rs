@@ -17,7 +17,19 @@ pub use panels::SHORTCUTS;
 /// Open `path` (or the bundled sample) in a window.
 pub fn run(path: Option<std::path::PathBuf>) -> anyhow::Result<()> {
     let path = path.unwrap_or_else(default_path);
-    let app = App::open_path(&path).map_err(|e| anyhow::anyhow!(e))?;
+    let mut app = App::open_path(&path).map_err(|e| anyhow::anyhow!(e))?;
+    // A video needs ffmpeg; fetch the pinned one once rather than show blank frames.
+    let wants_video = app.doc.dataset.sequences.iter().any(|s| matches!(s.media, crate::model::MediaRef::Video { .. }));
+    if wants_video && crate::media::find_ffmpeg().is_none() {
+        eprintln!("footing: no ffmpeg found; fetching one (once) with `footing setup`…");
+        match crate::setup::ensure_ffmpeg(false) {
+            Ok(msg) => {
+                eprintln!("{msg}");
+                app.load_media();
+            }
+            Err(e) => eprintln!("footing: {e:#}; frames stay blank until ffmpeg is installed"),
+        }
+    }
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("Footing")
