@@ -235,3 +235,20 @@ fn closing_with_unsaved_changes_asks_first() {
     }
     assert!(closed, "Discard closes the window");
 }
+
+#[test]
+fn renaming_a_person_is_one_undoable_edit() {
+    let mut h = harness(App::new(crossing_doc()));
+    h.state_mut().selection = Some((2, Target::Body));
+    h.run();
+    h.get_by_label("name").click();
+    h.run();
+    h.get_by_label("name").type_text("Zoe");
+    h.run();
+    h.key_press(egui::Key::Enter);
+    h.run();
+    assert_eq!(h.state().doc.dataset.sequences[0].person(2).unwrap().name.as_deref(), Some("Zoe"));
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().doc.dataset.sequences[0].person(2).unwrap().name, None);
+}

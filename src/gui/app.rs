@@ -95,6 +95,8 @@ pub struct App {
     pub tag_custom: String,
     pub other_person: Option<PersonId>,
     pub path_text: String,
+    /// The name field of the persons panel and the person it belongs to.
+    pub name_text: (Option<PersonId>, String),
     pub recent: Vec<PathBuf>,
     /// The egui context, for background jobs to wake the UI.
     ctx: Option<egui::Context>,
@@ -147,6 +149,7 @@ impl App {
             tag_custom: String::new(),
             other_person: None,
             path_text: String::new(),
+            name_text: (None, String::new()),
             recent: Vec::new(),
             ctx: None,
             title: String::new(),

@@ -217,6 +217,19 @@ fn persons(app: &mut App, ui: &mut egui::Ui) {
         return;
     };
     ui.label(format!("P{id} selected ({target}) - identity tools act from frame {}", app.frame + 1));
+    if let Some(p) = s.person(id) {
+        if app.name_text.0 != Some(id) {
+            app.name_text = (Some(id), p.name.clone().unwrap_or_default());
+        }
+        ui.horizontal(|ui| {
+            let l = ui.label("name");
+            let r = ui.text_edit_singleline(&mut app.name_text.1).labelled_by(l.id);
+            let name = Some(app.name_text.1.trim().to_string()).filter(|n| !n.is_empty());
+            if r.lost_focus() && name != p.name {
+                app.push(UiCommand::Edit(Command::SetPersonInfo { seq, id, role: p.role, name }));
+            }
+        });
+    }
     let others: Vec<u32> = s.persons.iter().map(|p| p.id).filter(|o| *o != id).collect();
     if app.other_person.is_none_or(|o| o == id || !others.contains(&o)) {
         app.other_person = others.first().copied();
