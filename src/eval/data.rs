@@ -19,6 +19,19 @@ pub struct SequenceData {
     pub tracker_original: Vec<i64>,
 }
 
+impl SequenceData {
+    /// How many frames each ground-truth id and each tracker id appears in.
+    pub fn id_counts(&self) -> (Vec<f64>, Vec<f64>) {
+        let mut gt = vec![0.0; self.num_gt_ids];
+        let mut tr = vec![0.0; self.num_tracker_ids];
+        for t in 0..self.num_timesteps {
+            self.gt_ids[t].iter().for_each(|&g| gt[g] += 1.0);
+            self.tracker_ids[t].iter().for_each(|&k| tr[k] += 1.0);
+        }
+        (gt, tr)
+    }
+}
+
 /// IoU of `x, y, w, h` boxes as TrackEval's `_calculate_box_ious` (no +1).
 pub fn box_iou(a: &[f64; 4], b: &[f64; 4]) -> f64 {
     let (ax1, ay1, bx1, by1) = (a[0] + a[2], a[1] + a[3], b[0] + b[2], b[1] + b[3]);

@@ -49,8 +49,7 @@ impl Hota {
         }
         let (g_n, k_n) = (d.num_gt_ids, d.num_tracker_ids);
         let mut pmc = vec![0.0; g_n * k_n];
-        let mut gt_count = vec![0.0; g_n];
-        let mut tr_count = vec![0.0; k_n];
+        let (gt_count, tr_count) = d.id_counts();
         for t in 0..d.num_timesteps {
             let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
             let m = k.len();
@@ -62,12 +61,6 @@ impl Hota {
                     let v = if denom > 0.0 + EPS { s[i * m + j] / denom } else { 0.0 };
                     pmc[gi * k_n + kj] += v;
                 }
-            }
-            for &gi in g {
-                gt_count[gi] += 1.0;
-            }
-            for &kj in k {
-                tr_count[kj] += 1.0;
             }
         }
         let gas: Vec<f64> = (0..g_n * k_n)

@@ -22,8 +22,7 @@ impl Identity {
         }
         let (g_n, k_n) = (d.num_gt_ids, d.num_tracker_ids);
         let mut pmc = vec![0.0; g_n * k_n];
-        let mut gt_count = vec![0.0; g_n];
-        let mut tr_count = vec![0.0; k_n];
+        let (gt_count, tr_count) = d.id_counts();
         for t in 0..d.num_timesteps {
             let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
             for (i, &gi) in g.iter().enumerate() {
@@ -33,8 +32,6 @@ impl Identity {
                     }
                 }
             }
-            g.iter().for_each(|&gi| gt_count[gi] += 1.0);
-            k.iter().for_each(|&kj| tr_count[kj] += 1.0);
         }
         let n = g_n + k_n;
         let mut fn_m = vec![0.0; n * n];
