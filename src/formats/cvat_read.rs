@@ -174,7 +174,9 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
                     }
                     (Some("image"), "box") => {
                         let a = p.attrs(e, offset)?;
-                        let (frame, _) = image_frame.expect("inside <image>");
+                        let Some((frame, _)) = image_frame else {
+                            return Err(p.err(offset, "<box> inside an <image> that is not directly under <annotations>"));
+                        };
                         current_box = Some(RawBox {
                             frame,
                             keyframe: true,
@@ -225,9 +227,12 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
                     (_, "original_size", "height") => meta.height = Some(num(&p, "height", &value, offset)?),
                     ("labels", "label", "name") => meta.labels.push((value, offset)),
                     (_, "box", "attribute") => {
-                        let (n, at) = current_attr.take().expect("attribute start seen");
+                        // Text split in two (a comment or CDATA inside) or an attribute of a box
+                        // that did not open inside a track or image: both are malformed.
+                        let (Some((n, at)), Some(b)) = (current_attr.take(), current_box.as_mut()) else {
+                            return Err(p.err(offset, "unexpected text: an <attribute> value must be one number inside a <box> of a <track> or <image>"));
+                        };
                         let v = num(&p, &n, &value, at)?;
-                        let b = current_box.as_mut().expect("attribute inside box");
                         match n.as_str() {
                             "person_id" => b.person_id = Some(v),
                             _ => b.track_id = Some(v),
@@ -298,7 +303,9 @@ fn close(
 ) -> Result<(), FormatError> {
     match name {
         "box" => {
-            let b = current_box.take().expect("box start seen");
+            let Some(b) = current_box.take() else {
+                return Err(p.err(offset, "<box> outside a <track> or <image>"));
+            };
             match (tracks.last_mut(), b.label) {
                 (_, Some(_)) => image_boxes.push(b),
                 (Some(t), None) => {
@@ -310,7 +317,7 @@ fn close(
                     }
                     t.boxes.push(b);
                 }
-                (None, None) => unreachable!("track boxes only open inside a track"),
+                (None, None) => return Err(p.err(offset, "<box> outside a <track> or <image>")),
             }
         }
         "image" => *image_frame = None,
