@@ -105,9 +105,13 @@ pub fn track_rows(seq: &Sequence, cell: &Cell) -> Vec<MotRow> {
 
 /// Run and score one cell on one sequence.
 pub fn run_cell(seq: &Sequence, cell: &Cell) -> SequenceResult {
-    let gt = gt_rows(seq, cell.target);
-    let results = track_rows(seq, cell);
-    let data = eval::prepare(&gt, &results, Some(seq.frame_count as usize)).expect("rows built inside the sequence");
+    score(seq, cell.target, &track_rows(seq, cell))
+}
+
+/// Score tracker rows of `target` against the sequence's ground truth.
+pub fn score(seq: &Sequence, target: Target, results: &[MotRow]) -> SequenceResult {
+    let gt = gt_rows(seq, target);
+    let data = eval::prepare(&gt, results, Some(seq.frame_count as usize)).expect("rows built inside the sequence");
     eval::evaluate(&seq.name, &data)
 }
 

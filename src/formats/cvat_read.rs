@@ -68,9 +68,7 @@ impl Parser<'_> {
         let mut out = Vec::with_capacity(10);
         for a in e.attributes() {
             let a = a.map_err(|x| self.err(offset, format!("bad attribute: {x}")))?;
-            let key = match a.key.into_inner() {
-                k => std::str::from_utf8(k).map_err(|_| self.err(offset, "attribute name is not UTF-8"))?,
-            };
+            let key = std::str::from_utf8(a.key.into_inner()).map_err(|_| self.err(offset, "attribute name is not UTF-8"))?;
             let value = match a.value {
                 Cow::Borrowed(b) if !b.contains(&b'&') => Cow::Borrowed(std::str::from_utf8(b).map_err(|_| self.err(offset, format!("value of '{key}' is not UTF-8")))?),
                 _ => Cow::Owned(a.unescape_value().map_err(|x| self.err(offset, format!("bad value of '{key}': {x}")))?.into_owned()),

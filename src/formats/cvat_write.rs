@@ -95,8 +95,7 @@ pub fn video(seq: &Sequence) -> (String, DumpCounts) {
                 }
                 let end = next_key.unwrap_or(k.frame + 1);
                 if next_key.is_none() && end < seq.frame_count {
-                    let close = track.box_at(k.frame).map_or(k.bbox, |b| b.bbox);
-                    write_box(&mut out, p.id, end, true, true, k.occluded, &close);
+                    write_box(&mut out, p.id, end, true, true, k.occluded, &k.bbox);
                 }
             }
             out.push_str("  </track>\n");

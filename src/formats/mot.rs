@@ -161,8 +161,7 @@ pub fn import_rows(
             let occluded = r.visibility.is_some_and(|v| is_gt && v < occluded_below(&r.bbox, &image));
             // (A box wholly off the image has visibility 0 either way: it reads as not occluded.)
             keyframes.push(Keyframe { frame: r.frame - 1, bbox: r.bbox, occluded, outside: false, source });
-            if let Some(next) = list.get(i + 1).filter(|n| n.frame > r.frame + 1) {
-                let _ = next;
+            if list.get(i + 1).is_some_and(|n| n.frame > r.frame + 1) {
                 keyframes.push(Keyframe::outside(r.frame, r.bbox));
             }
         }

@@ -399,15 +399,14 @@ impl App {
             m.request(self.frame, self.playing);
             if self.texture_frame != Some(key) {
                 if let Some(f) = m.try_get(self.frame) {
-                    let (img, ok) = match f {
-                        Ok(img) => (img, true),
+                    let img = match f {
+                        Ok(img) => img,
                         Err(e) => {
                             self.status = e.to_string();
                             let (w, h) = m.source().size();
-                            (Arc::new(media::placeholder(w, h)), false)
+                            Arc::new(media::placeholder(w, h))
                         }
                     };
-                    let _ = ok;
                     let ci = egui::ColorImage::from_rgb([img.width() as usize, img.height() as usize], img.as_raw());
                     match &mut self.texture {
                         Some(t) => t.set(ci, egui::TextureOptions::LINEAR),

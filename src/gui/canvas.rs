@@ -17,7 +17,6 @@ pub enum Drag {
     Move { person: PersonId, target: Target, grab: Pos2, original: BBox, occluded: bool },
     /// `handle` = (sx, sy) in {-1, 0, 1}: which edges move.
     Resize { person: PersonId, target: Target, handle: (i8, i8), original: BBox, occluded: bool },
-    Pan,
 }
 
 pub struct Transform {
@@ -270,7 +269,6 @@ fn interact(app: &mut App, ui: &egui::Ui, response: &egui::Response, t: &Transfo
                     }
                 }
                 Drag::Move { .. } | Drag::Resize { .. } => app.push(UiCommand::EndGroup),
-                Drag::Pan => {}
             }
         }
     }

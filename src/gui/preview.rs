@@ -69,7 +69,7 @@ impl Job {
             .name("footing-preview".into())
             .spawn(move || {
                 let rows = grid::track_rows(&seq, &cell);
-                let result = grid::run_cell(&seq, &cell);
+                let result = grid::score(&seq, cell.target, &rows);
                 let mut boxes: HashMap<u32, Vec<(i64, BBox)>> = HashMap::new();
                 for r in rows {
                     boxes.entry(r.frame - 1).or_default().push((r.id, r.bbox));
