@@ -9,6 +9,7 @@ mod generate;
 mod grid;
 mod import;
 mod info;
+mod prefill;
 mod setup;
 mod synth;
 mod track;
@@ -41,8 +42,10 @@ pub enum Command {
     Info(info::Args),
     /// Write one decoded frame of a video or image folder as PNG.
     Frame(frame::Args),
-    /// Fetch what Footing runs but does not build (a static ffmpeg) into its cache.
+    /// Fetch what Footing runs but does not build (a static ffmpeg, ONNX Runtime) into its cache.
     Setup(setup::Args),
+    /// Detector proposals (YOLOX bodies, RetinaFace faces) linked into persons, for the annotator to correct.
+    Prefill(prefill::Args),
     /// Time the file formats on a generated 45,000-frame dataset (see docs/benchmarks.md).
     Bench(bench::Args),
     /// Open the desktop app on a project, CVAT XML, MOT file or folder, or a folder of frames.
@@ -94,6 +97,7 @@ pub fn main() -> ExitCode {
         Some(Command::Open(a)) => open_app(Some(a.path)),
         Some(Command::Frame(a)) => frame::run(a),
         Some(Command::Setup(a)) => setup::run(a),
+        Some(Command::Prefill(a)) => prefill::run(a, quiet),
         Some(Command::Bench(a)) => bench::run(a),
         None => open_app(None),
     };

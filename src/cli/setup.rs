@@ -1,14 +1,27 @@
 use std::process::ExitCode;
 
-/// Fetch the programs Footing runs but does not build (ffmpeg) into its cache.
+/// Fetch what Footing runs but does not build into its cache: a static ffmpeg (video) and
+/// ONNX Runtime's shared library (pre-fill), both from PyPI wheels; then report the models found.
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// Download again even when one is found.
     #[arg(long)]
     pub force: bool,
+    /// Only ffmpeg (skip ONNX Runtime).
+    #[arg(long)]
+    pub no_onnxruntime: bool,
 }
 
 pub fn run(a: Args) -> super::CliResult {
     println!("{}", crate::setup::ensure_ffmpeg(a.force)?);
+    if !a.no_onnxruntime {
+        println!("{}", crate::detect::runtime::ensure_runtime(a.force)?);
+    }
+    for m in crate::detect::KNOWN_MODELS {
+        match crate::detect::model::resolve(m.name, None) {
+            Ok(f) => println!("model {}: {} (sha256 ok)", m.name, f.path.display()),
+            Err(e) => println!("model {}: {}", m.name, e.to_string().lines().next().unwrap_or_default()),
+        }
+    }
     Ok(ExitCode::SUCCESS)
 }

@@ -1,6 +1,6 @@
 //! Commands: every change to annotations is one of these. `apply` returns the command that undoes it.
 
-use crate::model::{Dataset, Keyframe, Person, PersonId, Role, Sequence, SequenceMeta, Tag, Target, Track};
+use crate::model::{Dataset, Keyframe, Person, PersonId, Proposal, Role, Sequence, SequenceMeta, Tag, Target, Track};
 
 use super::invariants;
 
@@ -30,6 +30,8 @@ pub enum Command {
     /// Put persons (and optionally all tags) back as given: `None` removes the person.
     /// The inverse of identity tools, and how bulk jobs (import, pre-fill) land in one step.
     Restore { seq: usize, persons: Vec<(PersonId, Option<Person>)>, tags: Option<Vec<Tag>> },
+    /// Replace the sequence's raw detector proposals (what pre-fill stores beside the persons).
+    SetProposals { seq: usize, proposals: Vec<Proposal> },
 }
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -58,6 +60,7 @@ impl Command {
             Command::RemoveTag { .. } => "Remove tag",
             Command::SetSequenceMeta { .. } => "Edit sequence",
             Command::Restore { .. } => "Restore",
+            Command::SetProposals { .. } => "Set proposals",
         }
     }
 
@@ -77,7 +80,8 @@ impl Command {
             | Command::EditTag { seq, .. }
             | Command::RemoveTag { seq, .. }
             | Command::SetSequenceMeta { seq, .. }
-            | Command::Restore { seq, .. } => *seq,
+            | Command::Restore { seq, .. }
+            | Command::SetProposals { seq, .. } => *seq,
         }
     }
 }
@@ -99,6 +103,7 @@ pub fn apply(ds: &mut Dataset, cmd: Command) -> Result<Command, EditError> {
 enum Plan {
     Persons { persons: Vec<(PersonId, Option<Person>)>, tags: Option<Vec<Tag>> },
     Meta(SequenceMeta),
+    Proposals(Vec<Proposal>),
 }
 
 fn plan(seq: &Sequence, cmd: Command) -> Result<Plan, String> {
@@ -242,6 +247,12 @@ fn plan(seq: &Sequence, cmd: Command) -> Result<Plan, String> {
         }
         Command::SetSequenceMeta { meta, .. } => Plan::Meta(meta),
         Command::Restore { persons, tags, .. } => Plan::Persons { persons, tags },
+        Command::SetProposals { proposals, .. } => {
+            if let Some(p) = proposals.iter().find(|p| p.frame >= seq.frame_count || !p.bbox.is_valid()) {
+                return Err(format!("proposal at frame {} ({:?}) is outside the sequence or not finite", p.frame, p.bbox));
+            }
+            Plan::Proposals(proposals)
+        }
     })
 }
 
@@ -251,6 +262,10 @@ fn commit(seq: &mut Sequence, seq_index: usize, plan: Plan) -> Result<Command, S
         Plan::Meta(meta) => {
             let old = std::mem::replace(&mut seq.meta, meta);
             Ok(Command::SetSequenceMeta { seq: seq_index, meta: old })
+        }
+        Plan::Proposals(proposals) => {
+            let old = std::mem::replace(&mut seq.proposals, proposals);
+            Ok(Command::SetProposals { seq: seq_index, proposals: old })
         }
         Plan::Persons { persons, tags } => {
             for (id, p) in &persons {

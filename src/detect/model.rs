@@ -1,0 +1,493 @@
+//! The model registry (name, file, sha256, what it is) and a loaded model: an ONNX session plus
+//! the pre- and post-processing its family needs.
+
+use std::path::{Path, PathBuf};
+
+use image::RgbImage;
+use ort::session::Session;
+use ort::value::Tensor;
+use sha2::Digest;
+
+use super::decode::{self, RawDet};
+use super::imageops;
+use super::DetectError;
+
+/// How a YOLOX export wants its input.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum YoloxStyle {
+    /// The official YOLOX demo export: BGR 0..255, no normalisation.
+    Raw,
+    /// ByteTrack's MOT-trained exports: RGB, /255, ImageNet mean and std.
+    ByteTrack,
+}
+
+/// What a model is, which fixes its pre- and post-processing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModelKind {
+    Yolox(YoloxStyle),
+    RetinaFace,
+    YuNet,
+    /// SFace face embedding: an aligned 112×112 RGB face in, a vector out.
+    SFace,
+    /// A person re-identification model: `N×3×H×W` RGB crops (ImageNet-normalised) → `N×D`.
+    Reid,
+}
+
+impl ModelKind {
+    /// The names `--body-format` / `--face-format` accept.
+    pub const NAMES: [(&'static str, ModelKind); 6] = [
+        ("yolox", ModelKind::Yolox(YoloxStyle::Raw)),
+        ("yolox-bytetrack", ModelKind::Yolox(YoloxStyle::ByteTrack)),
+        ("retinaface", ModelKind::RetinaFace),
+        ("yunet", ModelKind::YuNet),
+        ("sface", ModelKind::SFace),
+        ("reid", ModelKind::Reid),
+    ];
+
+    pub fn parse(s: &str) -> Option<ModelKind> {
+        Self::NAMES.iter().find(|(n, _)| *n == s).map(|(_, k)| *k)
+    }
+
+    pub fn name(self) -> &'static str {
+        Self::NAMES.iter().find(|(_, k)| *k == self).map_or("?", |(n, _)| n)
+    }
+
+    pub fn is_detector(self) -> bool {
+        matches!(self, ModelKind::Yolox(_) | ModelKind::RetinaFace | ModelKind::YuNet)
+    }
+}
+
+/// A model Footing knows by name and hash.
+#[derive(Clone, Copy, Debug)]
+pub struct KnownModel {
+    pub name: &'static str,
+    pub file: &'static str,
+    pub sha256: &'static str,
+    pub kind: ModelKind,
+    pub about: &'static str,
+}
+
+/// The models of `../shared/models` (see its README for provenance and licences).
+pub const KNOWN_MODELS: [KnownModel; 4] = [
+    KnownModel {
+        name: "yolox-nano",
+        file: "yolox_nano.onnx",
+        sha256: "695e750a5d5754bb5a8d5325643b59282191a7e7a564e435a415fd3c578eab14",
+        kind: ModelKind::Yolox(YoloxStyle::Raw),
+        about: "YOLOX-nano, COCO; persons (amodal body boxes), 416x416",
+    },
+    KnownModel {
+        name: "retinaface-mnet025",
+        file: "retinaface_mnet025.onnx",
+        sha256: "b7a7acab55e104dce6f32cdfff929bd83946da5cd869b9e2e9bdffafd1b7e4a5",
+        kind: ModelKind::RetinaFace,
+        about: "RetinaFace MobileNet-0.25; faces with 5 landmarks, any input size",
+    },
+    KnownModel {
+        name: "yunet",
+        file: "yunet_2023mar_dynamic.onnx",
+        sha256: "a1bb8bfbdcee726c5f2f8c5b77d1c0e6a83886f3ed6268b3ba200983c74ffdb5",
+        kind: ModelKind::YuNet,
+        about: "YuNet 2023mar; fast faces with 5 landmarks (input padded to a multiple of 32)",
+    },
+    KnownModel {
+        name: "sface",
+        file: "sface_2021dec.onnx",
+        sha256: "ae6a6ac44d2bdc87924e75fb23d8212430dd24f037f5e035c21deff99afc8b61",
+        kind: ModelKind::SFace,
+        about: "SFace 2021dec; 128-d face embedding of an aligned 112x112 face",
+    },
+];
+
+pub const DEFAULT_BODY_MODEL: &str = "yolox-nano";
+pub const DEFAULT_FACE_MODEL: &str = "retinaface-mnet025";
+pub const DEFAULT_FACE_EMBEDDER: &str = "sface";
+
+/// A model file found on disk, with what it is.
+#[derive(Clone, Debug)]
+pub struct ModelFile {
+    pub name: String,
+    pub path: PathBuf,
+    pub sha256: String,
+    pub kind: ModelKind,
+}
+
+/// The folders searched for a model given by name: `$FOOTING_MODELS`, the config's `models`,
+/// the cache's `models/`.
+pub fn model_dirs() -> Vec<PathBuf> {
+    let mut dirs = Vec::new();
+    if let Some(p) = std::env::var_os("FOOTING_MODELS") {
+        dirs.push(PathBuf::from(p));
+    }
+    if let Some(p) = super::runtime::config_entry("models") {
+        dirs.push(p);
+    }
+    dirs.push(crate::setup::cache_dir().join("models"));
+    dirs
+}
+
+pub fn sha256_file(path: &Path) -> Result<String, DetectError> {
+    let bytes = std::fs::read(path).map_err(|e| DetectError::Io { path: path.to_path_buf(), cause: e.to_string() })?;
+    Ok(format!("{:x}", sha2::Sha256::digest(&bytes)))
+}
+
+/// Resolve a model argument: a registry name (looked up in [`model_dirs`] and checked against
+/// its hash) or a path to an `.onnx` file (recognised by its hash, or described by `kind`).
+pub fn resolve(arg: &str, kind: Option<ModelKind>) -> Result<ModelFile, DetectError> {
+    if let Some(known) = KNOWN_MODELS.iter().find(|m| m.name == arg || m.file == arg) {
+        let dirs = model_dirs();
+        let Some(path) = dirs.iter().map(|d| d.join(known.file)).find(|p| p.is_file()) else {
+            let searched = dirs.iter().map(|d| d.display().to_string()).collect::<Vec<_>>().join(", ");
+            return Err(DetectError::ModelMissing { name: arg.to_string(), file: known.file.to_string(), searched });
+        };
+        let sha = sha256_file(&path)?;
+        if sha != known.sha256 {
+            return Err(DetectError::ModelHash { path, name: known.name.to_string(), expected: known.sha256.to_string(), actual: sha });
+        }
+        return Ok(ModelFile { name: known.name.to_string(), path, sha256: sha, kind: kind.unwrap_or(known.kind) });
+    }
+    let path = PathBuf::from(arg);
+    if !path.is_file() {
+        let names = KNOWN_MODELS.iter().map(|m| m.name).collect::<Vec<_>>().join(", ");
+        return Err(DetectError::ModelNotAFile { arg: arg.to_string(), names });
+    }
+    let sha = sha256_file(&path)?;
+    let known = KNOWN_MODELS.iter().find(|m| m.sha256 == sha);
+    let kind = match (kind, known) {
+        (Some(k), _) => k,
+        (None, Some(m)) => m.kind,
+        (None, None) => return Err(DetectError::ModelUnknown { path, sha256: sha }),
+    };
+    let name = known.map_or_else(|| path.file_stem().and_then(|s| s.to_str()).unwrap_or("model").to_string(), |m| m.name.to_string());
+    Ok(ModelFile { name, path, sha256: sha, kind })
+}
+
+/// A frame made ready for one model, off the inference thread.
+pub struct Input {
+    pub data: Vec<f32>,
+    pub shape: [usize; 4],
+    /// The image size the detections are reported in.
+    pub image_wh: (usize, usize),
+    /// YOLOX letterbox ratio (1 for the others).
+    pub ratio: f64,
+}
+
+/// The part of a model that turns frames into input tensors: cheap to clone, `Send`.
+#[derive(Clone, Debug)]
+pub struct Preprocessor {
+    kind: ModelKind,
+    /// Fixed input `(w, h)` of the model, when it has one.
+    input_wh: Option<(usize, usize)>,
+}
+
+const IMAGENET_MEAN: [f64; 3] = [0.485, 0.456, 0.406];
+const IMAGENET_STD: [f64; 3] = [0.229, 0.224, 0.225];
+const RETINA_MEAN_BGR: [f32; 3] = [104.0, 117.0, 123.0];
+pub const SFACE_TEMPLATE: [[f64; 2]; 5] =
+    [[38.2946, 51.6963], [73.5318, 51.5014], [56.0252, 71.7366], [41.5493, 92.3655], [70.7299, 92.2041]];
+
+impl Preprocessor {
+    pub fn kind(&self) -> ModelKind {
+        self.kind
+    }
+
+    /// The input tensor of a detector for a whole frame.
+    pub fn prepare(&self, img: &RgbImage) -> Input {
+        let (w, h) = (img.width() as usize, img.height() as usize);
+        match self.kind {
+            ModelKind::Yolox(style) => {
+                let (in_w, in_h) = self.input_wh.unwrap_or((640, 640));
+                letterbox(img, in_w, in_h, style)
+            }
+            ModelKind::RetinaFace => {
+                let mut data = vec![0f32; 3 * w * h];
+                let plane = w * h;
+                for (i, px) in img.pixels().enumerate() {
+                    for c in 0..3 {
+                        // Channel c of the tensor is BGR: take RGB index 2 - c.
+                        data[c * plane + i] = f32::from(px.0[2 - c]) - RETINA_MEAN_BGR[c];
+                    }
+                }
+                Input { data, shape: [1, 3, h, w], image_wh: (w, h), ratio: 1.0 }
+            }
+            ModelKind::YuNet => {
+                let (pw, ph) = (w.div_ceil(32) * 32, h.div_ceil(32) * 32);
+                let plane = pw * ph;
+                let mut data = vec![0f32; 3 * plane];
+                for (x, y, px) in img.enumerate_pixels() {
+                    let i = y as usize * pw + x as usize;
+                    for c in 0..3 {
+                        data[c * plane + i] = f32::from(px.0[2 - c]);
+                    }
+                }
+                Input { data, shape: [1, 3, ph, pw], image_wh: (w, h), ratio: 1.0 }
+            }
+            ModelKind::SFace | ModelKind::Reid => Input { data: Vec::new(), shape: [0, 3, 0, 0], image_wh: (w, h), ratio: 1.0 },
+        }
+    }
+
+    /// The SFace input for a face with landmarks: aligned to the ArcFace template.
+    pub fn align_face(img: &RgbImage, landmarks: &[[f64; 2]; 5]) -> (imageops::Affine, Vec<f32>) {
+        let m = imageops::similarity_fit(landmarks, &SFACE_TEMPLATE);
+        let hwc = imageops::warp_affine(img, &m, 112, 112);
+        (m, hwc_to_chw(&hwc, 112 * 112, false))
+    }
+
+    /// A ReID crop: the box (clipped to the image) resized to the model's input, RGB,
+    /// ImageNet-normalised, CHW.
+    pub fn reid_crop(&self, img: &RgbImage, bbox: &[f64; 4]) -> Vec<f32> {
+        let (in_w, in_h) = self.input_wh.unwrap_or((128, 256));
+        let (w, h) = (f64::from(img.width()), f64::from(img.height()));
+        let x1 = bbox[0].clamp(0.0, w - 1.0).floor() as u32;
+        let y1 = bbox[1].clamp(0.0, h - 1.0).floor() as u32;
+        let x2 = (bbox[2].clamp(0.0, w).ceil() as u32).max(x1 + 1);
+        let y2 = (bbox[3].clamp(0.0, h).ceil() as u32).max(y1 + 1);
+        let crop = image::imageops::crop_imm(img, x1, y1, x2 - x1, y2 - y1).to_image();
+        let plane = in_w * in_h;
+        let mut data = vec![0f32; 3 * plane];
+        imageops::resize_bilinear(&crop, in_w as u32, in_h as u32, |x, y, px| {
+            let i = y as usize * in_w + x as usize;
+            for c in 0..3 {
+                data[c * plane + i] = ((f64::from(px[c]) / 255.0 - IMAGENET_MEAN[c]) / IMAGENET_STD[c]) as f32;
+            }
+        });
+        data
+    }
+}
+
+fn hwc_to_chw(hwc: &[f32], plane: usize, bgr: bool) -> Vec<f32> {
+    let mut out = vec![0f32; hwc.len()];
+    for i in 0..plane {
+        for c in 0..3 {
+            let src = if bgr { 2 - c } else { c };
+            out[c * plane + i] = hwc[3 * i + src];
+        }
+    }
+    out
+}
+
+/// YOLOX letterbox: resize by r = min(in_h/h, in_w/w) into the top-left of a canvas of 114.
+fn letterbox(img: &RgbImage, in_w: usize, in_h: usize, style: YoloxStyle) -> Input {
+    let (w, h) = (img.width() as usize, img.height() as usize);
+    // Integer arithmetic for the resized size: floor(w·r) without float error.
+    let (new_w, new_h, ratio) = if in_h * w <= in_w * h {
+        ((w * in_h) / h, in_h, in_h as f64 / h as f64)
+    } else {
+        (in_w, (h * in_w) / w, in_w as f64 / w as f64)
+    };
+    let plane = in_w * in_h;
+    let norm = |c: usize, v: f32| -> f32 {
+        match style {
+            YoloxStyle::Raw => v,
+            YoloxStyle::ByteTrack => ((f64::from(v) / 255.0 - IMAGENET_MEAN[c]) / IMAGENET_STD[c]) as f32,
+        }
+    };
+    let mut data = vec![0f32; 3 * plane];
+    for c in 0..3 {
+        data[c * plane..(c + 1) * plane].fill(norm(c, 114.0));
+    }
+    imageops::resize_bilinear(img, new_w.max(1) as u32, new_h.max(1) as u32, |x, y, px| {
+        let i = y as usize * in_w + x as usize;
+        for c in 0..3 {
+            let v = match style {
+                YoloxStyle::Raw => px[2 - c],
+                YoloxStyle::ByteTrack => px[c],
+            };
+            data[c * plane + i] = norm(c, v);
+        }
+    });
+    Input { data, shape: [1, 3, in_h, in_w], image_wh: (w, h), ratio }
+}
+
+/// A loaded model: one ONNX session (sessions are made once per job, never per frame).
+pub struct Model {
+    pub file: ModelFile,
+    session: Session,
+    pre: Preprocessor,
+    outputs: Vec<String>,
+    /// Candidate score threshold (strictly above is kept).
+    pub min_score: f64,
+    pub nms_iou: f64,
+    /// Time spent inside `Session::run` so far (the benchmark's "share of time in inference").
+    pub run_time: std::time::Duration,
+}
+
+fn open_session(env: &ort::environment::Environment, path: &Path, threads: usize) -> ort::Result<Session> {
+    Session::builder(env)?.with_intra_threads(threads.max(1))?.with_inter_threads(1)?.commit_from_file(path)
+}
+
+fn ort_err(context: impl Into<String>) -> impl FnOnce(ort::Error) -> DetectError {
+    let context = context.into();
+    move |e| DetectError::Ort { context, cause: e.to_string() }
+}
+
+impl Model {
+    /// Open `file` with `threads` intra-op threads and check its tensors are what its kind needs.
+    pub fn load(file: &ModelFile, threads: usize) -> Result<Model, DetectError> {
+        let env = super::runtime::environment()?;
+        let session = open_session(&env, &file.path, threads).map_err(ort_err(format!("{}: loading the model", file.path.display())))?;
+        let shape_err = |detail: String| DetectError::ModelShape { path: file.path.clone(), kind: file.kind.name(), detail };
+        let inputs = session.inputs();
+        if inputs.len() != 1 {
+            return Err(shape_err(format!("expected 1 input, found {}", inputs.len())));
+        }
+        let in_shape: Vec<i64> = inputs[0].dtype().tensor_shape().map(|s| s.to_vec()).unwrap_or_default();
+        if in_shape.len() != 4 || (in_shape[1] != 3 && in_shape[1] != -1) {
+            return Err(shape_err(format!("expected an N x 3 x H x W image input, found {in_shape:?}")));
+        }
+        let input_wh = (in_shape[2] > 0 && in_shape[3] > 0).then(|| (in_shape[3] as usize, in_shape[2] as usize));
+        let outputs: Vec<String> = session.outputs().iter().map(|o| o.name().to_string()).collect();
+        let out_shapes: Vec<Vec<i64>> =
+            session.outputs().iter().map(|o| o.dtype().tensor_shape().map(|s| s.to_vec()).unwrap_or_default()).collect();
+        let last = |i: usize| out_shapes[i].last().copied().unwrap_or(0);
+        match file.kind {
+            ModelKind::Yolox(_) => {
+                if outputs.len() != 1 || out_shapes[0].len() != 3 || last(0) < 6 {
+                    return Err(shape_err(format!("expected one [1, anchors, 5 + classes] output, found {out_shapes:?}")));
+                }
+                if input_wh.is_none() {
+                    return Err(shape_err(format!("expected a fixed input size, found {in_shape:?}")));
+                }
+            }
+            ModelKind::RetinaFace => {
+                let want = [("loc", 4), ("conf", 2), ("landmarks", 10)];
+                for (name, dim) in want {
+                    let ok = outputs.iter().position(|o| o == name).is_some_and(|i| last(i) == dim);
+                    if !ok {
+                        return Err(shape_err(format!("expected outputs loc [.., 4], conf [.., 2], landmarks [.., 10], found {outputs:?} {out_shapes:?}")));
+                    }
+                }
+            }
+            ModelKind::YuNet => {
+                for s in [8, 16, 32] {
+                    for k in ["cls", "obj", "bbox", "kps"] {
+                        if !outputs.iter().any(|o| *o == format!("{k}_{s}")) {
+                            return Err(shape_err(format!("expected outputs cls/obj/bbox/kps _8/_16/_32, found {outputs:?}")));
+                        }
+                    }
+                }
+            }
+            ModelKind::SFace | ModelKind::Reid => {
+                if outputs.len() != 1 || out_shapes[0].len() != 2 {
+                    return Err(shape_err(format!("expected one [N, D] embedding output, found {out_shapes:?}")));
+                }
+                if input_wh.is_none() {
+                    return Err(shape_err(format!("expected a fixed input size, found {in_shape:?}")));
+                }
+            }
+        }
+        let (min_score, nms_iou) = match file.kind {
+            ModelKind::Yolox(_) => (0.1, 0.45),
+            ModelKind::RetinaFace => (0.5, 0.4),
+            ModelKind::YuNet => (0.5, 0.3),
+            ModelKind::SFace | ModelKind::Reid => (0.0, 1.0),
+        };
+        Ok(Model { file: file.clone(), session, pre: Preprocessor { kind: file.kind, input_wh }, outputs, min_score, nms_iou, run_time: Default::default() })
+    }
+
+    pub fn kind(&self) -> ModelKind {
+        self.file.kind
+    }
+
+    pub fn preprocessor(&self) -> Preprocessor {
+        self.pre.clone()
+    }
+
+    /// Run the session on one tensor and copy out the named outputs as (shape, values).
+    fn infer(&mut self, data: Vec<f32>, shape: [usize; 4]) -> Result<Vec<(Vec<i64>, Vec<f32>)>, DetectError> {
+        let context = format!("{}: running the model", self.file.path.display());
+        let tensor = Tensor::from_array((shape, data)).map_err(ort_err(context.clone()))?;
+        let started = std::time::Instant::now();
+        let outputs = self.session.run(ort::inputs![tensor]).map_err(ort_err(context.clone()))?;
+        self.run_time += started.elapsed();
+        let mut out = Vec::with_capacity(self.outputs.len());
+        for name in &self.outputs {
+            let value = outputs.get(name).ok_or_else(|| DetectError::Ort { context: context.clone(), cause: format!("no output {name}") })?;
+            let (s, v) = value.try_extract_tensor::<f32>().map_err(ort_err(context.clone()))?;
+            out.push((s.to_vec(), v.to_vec()));
+        }
+        Ok(out)
+    }
+
+    fn output(&self, outs: &[(Vec<i64>, Vec<f32>)], name: &str) -> Result<usize, DetectError> {
+        self.outputs.iter().position(|o| o == name).filter(|&i| i < outs.len()).ok_or_else(|| DetectError::Ort {
+            context: self.file.path.display().to_string(),
+            cause: format!("no output {name}"),
+        })
+    }
+
+    /// Detect in a prepared frame: candidates above `min_score`, after NMS.
+    pub fn detect(&mut self, input: Input) -> Result<Vec<RawDet>, DetectError> {
+        let Input { data, shape, image_wh: (w, h), ratio } = input;
+        let outs = self.infer(data, shape)?;
+        let bad = |detail: String| DetectError::ModelShape { path: self.file.path.clone(), kind: self.file.kind.name(), detail };
+        let cands = match self.file.kind {
+            ModelKind::Yolox(_) => {
+                let (s, v) = &outs[0];
+                let cols = *s.last().unwrap_or(&0) as usize;
+                let anchors = decode::yolox_anchors(shape[3], shape[2]);
+                if cols < 6 || v.len() != anchors * cols {
+                    return Err(bad(format!("output {s:?} does not fit {anchors} anchors of a {}x{} input", shape[3], shape[2])));
+                }
+                decode::yolox(v, cols, shape[3], shape[2], ratio, 0, self.min_score)
+            }
+            ModelKind::RetinaFace => {
+                let priors = decode::retinaface_priors(w, h);
+                let (loc, conf, lms) = (self.output(&outs, "loc")?, self.output(&outs, "conf")?, self.output(&outs, "landmarks")?);
+                let n = priors.len();
+                if outs[loc].1.len() != 4 * n || outs[conf].1.len() != 2 * n || outs[lms].1.len() != 10 * n {
+                    return Err(bad(format!("outputs {:?} do not fit {n} priors of a {w}x{h} input", outs[loc].0)));
+                }
+                decode::retinaface(&outs[loc].1, &outs[conf].1, &outs[lms].1, &priors, w, h, self.min_score)
+            }
+            ModelKind::YuNet => {
+                let cols_of = |s: usize| shape[3] / s;
+                let mut levels = Vec::new();
+                for s in [8usize, 16, 32] {
+                    let get = |k: &str| self.output(&outs, &format!("{k}_{s}")).map(|i| outs[i].1.as_slice());
+                    let n = (shape[2] / s) * cols_of(s);
+                    let (cls, obj, bbox, kps) = (get("cls")?, get("obj")?, get("bbox")?, get("kps")?);
+                    if cls.len() != n || obj.len() != n || bbox.len() != 4 * n || kps.len() != 10 * n {
+                        return Err(bad(format!("stride {s} outputs do not fit a {}x{} input", shape[3], shape[2])));
+                    }
+                    levels.push(decode::YunetLevel { stride: s, cols: cols_of(s), cls, obj, bbox, kps });
+                }
+                decode::yunet(&levels, self.min_score)
+            }
+            ModelKind::SFace | ModelKind::Reid => return Err(bad("an embedding model cannot detect".into())),
+        };
+        Ok(decode::nms(cands, self.nms_iou))
+    }
+
+    /// The embedding of one face (SFace: aligned by its landmarks) or one person box (ReID),
+    /// L2-normalised.
+    pub fn embed(&mut self, img: &RgbImage, det: &RawDet) -> Result<Vec<f32>, DetectError> {
+        let (data, shape) = match self.file.kind {
+            ModelKind::SFace => {
+                let Some(lms) = det.landmarks.as_ref() else {
+                    return Err(DetectError::ModelShape {
+                        path: self.file.path.clone(),
+                        kind: "sface",
+                        detail: "SFace needs face landmarks: use RetinaFace or YuNet as the face detector".into(),
+                    });
+                };
+                (Preprocessor::align_face(img, lms).1, [1, 3, 112, 112])
+            }
+            ModelKind::Reid => {
+                let (w, h) = self.pre.input_wh.unwrap_or((128, 256));
+                (self.pre.reid_crop(img, &det.bbox), [1, 3, h, w])
+            }
+            _ => {
+                return Err(DetectError::ModelShape {
+                    path: self.file.path.clone(),
+                    kind: self.file.kind.name(),
+                    detail: "a detector is not an embedding model".into(),
+                });
+            }
+        };
+        let outs = self.infer(data, shape)?;
+        let v = &outs[0].1;
+        let norm = v.iter().map(|x| f64::from(*x).powi(2)).sum::<f64>().sqrt();
+        Ok(v.iter().map(|x| (f64::from(*x) / norm.max(1e-12)) as f32).collect())
+    }
+}

@@ -1,0 +1,544 @@
+//! Pre-fill: run the detectors over a sequence's frames, link the boxes into tracks with
+//! ByteTrack, pair each face track with a body track, and hand the result to the edit layer as
+//! persons whose keyframes say `source = detector`. Boxes a person made or corrected are never
+//! replaced; re-running on a range replaces only detector-made keyframes there.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+use image::RgbImage;
+use serde::{Deserialize, Serialize};
+
+use super::decode::RawDet;
+use super::model::{Input, Model, ModelFile, Preprocessor};
+use super::DetectError;
+use crate::edit::Command;
+use crate::media::{FrameSource, MediaError};
+use crate::model::{BBox, Keyframe, Person, PersonId, Proposal, Sequence, Source, Target, Track};
+use crate::track::{Detection, Tracker, TrackerConfig};
+
+#[derive(Debug, thiserror::Error)]
+pub enum PrefillError {
+    #[error(transparent)]
+    Detect(#[from] DetectError),
+    #[error(transparent)]
+    Media(#[from] MediaError),
+    #[error("cancelled after {done} of {total} frames")]
+    Cancelled { done: usize, total: usize },
+    #[error("{0}")]
+    Options(String),
+}
+
+/// The models of one pre-fill job, each opened once.
+pub struct Models {
+    pub body: Option<Model>,
+    pub face: Option<Model>,
+    /// Face embeddings (SFace) stored on face proposals, for BoT-SORT with ReID on faces.
+    pub face_embedder: Option<Model>,
+    /// A user's person ReID model, stored on body proposals.
+    pub reid: Option<Model>,
+}
+
+/// Which files to open.
+#[derive(Clone, Debug, Default)]
+pub struct ModelChoice {
+    pub body: Option<ModelFile>,
+    pub face: Option<ModelFile>,
+    pub face_embedder: Option<ModelFile>,
+    pub reid: Option<ModelFile>,
+}
+
+impl Models {
+    pub fn load(choice: &ModelChoice, threads: usize) -> Result<Models, DetectError> {
+        let open = |f: &Option<ModelFile>| f.as_ref().map(|f| Model::load(f, threads)).transpose();
+        let models = Models { body: open(&choice.body)?, face: open(&choice.face)?, face_embedder: open(&choice.face_embedder)?, reid: open(&choice.reid)? };
+        for (m, what) in [(&models.body, "body"), (&models.face, "face")] {
+            if let Some(m) = m {
+                if !m.kind().is_detector() {
+                    return Err(DetectError::ModelShape { path: m.file.path.clone(), kind: m.kind().name(), detail: format!("it cannot be the {what} detector") });
+                }
+            }
+        }
+        Ok(models)
+    }
+
+    /// Time spent inside `Session::run`, over all models.
+    pub fn run_time(&self) -> Duration {
+        [&self.body, &self.face, &self.face_embedder, &self.reid].into_iter().flatten().map(|m| m.run_time).sum()
+    }
+
+    fn name(m: &Option<Model>) -> Option<String> {
+        m.as_ref().map(|m| m.file.name.clone())
+    }
+}
+
+/// One detection as pre-fill keeps it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Det {
+    /// `x1, y1, x2, y2` in image pixels.
+    pub bbox: [f64; 4],
+    pub score: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub feature: Option<Vec<f32>>,
+}
+
+impl Det {
+    pub fn to_bbox(&self) -> BBox {
+        BBox::new(self.bbox[0], self.bbox[1], self.bbox[2] - self.bbox[0], self.bbox[3] - self.bbox[1])
+    }
+}
+
+/// What the detectors found in one frame.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct FrameDets {
+    pub frame: u32,
+    #[serde(default)]
+    pub body: Vec<Det>,
+    #[serde(default)]
+    pub face: Vec<Det>,
+}
+
+/// The frames pre-fill detects in: `first..=last` every `every`-th frame.
+pub fn frame_list(first: u32, last: u32, every: u32) -> Vec<u32> {
+    (first..=last).step_by(every.max(1) as usize).collect()
+}
+
+struct Prepared {
+    frame: u32,
+    image: RgbImage,
+    body: Option<Input>,
+    face: Option<Input>,
+}
+
+/// Figures of one detection run.
+#[derive(Clone, Debug, Default)]
+pub struct RunStats {
+    pub frames: usize,
+    pub wall: Duration,
+    /// Time inside `Session::run` (all models).
+    pub in_run: Duration,
+}
+
+/// Detect in `frames` of `source`. Decoding and pre-processing run on a second thread so they
+/// overlap inference. `on_frame(result, done, total)` sees every frame as it completes (the CLI
+/// writes checkpoints there); setting `cancel` stops between frames with `Cancelled`.
+pub fn detect(
+    source: &dyn FrameSource,
+    frames: &[u32],
+    models: &mut Models,
+    cancel: &AtomicBool,
+    mut on_frame: impl FnMut(&FrameDets, usize, usize),
+) -> Result<(Vec<FrameDets>, RunStats), PrefillError> {
+    let start = Instant::now();
+    let run_before = models.run_time();
+    let body_pre: Option<Preprocessor> = models.body.as_ref().map(Model::preprocessor);
+    let face_pre: Option<Preprocessor> = models.face.as_ref().map(Model::preprocessor);
+    let total = frames.len();
+    let mut out = Vec::with_capacity(total);
+    std::thread::scope(|scope| -> Result<(), PrefillError> {
+        // A small queue: enough to hide decode time, little memory.
+        let (tx, rx) = mpsc::sync_channel::<Result<Prepared, MediaError>>(3);
+        scope.spawn(move || {
+            for &frame in frames {
+                let msg = source.frame(frame).map(|image| Prepared {
+                    frame,
+                    body: body_pre.as_ref().map(|p| p.prepare(&image)),
+                    face: face_pre.as_ref().map(|p| p.prepare(&image)),
+                    image,
+                });
+                let failed = msg.is_err();
+                if tx.send(msg).is_err() || failed {
+                    return;
+                }
+            }
+        });
+        for msg in rx {
+            if cancel.load(Ordering::Relaxed) {
+                return Err(PrefillError::Cancelled { done: out.len(), total });
+            }
+            let p = msg?;
+            let mut fd = FrameDets { frame: p.frame, ..FrameDets::default() };
+            if let (Some(m), Some(input)) = (models.body.as_mut(), p.body) {
+                fd.body = embed_all(m.detect(input)?, &p.image, models.reid.as_mut())?;
+            }
+            if let (Some(m), Some(input)) = (models.face.as_mut(), p.face) {
+                fd.face = embed_all(m.detect(input)?, &p.image, models.face_embedder.as_mut())?;
+            }
+            on_frame(&fd, out.len() + 1, total);
+            out.push(fd);
+        }
+        Ok(())
+    })?;
+    let stats = RunStats { frames: out.len(), wall: start.elapsed(), in_run: models.run_time() - run_before };
+    Ok((out, stats))
+}
+
+fn embed_all(dets: Vec<RawDet>, image: &RgbImage, embedder: Option<&mut Model>) -> Result<Vec<Det>, DetectError> {
+    let mut out = Vec::with_capacity(dets.len());
+    let mut embedder = embedder;
+    for d in dets {
+        let feature = match embedder.as_deref_mut() {
+            Some(m) => Some(m.embed(image, &d)?),
+            None => None,
+        };
+        out.push(Det { bbox: d.bbox, score: d.score, feature });
+    }
+    Ok(out)
+}
+
+/// A linked track: `(frame, detection)` in frame order.
+pub type Linked = Vec<(u32, Det)>;
+
+/// Link one target's detections into tracks with ByteTrack (official defaults; its buffer is
+/// counted in detection steps, so `every` keeps it the same length in seconds).
+pub fn link(frames: &[FrameDets], target: Target, fps: f64, every: u32) -> Vec<Linked> {
+    let cfg = TrackerConfig { frame_rate: fps / f64::from(every.max(1)), ..TrackerConfig::bytetrack() };
+    let mut tracker = Tracker::new(cfg);
+    let mut tracks: Vec<(u64, Linked)> = Vec::new();
+    for fd in frames {
+        let dets = match target {
+            Target::Body => &fd.body,
+            Target::Face => &fd.face,
+        };
+        let input: Vec<Detection> = dets
+            .iter()
+            .map(|d| Detection { tlwh: [d.bbox[0], d.bbox[1], d.bbox[2] - d.bbox[0], d.bbox[3] - d.bbox[1]], score: d.score, feature: None })
+            .collect();
+        for out in tracker.update(&input) {
+            // The track's box is its Kalman posterior; the keyframe is the detection it matched.
+            let b = out.tlwh;
+            let tb = BBox::new(b[0], b[1], b[2], b[3]);
+            let best = dets.iter().map(|d| (tb.iou(&d.to_bbox()), d)).max_by(|a, b| a.0.total_cmp(&b.0));
+            let Some((iou, det)) = best.filter(|(iou, _)| *iou > 0.5) else { continue };
+            let _ = iou;
+            match tracks.iter_mut().find(|(id, _)| *id == out.id) {
+                Some((_, t)) => t.push((fd.frame, det.clone())),
+                None => tracks.push((out.id, vec![(fd.frame, det.clone())])),
+            }
+        }
+    }
+    tracks.into_iter().map(|(_, t)| t).collect()
+}
+
+/// Is the face's centre inside the top half of the body box?
+fn face_in_body(face: &BBox, body: &BBox) -> bool {
+    let (cx, cy) = face.center();
+    cx >= body.x && cx <= body.right() && cy >= body.y && cy <= body.y + 0.5 * body.h && face.area() < body.area()
+}
+
+/// Pair face tracks with body tracks: an assignment maximising, over the frames both tracks have,
+/// how often the face sits in the top half of the body. A pair needs that on at least half of
+/// the frames they share.
+pub fn pair(bodies: &[Linked], faces: &[Linked]) -> Vec<(usize, usize)> {
+    if bodies.is_empty() || faces.is_empty() {
+        return Vec::new();
+    }
+    let mut hits = vec![0f64; bodies.len() * faces.len()];
+    let mut shared = vec![0f64; bodies.len() * faces.len()];
+    for (i, b) in bodies.iter().enumerate() {
+        for (j, f) in faces.iter().enumerate() {
+            let (mut bi, mut fj) = (0, 0);
+            while bi < b.len() && fj < f.len() {
+                match b[bi].0.cmp(&f[fj].0) {
+                    std::cmp::Ordering::Less => bi += 1,
+                    std::cmp::Ordering::Greater => fj += 1,
+                    std::cmp::Ordering::Equal => {
+                        shared[i * faces.len() + j] += 1.0;
+                        if face_in_body(&f[fj].1.to_bbox(), &b[bi].1.to_bbox()) {
+                            hits[i * faces.len() + j] += 1.0;
+                        }
+                        bi += 1;
+                        fj += 1;
+                    }
+                }
+            }
+        }
+    }
+    let cost: Vec<f64> = hits.iter().map(|h| -h).collect();
+    crate::eval::lsa(&cost, bodies.len(), faces.len())
+        .into_iter()
+        .filter(|&(i, j)| {
+            let k = i * faces.len() + j;
+            hits[k] > 0.0 && hits[k] * 2.0 >= shared[k]
+        })
+        .collect()
+}
+
+/// How the detections become keyframes.
+#[derive(Clone, Debug)]
+pub struct Landing {
+    pub seq: usize,
+    /// The frames the job covered (detector keyframes here are replaced).
+    pub first: u32,
+    pub last: u32,
+    pub every: u32,
+    pub body_model: Option<String>,
+    pub face_model: Option<String>,
+    /// Linked tracks shorter than this many detections are dropped.
+    pub min_track_len: usize,
+}
+
+impl Landing {
+    pub fn new(seq: usize, first: u32, last: u32, every: u32, models: &Models) -> Self {
+        Landing { seq, first, last, every: every.max(1), body_model: Models::name(&models.body), face_model: Models::name(&models.face), min_track_len: 2 }
+    }
+
+    fn model(&self, t: Target) -> Option<&str> {
+        match t {
+            Target::Body => self.body_model.as_deref(),
+            Target::Face => self.face_model.as_deref(),
+        }
+    }
+}
+
+/// What landing did, for the user.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LandingSummary {
+    pub new_persons: usize,
+    pub paired: usize,
+    pub keyframes: usize,
+    /// Detector keyframes of earlier runs removed from the range.
+    pub replaced: usize,
+    /// Detections dropped because a person's own box was already there.
+    pub kept_manual: usize,
+    pub proposals: usize,
+}
+
+/// The edits that land `frames` in `seq`: one `Restore` (persons) and one `SetProposals`.
+pub fn land(seq: &Sequence, frames: &[FrameDets], how: &Landing) -> (Vec<Command>, LandingSummary) {
+    let mut summary = LandingSummary::default();
+    let in_range = |f: u32| f >= how.first && f <= how.last;
+    let ran: Vec<Target> = Target::ALL.into_iter().filter(|t| how.model(*t).is_some()).collect();
+
+    // 1. Earlier detector keyframes in the range go; persons' own boxes stay.
+    let mut changed: Vec<(PersonId, Option<Person>)> = Vec::new();
+    let mut remaining: Vec<Person> = Vec::new();
+    for p in &seq.persons {
+        let mut q = p.clone();
+        let mut touched = false;
+        for &t in &ran {
+            if let Some(track) = q.track_slot(t).as_mut() {
+                let before = track.keyframes.len();
+                track.keyframes.retain(|k| !(in_range(k.frame) && matches!(k.source, Source::Detector { .. })));
+                while track.keyframes.last().is_some_and(|k| k.outside) {
+                    track.keyframes.pop();
+                }
+                if track.keyframes.len() != before {
+                    summary.replaced += before - track.keyframes.len();
+                    touched = true;
+                }
+            }
+        }
+        q.prune_empty();
+        if touched {
+            let tagged = seq.tags.iter().any(|t| t.persons.contains(&q.id));
+            if q.tracks().next().is_none() && !tagged {
+                changed.push((q.id, None));
+                continue;
+            }
+            changed.push((q.id, Some(q.clone())));
+        }
+        remaining.push(q);
+    }
+
+    // 2. Link, pair, and drop detections where a person's own box already is.
+    let occupied = |t: Target, frame: u32, b: &BBox| {
+        remaining.iter().any(|p| p.box_at(t, frame).is_some_and(|fb| fb.bbox.iou(b) > 0.3))
+    };
+    let mut linked: [Vec<Linked>; 2] = [Vec::new(), Vec::new()];
+    for &t in &ran {
+        let tracks = link(frames, t, seq.fps, how.every);
+        linked[t as usize] = tracks
+            .into_iter()
+            .map(|tr| {
+                let before = tr.len();
+                let kept: Linked = tr.into_iter().filter(|(f, d)| !occupied(t, *f, &d.to_bbox())).collect();
+                summary.kept_manual += before - kept.len();
+                kept
+            })
+            .filter(|tr| tr.len() >= how.min_track_len)
+            .collect();
+    }
+    let [bodies, faces] = &linked;
+    let pairs = pair(bodies, faces);
+    summary.paired = pairs.len();
+
+    // 3. Persons: paired body+face, then the unpaired tracks on their own.
+    let mut next_id = seq.next_person_id();
+    let mut new_person = |body: Option<&Linked>, face: Option<&Linked>, summary: &mut LandingSummary| {
+        let mut p = Person::new(next_id);
+        next_id += 1;
+        for (t, tr) in [(Target::Body, body), (Target::Face, face)] {
+            if let Some(tr) = tr {
+                let track = keyframes(tr, how.model(t).unwrap_or("detector"), how.every);
+                summary.keyframes += track.keyframes.iter().filter(|k| !k.outside).count();
+                *p.track_slot(t) = Some(track);
+            }
+        }
+        summary.new_persons += 1;
+        p
+    };
+    let mut persons = Vec::new();
+    for &(b, f) in &pairs {
+        persons.push(new_person(Some(&bodies[b]), Some(&faces[f]), &mut summary));
+    }
+    for (b, tr) in bodies.iter().enumerate() {
+        if !pairs.iter().any(|&(pb, _)| pb == b) {
+            persons.push(new_person(Some(tr), None, &mut summary));
+        }
+    }
+    for (f, tr) in faces.iter().enumerate() {
+        if !pairs.iter().any(|&(_, pf)| pf == f) {
+            persons.push(new_person(None, Some(tr), &mut summary));
+        }
+    }
+    changed.extend(persons.into_iter().map(|p| (p.id, Some(p))));
+
+    // 4. Raw proposals of the targets that ran are replaced in the range.
+    let mut proposals: Vec<Proposal> =
+        seq.proposals.iter().filter(|p| !(ran.contains(&p.target) && in_range(p.frame))).cloned().collect();
+    for fd in frames.iter().filter(|fd| fd.frame < seq.frame_count) {
+        for &t in &ran {
+            let dets = if t == Target::Body { &fd.body } else { &fd.face };
+            for d in dets.iter().filter(|d| d.to_bbox().is_valid()) {
+                proposals.push(Proposal { target: t, frame: fd.frame, bbox: d.to_bbox(), score: d.score, feature: d.feature.clone() });
+                summary.proposals += 1;
+            }
+        }
+    }
+    proposals.sort_by_key(|p| (p.frame, p.target as u8));
+    let cmds = vec![
+        Command::Restore { seq: how.seq, persons: changed, tags: None },
+        Command::SetProposals { seq: how.seq, proposals },
+    ];
+    (cmds, summary)
+}
+
+/// Keyframes of a linked track: one per detection; where the track misses a detection step it
+/// leaves view (an `outside` keyframe) until it is seen again.
+fn keyframes(tr: &Linked, model: &str, every: u32) -> Track {
+    let source = |score: f64| Source::Detector { model: model.to_string(), score };
+    let mut kfs = Vec::with_capacity(tr.len() + 4);
+    for (i, (frame, d)) in tr.iter().enumerate() {
+        kfs.push(Keyframe::new(*frame, d.to_bbox()).with_source(source(d.score)));
+        if let Some((next, _)) = tr.get(i + 1) {
+            if next - frame > every {
+                kfs.push(Keyframe { source: source(0.0), ..Keyframe::outside(frame + every, d.to_bbox()) });
+            }
+        }
+    }
+    Track::new(kfs)
+}
+
+/// Make the detector keyframes of `person`'s `target` track in `first..=last` the annotator's
+/// own (the accept step after pre-fill), as one `Restore`.
+pub fn accept(seq: &Sequence, seq_index: usize, person: PersonId, target: Option<Target>, first: u32, last: u32) -> Option<Command> {
+    let mut p = seq.person(person)?.clone();
+    let mut n = 0;
+    for t in Target::ALL.into_iter().filter(|t| target.is_none_or(|x| x == *t)) {
+        if let Some(track) = p.track_slot(t).as_mut() {
+            for k in track.keyframes.iter_mut().filter(|k| k.frame >= first && k.frame <= last) {
+                if matches!(k.source, Source::Detector { .. }) {
+                    k.source = Source::Manual;
+                    n += 1;
+                }
+            }
+        }
+    }
+    (n > 0).then(|| Command::Restore { seq: seq_index, persons: vec![(person, Some(p))], tags: None })
+}
+
+/// Detector keyframes of a person (what is still to be checked), per target.
+pub fn unchecked(p: &Person) -> usize {
+    p.tracks().map(|(_, t)| t.keyframes.iter().filter(|k| !k.outside && matches!(k.source, Source::Detector { .. })).count()).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn det(x: f64, y: f64, w: f64, h: f64, score: f64) -> Det {
+        Det { bbox: [x, y, x + w, y + h], score, feature: None }
+    }
+
+    /// Two people walking apart, each with a face at the top of the body.
+    fn scene(n: u32) -> Vec<FrameDets> {
+        (0..n)
+            .map(|f| {
+                let a = 50.0 + f64::from(f) * 2.0;
+                let b = 400.0 - f64::from(f) * 2.0;
+                FrameDets {
+                    frame: f,
+                    body: vec![det(a, 100.0, 80.0, 250.0, 0.9), det(b, 110.0, 80.0, 240.0, 0.85)],
+                    face: vec![det(b + 25.0, 115.0, 30.0, 35.0, 0.95), det(a + 25.0, 105.0, 30.0, 35.0, 0.97)],
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn detections_become_two_persons_with_body_and_face() {
+        let seq = Sequence::new("s", 640, 480, 40, 30.0);
+        let how = Landing { seq: 0, first: 0, last: 39, every: 1, body_model: Some("yolox".into()), face_model: Some("rf".into()), min_track_len: 2 };
+        let (cmds, summary) = land(&seq, &scene(40), &how);
+        assert_eq!(summary.new_persons, 2);
+        assert_eq!(summary.paired, 2);
+        let mut ds = crate::model::Dataset { sequences: vec![seq], ..Default::default() };
+        for c in cmds {
+            crate::edit::apply(&mut ds, c).unwrap();
+        }
+        let seq = &ds.sequences[0];
+        assert_eq!(seq.persons.len(), 2);
+        for p in &seq.persons {
+            let body = p.box_at(Target::Body, 20).unwrap().bbox;
+            let face = p.box_at(Target::Face, 20).unwrap().bbox;
+            assert!(face_in_body(&face, &body), "P{} face {face:?} body {body:?}", p.id);
+            assert_eq!(unchecked(p), 80);
+        }
+        assert_eq!(seq.proposals.len(), 160);
+    }
+
+    #[test]
+    fn rerun_keeps_manual_boxes_and_replaces_detector_ones() {
+        let seq = Sequence::new("s", 640, 480, 40, 30.0);
+        let how = Landing { seq: 0, first: 0, last: 39, every: 1, body_model: Some("yolox".into()), face_model: None, min_track_len: 2 };
+        let mut ds = crate::model::Dataset { sequences: vec![seq], ..Default::default() };
+        for c in land(&ds.sequences[0], &scene(40), &how).0 {
+            crate::edit::apply(&mut ds, c).unwrap();
+        }
+        // The annotator accepts P1 entirely.
+        let c = accept(&ds.sequences[0], 0, 1, None, 0, 39).unwrap();
+        crate::edit::apply(&mut ds, c).unwrap();
+        let manual = ds.sequences[0].person(1).unwrap().clone();
+        assert_eq!(unchecked(&manual), 0);
+        // Pre-fill again: P1 untouched, P2's detector boxes replaced by a new person, nothing doubled.
+        let (cmds, summary) = land(&ds.sequences[0], &scene(40), &how);
+        assert_eq!(summary.replaced, 40);
+        assert_eq!(summary.kept_manual, 40);
+        assert_eq!(summary.new_persons, 1);
+        for c in cmds {
+            crate::edit::apply(&mut ds, c).unwrap();
+        }
+        let seq = &ds.sequences[0];
+        assert_eq!(seq.person(1), Some(&manual));
+        assert!(seq.person(2).is_none());
+        assert_eq!(seq.persons.len(), 2);
+    }
+
+    #[test]
+    fn every_nth_frame_interpolates_and_gaps_go_outside() {
+        let mut frames: Vec<FrameDets> = scene(41).into_iter().filter(|f| f.frame % 5 == 0).collect();
+        // Person B is not seen at frames 15 and 20.
+        for fd in frames.iter_mut().filter(|f| f.frame == 15 || f.frame == 20) {
+            fd.body.truncate(1);
+        }
+        let tracks = link(&frames, Target::Body, 30.0, 5);
+        assert_eq!(tracks.len(), 2);
+        let b = tracks.iter().find(|t| t.len() == 7).expect("B is seen 7 times");
+        let track = keyframes(b, "yolox", 5);
+        assert!(track.box_at(12).is_some(), "interpolated between detections");
+        assert!(track.box_at(15).is_none() && track.box_at(22).is_none(), "out of view while missed");
+        assert!(track.box_at(25).is_some());
+    }
+}
