@@ -63,6 +63,9 @@ pub struct Args {
     /// Keep face detections scoring above this (default: the model's, 0.5).
     #[arg(long)]
     pub face_min_score: Option<f64>,
+    /// Write the detections so far to `<output>.prefill-checkpoint.json` every N frames.
+    #[arg(long, default_value_t = 200)]
+    pub checkpoint_every: usize,
     /// Ignore a checkpoint of an interrupted run and start again.
     #[arg(long)]
     pub restart: bool,
@@ -210,7 +213,7 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     let result = prefill::detect(source.as_ref(), &todo, &mut models, &cancel, |fd, n, _| {
         bar.inc(1);
         all.push(fd.clone());
-        if n % 200 == 0 {
+        if n % a.checkpoint_every.max(1) == 0 {
             save_checkpoint(&all);
         }
     });

@@ -10,12 +10,22 @@ pub struct Args {
     /// Only ffmpeg (skip ONNX Runtime).
     #[arg(long)]
     pub no_onnxruntime: bool,
+    /// Copy the known ONNX models from this folder into the cache (default: $FOOTING_MODELS).
+    #[arg(long)]
+    pub models: Option<std::path::PathBuf>,
 }
 
 pub fn run(a: Args) -> super::CliResult {
     println!("{}", crate::setup::ensure_ffmpeg(a.force)?);
     if !a.no_onnxruntime {
         println!("{}", crate::detect::runtime::ensure_runtime(a.force)?);
+    }
+    let from = a.models.or_else(|| std::env::var_os("FOOTING_MODELS").map(Into::into));
+    if let Some(dir) = from {
+        for line in crate::detect::model::install_models(&dir) {
+            println!("{line}");
+        }
+        return Ok(ExitCode::SUCCESS);
     }
     for m in crate::detect::KNOWN_MODELS {
         match crate::detect::model::resolve(m.name, None) {

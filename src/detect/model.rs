@@ -126,6 +126,35 @@ pub fn model_dirs() -> Vec<PathBuf> {
     dirs
 }
 
+/// Copy the known models found in `from` into the cache (checked against their hashes), so
+/// pre-fill finds them without `FOOTING_MODELS`. Returns one line per model.
+pub fn install_models(from: &Path) -> Vec<String> {
+    let dest_dir = crate::setup::cache_dir().join("models");
+    KNOWN_MODELS
+        .iter()
+        .map(|m| {
+            let src = from.join(m.file);
+            let dest = dest_dir.join(m.file);
+            if !src.is_file() {
+                return format!("model {}: not in {}", m.name, from.display());
+            }
+            match sha256_file(&src) {
+                Ok(sha) if sha == m.sha256 => {}
+                Ok(sha) => return format!("model {}: {} has sha256 {sha}, not {}; not installed", m.name, src.display(), m.sha256),
+                Err(e) => return format!("model {}: {e}", m.name),
+            }
+            if sha256_file(&dest).is_ok_and(|s| s == m.sha256) {
+                return format!("model {}: {} (sha256 ok)", m.name, dest.display());
+            }
+            let copied = std::fs::read(&src).and_then(|bytes| crate::project::write_atomic(&dest, &bytes));
+            match copied {
+                Ok(()) => format!("model {}: installed {} from {}", m.name, dest.display(), src.display()),
+                Err(e) => format!("model {}: could not copy to {}: {e}", m.name, dest.display()),
+            }
+        })
+        .collect()
+}
+
 pub fn sha256_file(path: &Path) -> Result<String, DetectError> {
     let bytes = std::fs::read(path).map_err(|e| DetectError::Io { path: path.to_path_buf(), cause: e.to_string() })?;
     Ok(format!("{:x}", sha2::Sha256::digest(&bytes)))

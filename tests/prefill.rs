@@ -1,0 +1,153 @@
+//! `footing prefill` end to end on the bundled sample: detector proposals become persons, their
+//! export scores against the sample's exact ground truth, an interrupted run resumes, and a
+//! missing runtime or model is a clear error.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+fn models() -> PathBuf {
+    std::env::var_os("FOOTING_MODELS").map(PathBuf::from).unwrap_or_else(|| common::reference::shared().join("models"))
+}
+
+fn sample_video() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4")
+}
+
+fn setup() {
+    footing::setup::ensure_ffmpeg(false).expect("ffmpeg (footing setup)");
+    footing::detect::runtime::ensure_runtime(false).expect("ONNX Runtime (footing setup)");
+}
+
+fn footing(args: &[&str], env: &[(&str, &Path)]) -> (i32, String, String) {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_footing"));
+    cmd.args(args).arg("--quiet").env("FOOTING_MODELS", models());
+    for (k, v) in env {
+        cmd.env(k, v);
+    }
+    let out = cmd.output().unwrap();
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
+fn summary(gt: &Path, res: &Path) -> serde_json::Value {
+    let (code, out, err) = footing(&["eval", gt.to_str().unwrap(), res.to_str().unwrap(), "--json"], &[]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    v["COMBINED"]["summary"].clone()
+}
+
+#[test]
+fn prefill_the_sample_and_score_the_proposals_against_its_ground_truth() {
+    setup();
+    let dir = tempfile::tempdir().unwrap();
+    let project = dir.path().join("pf.footing.json");
+    let video = sample_video();
+    let (code, out, err) = footing(&["prefill", video.to_str().unwrap(), "--every", "4", "-o", project.to_str().unwrap()], &[]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.contains("125 frames detected") && out.contains("with body and face"), "{out}");
+    let ds = footing::project::load(&project).unwrap();
+    let seq = &ds.sequences[0];
+    assert_eq!((seq.width, seq.height, seq.frame_count), (640, 480, 500));
+    assert!(seq.persons.len() >= 5, "{} persons", seq.persons.len());
+    assert!(seq.persons.iter().any(|p| p.body.is_some() && p.face.is_some()), "faces paired with bodies");
+    assert!(seq.persons.iter().all(|p| footing::detect::prefill::unchecked(p) > 0));
+    assert!(!seq.proposals.is_empty());
+    // The media path is stored relative to the project (here: absolute, it lies elsewhere) and opens.
+    assert!(footing::media::open(&dir.path().join(match &seq.media {
+        footing::model::MediaRef::Video { path } => path.clone(),
+        other => panic!("{other:?}"),
+    }))
+    .is_ok());
+
+    let mot = dir.path().join("mot");
+    let (code, _, err) = footing(&["export", project.to_str().unwrap(), "--format", "mot", "-o", mot.to_str().unwrap()], &[]);
+    assert_eq!(code, 0, "{err}");
+    let gt = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/mot");
+    for (target, min_hota, min_recall) in [("body", 0.3, 0.5), ("face", 0.4, 0.6)] {
+        let s = summary(
+            &gt.join(format!("sample-{target}/sample/gt/gt.txt")),
+            &mot.join(format!("footing-{target}/sample/gt/gt.txt")),
+        );
+        let (hota, re, pr) = (s["HOTA"].as_f64().unwrap(), s["CLR_Re"].as_f64().unwrap(), s["CLR_Pr"].as_f64().unwrap());
+        eprintln!("{target}: HOTA {hota:.3} recall {re:.3} precision {pr:.3} IDSW {}", s["IDSW"]);
+        assert!(hota > min_hota && re > min_recall && pr > 0.8, "{target}: HOTA {hota} recall {re} precision {pr}");
+    }
+}
+
+#[test]
+fn an_interrupted_prefill_resumes_from_its_checkpoint() {
+    setup();
+    let dir = tempfile::tempdir().unwrap();
+    let project = dir.path().join("r.footing.json");
+    let ckpt = dir.path().join("r.footing.json.prefill-checkpoint.json");
+    let video = sample_video();
+    let args = ["prefill", video.to_str().unwrap(), "--frames", "1..60", "--no-face", "--checkpoint-every", "5", "-o", project.to_str().unwrap()];
+    let mut child = Command::new(env!("CARGO_BIN_EXE_footing"))
+        .args(args)
+        .arg("--quiet")
+        .env("FOOTING_MODELS", models())
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    while !ckpt.exists() && std::time::Instant::now() < deadline {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.kill().unwrap();
+    let status = child.wait().unwrap();
+    assert!(!status.success(), "the run was stopped before it finished");
+    assert!(ckpt.exists() && !project.exists(), "a checkpoint and no project yet");
+
+    let (code, out, err) = footing(&args, &[]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(err.contains("resuming:") && err.contains("of 60 frames already detected"), "{err}");
+    assert!(!ckpt.exists(), "the checkpoint goes once the project is written");
+    let resumed = footing::project::load(&project).unwrap();
+
+    let fresh_path = dir.path().join("fresh.footing.json");
+    let mut fresh_args = args.to_vec();
+    fresh_args[8] = fresh_path.to_str().unwrap();
+    let (code, _, err) = footing(&fresh_args, &[]);
+    assert_eq!(code, 0, "{err}");
+    let fresh = footing::project::load(&fresh_path).unwrap();
+    assert_eq!(resumed.sequences[0].persons, fresh.sequences[0].persons, "resuming gives what one run gives");
+    assert_eq!(resumed.sequences[0].proposals, fresh.sequences[0].proposals);
+}
+
+#[test]
+fn missing_runtime_model_or_wrong_hash_are_clear_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let empty = dir.path().join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let out = dir.path().join("o.footing.json");
+    let video = sample_video();
+    footing::setup::ensure_ffmpeg(false).unwrap();
+    let ffmpeg = footing::media::find_ffmpeg().expect("ffmpeg");
+    let run = |env: &[(&str, &Path)]| {
+        let mut e = vec![
+            ("FOOTING_CACHE", empty.as_path()),
+            ("FOOTING_CONFIG", Path::new("/nonexistent/config.json")),
+            ("FOOTING_FFMPEG", ffmpeg.as_path()),
+        ];
+        e.extend_from_slice(env);
+        footing(&["prefill", video.to_str().unwrap(), "--frames", "1..2", "-o", out.to_str().unwrap()], &e)
+    };
+    let (code, _, err) = run(&[("ORT_DYLIB_PATH", Path::new("/nonexistent/libonnxruntime.so"))]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("ONNX Runtime is not installed") && err.contains("footing setup") && err.contains("ORT_DYLIB_PATH"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+
+    let (code, _, err) = run(&[("FOOTING_MODELS", empty.as_path())]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("model `yolox-nano` (yolox_nano.onnx) not found") && err.contains("FOOTING_MODELS"), "{err}");
+
+    let bad = dir.path().join("bad");
+    std::fs::create_dir_all(&bad).unwrap();
+    std::fs::copy(models().join("sface_2021dec.onnx"), bad.join("yolox_nano.onnx")).unwrap();
+    let (code, _, err) = run(&[("FOOTING_MODELS", bad.as_path())]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("yolox_nano.onnx: sha256") && err.contains("is not yolox-nano's"), "{err}");
+    assert!(!out.exists(), "no project written on error");
+}
