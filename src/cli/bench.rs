@@ -25,6 +25,51 @@ pub struct Args {
     /// next frame from the cache.
     #[arg(long)]
     pub media: Option<PathBuf>,
+    /// Time pre-fill (YOLOX-nano bodies + RetinaFace faces) on this video or image folder:
+    /// frames per second and the share of wall time inside `Session::run`.
+    #[arg(long)]
+    pub prefill: Option<PathBuf>,
+    /// Pre-fill bench: frames to run (from the first).
+    #[arg(long, default_value_t = 200)]
+    pub prefill_frames: u32,
+    /// Pre-fill bench: ONNX Runtime intra-op threads per model.
+    #[arg(long, default_value_t = 2)]
+    pub threads: usize,
+}
+
+fn prefill_bench(a: &Args, path: &std::path::Path) -> super::CliResult {
+    use crate::detect::{model, prefill};
+    let src = crate::media::open(path)?;
+    let choice = prefill::ModelChoice {
+        body: Some(model::resolve(model::DEFAULT_BODY_MODEL, None)?),
+        face: Some(model::resolve(model::DEFAULT_FACE_MODEL, None)?),
+        ..Default::default()
+    };
+    let mut models = prefill::Models::load(&choice, a.threads)?;
+    let frames: Vec<u32> = (0..a.prefill_frames.min(src.len())).collect();
+    let cancel = std::sync::atomic::AtomicBool::new(false);
+    // One warm-up frame: the first run of a session allocates its arenas.
+    prefill::detect(src.as_ref(), &frames[..1], &mut models, &cancel, |_, _, _| {})?;
+    let mut best: Option<prefill::RunStats> = None;
+    let mut boxes = 0;
+    for _ in 0..a.repeats.max(1) {
+        let (dets, stats) = prefill::detect(src.as_ref(), &frames, &mut models, &cancel, |_, _, _| {})?;
+        boxes = dets.iter().map(|d| d.body.len() + d.face.len()).sum::<usize>();
+        if best.as_ref().is_none_or(|b| stats.wall < b.wall) {
+            best = Some(stats);
+        }
+    }
+    let s = best.expect("ran at least once");
+    let (w, h) = src.size();
+    let fps = s.frames as f64 / s.wall.as_secs_f64();
+    let share = s.in_run.as_secs_f64() / s.wall.as_secs_f64();
+    if a.json {
+        println!("{}", serde_json::json!({"media": path, "width": w, "height": h, "frames": s.frames, "threads": a.threads, "wall_s": s.wall.as_secs_f64(), "fps": fps, "in_run_share": share, "boxes": boxes}));
+    } else {
+        println!("pre-fill {} ({w}x{h}), {} frames, yolox-nano + retinaface-mnet025, {} intra-op threads per model", path.display(), s.frames, a.threads);
+        println!("  {fps:.2} frames/s ({:.1} ms/frame), {:.1}% of wall time inside Session::run, {boxes} boxes", 1e3 / fps, 100.0 * share);
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 fn best<T>(repeats: u32, mut f: impl FnMut() -> anyhow::Result<T>) -> anyhow::Result<(f64, T)> {
@@ -98,6 +143,9 @@ fn media_bench(path: &std::path::Path, json: bool) -> super::CliResult {
 pub fn run(a: Args) -> super::CliResult {
     if let Some(m) = &a.media {
         return media_bench(m, a.json);
+    }
+    if let Some(p) = &a.prefill {
+        return prefill_bench(&a, p);
     }
     let tmp = tempfile::tempdir()?;
     let dir = a.dir.clone().unwrap_or_else(|| tmp.path().to_path_buf());

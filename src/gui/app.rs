@@ -41,6 +41,12 @@ pub enum UiCommand {
     Open(PathBuf),
     Export(ExportFormat, PathBuf),
     RunPreview,
+    RunPrefill,
+    CancelPrefill,
+    /// Make detector keyframes the annotator's own: one person (all targets when `None`), over a range or all frames.
+    AcceptProposals { person: PersonId, target: Option<Target>, range: Option<(u32, u32)> },
+    /// Select the next person with detector keyframes still to check and seek to one.
+    NextUnchecked,
     /// Box keys on the selected track at the current frame.
     DeleteBox,
     ToggleOccluded,
@@ -77,6 +83,10 @@ pub struct App {
     pub preview_settings: Settings,
     pub preview_job: Option<Job>,
     pub preview: Option<Outcome>,
+    pub prefill_settings: super::prefill_job::Settings,
+    pub prefill_job: Option<super::prefill_job::Job>,
+    /// What the last pre-fill did (or why it failed).
+    pub prefill_report: Option<String>,
     pub commands: Vec<UiCommand>,
     pub status: String,
     pub hidden: HashSet<PersonId>,
@@ -132,6 +142,9 @@ impl App {
             preview_settings: Settings::default(),
             preview_job: None,
             preview: None,
+            prefill_settings: Default::default(),
+            prefill_job: None,
+            prefill_report: None,
             commands: Vec::new(),
             status: String::new(),
             hidden: HashSet::new(),
@@ -297,6 +310,20 @@ impl App {
                     self.status = format!("running {}...", self.preview_settings.cell().name());
                 }
             }
+            UiCommand::RunPrefill => self.start_prefill(),
+            UiCommand::CancelPrefill => {
+                if let Some(j) = &self.prefill_job {
+                    j.cancel();
+                }
+            }
+            UiCommand::AcceptProposals { person, target, range } => {
+                let (first, last) = range.unwrap_or((0, u32::MAX));
+                match self.doc.sequence(seq).and_then(|s| crate::detect::prefill::accept(s, seq, person, target, first, last)) {
+                    Some(cmd) => self.edit(cmd),
+                    None => self.status = format!("P{person} has no detector boxes there"),
+                }
+            }
+            UiCommand::NextUnchecked => self.next_unchecked(),
             UiCommand::DeleteBox => {
                 if let Some((id, t, _)) = self.selected_box() {
                     self.edit(Command::DeleteTrackRange { seq, person: id, target: t, first: self.frame, last: self.frame });
@@ -490,6 +517,11 @@ impl App {
                 Key::O => UiCommand::ToggleOccluded,
                 Key::X => UiCommand::ToggleOutside,
                 Key::C => UiCommand::CopyPrevious,
+                Key::U => UiCommand::NextUnchecked,
+                Key::A => match self.selection {
+                    Some((person, _)) => UiCommand::AcceptProposals { person, target: None, range: None },
+                    None => continue,
+                },
                 _ => continue,
             };
             self.push(cmd);
@@ -573,7 +605,82 @@ impl App {
         }
     }
 
+    fn start_prefill(&mut self) {
+        if self.prefill_job.is_some() {
+            return;
+        }
+        let Some(s) = self.doc.sequence(self.seq) else { return };
+        let Some(media) = self.doc.media_path(s) else {
+            self.prefill_report = Some("this sequence has no video or frames to detect in".into());
+            return;
+        };
+        let (first, last) = match (self.prefill_settings.selection_only, self.range) {
+            (true, Some((a, b))) => (a.min(b), a.max(b)),
+            _ => (0, s.frame_count.saturating_sub(1)),
+        };
+        self.prefill_report = None;
+        self.prefill_job = Some(super::prefill_job::Job::start(media, self.seq, first, last, &self.prefill_settings, self.ctx.clone()));
+        self.status = "pre-fill running...".into();
+    }
+
+    /// Land finished detections through the edit layer, as one undo step.
+    fn land_prefill(&mut self, fin: super::prefill_job::Finished) {
+        let Some(seq) = self.doc.sequence(fin.landing.seq) else { return };
+        let (cmds, sum) = crate::detect::prefill::land(seq, &fin.frames, &fin.landing);
+        self.doc.history.begin_group("Pre-fill");
+        for c in cmds {
+            self.edit(c);
+        }
+        self.doc.history.end_group();
+        let secs = fin.stats.wall.as_secs_f64().max(1e-9);
+        let report = format!(
+            "pre-fill: {} frames ({:.1} fps): {} new persons ({} body+face), {} detector keyframes, {} proposals{}",
+            fin.stats.frames,
+            fin.stats.frames as f64 / secs,
+            sum.new_persons,
+            sum.paired,
+            sum.keyframes,
+            sum.proposals,
+            if sum.kept_manual > 0 { format!("; {} detections left out where your boxes are", sum.kept_manual) } else { String::new() }
+        );
+        self.status = report.clone();
+        self.prefill_report = Some(report);
+    }
+
+    fn next_unchecked(&mut self) {
+        let Some(s) = self.doc.sequence(self.seq) else { return };
+        let is_det = |k: &Keyframe| !k.outside && matches!(k.source, crate::model::Source::Detector { .. });
+        // Candidates in (person, target) order, starting after the current selection.
+        let mut order: Vec<(PersonId, Target, u32)> = Vec::new();
+        for p in &s.persons {
+            for (t, tr) in p.tracks() {
+                if let Some(k) = tr.keyframes.iter().find(|k| is_det(k)) {
+                    order.push((p.id, t, k.frame));
+                }
+            }
+        }
+        if order.is_empty() {
+            self.status = "no detector boxes left to check".into();
+            return;
+        }
+        let at = self.selection.and_then(|sel| order.iter().position(|(p, t, _)| (*p, *t) == sel)).map_or(0, |i| (i + 1) % order.len());
+        let (p, t, f) = order[at];
+        self.selection = Some((p, t));
+        self.frame = f;
+        self.status = format!("P{p} {t}: detector boxes to check ({} tracks left)", order.len());
+    }
+
     fn poll_jobs(&mut self) {
+        if let Some(done) = self.prefill_job.as_ref().and_then(super::prefill_job::Job::poll) {
+            self.prefill_job = None;
+            match done {
+                Ok(fin) => self.land_prefill(fin),
+                Err(e) => {
+                    self.status = format!("pre-fill: {}", e.lines().next().unwrap_or_default());
+                    self.prefill_report = Some(e);
+                }
+            }
+        }
         if let Some(out) = self.preview_job.as_ref().and_then(Job::poll) {
             let s = out.result.summary();
             self.status = format!(

@@ -194,7 +194,14 @@ fn draw_boxes(app: &App, painter: &egui::Painter, t: &Transform) {
             } else {
                 painter.rect_stroke(r, 0.0, stroke, StrokeKind::Middle);
             }
-            let label = format!("P{} {}{}", person.id, target, if b.keyframe { "" } else { " *" });
+            let det = person.track(target).and_then(|tr| detector_score(tr, app.frame));
+            let label = format!(
+                "P{} {}{}{}",
+                person.id,
+                target,
+                if b.keyframe { "" } else { " *" },
+                det.map_or(String::new(), |s| format!("  det {s:.2}"))
+            );
             let galley_pos = if target == Target::Body { r.left_top() } else { r.left_bottom() + vec2(0.0, 14.0) };
             painter.text(galley_pos + vec2(1.0, -1.0), Align2::LEFT_BOTTOM, label, FontId::proportional(12.0), c);
             if selected {
@@ -295,4 +302,17 @@ fn start_edit_drag(app: &mut App, press: Pos2, p: Pos2, t: &Transform) -> Option
     app.selection = Some((person, target));
     let (_, _, b) = app.selected_box()?;
     Some(Drag::Move { person, target, grab: p, original: b.bbox, occluded: b.occluded })
+}
+
+/// The detector score when the box at `frame` comes from pre-fill (its keyframe, or the one
+/// it is interpolated from), so the annotator sees what is still to be checked.
+fn detector_score(tr: &crate::model::Track, frame: u32) -> Option<f64> {
+    let i = match tr.search(frame) {
+        Ok(i) => i,
+        Err(i) => i.checked_sub(1)?,
+    };
+    match &tr.keyframes[i].source {
+        Source::Detector { score, .. } => Some(*score),
+        _ => None,
+    }
 }

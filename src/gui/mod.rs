@@ -6,6 +6,7 @@ mod document;
 mod open;
 mod palette;
 mod panels;
+pub mod prefill_job;
 pub mod preview;
 mod timeline;
 

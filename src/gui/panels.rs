@@ -162,6 +162,7 @@ pub fn side_panel(app: &mut App, ui: &mut egui::Ui) {
         egui::ScrollArea::vertical().show(ui, |ui| {
             egui::CollapsingHeader::new("Persons").default_open(true).show(ui, |ui| persons(app, ui));
             egui::CollapsingHeader::new("Tags").default_open(true).show(ui, |ui| tags(app, ui));
+            egui::CollapsingHeader::new("Pre-fill").default_open(true).show(ui, |ui| prefill(app, ui));
             egui::CollapsingHeader::new("Tracker preview").default_open(true).show(ui, |ui| preview(app, ui));
             egui::CollapsingHeader::new("Sequence").default_open(false).show(ui, |ui| sequence(app, ui));
             egui::CollapsingHeader::new("Dataset").default_open(false).show(ui, |ui| dataset(app, ui));
@@ -313,6 +314,86 @@ fn tags(app: &mut App, ui: &mut egui::Ui) {
     }
 }
 
+fn prefill(app: &mut App, ui: &mut egui::Ui) {
+    let running = app.prefill_job.is_some();
+    let range = app.range;
+    let st = &mut app.prefill_settings;
+    ui.add_enabled_ui(!running, |ui| {
+        ui.horizontal(|ui| {
+            ui.checkbox(&mut st.body, "bodies (YOLOX-nano)");
+            ui.checkbox(&mut st.face, "faces");
+            egui::ComboBox::from_id_salt("prefill_face_model")
+                .selected_text(st.face_model.clone())
+                .show_ui(ui, |ui| {
+                    for m in crate::detect::KNOWN_MODELS.iter().filter(|m| matches!(m.kind, crate::detect::ModelKind::RetinaFace | crate::detect::ModelKind::YuNet)) {
+                        ui.selectable_value(&mut st.face_model, m.name.to_string(), m.name).on_hover_text(m.about);
+                    }
+                })
+                .response
+                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::ComboBox, true, "face detector"));
+        });
+        ui.horizontal(|ui| {
+            let l = ui.label("every");
+            ui.add(egui::DragValue::new(&mut st.every).range(1..=100)).labelled_by(l.id);
+            ui.label("frames");
+            let label = match range {
+                Some((a, b)) => format!("only frames {}-{}", a.min(b) + 1, a.max(b) + 1),
+                None => "only the selected range".to_string(),
+            };
+            ui.add_enabled(range.is_some(), egui::Checkbox::new(&mut st.selection_only, label));
+        });
+        ui.checkbox(&mut st.face_embeddings, "face embeddings (SFace, for BoT-SORT ReID on faces)");
+    });
+    ui.horizontal(|ui| {
+        if let Some(job) = &app.prefill_job {
+            let (done, total) = job.progress();
+            ui.add(egui::ProgressBar::new(done as f32 / total.max(1) as f32).text(format!("{done}/{total} frames")).desired_width(180.0));
+            if ui.button("Cancel").clicked() {
+                app.commands.push(UiCommand::CancelPrefill);
+            }
+        } else if ui.add_enabled(st.body || st.face, egui::Button::new("Run pre-fill")).on_hover_text("Detect bodies and faces, link them into persons (undo: one step)").clicked() {
+            app.commands.push(UiCommand::RunPrefill);
+        }
+    });
+    if let Some(r) = &app.prefill_report {
+        ui.label(RichText::new(r).small());
+    }
+    // Proposals to check: persons holding detector keyframes.
+    let Some(s) = app.doc.sequence(app.seq) else { return };
+    let (persons, boxes) = s.persons.iter().map(crate::detect::prefill::unchecked).filter(|n| *n > 0).fold((0, 0), |(p, b), n| (p + 1, b + n));
+    if persons == 0 {
+        return;
+    }
+    ui.separator();
+    ui.horizontal(|ui| {
+        ui.label(format!("to check: {boxes} detector boxes on {persons} persons"));
+        if ui.button("Next").on_hover_text("Select the next person with detector boxes (U)").clicked() {
+            app.commands.push(UiCommand::NextUnchecked);
+        }
+    });
+    let Some((id, _)) = app.selection else { return };
+    let Some(p) = s.person(id) else { return };
+    let n = crate::detect::prefill::unchecked(p);
+    if n == 0 {
+        return;
+    }
+    ui.horizontal(|ui| {
+        ui.label(format!("P{id}: {n}"));
+        if ui.button(format!("Accept P{id}")).on_hover_text("Keep all of this person's detector boxes as ground truth (A)").clicked() {
+            app.commands.push(UiCommand::AcceptProposals { person: id, target: None, range: None });
+        }
+        if let Some((a, b)) = range {
+            if ui.button("Accept range").on_hover_text("Keep this person's detector boxes in the selected frames").clicked() {
+                app.commands.push(UiCommand::AcceptProposals { person: id, target: None, range: Some((a.min(b), a.max(b))) });
+            }
+        }
+        if ui.button(format!("Delete P{id}")).on_hover_text("Reject this person (a false detection)").clicked() {
+            app.commands.push(UiCommand::Edit(Command::RemovePerson { seq: app.seq, id }));
+            app.commands.push(UiCommand::Select(None));
+        }
+    });
+}
+
 fn preview(app: &mut App, ui: &mut egui::Ui) {
     let has_proposals = app.doc.sequence(app.seq).is_some_and(|s| !s.proposals.is_empty());
     let st = &mut app.preview_settings;
@@ -458,7 +539,7 @@ fn dataset(app: &mut App, ui: &mut egui::Ui) {
     });
 }
 
-pub const SHORTCUTS: [(&str, &str); 20] = [
+pub const SHORTCUTS: [(&str, &str); 22] = [
     ("Space / L", "play / pause (forward)"),
     ("J", "play backward"),
     ("K", "pause while playing; otherwise make keyframe"),
@@ -472,6 +553,8 @@ pub const SHORTCUTS: [(&str, &str); 20] = [
     ("O", "toggle occluded"),
     ("X", "toggle outside (hide from this frame on)"),
     ("C", "copy the previous frame's box"),
+    ("U", "next person with detector boxes to check (after pre-fill)"),
+    ("A", "accept the selected person's detector boxes"),
     ("Ctrl+Z", "undo"),
     ("Ctrl+Shift+Z", "redo"),
     ("Ctrl+S", "save"),

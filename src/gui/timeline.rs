@@ -121,7 +121,12 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
                 }
                 last_x = x;
                 let c = if k.outside { Color32::from_gray(140) } else if k.occluded { Color32::from_gray(200) } else { color };
-                painter.line_segment([pos2(x, y + 2.0), pos2(x, y + LANE - 2.0)], Stroke::new(1.5, c));
+                if matches!(k.source, crate::model::Source::Detector { .. }) {
+                    // Detector keyframes still to check: a short, dim tick.
+                    painter.line_segment([pos2(x, y + LANE / 2.0), pos2(x, y + LANE - 2.0)], Stroke::new(1.0, c.gamma_multiply(0.7)));
+                } else {
+                    painter.line_segment([pos2(x, y + 2.0), pos2(x, y + LANE - 2.0)], Stroke::new(1.5, c));
+                }
             }
             // ID switches of the tracker preview on this person's lane.
             if let Some(out) = app.preview.as_ref().filter(|o| o.target == target) {
