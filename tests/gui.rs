@@ -252,3 +252,64 @@ fn renaming_a_person_is_one_undoable_edit() {
     h.run();
     assert_eq!(h.state().doc.dataset.sequences[0].person(2).unwrap().name, None);
 }
+
+#[test]
+fn prefill_runs_in_the_background_then_its_persons_are_checked_and_accepted() {
+    footing::setup::ensure_ffmpeg(false).unwrap();
+    footing::detect::runtime::ensure_runtime(false).expect("ONNX Runtime (footing setup)");
+    let models = std::env::var_os("FOOTING_MODELS").map(std::path::PathBuf::from).unwrap_or_else(|| common_shared().join("models"));
+    // What `footing setup --models DIR` does: the app finds models in its cache.
+    for line in footing::detect::model::install_models(&models) {
+        assert!(line.contains("sha256 ok") || line.contains("installed"), "{line}");
+    }
+    let video = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4");
+    let mut seq = Sequence::new("sample", 640, 480, 500, 25.0);
+    seq.media = footing::model::MediaRef::Video { path: video.to_string_lossy().into_owned() };
+    let mut h = harness(App::new(doc(seq)));
+    h.run();
+    {
+        let app = h.state_mut();
+        app.range = Some((0, 99));
+        app.prefill_settings.every = 10;
+        app.prefill_settings.selection_only = true;
+    }
+    h.run();
+    h.get_by_label("Run pre-fill").click_accesskit();
+    h.run();
+    assert!(h.state().prefill_job.is_some(), "the job runs in the background");
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(180);
+    while h.state().prefill_job.is_some() && std::time::Instant::now() < deadline {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    h.run();
+    let report = h.state().prefill_report.clone().unwrap_or_default();
+    assert!(report.contains("10 frames") && report.contains("new persons"), "{report}");
+    let persons = h.state().doc.dataset.sequences[0].persons.len();
+    assert!(persons >= 2, "{report}");
+    let unchecked = |h: &Harness<'_, App>, id: u32| footing::detect::prefill::unchecked(h.state().doc.dataset.sequences[0].person(id).unwrap());
+
+    // U: the next person to check is selected and shown at one of its detector boxes.
+    h.key_press(egui::Key::U);
+    h.run();
+    let (id, target) = h.state().selection.expect("a person to check");
+    assert!(unchecked(&h, id) > 0);
+    assert!(h.state().doc.dataset.sequences[0].person(id).unwrap().box_at(target, h.state().frame).is_some());
+    // A: accepted; undo brings the detector boxes back, and pre-fill itself was one step.
+    h.key_press(egui::Key::A);
+    h.run();
+    assert_eq!(unchecked(&h, id), 0);
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert!(unchecked(&h, id) > 0);
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert!(h.state().doc.dataset.sequences[0].persons.is_empty());
+    assert!(h.state().doc.dataset.sequences[0].proposals.is_empty());
+}
+
+fn common_shared() -> std::path::PathBuf {
+    std::env::var_os("FOOTING_SHARED")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join("shared"))
+}
