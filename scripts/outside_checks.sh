@@ -53,4 +53,30 @@ else
   echo "FAIL: datumaro is not installed in $py"
   exit 1
 fi
+# The detector golden files, regenerated with Python onnxruntime from PyPI: the committed ones
+# (which tests/detect.rs compares our Rust pipeline against) must still be what it computes.
+"$py" "$here/detector_golden.py" --models "$shared/models" --out "$work/golden" \
+  "$shared/testdata/astronaut.png" "$shared/testdata/astronaut_640x480.png" >/dev/null
+"$py" - "$here/../tests/golden/detect" "$work/golden" <<'PY'
+import json, sys
+from pathlib import Path
+def walk(a, b, path=""):
+    if isinstance(a, dict):
+        assert set(a) == set(b), f"{path}: keys differ"
+        return max([walk(a[k], b[k], f"{path}.{k}") for k in a if k != "onnxruntime"] or [0.0])
+    if isinstance(a, list):
+        assert len(a) == len(b), f"{path}: {len(a)} vs {len(b)} items"
+        return max([walk(x, y, f"{path}[{i}]") for i, (x, y) in enumerate(zip(a, b))] or [0.0])
+    if isinstance(a, float) or isinstance(b, float):
+        return abs(a - b)
+    assert a == b, f"{path}: {a!r} vs {b!r}"
+    return 0.0
+worst = 0.0
+for f in sorted(Path(sys.argv[1]).glob("golden_*.json")):
+    worst = max(worst, walk(json.loads(f.read_text()), json.loads((Path(sys.argv[2]) / f.name).read_text())))
+assert worst < 1e-6, f"regenerated golden detections differ by {worst}"
+import onnxruntime
+print(f"outside: detector golden files regenerated with onnxruntime {onnxruntime.__version__}: same sha256 of every input tensor, max |diff| {worst:.1e}")
+PY
+
 echo "outside checks passed"
