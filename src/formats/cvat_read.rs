@@ -65,10 +65,14 @@ impl Parser<'_> {
 
     /// The attributes of an element, borrowed from the input unless they hold entities.
     fn attrs<'b>(&self, e: &'b BytesStart, offset: usize) -> Result<Vec<(&'b str, Cow<'b, str>)>, FormatError> {
-        let mut out = Vec::with_capacity(10);
-        for a in e.attributes() {
+        let mut out: Vec<(&'b str, Cow<'b, str>)> = Vec::with_capacity(10);
+        // quick-xml's own duplicate check allocates per element; ours compares the few keys.
+        for a in e.attributes().with_checks(false) {
             let a = a.map_err(|x| self.err(offset, format!("bad attribute: {x}")))?;
             let key = std::str::from_utf8(a.key.into_inner()).map_err(|_| self.err(offset, "attribute name is not UTF-8"))?;
+            if out.iter().any(|(k, _)| *k == key) {
+                return Err(self.err(offset, format!("attribute '{key}' appears twice")));
+            }
             let value = match a.value {
                 Cow::Borrowed(b) if !b.contains(&b'&') => Cow::Borrowed(std::str::from_utf8(b).map_err(|_| self.err(offset, format!("value of '{key}' is not UTF-8")))?),
                 _ => Cow::Owned(a.unescape_value().map_err(|x| self.err(offset, format!("bad value of '{key}': {x}")))?.into_owned()),
@@ -114,16 +118,16 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
     let mut images_seen = 0usize;
     let mut image_size: Option<(u32, u32)> = None;
     let mut current_box: Option<RawBox> = None;
-    let mut current_attr: Option<(String, usize)> = None;
+    let mut current_attr: Option<(&'static str, usize)> = None;
     let mut saw_root = false;
-    let mut buf = Vec::new();
     loop {
         // Where the next markup starts (the reader skips the whitespace before it).
         let mut offset = reader.buffer_position() as usize;
         while text.get(offset).is_some_and(u8::is_ascii_whitespace) {
             offset += 1;
         }
-        let event = reader.read_event_into(&mut buf).map_err(|e| {
+        // Reading from the slice borrows events instead of copying each one into a buffer.
+        let event = reader.read_event().map_err(|e| {
             let at = reader.error_position() as usize;
             p.err(at, format!("broken XML: {e}"))
         })?;
@@ -194,10 +198,12 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
                     (Some("box"), "attribute") => {
                         let a = p.attrs(e, offset)?;
                         let n = get(&a, "name").ok_or_else(|| p.err(offset, "<attribute> without name"))?;
-                        if !matches!(n, "person_id" | "track_id") {
-                            return Err(p.err(offset, format!("unknown attribute '{n}' (Footing knows person_id and track_id)")));
-                        }
-                        current_attr = Some((n.to_string(), offset));
+                        let n: &'static str = match n {
+                            "person_id" => "person_id",
+                            "track_id" => "track_id",
+                            _ => return Err(p.err(offset, format!("unknown attribute '{n}' (Footing knows person_id and track_id)"))),
+                        };
+                        current_attr = Some((n, offset));
                     }
                     _ => {}
                 }
@@ -213,25 +219,25 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
                 }
             }
             Event::Text(t) => {
-                let value = t.unescape().map_err(|e| p.err(offset, format!("bad text: {e}")))?.into_owned();
+                let value = t.unescape().map_err(|e| p.err(offset, format!("bad text: {e}")))?;
                 let n = stack.len();
                 let up = |i: usize| n.checked_sub(i).map_or("", |j| stack[j].as_ref());
                 match (up(3), up(2), up(1)) {
-                    (_, "task" | "job", "name") => meta.name = Some(value),
+                    (_, "task" | "job", "name") => meta.name = Some(value.into_owned()),
                     (_, "task" | "job", "size") => meta.size = Some(num(&p, "size", &value, offset)?),
                     (_, "task" | "job", "start_frame") => meta.start_frame = num(&p, "start_frame", &value, offset)?,
                     (_, "task" | "job", "frame_filter") => meta.step = parse_step(&p, &value, offset)?,
                     (_, "original_size", "width") => meta.width = Some(num(&p, "width", &value, offset)?),
                     (_, "original_size", "height") => meta.height = Some(num(&p, "height", &value, offset)?),
-                    ("labels", "label", "name") => meta.labels.push((value, offset)),
+                    ("labels", "label", "name") => meta.labels.push((value.into_owned(), offset)),
                     (_, "box", "attribute") => {
                         // Text split in two (a comment or CDATA inside) or an attribute of a box
                         // that did not open inside a track or image: both are malformed.
                         let (Some((n, at)), Some(b)) = (current_attr.take(), current_box.as_mut()) else {
                             return Err(p.err(offset, "unexpected text: an <attribute> value must be one number inside a <box> of a <track> or <image>"));
                         };
-                        let v = num(&p, &n, &value, at)?;
-                        match n.as_str() {
+                        let v = num(&p, n, &value, at)?;
+                        match n {
                             "person_id" => b.person_id = Some(v),
                             _ => b.track_id = Some(v),
                         }
@@ -257,7 +263,6 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
             Event::Eof => break,
             _ => {}
         }
-        buf.clear();
     }
     if !saw_root {
         return Err(FormatError::file(path, "no <annotations> element: not a CVAT XML file"));

@@ -115,12 +115,18 @@ pub fn import(input: &Path, target: Target) -> Result<Imported, FormatError> {
     let head = std::fs::read(input).map_err(|e| FormatError::io(input, e))?;
     let text_start = String::from_utf8_lossy(&head[..head.len().min(512)]).trim_start().to_string();
     if text_start.starts_with('<') {
-        let parsed = cvat_read::parse(&head, input)?;
+        let extras = Extras::path_for(input);
+        // The sidecar (tens of MB of JSON for a long sequence) parses beside the XML.
+        let (parsed, sidecar) = std::thread::scope(|s| {
+            let sidecar = s.spawn(|| extras.exists().then(|| Extras::read(&extras)).transpose());
+            let parsed = cvat_read::parse(&head, input);
+            (parsed, sidecar.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+        });
+        let parsed = parsed?;
         let mut seq = parsed.sequence;
         let mut notes = Vec::new();
-        let extras = Extras::path_for(input);
-        if extras.exists() {
-            Extras::read(&extras)?.apply(&mut seq, &extras)?;
+        if let Some(ex) = sidecar? {
+            ex.apply(&mut seq, &extras)?;
             notes.push(format!("read {}", extras.display()));
         }
         let kind = if parsed.mode_images { InputKind::CvatImages } else { InputKind::CvatVideo };
