@@ -316,6 +316,7 @@ fn tags(app: &mut App, ui: &mut egui::Ui) {
 
 fn prefill(app: &mut App, ui: &mut egui::Ui) {
     let running = app.prefill_job.is_some();
+    let has_media = app.doc.sequence(app.seq).is_some_and(|s| !matches!(s.media, crate::model::MediaRef::None));
     let range = app.range;
     let st = &mut app.prefill_settings;
     ui.add_enabled_ui(!running, |ui| {
@@ -351,7 +352,12 @@ fn prefill(app: &mut App, ui: &mut egui::Ui) {
             if ui.button("Cancel").clicked() {
                 app.commands.push(UiCommand::CancelPrefill);
             }
-        } else if ui.add_enabled(st.body || st.face, egui::Button::new("Run pre-fill")).on_hover_text("Detect bodies and faces, link them into persons (undo: one step)").clicked() {
+        } else if ui
+            .add_enabled(has_media && (st.body || st.face), egui::Button::new("Run pre-fill"))
+            .on_hover_text("Detect bodies and faces, link them into persons (undo: one step)")
+            .on_disabled_hover_text("needs a video or frames, and bodies or faces")
+            .clicked()
+        {
             app.commands.push(UiCommand::RunPrefill);
         }
     });
