@@ -32,6 +32,10 @@ pub struct Args {
     /// Pre-fill bench: frames to run (from the first).
     #[arg(long, default_value_t = 200)]
     pub prefill_frames: u32,
+    /// Time UI frames of the app (layout, painting, tessellation) playing this 640x480 video with
+    /// 30 boxes on screen (needs the `gui` feature).
+    #[arg(long)]
+    pub ui: Option<PathBuf>,
     /// Pre-fill bench: ONNX Runtime intra-op threads per model.
     #[arg(long, default_value_t = 2)]
     pub threads: usize,
@@ -147,6 +151,9 @@ pub fn run(a: Args) -> super::CliResult {
     if let Some(p) = &a.prefill {
         return prefill_bench(&a, p);
     }
+    if let Some(p) = &a.ui {
+        return ui_bench(p, a.json);
+    }
     let tmp = tempfile::tempdir()?;
     let dir = a.dir.clone().unwrap_or_else(|| tmp.path().to_path_buf());
     std::fs::create_dir_all(&dir)?;
@@ -178,4 +185,22 @@ pub fn run(a: Args) -> super::CliResult {
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(feature = "gui")]
+fn ui_bench(video: &std::path::Path, json: bool) -> super::CliResult {
+    let t = crate::gui::bench::run(video, 300)?;
+    let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
+    if json {
+        println!("{}", serde_json::json!({"frames": t.frames, "mean_ms": ms(t.mean), "p95_ms": ms(t.p95), "max_ms": ms(t.max), "texture_updates": t.texture_updates}));
+    } else {
+        println!("UI frame (layout + paint + tessellate), {} frames of {} with 30 boxes, new video frame in {} of them:", t.frames, video.display(), t.texture_updates);
+        println!("  mean {:.2} ms, p95 {:.2} ms, max {:.2} ms", ms(t.mean), ms(t.p95), ms(t.max));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(not(feature = "gui"))]
+fn ui_bench(_video: &std::path::Path, _json: bool) -> super::CliResult {
+    anyhow::bail!("--ui needs the desktop app (feature `gui`)")
 }

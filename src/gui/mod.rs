@@ -1,6 +1,7 @@
 //! The desktop app (feature `gui`): eframe with the wgpu renderer over the GUI-free library.
 
 mod app;
+pub mod bench;
 pub mod canvas;
 mod document;
 mod open;

@@ -1,0 +1,80 @@
+//! `footing bench --ui`: the CPU cost of one UI frame of the real app — layout, painting and
+//! tessellation (everything but the GPU upload) — while it plays a 640×480 video with 30 boxes
+//! on screen. The frame's texture changes on every UI frame, as in playback.
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use crate::model::{BBox, Dataset, Keyframe, MediaRef, Person, Sequence, Track};
+
+use super::{App, Document};
+
+pub struct UiFrameTimes {
+    pub frames: usize,
+    pub mean: Duration,
+    pub p95: Duration,
+    pub max: Duration,
+    /// UI frames in which a newly decoded video frame was uploaded.
+    pub texture_updates: usize,
+}
+
+/// 15 persons with a body and a face each over `video` (640×480 expected).
+fn doc(video: &Path, frames: u32) -> Document {
+    let mut seq = Sequence::new("bench", 640, 480, frames, 25.0);
+    seq.media = MediaRef::Video { path: video.to_string_lossy().into_owned() };
+    for id in 1..=15u32 {
+        let x = f64::from(id % 5) * 120.0 + 10.0;
+        let y = f64::from(id / 5) * 140.0 + 10.0;
+        let mut p = Person::new(id);
+        let body = |dx: f64| BBox::new(x + dx, y, 60.0, 120.0);
+        p.body = Some(Track::new(vec![Keyframe::new(0, body(0.0)), Keyframe::new(frames - 1, body(40.0))]));
+        let face = |dx: f64| BBox::new(x + 20.0 + dx, y + 5.0, 20.0, 24.0);
+        p.face = Some(Track::new(vec![Keyframe::new(0, face(0.0)), Keyframe::new(frames - 1, face(40.0))]));
+        seq.persons.push(p);
+    }
+    Document::new(Dataset { name: "bench".into(), sequences: vec![seq] }, None, std::path::PathBuf::new())
+}
+
+pub fn run(video: &Path, frames: usize) -> anyhow::Result<UiFrameTimes> {
+    let n = crate::media::open(video)?.len();
+    let mut app = App::new(doc(video, n));
+    let ctx = egui::Context::default();
+    let input = || egui::RawInput {
+        screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1400.0, 900.0))),
+        ..Default::default()
+    };
+    let frame_once = |app: &mut App| {
+        let out = ctx.run_ui(input(), |ui| app.ui(ui));
+        let prims = ctx.tessellate(out.shapes, out.pixels_per_point);
+        std::hint::black_box(prims);
+    };
+    // Warm up: fonts, the first decoded frame.
+    for _ in 0..10 {
+        frame_once(&mut app);
+    }
+    let deadline = Instant::now() + Duration::from_secs(30);
+    while !app.texture_is_current() && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(5));
+        frame_once(&mut app);
+    }
+    let mut times = Vec::with_capacity(frames);
+    let mut texture_updates = 0;
+    for k in 0..frames {
+        // Playback pace: 25 fps, so the decoder (another thread) keeps ahead as in the app.
+        std::thread::sleep(Duration::from_millis(40));
+        app.frame = (k as u32 + 1) % n;
+        let t = Instant::now();
+        frame_once(&mut app);
+        times.push(t.elapsed());
+        texture_updates += usize::from(app.texture_is_current());
+    }
+    times.sort();
+    let mean = times.iter().sum::<Duration>() / times.len().max(1) as u32;
+    Ok(UiFrameTimes {
+        frames,
+        mean,
+        p95: times[(times.len() * 95 / 100).min(times.len() - 1)],
+        max: *times.last().unwrap_or(&Duration::ZERO),
+        texture_updates,
+    })
+}
