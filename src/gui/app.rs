@@ -667,7 +667,7 @@ impl App {
         let (p, t, f) = order[at];
         self.selection = Some((p, t));
         self.frame = f;
-        self.status = format!("P{p} {t}: detector boxes to check ({} tracks left)", order.len());
+        self.status = format!("P{p} {t}: detector boxes to check ({} tracks hold some)", order.len());
     }
 
     fn poll_jobs(&mut self) {

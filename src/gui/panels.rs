@@ -173,7 +173,7 @@ pub fn side_panel(app: &mut App, ui: &mut egui::Ui) {
 fn persons(app: &mut App, ui: &mut egui::Ui) {
     let seq = app.seq;
     let Some(s) = app.doc.sequence(seq).cloned() else { return };
-    egui::Grid::new("persons").num_columns(5).striped(true).show(ui, |ui| {
+    egui::Grid::new("persons").num_columns(6).striped(true).show(ui, |ui| {
         for p in &s.persons {
             let color = palette::person(p.id);
             let mut visible = !app.hidden.contains(&p.id);
@@ -209,6 +209,9 @@ fn persons(app: &mut App, ui: &mut egui::Ui) {
             ui.label(format!("{} / {}", count(Target::Body), count(Target::Face))).on_hover_text("frames with a body / face box");
             let here = Target::ALL.iter().filter(|t| p.box_at(**t, app.frame).is_some()).count();
             ui.label(if here > 0 { "here" } else { "" }).on_hover_text("has a box on this frame");
+            let unchecked = crate::detect::prefill::unchecked(p);
+            ui.label(RichText::new(if unchecked > 0 { format!("{unchecked} det") } else { String::new() }).weak())
+                .on_hover_text("detector keyframes from pre-fill not yet accepted or corrected");
             ui.end_row();
         }
     });
