@@ -69,8 +69,13 @@ pub struct DumpCounts {
 
 /// CVAT for video 1.1: every frame of a track, `keyframe="1"` on keyframes, and an `outside`
 /// keyframe closing each visible run that ends before the sequence does.
-pub fn video(seq: &Sequence) -> (String, DumpCounts) {
-    let mut out = String::with_capacity(1024 + seq.keyframe_count() * 200);
+/// Text is handed to `sink` in pieces of a few MB, so a long sequence streams to its file
+/// instead of being built in memory first.
+const CHUNK: usize = 4 << 20;
+
+/// CVAT for video 1.1, streamed into `sink`.
+pub fn video_to(seq: &Sequence, sink: &mut dyn FnMut(&str) -> std::io::Result<()>) -> std::io::Result<DumpCounts> {
+    let mut out = String::with_capacity(CHUNK + (1 << 16));
     header(&mut out, seq, false);
     let mut counts = DumpCounts::default();
     let mut track_no = 0usize;
@@ -92,6 +97,10 @@ pub fn video(seq: &Sequence) -> (String, DumpCounts) {
                 while let Some(b) = shown.next_if(|b| next_key.is_none_or(|n| b.frame < n)) {
                     write_box(&mut out, p.id, b.frame, b.keyframe, false, b.occluded, &b.bbox);
                     counts.boxes += 1;
+                    if out.len() >= CHUNK {
+                        sink(&out)?;
+                        out.clear();
+                    }
                 }
                 let end = next_key.unwrap_or(k.frame + 1);
                 if next_key.is_none() && end < seq.frame_count {
@@ -99,10 +108,15 @@ pub fn video(seq: &Sequence) -> (String, DumpCounts) {
                 }
             }
             out.push_str("  </track>\n");
+            if out.len() >= CHUNK {
+                sink(&out)?;
+                out.clear();
+            }
         }
     }
     out.push_str("</annotations>\n");
-    (out, counts)
+    sink(&out)?;
+    Ok(counts)
 }
 
 fn write_box(out: &mut String, person: PersonId, frame: u32, key: bool, outside: bool, occluded: bool, b: &crate::model::BBox) {

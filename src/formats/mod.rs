@@ -65,13 +65,24 @@ pub fn export(ds: &Dataset, format: ExportFormat, out: &Path, bench: &str) -> st
             }
             for seq in &ds.sequences {
                 let path = if single_file { out.to_path_buf() } else { out.join(format!("{}.xml", seq.name)) };
-                let (xml, counts) = if format == ExportFormat::CvatVideo {
-                    cvat_write::video(seq)
-                } else {
-                    cvat_write::images(seq, |f| image_name(seq, f))
-                };
-                write_file(&path, xml.as_bytes())?;
-                write_file(&Extras::path_for(&path), &Extras::of(seq).to_json())?;
+                // The sidecar is written beside the XML, on a second thread.
+                let (counts, sidecar) = std::thread::scope(|s| {
+                    let sidecar = s.spawn(|| write_file(&Extras::path_for(&path), &Extras::of(seq).to_json()));
+                    let counts = if format == ExportFormat::CvatVideo {
+                        let mut counts = cvat_write::DumpCounts::default();
+                        project::write_atomic_with(&path, |w| {
+                            counts = cvat_write::video_to(seq, &mut |s| w.write_all(s.as_bytes()))?;
+                            Ok(())
+                        })
+                        .map(|()| counts)
+                    } else {
+                        let (xml, counts) = cvat_write::images(seq, |f| image_name(seq, f));
+                        write_file(&path, xml.as_bytes()).map(|()| counts)
+                    };
+                    (counts, sidecar.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+                });
+                let counts = counts?;
+                sidecar?;
                 summary.tracks += counts.tracks;
                 summary.boxes += counts.boxes;
                 summary.files.push(path);
