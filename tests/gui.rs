@@ -275,14 +275,9 @@ fn prefill_runs_in_the_background_then_its_persons_are_checked_and_accepted() {
     }
     h.run();
     h.get_by_label("Run pre-fill").click_accesskit();
-    h.run();
+    h.run_steps(3); // the status bar's spinner keeps repainting while the job runs
     assert!(h.state().prefill_job.is_some(), "the job runs in the background");
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(180);
-    while h.state().prefill_job.is_some() && std::time::Instant::now() < deadline {
-        h.step();
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
-    h.run();
+    wait_for_prefill(&mut h);
     let report = h.state().prefill_report.clone().unwrap_or_default();
     assert!(report.contains("10 frames") && report.contains("new persons"), "{report}");
     let persons = h.state().doc.dataset.sequences[0].persons.len();
@@ -312,4 +307,48 @@ fn common_shared() -> std::path::PathBuf {
     std::env::var_os("FOOTING_SHARED")
         .map(std::path::PathBuf::from)
         .unwrap_or_else(|| std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join("shared"))
+}
+
+#[test]
+fn opening_a_video_file_gives_an_empty_sequence_over_it() {
+    footing::setup::ensure_ffmpeg(false).unwrap();
+    let video = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4");
+    let app = App::open_path(&video).unwrap();
+    let seq = &app.doc.dataset.sequences[0];
+    assert_eq!((seq.name.as_str(), seq.width, seq.height, seq.frame_count), ("sample", 640, 480, 500));
+    assert!(matches!(&seq.media, footing::model::MediaRef::Video { path } if path.ends_with("sample.mp4")));
+    assert!(seq.persons.is_empty());
+}
+
+#[test]
+fn a_running_prefill_can_be_cancelled_and_changes_nothing() {
+    footing::setup::ensure_ffmpeg(false).unwrap();
+    footing::detect::runtime::ensure_runtime(false).expect("ONNX Runtime (footing setup)");
+    let models = std::env::var_os("FOOTING_MODELS").map(std::path::PathBuf::from).unwrap_or_else(|| common_shared().join("models"));
+    footing::detect::model::install_models(&models);
+    let video = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4");
+    let mut seq = Sequence::new("sample", 640, 480, 500, 25.0);
+    seq.media = footing::model::MediaRef::Video { path: video.to_string_lossy().into_owned() };
+    let mut h = harness(App::new(doc(seq)));
+    h.run();
+    h.get_by_label("Run pre-fill").click_accesskit();
+    h.run_steps(3);
+    assert!(h.state().prefill_job.is_some());
+    h.get_by_label("Cancel").click_accesskit();
+    h.run_steps(2);
+    wait_for_prefill(&mut h);
+    let report = h.state().prefill_report.clone().unwrap_or_default();
+    assert!(report.contains("cancelled after") && report.contains("of 500 frames"), "{report}");
+    assert!(h.state().doc.dataset.sequences[0].persons.is_empty());
+    assert!(!h.state().doc.history.can_undo(), "nothing landed");
+}
+
+/// Step the app (the spinner keeps it repainting) until the pre-fill job has landed or failed.
+fn wait_for_prefill(h: &mut Harness<'_, App>) {
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(180);
+    while h.state().prefill_job.is_some() && std::time::Instant::now() < deadline {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    h.run();
 }

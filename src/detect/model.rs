@@ -520,3 +520,24 @@ impl Model {
         Ok(v.iter().map(|x| (f64::from(*x) / norm.max(1e-12)) as f32).collect())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bytetrack_style_letterbox_is_rgb_normalised_with_normalised_padding() {
+        // A 4x2 image into an 8x8 input: r = 2, resized 8x4 at the top, padding below.
+        let img = RgbImage::from_fn(4, 2, |_, _| image::Rgb([255, 128, 0]));
+        let input = letterbox(&img, 8, 8, YoloxStyle::ByteTrack);
+        assert_eq!((input.shape, input.ratio), ([1, 3, 8, 8], 2.0));
+        let at = |c: usize, y: usize, x: usize| input.data[c * 64 + y * 8 + x];
+        let norm = |c: usize, v: f64| ((v / 255.0 - IMAGENET_MEAN[c]) / IMAGENET_STD[c]) as f32;
+        // Channel 0 is red (RGB order), not blue as in the raw export.
+        assert_eq!([at(0, 1, 3), at(1, 1, 3), at(2, 1, 3)], [norm(0, 255.0), norm(1, 128.0), norm(2, 0.0)]);
+        assert_eq!([at(0, 6, 3), at(1, 6, 3), at(2, 6, 3)], [norm(0, 114.0), norm(1, 114.0), norm(2, 114.0)]);
+        let raw = letterbox(&img, 8, 8, YoloxStyle::Raw);
+        assert_eq!([raw.data[8 * 1 + 3], raw.data[64 + 8 + 3], raw.data[128 + 8 + 3]], [0.0, 128.0, 255.0]);
+        assert_eq!(raw.data[6 * 8 + 3], 114.0);
+    }
+}

@@ -43,8 +43,23 @@ pub fn open(path: &Path) -> Result<Document, String> {
         seq.media = MediaRef::ImageFolder { path: std::path::absolute(path).unwrap_or(path.to_path_buf()).to_string_lossy().into_owned() };
         return Ok(Document::new(Dataset { name, sequences: vec![seq] }, None, PathBuf::new()));
     }
+    if is_video(path) {
+        // A video: a new, empty sequence over it.
+        let source = crate::media::open(path).map_err(|e| e.to_string())?;
+        let (w, h) = source.size();
+        let stem = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "sequence".into());
+        let mut seq = Sequence::new(stem.clone(), w, h, source.len(), source.fps());
+        seq.media = MediaRef::Video { path: std::path::absolute(path).unwrap_or(path.to_path_buf()).to_string_lossy().into_owned() };
+        return Ok(Document::new(Dataset { name: stem, sequences: vec![seq] }, None, PathBuf::new()));
+    }
     let imported = formats::import(path, Target::Body).map_err(|e| e.to_string())?;
     Ok(Document::new(imported.dataset, None, dir))
+}
+
+/// Video containers ffmpeg reads, by extension.
+fn is_video(path: &Path) -> bool {
+    const EXT: [&str; 9] = ["mp4", "m4v", "mov", "avi", "mkv", "webm", "mpg", "mpeg", "wmv"];
+    path.extension().and_then(|e| e.to_str()).is_some_and(|e| EXT.contains(&e.to_ascii_lowercase().as_str()))
 }
 
 /// The bundled sample: `sample_data/` in the working folder, else beside the sources.

@@ -146,6 +146,12 @@ pub fn status_bar(app: &mut App, ui: &mut egui::Ui) {
                 ui.spinner();
                 ui.label("tracker preview");
             }
+            if let Some(job) = &app.prefill_job {
+                let (done, total) = job.progress();
+                ui.separator();
+                ui.spinner();
+                ui.label(format!("pre-fill {done}/{total}"));
+            }
             if let Some(m) = &app.media {
                 let (frames, bytes) = m.cached();
                 ui.separator();
