@@ -105,6 +105,10 @@ pub fn environment() -> Result<Environment, DetectError> {
 
 /// Fetch the library from the PyPI wheel into the cache; returns what was done.
 pub fn ensure_runtime(force: bool) -> anyhow::Result<String> {
+    // One download at a time: tests run in threads of one process, and the unpacked file's
+    // temporary name carries only the process id.
+    static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
+    let _guard = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     if !force {
         if let Ok(p) = find_library() {
             let version = probe(&p).map_or_else(|| "unknown version".to_string(), |v| format!("version {v}"));

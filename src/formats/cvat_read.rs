@@ -15,7 +15,7 @@ use crate::model::{BBox, Keyframe, Person, PersonId, Sequence, Source, Target, T
 
 use super::{FormatError, error::line_col};
 
-#[derive(Default)]
+#[derive(Clone, Default)]
 struct Meta {
     name: Option<String>,
     size: Option<u32>,
@@ -26,6 +26,7 @@ struct Meta {
     labels: Vec<(String, usize)>,
 }
 
+#[derive(Clone)]
 struct RawBox {
     frame: u32,
     keyframe: bool,
@@ -40,6 +41,7 @@ struct RawBox {
     at: usize,
 }
 
+#[derive(Clone)]
 struct RawTrack {
     label: Target,
     group_id: Option<u32>,
@@ -101,6 +103,7 @@ fn get<'v>(attrs: &'v Attrs<'_>, key: &str) -> Option<&'v str> {
 }
 
 /// Parsed CVAT dump, before identities are assigned.
+#[derive(Debug)]
 pub struct Parsed {
     pub sequence: Sequence,
     pub mode_images: bool,
@@ -108,65 +111,153 @@ pub struct Parsed {
 
 pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
     let p = Parser { text, path };
-    let mut reader = Reader::from_reader(text);
+    if let Some(st) = parse_parallel(&p, PARALLEL_MIN_BYTES) {
+        return finish(&p, st);
+    }
+    let mut st = Scan::start();
+    scan(&p, &mut st, 0, text.len(), true)?;
+    finish(&p, st)
+}
+
+/// Everything the scanner carries from one event to the next.
+#[derive(Clone, Default)]
+struct Scan {
+    meta: Meta,
+    stack: Vec<Cow<'static, str>>,
+    tracks: Vec<RawTrack>,
+    image_boxes: Vec<RawBox>,
+    image_frame: Option<(u32, usize)>,
+    images_seen: usize,
+    image_size: Option<(u32, u32)>,
+    current_box: Option<RawBox>,
+    current_attr: Option<(&'static str, usize)>,
+    saw_root: bool,
+}
+
+impl Scan {
+    fn start() -> Self {
+        Scan { meta: Meta { step: 1, ..Default::default() }, ..Default::default() }
+    }
+
+    /// Between two top-level elements: nothing half-read.
+    fn at_top_level(&self) -> bool {
+        self.stack.len() == 1 && self.current_box.is_none() && self.current_attr.is_none() && self.image_frame.is_none()
+    }
+}
+
+/// Below this size one thread is quick enough.
+const PARALLEL_MIN_BYTES: usize = 8 << 20;
+
+/// The offset of the first `<track` start tag at or after `from`.
+fn track_tag(text: &[u8], from: usize) -> Option<usize> {
+    let mut at = from;
+    while let Some(i) = memchr::memmem::find(&text[at..], b"<track") {
+        let pos = at + i;
+        match text.get(pos + 6) {
+            Some(c) if c.is_ascii_whitespace() || *c == b'>' || *c == b'/' => return Some(pos),
+            _ => at = pos + 6,
+        }
+    }
+    None
+}
+
+/// A long CVAT for video file parsed as two halves on two threads: the header first, then the
+/// tracks before and after a `<track>` tag near the middle. Only when that split is safe (no
+/// comments, CDATA or declarations in the body, header before the tracks); any error or doubt
+/// returns `None` and the caller parses sequentially, so messages stay exactly the same.
+fn parse_parallel(p: &Parser, min_bytes: usize) -> Option<Scan> {
+    let text = p.text;
+    if text.len() < min_bytes {
+        return None;
+    }
+    let first = track_tag(text, 0)?;
+    let body = &text[first..];
+    if [&b"<!--"[..], b"<![CDATA[", b"<!", b"<meta", b"<?"].iter().any(|pat| memchr::memmem::find(body, pat).is_some()) {
+        return None;
+    }
+    let mid = track_tag(text, first + (text.len() - first) / 2)?;
+    let mut head = Scan::start();
+    scan(p, &mut head, 0, first, true).ok()?;
+    if !head.at_top_level() || head.stack[0] != "annotations" || !head.tracks.is_empty() || head.images_seen > 0 {
+        return None;
+    }
+    let (mut a, mut b) = (head.clone(), head);
+    let (ra, rb) = std::thread::scope(|s| {
+        let first_half = s.spawn(|| scan(p, &mut a, first, mid, true));
+        let rb = scan(p, &mut b, mid, text.len(), false);
+        (first_half.join(), rb)
+    });
+    ra.ok()?.ok()?;
+    rb.ok()?;
+    if !a.at_top_level() {
+        return None;
+    }
+    a.tracks.append(&mut b.tracks);
+    a.image_boxes.append(&mut b.image_boxes);
+    a.images_seen += b.images_seen;
+    a.image_size = a.image_size.or(b.image_size);
+    a.stack = b.stack;
+    a.current_box = b.current_box;
+    a.current_attr = b.current_attr;
+    a.image_frame = b.image_frame;
+    Some(a)
+}
+
+/// Read the events of `text[start..end]` into `st`. `quick_xml_checks_ends`: let quick-xml check
+/// end names (it must have seen the start tags, so not for a scan starting mid-document).
+fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_ends: bool) -> Result<(), FormatError> {
+    let text = p.text;
+    let mut reader = Reader::from_reader(&text[start..end]);
     reader.config_mut().trim_text(true);
-    let mut meta = Meta { step: 1, ..Default::default() };
-    let mut stack: Vec<Cow<'static, str>> = Vec::new();
-    let mut tracks: Vec<RawTrack> = Vec::new();
-    let mut image_boxes: Vec<RawBox> = Vec::new();
-    let mut image_frame: Option<(u32, usize)> = None;
-    let mut images_seen = 0usize;
-    let mut image_size: Option<(u32, u32)> = None;
-    let mut current_box: Option<RawBox> = None;
-    let mut current_attr: Option<(&'static str, usize)> = None;
-    let mut saw_root = false;
+    reader.config_mut().check_end_names = quick_xml_checks_ends;
+    reader.config_mut().allow_unmatched_ends = !quick_xml_checks_ends;
     loop {
         // Where the next markup starts (the reader skips the whitespace before it).
-        let mut offset = reader.buffer_position() as usize;
+        let mut offset = start + reader.buffer_position() as usize;
         while text.get(offset).is_some_and(u8::is_ascii_whitespace) {
             offset += 1;
         }
         // Reading from the slice borrows events instead of copying each one into a buffer.
         let event = reader.read_event().map_err(|e| {
-            let at = reader.error_position() as usize;
+            let at = start + reader.error_position() as usize;
             p.err(at, format!("broken XML: {e}"))
         })?;
         let is_empty = matches!(event, Event::Empty(_));
         match event {
             Event::Start(ref e) | Event::Empty(ref e) => {
                 let name = intern(e.name().as_ref());
-                let parent = stack.last().map(|c| c.as_ref());
+                let parent = st.stack.last().map(|c| c.as_ref());
                 match (parent, name.as_ref()) {
-                    (None, "annotations") => saw_root = true,
+                    (None, "annotations") => st.saw_root = true,
                     (None, other) => return Err(p.err(offset, format!("root element is <{other}>, expected <annotations>"))),
                     (Some("annotations"), "track") => {
                         let a = p.attrs(e, offset)?;
-                        let label = parse_label(&p, get(&a, "label"), offset)?;
-                        let group_id = opt_u32(&p, &a, "group_id", offset)?.filter(|g| *g != 0);
-                        tracks.push(RawTrack { label, group_id, at: offset, boxes: Vec::new() });
+                        let label = parse_label(p, get(&a, "label"), offset)?;
+                        let group_id = opt_u32(p, &a, "group_id", offset)?.filter(|g| *g != 0);
+                        st.tracks.push(RawTrack { label, group_id, at: offset, boxes: Vec::new() });
                     }
                     (Some("annotations"), "image") => {
                         let a = p.attrs(e, offset)?;
-                        let id = req_u32(&p, &a, "id", offset)?;
-                        let frame = meta.relative(&p, id, offset)?;
-                        if let (Some(w), Some(h)) = (opt_u32(&p, &a, "width", offset)?, opt_u32(&p, &a, "height", offset)?) {
-                            image_size.get_or_insert((w, h));
+                        let id = req_u32(p, &a, "id", offset)?;
+                        let frame = st.meta.relative(p, id, offset)?;
+                        if let (Some(w), Some(h)) = (opt_u32(p, &a, "width", offset)?, opt_u32(p, &a, "height", offset)?) {
+                            st.image_size.get_or_insert((w, h));
                         }
-                        images_seen += 1;
-                        image_frame = Some((frame, offset));
+                        st.images_seen += 1;
+                        st.image_frame = Some((frame, offset));
                     }
                     (Some("track"), "box") => {
                         let a = p.attrs(e, offset)?;
-                        let abs = req_u32(&p, &a, "frame", offset)?;
-                        let frame = meta.relative(&p, abs, offset)?;
-                        let keyframe = flag(&p, &a, "keyframe", offset)?
+                        let abs = req_u32(p, &a, "frame", offset)?;
+                        let frame = st.meta.relative(p, abs, offset)?;
+                        let keyframe = flag(p, &a, "keyframe", offset)?
                             .ok_or_else(|| p.err(offset, "<box> in a track needs keyframe=\"0|1\""))?;
-                        current_box = Some(RawBox {
+                        st.current_box = Some(RawBox {
                             frame,
                             keyframe,
-                            outside: flag(&p, &a, "outside", offset)?.unwrap_or(false),
-                            occluded: flag(&p, &a, "occluded", offset)?.unwrap_or(false),
-                            bbox: corners(&p, &a, offset)?,
+                            outside: flag(p, &a, "outside", offset)?.unwrap_or(false),
+                            occluded: flag(p, &a, "occluded", offset)?.unwrap_or(false),
+                            bbox: corners(p, &a, offset)?,
                             person_id: None,
                             track_id: None,
                             group_id: None,
@@ -176,19 +267,19 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
                     }
                     (Some("image"), "box") => {
                         let a = p.attrs(e, offset)?;
-                        let Some((frame, _)) = image_frame else {
+                        let Some((frame, _)) = st.image_frame else {
                             return Err(p.err(offset, "<box> inside an <image> that is not directly under <annotations>"));
                         };
-                        current_box = Some(RawBox {
+                        st.current_box = Some(RawBox {
                             frame,
                             keyframe: true,
                             outside: false,
-                            occluded: flag(&p, &a, "occluded", offset)?.unwrap_or(false),
-                            bbox: corners(&p, &a, offset)?,
+                            occluded: flag(p, &a, "occluded", offset)?.unwrap_or(false),
+                            bbox: corners(p, &a, offset)?,
                             person_id: None,
                             track_id: None,
-                            group_id: opt_u32(&p, &a, "group_id", offset)?.filter(|g| *g != 0),
-                            label: Some(parse_label(&p, get(&a, "label"), offset)?),
+                            group_id: opt_u32(p, &a, "group_id", offset)?.filter(|g| *g != 0),
+                            label: Some(parse_label(p, get(&a, "label"), offset)?),
                             at: offset,
                         });
                     }
@@ -203,40 +294,40 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
                             "track_id" => "track_id",
                             _ => return Err(p.err(offset, format!("unknown attribute '{n}' (Footing knows person_id and track_id)"))),
                         };
-                        current_attr = Some((n, offset));
+                        st.current_attr = Some((n, offset));
                     }
                     _ => {}
                 }
                 if is_empty {
-                    close(&p, &name, &mut current_box, &mut tracks, &mut image_boxes, &mut image_frame, offset)?;
+                    close(p, &name, &mut st.current_box, &mut st.tracks, &mut st.image_boxes, &mut st.image_frame, offset)?;
                     if name == "attribute" {
-                        if let Some((n, at)) = current_attr.take() {
+                        if let Some((n, at)) = st.current_attr.take() {
                             return Err(p.err(at, format!("attribute '{n}' has no value")));
                         }
                     }
                 } else {
-                    stack.push(name);
+                    st.stack.push(name);
                 }
             }
             Event::Text(t) => {
                 let value = t.unescape().map_err(|e| p.err(offset, format!("bad text: {e}")))?;
-                let n = stack.len();
-                let up = |i: usize| n.checked_sub(i).map_or("", |j| stack[j].as_ref());
+                let n = st.stack.len();
+                let up = |i: usize| n.checked_sub(i).map_or("", |j| st.stack[j].as_ref());
                 match (up(3), up(2), up(1)) {
-                    (_, "task" | "job", "name") => meta.name = Some(value.into_owned()),
-                    (_, "task" | "job", "size") => meta.size = Some(num(&p, "size", &value, offset)?),
-                    (_, "task" | "job", "start_frame") => meta.start_frame = num(&p, "start_frame", &value, offset)?,
-                    (_, "task" | "job", "frame_filter") => meta.step = parse_step(&p, &value, offset)?,
-                    (_, "original_size", "width") => meta.width = Some(num(&p, "width", &value, offset)?),
-                    (_, "original_size", "height") => meta.height = Some(num(&p, "height", &value, offset)?),
-                    ("labels", "label", "name") => meta.labels.push((value.into_owned(), offset)),
+                    (_, "task" | "job", "name") => st.meta.name = Some(value.into_owned()),
+                    (_, "task" | "job", "size") => st.meta.size = Some(num(p, "size", &value, offset)?),
+                    (_, "task" | "job", "start_frame") => st.meta.start_frame = num(p, "start_frame", &value, offset)?,
+                    (_, "task" | "job", "frame_filter") => st.meta.step = parse_step(p, &value, offset)?,
+                    (_, "original_size", "width") => st.meta.width = Some(num(p, "width", &value, offset)?),
+                    (_, "original_size", "height") => st.meta.height = Some(num(p, "height", &value, offset)?),
+                    ("labels", "label", "name") => st.meta.labels.push((value.into_owned(), offset)),
                     (_, "box", "attribute") => {
                         // Text split in two (a comment or CDATA inside) or an attribute of a box
                         // that did not open inside a track or image: both are malformed.
-                        let (Some((n, at)), Some(b)) = (current_attr.take(), current_box.as_mut()) else {
+                        let (Some((n, at)), Some(b)) = (st.current_attr.take(), st.current_box.as_mut()) else {
                             return Err(p.err(offset, "unexpected text: an <attribute> value must be one number inside a <box> of a <track> or <image>"));
                         };
-                        let v = num(&p, n, &value, at)?;
+                        let v = num(p, n, &value, at)?;
                         match n {
                             "person_id" => b.person_id = Some(v),
                             _ => b.track_id = Some(v),
@@ -247,50 +338,59 @@ pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
             }
             Event::End(e) => {
                 let name = intern(e.name().as_ref());
-                stack.pop();
+                // A scan that starts mid-document checks end names itself (see `parse_parallel`).
+                if !quick_xml_checks_ends && st.stack.last() != Some(&name) {
+                    return Err(p.err(offset, format!("</{name}> does not close <{}>", st.stack.last().map_or("", |s| s.as_ref()))));
+                }
+                st.stack.pop();
                 if name == "labels" {
-                    if let Some((l, at)) = meta.labels.iter().find(|(l, _)| Target::parse(l).is_none()) {
+                    if let Some((l, at)) = st.meta.labels.iter().find(|(l, _)| Target::parse(l).is_none()) {
                         return Err(p.err(*at, format!("unknown label '{l}' (Footing knows body and face)")));
                     }
                 }
                 if name == "attribute" {
-                    if let Some((n, at)) = current_attr.take() {
+                    if let Some((n, at)) = st.current_attr.take() {
                         return Err(p.err(at, format!("attribute '{n}' has no value")));
                     }
                 }
-                close(&p, &name, &mut current_box, &mut tracks, &mut image_boxes, &mut image_frame, offset)?;
+                close(p, &name, &mut st.current_box, &mut st.tracks, &mut st.image_boxes, &mut st.image_frame, offset)?;
             }
             Event::Eof => break,
             _ => {}
         }
     }
-    if !saw_root {
-        return Err(FormatError::file(path, "no <annotations> element: not a CVAT XML file"));
+    Ok(())
+}
+
+/// After the last event: the checks on the whole file, then the sequence.
+fn finish(p: &Parser, st: Scan) -> Result<Parsed, FormatError> {
+    if !st.saw_root {
+        return Err(FormatError::file(p.path, "no <annotations> element: not a CVAT XML file"));
     }
-    if let Some(open) = stack.last() {
-        return Err(p.err(text.len(), format!("file ends inside <{open}>: truncated?")));
+    if let Some(open) = st.stack.last() {
+        return Err(p.err(p.text.len(), format!("file ends inside <{open}>: truncated?")));
     }
-    let mode_images = tracks.is_empty() && images_seen > 0;
-    let max_frame = tracks.iter().flat_map(|t| t.boxes.iter()).chain(&image_boxes).map(|b| b.frame + 1).max().unwrap_or(0);
-    let frame_count = meta.size.unwrap_or(max_frame.max(images_seen as u32));
-    let (width, height) = match (meta.width, meta.height, image_size) {
+    let mode_images = st.tracks.is_empty() && st.images_seen > 0;
+    let max_frame = st.tracks.iter().flat_map(|t| t.boxes.iter()).chain(&st.image_boxes).map(|b| b.frame + 1).max().unwrap_or(0);
+    let frame_count = st.meta.size.unwrap_or(max_frame.max(st.images_seen as u32));
+    let (width, height) = match (st.meta.width, st.meta.height, st.image_size) {
         (Some(w), Some(h), _) => (w, h),
         (_, _, Some(wh)) => wh,
         _ => {
-            let all = tracks.iter().flat_map(|t| t.boxes.iter()).chain(&image_boxes);
+            let all = st.tracks.iter().flat_map(|t| t.boxes.iter()).chain(&st.image_boxes);
             let w = all.clone().map(|b| b.bbox.right()).fold(1.0f64, f64::max).ceil() as u32;
             let h = all.map(|b| b.bbox.bottom()).fold(1.0f64, f64::max).ceil() as u32;
             (w, h)
         }
     };
-    let name = meta.name.clone().unwrap_or_else(|| {
-        path.file_stem().map_or_else(|| "sequence".into(), |s| s.to_string_lossy().into_owned())
+    let name = st.meta.name.clone().unwrap_or_else(|| {
+        p.path.file_stem().map_or_else(|| "sequence".into(), |s| s.to_string_lossy().into_owned())
     });
     let mut seq = Sequence::new(name, width, height, frame_count, 25.0);
     if mode_images {
-        assemble_images(&p, &mut seq, image_boxes)?;
+        assemble_images(p, &mut seq, st.image_boxes)?;
     } else {
-        assemble_tracks(&p, &mut seq, tracks)?;
+        assemble_tracks(p, &mut seq, st.tracks)?;
     }
     Ok(Parsed { sequence: seq, mode_images })
 }
@@ -527,4 +627,71 @@ fn assemble_images(p: &Parser, seq: &mut Sequence, boxes: Vec<RawBox>) -> Result
         *person.track_slot(target) = Some(Track { keyframes });
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generate::{Spec, dataset};
+
+    fn video_xml(spec: &Spec) -> (Sequence, Vec<u8>) {
+        let seq = dataset(spec).sequences.remove(0);
+        let mut out = Vec::new();
+        super::super::cvat_write::video_to(&seq, &mut |s| {
+            out.extend_from_slice(s.as_bytes());
+            Ok(())
+        })
+        .unwrap();
+        (seq, out)
+    }
+
+    fn both_ways(text: &[u8]) -> (Option<Result<Parsed, FormatError>>, Result<Parsed, FormatError>) {
+        let p = Parser { text, path: Path::new("t.xml") };
+        let parallel = parse_parallel(&p, 0).map(|st| finish(&p, st));
+        let mut st = Scan::start();
+        let sequential = scan(&p, &mut st, 0, text.len(), true).and_then(|()| finish(&p, st));
+        (parallel, sequential)
+    }
+
+    #[test]
+    fn two_halves_read_what_one_pass_reads() {
+        let (_, xml) = video_xml(&Spec { frames: 300, persons: 6, ..Spec::default() });
+        let (parallel, sequential) = both_ways(&xml);
+        let parallel = parallel.expect("a plain export splits").unwrap();
+        let sequential = sequential.unwrap();
+        assert_eq!(parallel.sequence, sequential.sequence);
+        assert!(!parallel.sequence.persons.is_empty());
+    }
+
+    #[test]
+    fn a_fault_in_either_half_falls_back_to_the_sequential_message() {
+        let (_, xml) = video_xml(&Spec { frames: 300, persons: 6, ..Spec::default() });
+        let text = String::from_utf8(xml).unwrap();
+        let n = text.len();
+        // A broken box in the first half, one in the second half, and a mis-nested end tag late.
+        let early = text.find("<box frame=").unwrap();
+        let late = text[..n - 200].rfind("<box frame=").unwrap();
+        for (at, from, to) in [(early, "<box frame=", "<box frame=\"x\" f="), (late, "<box frame=", "<box frame=\"-1\" f="), (late, "<box", "</image><box")] {
+            let mut bad = text.clone();
+            bad.replace_range(at..at + from.len(), to);
+            let (parallel, sequential) = both_ways(bad.as_bytes());
+            assert!(parallel.is_none(), "a faulty file must not be read in halves");
+            assert!(sequential.is_err());
+        }
+        // Comments in the body make the split unsafe: read in one pass.
+        let commented = text.replacen("<track ", "<!-- x --><track ", 2);
+        assert!(both_ways(commented.as_bytes()).0.is_none());
+    }
+
+    #[test]
+    fn a_truncated_file_is_refused_either_way() {
+        let (_, xml) = video_xml(&Spec { frames: 200, persons: 4, ..Spec::default() });
+        // Cut after the last box: both end tags are missing.
+        let end = String::from_utf8_lossy(&xml).rfind("</box>").unwrap() + "</box>".len();
+        let cut = &xml[..end];
+        let (parallel, sequential) = both_ways(cut);
+        let message = sequential.unwrap_err().to_string();
+        assert_eq!(parallel.expect("well-formed halves").unwrap_err().to_string(), message);
+        assert!(message.contains("file ends inside <track>: truncated?"), "{message}");
+    }
 }

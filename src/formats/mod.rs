@@ -4,6 +4,7 @@
 mod cvat_read;
 mod cvat_write;
 mod error;
+pub mod discover;
 mod extras;
 pub mod mot;
 pub mod seqinfo;
@@ -106,6 +107,8 @@ pub enum InputKind {
     MotFile,
     MotSequence,
     TrackEvalGt,
+    /// A folder of sequences: MOT sequence folders, frame folders and videos side by side.
+    SequenceFolder,
 }
 
 #[derive(Debug)]
@@ -198,9 +201,12 @@ fn import_folder(dir: &Path, target: Target) -> Result<Imported, FormatError> {
         }
     }
     if splits.is_empty() {
+        if let Some(dataset) = discover::folder_of_sequences(dir)? {
+            return Ok(Imported { dataset, kind: InputKind::SequenceFolder, notes });
+        }
         return Err(FormatError::file(
             dir,
-            "neither a MOT sequence folder (gt/gt.txt + seqinfo.ini) nor a TrackEval GT folder (<bench>-body/, <bench>-face/)",
+            "neither a MOT sequence folder (gt/gt.txt + seqinfo.ini), a TrackEval GT folder (<bench>-body/, <bench>-face/) nor a folder of sequences (MOT sequence folders, frame folders, videos)",
         ));
     }
     splits.sort();

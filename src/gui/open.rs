@@ -35,6 +35,12 @@ pub fn open(path: &Path) -> Result<Document, String> {
             }
             return Ok(Document::new(ds, None, PathBuf::new()));
         }
+        // Not itself a folder of frames: a TrackEval GT layout or a folder of sequences (MOT
+        // sequence folders, frame folders, videos side by side) opens as one dataset.
+        if crate::media::open(path).is_err() {
+            let imported = formats::import(path, Target::Body).map_err(|e| e.to_string())?;
+            return Ok(Document::new(imported.dataset, None, PathBuf::new()));
+        }
         // A folder of frames: a new, empty sequence over them.
         let source = crate::media::open(path).map_err(|e| e.to_string())?;
         let (w, h) = source.size();
@@ -43,7 +49,7 @@ pub fn open(path: &Path) -> Result<Document, String> {
         seq.media = MediaRef::ImageFolder { path: std::path::absolute(path).unwrap_or(path.to_path_buf()).to_string_lossy().into_owned() };
         return Ok(Document::new(Dataset { name, sequences: vec![seq] }, None, PathBuf::new()));
     }
-    if is_video(path) {
+    if formats::discover::is_video(path) {
         // A video: a new, empty sequence over it.
         let source = crate::media::open(path).map_err(|e| e.to_string())?;
         let (w, h) = source.size();
@@ -54,12 +60,6 @@ pub fn open(path: &Path) -> Result<Document, String> {
     }
     let imported = formats::import(path, Target::Body).map_err(|e| e.to_string())?;
     Ok(Document::new(imported.dataset, None, dir))
-}
-
-/// Video containers ffmpeg reads, by extension.
-fn is_video(path: &Path) -> bool {
-    const EXT: [&str; 9] = ["mp4", "m4v", "mov", "avi", "mkv", "webm", "mpg", "mpeg", "wmv"];
-    path.extension().and_then(|e| e.to_str()).is_some_and(|e| EXT.contains(&e.to_ascii_lowercase().as_str()))
 }
 
 /// The bundled sample: `sample_data/` in the working folder, else beside the sources.

@@ -1,0 +1,64 @@
+//! A folder of sequences opens as one dataset: a MOT sequence with GT, a folder of frames and a
+//! video side by side; anything else in the folder is ignored.
+
+use std::path::Path;
+
+use footing::formats::discover::folder_of_sequences;
+use footing::model::MediaRef;
+
+fn frames(dir: &Path, n: u32) {
+    std::fs::create_dir_all(dir).unwrap();
+    for i in 1..=n {
+        image::RgbImage::from_pixel(64, 48, image::Rgb([i as u8 * 20, 0, 0])).save(dir.join(format!("{i:06}.png"))).unwrap();
+    }
+}
+
+#[test]
+fn mot_sequences_frame_folders_and_videos_become_one_dataset() {
+    footing::setup::ensure_ffmpeg(false).unwrap();
+    let root = tempfile::tempdir().unwrap();
+    let d = root.path().join("recordings");
+    frames(&d.join("a-corridor/img1"), 3);
+    std::fs::create_dir_all(d.join("a-corridor/gt")).unwrap();
+    std::fs::write(d.join("a-corridor/gt/gt.txt"), "1,7,10,10,20,30,1,1,1\n2,7,12,10,20,30,1,1,1\n3,7,14,10,20,30,1,1,1\n").unwrap();
+    std::fs::write(
+        d.join("a-corridor/seqinfo.ini"),
+        "[Sequence]\nname=a-corridor\nimDir=img1\nframeRate=30\nseqLength=3\nimWidth=64\nimHeight=48\nimExt=.png\n",
+    )
+    .unwrap();
+    frames(&d.join("b-hall"), 2);
+    std::fs::copy(Path::new(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4"), d.join("c-lab.mp4")).unwrap();
+    std::fs::write(d.join("notes.txt"), "not a sequence").unwrap();
+    std::fs::create_dir_all(d.join("empty")).unwrap();
+
+    let ds = folder_of_sequences(&d).unwrap().expect("three sequences");
+    assert_eq!(ds.name, "recordings");
+    let names: Vec<&str> = ds.sequences.iter().map(|s| s.name.as_str()).collect();
+    assert_eq!(names, ["a-corridor", "b-hall", "c-lab"]);
+    let [a, b, c] = &ds.sequences[..] else { unreachable!() };
+    assert_eq!((a.frame_count, a.fps, a.persons.len()), (3, 30.0, 1), "GT imported");
+    assert_eq!(a.persons[0].id, 7);
+    assert!(matches!(&a.media, MediaRef::ImageFolder { path } if path.ends_with("img1")));
+    assert_eq!((b.width, b.height, b.frame_count, b.persons.len()), (64, 48, 2, 0));
+    assert!(matches!(&c.media, MediaRef::Video { path } if path.ends_with("c-lab.mp4")));
+    assert_eq!((c.width, c.height, c.frame_count), (640, 480, 500));
+
+    assert!(folder_of_sequences(&d.join("empty")).unwrap().is_none());
+}
+
+#[test]
+fn footing_import_takes_a_folder_of_sequences() {
+    let root = tempfile::tempdir().unwrap();
+    let d = root.path().join("robot");
+    frames(&d.join("s1"), 2);
+    frames(&d.join("s2/img1"), 4);
+    let imp = footing::formats::import(&d, footing::model::Target::Body).unwrap();
+    assert_eq!(imp.kind, footing::formats::InputKind::SequenceFolder);
+    let counts: Vec<(&str, u32)> = imp.dataset.sequences.iter().map(|s| (s.name.as_str(), s.frame_count)).collect();
+    assert_eq!(counts, [("s1", 2), ("s2", 4)]);
+
+    let bad = root.path().join("nothing");
+    std::fs::create_dir_all(&bad).unwrap();
+    let err = footing::formats::import(&bad, footing::model::Target::Body).unwrap_err().to_string();
+    assert!(err.contains("nothing") && err.contains("folder of sequences"), "{err}");
+}
