@@ -5,6 +5,7 @@
 use std::collections::BTreeMap;
 
 use crate::eval::{self, SequenceResult};
+use crate::failures::FailureCounts;
 use crate::formats::mot::MotRow;
 use crate::model::{Dataset, Sequence, Target};
 use crate::track::{self, Detection, EmptyFrames, FrameDetections, TrackerConfig, TrackerKind};
@@ -144,6 +145,8 @@ pub struct GridResult {
     pub combined: SequenceResult,
     /// Combined per sequence category (the study's Table III).
     pub by_category: BTreeMap<String, SequenceResult>,
+    /// Its identity switches by the failure events tagged where they happen.
+    pub failures: FailureCounts,
 }
 
 pub fn run(ds: &Dataset, mut progress: impl FnMut(usize, usize)) -> Vec<GridResult> {
@@ -168,7 +171,11 @@ pub fn run(ds: &Dataset, mut progress: impl FnMut(usize, usize)) -> Vec<GridResu
                 groups.entry(cat).or_default().push(r.clone());
             }
             let by_category = groups.into_iter().map(|(k, v)| (k, eval::combine(&v))).collect();
-            GridResult { cell, sequences, combined, by_category }
+            let mut failures = FailureCounts::default();
+            for (s, r) in seqs.iter().zip(&sequences) {
+                failures.add(s, cell.target, &r.idsw_events);
+            }
+            GridResult { cell, sequences, combined, by_category, failures }
         })
         .collect()
 }

@@ -6,6 +6,7 @@
 pub mod detect;
 pub mod edit;
 pub mod eval;
+pub mod failures;
 pub mod formats;
 pub mod generate;
 pub mod grid;
@@ -16,6 +17,7 @@ pub mod model;
 pub mod project;
 pub mod qa;
 pub mod setup;
+pub mod suggest;
 pub mod synth;
 pub mod track;
 pub mod cli;

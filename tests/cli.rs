@@ -76,3 +76,38 @@ fn track_reproduces_the_official_bytetrack_file() {
     assert_eq!(ours.len(), official.len());
     assert!(ours.iter().zip(&official).all(|(a, b)| a.id == b.id && (a.bbox.x - b.bbox.x).abs() < 1e-6));
 }
+
+#[test]
+fn suggest_adds_failure_tags_once_and_grid_attributes_switches_to_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let sample = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.footing.json");
+    let out = dir.path().join("tagged.footing.json");
+    let (code, text, err) = footing(&["suggest", sample.to_str().unwrap(), "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let rows: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    assert!(!rows.is_empty());
+    assert!(rows.iter().all(|r| r["sequence"] == "sample" && r["note"].as_str().is_some_and(|n| !n.is_empty())));
+    let (code, _, err) = footing(&["suggest", sample.to_str().unwrap(), "--apply", "-o", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let before = footing::project::load(&sample).unwrap().sequences[0].tags.len();
+    let after = footing::project::load(&out).unwrap().sequences[0].tags.len();
+    assert_eq!(after, before + rows.len());
+    let (_, text, _) = footing(&["suggest", out.to_str().unwrap(), "--json"]);
+    assert_eq!(text.trim(), "[]", "applied suggestions are not suggested again");
+
+    // Every switch of every configuration is counted once in `total`, and the categories only
+    // count switches inside tags.
+    let (code, text, err) = footing(&["grid", out.to_str().unwrap(), "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let cells: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+    for c in &cells {
+        let f = &c["failures"];
+        assert_eq!(f["total"], c["combined"]["summary"]["IDSW"], "{}", c["name"]);
+        let tagged = f["total"].as_u64().unwrap() - f["untagged"].as_u64().unwrap();
+        let max = f["by_category"].as_object().unwrap().values().map(|v| v.as_u64().unwrap()).max().unwrap_or(0);
+        assert!(max <= tagged, "{}", c["name"]);
+    }
+    let face = cells.iter().find(|c| c["name"] == "F-GT-BT-30").unwrap();
+    assert!(face["failures"]["total"].as_u64().unwrap() > 0);
+    assert_eq!(face["failures"]["untagged"], 0, "the sample's face switches all happen inside its tagged events");
+}

@@ -184,6 +184,12 @@ fn the_tracker_preview_lists_id_switches_and_seeks_to_them() {
     assert!(n > 0, "the sample produces ID switches");
     let first = out.events()[0].clone();
     let label = format!("IDSW frame {}  P{}  T{} -> T{}", first.frame, first.person, first.from, first.to);
+    // Each switch names the tagged failure events it falls in.
+    let seq = &h.state().doc.dataset.sequences[0];
+    let inside: Vec<String> = footing::failures::tags_for(seq, Target::Face, &first).iter().map(|t| t.category.to_string()).collect();
+    assert!(!inside.is_empty(), "the sample's first face switch happens inside a tagged event");
+    h.get_by_label_contains(&format!("[{}]", inside.join(", ")));
+    h.get_by_label_contains("in tagged events:");
     h.get_by_label_contains(&label).click_accesskit();
     h.run();
     assert_eq!(h.state().frame, first.frame - 1);
@@ -351,4 +357,35 @@ fn wait_for_prefill(h: &mut Harness<'_, App>) {
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
     h.run();
+}
+
+#[test]
+fn suggested_tags_are_added_one_by_one_or_all_at_once_and_undone_as_one_step() {
+    let mut seq = footing::synth::ground_truth(&footing::synth::sample_script(1, 250), &footing::synth::Sprite::load_default().unwrap());
+    seq.tags.clear();
+    let expected = footing::suggest::suggest(&seq);
+    assert!(expected.len() >= 3, "{expected:?}");
+    let mut h = harness(App::new(doc(seq)));
+    h.run();
+    h.get_by_label("Suggest tags").click();
+    h.run();
+    let first = &expected[0];
+    let row = format!("{} {}-{}", first.category, first.first_frame + 1, first.last_frame + 1);
+    h.get_by_label_contains(&row).click();
+    h.run();
+    assert_eq!(h.state().frame, first.first_frame, "clicking a suggestion seeks to it");
+    assert_eq!(h.state().range, Some((first.first_frame, first.last_frame)));
+    h.get_all_by_label("add").next().unwrap().click();
+    h.run();
+    let tags = h.state().doc.dataset.sequences[0].tags.clone();
+    assert_eq!(tags.len(), 1);
+    assert_eq!((&tags[0].category, tags[0].first_frame, &tags[0].persons), (&first.category, first.first_frame, &first.persons));
+    let rest = expected.len() - 1;
+    h.get_by_label(&format!("Add all {rest}")).click();
+    h.run();
+    assert_eq!(h.state().doc.dataset.sequences[0].tags.len(), expected.len());
+    h.get_by_label_contains("nothing to suggest");
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().doc.dataset.sequences[0].tags.len(), 1, "Add all is one undo step");
 }

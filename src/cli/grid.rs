@@ -2,7 +2,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use crate::grid::{self, DetectorSource, GridResult};
-use crate::model::Target;
+use crate::model::{TagCategory, Target};
 use crate::track::TrackerKind;
 
 #[derive(clap::Args, Debug)]
@@ -37,6 +37,7 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
                     "combined": g.combined.to_json(),
                     "sequences": g.sequences.iter().map(|s| (s.name.clone(), s.to_json())).collect::<serde_json::Map<_, _>>(),
                     "by_category": g.by_category.iter().map(|(k, v)| (k.clone(), v.to_json())).collect::<serde_json::Map<_, _>>(),
+                    "failures": g.failures.to_json(),
                 })
             })
             .collect();
@@ -81,4 +82,43 @@ fn print_tables(results: &[GridResult]) {
             }
         }
     }
+    print_failures(results);
+}
+
+/// The study's failure-mode figure as a table: each configuration's IDSW by tagged category.
+fn print_failures(results: &[GridResult]) {
+    let mut categories: Vec<TagCategory> = TagCategory::PRESETS.to_vec();
+    for g in results {
+        for (c, _) in &g.failures.by_category {
+            if !categories.contains(c) {
+                categories.push(c.clone());
+            }
+        }
+    }
+    println!();
+    println!("Failure modes - IDSW inside tagged events (a switch inside two categories counts in both)");
+    let short = |c: &TagCategory| -> String {
+        match c {
+            TagCategory::ProlongedOcclusion => "Occl".into(),
+            TagCategory::InOutScreen => "InOut".into(),
+            TagCategory::NonlinearMotion => "NLM".into(),
+            TagCategory::UTurn => "UTurn".into(),
+            TagCategory::IdTakeover => "Takeov".into(),
+            TagCategory::Fragmentation => "Frag".into(),
+            TagCategory::Custom(s) => s.chars().take(8).collect(),
+        }
+    };
+    let mut header = format!("{:<16}", "configuration");
+    for c in &categories {
+        header += &format!(" {:>8}", short(c));
+    }
+    println!("{header} {:>8} {:>6}", "untagged", "IDSW");
+    for g in results {
+        let mut row = format!("{:<16}", g.cell.name());
+        for c in &categories {
+            row += &format!(" {:>8}", g.failures.of(c));
+        }
+        println!("{row} {:>8} {:>6}", g.failures.untagged, g.failures.total);
+    }
+    println!("(Occl = Prolonged Occlusion, InOut = In-Out-Screen, NLM = Nonlinear Motion, Takeov = ID Takeover, Frag = Fragmentation)");
 }

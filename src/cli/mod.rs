@@ -11,6 +11,7 @@ mod import;
 mod info;
 mod prefill;
 mod setup;
+mod suggest;
 mod synth;
 mod track;
 mod validate;
@@ -56,6 +57,8 @@ pub enum Command {
     Eval(eval::Args),
     /// The study's experiment grid on a project: Target × Detector × Tracker × Buffer, as Tables II and III.
     Grid(grid::Args),
+    /// Suggest failure-event tags (the study's taxonomy) from the ground truth, to confirm in the app or add with --apply.
+    Suggest(suggest::Args),
     /// Render the synthetic sample scene (frames, exact GT, tags, project, MOT and CVAT exports).
     Synth(synth::Args),
     /// Write a generated project (annotations only, deterministic for a seed) for tests and benchmarks.
@@ -94,6 +97,7 @@ pub fn main() -> ExitCode {
         Some(Command::Generate(a)) => generate::run(a),
         Some(Command::Synth(a)) => synth::run(a, quiet),
         Some(Command::Grid(a)) => grid::run(a, quiet),
+        Some(Command::Suggest(a)) => suggest::run(a),
         Some(Command::Open(a)) => open_app(Some(a.path)),
         Some(Command::Frame(a)) => frame::run(a),
         Some(Command::Setup(a)) => setup::run(a),

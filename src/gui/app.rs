@@ -103,6 +103,8 @@ pub struct App {
     pub drag: Option<super::canvas::Drag>,
     pub tag_category: usize,
     pub tag_custom: String,
+    /// Suggested failure tags while the list is open, and the (sequence, revision) they are for.
+    pub suggestions: Option<((usize, u64), Vec<crate::model::Tag>)>,
     pub other_person: Option<PersonId>,
     pub path_text: String,
     /// The name field of the persons panel and the person it belongs to.
@@ -160,6 +162,7 @@ impl App {
             drag: None,
             tag_category: 0,
             tag_custom: String::new(),
+            suggestions: None,
             other_person: None,
             path_text: String::new(),
             name_text: (None, String::new()),

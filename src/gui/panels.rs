@@ -321,6 +321,55 @@ fn tags(app: &mut App, ui: &mut egui::Ui) {
             }
         });
     }
+    suggested_tags(app, ui, &s);
+}
+
+/// Failure events read off the boxes (`crate::suggest`), to add one by one or all at once.
+fn suggested_tags(app: &mut App, ui: &mut egui::Ui, s: &crate::model::Sequence) {
+    let seq = app.seq;
+    ui.separator();
+    let key = (seq, app.doc.history.revision());
+    ui.horizontal(|ui| {
+        let open = app.suggestions.is_some();
+        let hint = "Occlusions, leaving the view, U-turns, zig-zags, bodies crossing and dropped detections, read off the boxes";
+        if ui.add(egui::Button::new("Suggest tags").selected(open)).on_hover_text(hint).clicked() {
+            app.suggestions = if open { None } else { Some((key, crate::suggest::suggest(s))) };
+        }
+        if let Some((_, list)) = &app.suggestions {
+            if !list.is_empty() && ui.button(format!("Add all {}", list.len())).clicked() {
+                let mut cmds = vec![UiCommand::BeginGroup("Add suggested tags")];
+                for (i, t) in list.iter().enumerate() {
+                    let tag = Tag { id: s.next_tag_id() + i as u32, ..t.clone() };
+                    cmds.push(UiCommand::Edit(Command::AddTag { seq, tag }));
+                }
+                cmds.push(UiCommand::EndGroup);
+                app.commands.extend(cmds);
+            }
+        }
+    });
+    // Edits (adding one) change what is left to suggest.
+    if app.suggestions.as_ref().is_some_and(|(k, _)| *k != key) {
+        app.suggestions = Some((key, crate::suggest::suggest(s)));
+    }
+    let Some((_, list)) = &app.suggestions else { return };
+    if list.is_empty() {
+        ui.label("nothing to suggest: the tags cover what the boxes show");
+    }
+    let mut cmds = Vec::new();
+    for t in list {
+        ui.horizontal(|ui| {
+            let who: Vec<String> = t.persons.iter().map(|p| format!("P{p}")).collect();
+            let text = format!("{} {}-{} {} ({})", t.category, t.first_frame + 1, t.last_frame + 1, who.join(","), t.target.name());
+            if ui.link(text).on_hover_text(&t.note).clicked() {
+                cmds.push(UiCommand::Seek(t.first_frame));
+                app.range = Some((t.first_frame, t.last_frame));
+            }
+            if ui.small_button("add").on_hover_text(&t.note).clicked() {
+                cmds.push(UiCommand::Edit(Command::AddTag { seq, tag: Tag { id: s.next_tag_id(), ..t.clone() } }));
+            }
+        });
+    }
+    app.commands.extend(cmds);
 }
 
 fn prefill(app: &mut App, ui: &mut egui::Ui) {
@@ -475,10 +524,24 @@ fn preview(app: &mut App, ui: &mut egui::Ui) {
     );
     let seq = app.seq;
     let next_tag = app.doc.sequence(seq).map_or(1, |s| s.next_tag_id());
+    let sequence = app.doc.sequence(seq);
+    if let Some(s) = sequence.filter(|_| !out.events().is_empty()) {
+        // Which tagged failure events the switches fall in (the study's failure-mode count).
+        let mut counts = crate::failures::FailureCounts::default();
+        counts.add(s, out.target, out.events());
+        let mut parts: Vec<String> = counts.by_category.iter().map(|(c, n)| format!("{c} {n}")).collect();
+        parts.push(format!("untagged {}", counts.untagged));
+        ui.label(format!("in tagged events: {}", parts.join(", ")));
+    }
     let mut cmds = Vec::new();
     for (i, e) in out.events().iter().enumerate() {
+        let inside: Vec<String> =
+            sequence.map(|s| crate::failures::tags_for(s, out.target, e).iter().map(|t| t.category.to_string()).collect()).unwrap_or_default();
         ui.horizontal(|ui| {
-            let text = format!("IDSW frame {}  P{}  T{} -> T{}{}", e.frame, e.person, e.from, e.to, if e.takeover { "  takeover" } else { "" });
+            let mut text = format!("IDSW frame {}  P{}  T{} -> T{}{}", e.frame, e.person, e.from, e.to, if e.takeover { "  takeover" } else { "" });
+            if !inside.is_empty() {
+                text += &format!("  [{}]", inside.join(", "));
+            }
             if ui.link(text).clicked() {
                 cmds.push(UiCommand::Seek(e.frame - 1));
             }

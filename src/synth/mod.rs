@@ -162,7 +162,7 @@ pub fn ground_truth(script: &Script, sprite: &Sprite) -> Sequence {
 }
 
 /// Occlusions longer than this are "prolonged" in the study's taxonomy.
-pub const PROLONGED: u32 = 30;
+pub use crate::suggest::PROLONGED;
 
 /// Append frame `f`'s keyframe: the box when present, an `outside` keyframe when it just left.
 fn push_state(track: &mut Vec<Keyframe>, f: u32, state: Option<(BBox, bool)>) {
