@@ -68,7 +68,7 @@ def run(cmd):
 # ----------------------------------------------------------------------------------------------------
 # inputs
 
-def make_dets(footing, work, frames, persons, seed, drop=0.08):
+def make_dets(footing, work, frames, persons, seed, drop=0.08, emb_dim=0):
     proj = osp.join(work, "track.footing.json")
     exp = osp.join(work, "export")
     if osp.isdir(exp):
@@ -91,10 +91,20 @@ def make_dets(footing, work, frames, persons, seed, drop=0.08):
     fr = gt[:, 0].astype(np.int64)
     order = np.lexsort((rng.random(n), fr))  # frame order, random order inside a frame
     dets_path = osp.join(work, "dets.txt")
+    lines = [f"{fr[i]},-1,{cx[i] - w[i] / 2:.3f},{cy[i] - h[i] / 2:.3f},{w[i]:.3f},{h[i]:.3f},{score[i]:.4f}" for i in order if keep[i]]
     with open(dets_path, "w", encoding="utf-8") as f:
-        for i in order:
-            if keep[i]:
-                f.write(f"{fr[i]},-1,{cx[i] - w[i] / 2:.3f},{cy[i] - h[i] / 2:.3f},{w[i]:.3f},{h[i]:.3f},{score[i]:.4f},-1,-1,-1\n")
+        f.writelines(l + ",-1,-1,-1\n" for l in lines)
+    if emb_dim:
+        # Appearance: one random unit direction per person, plus noise per detection (like a ReID
+        # model seeing the same person from frame to frame), rounded to the digits written.
+        ids = gt[:, 1].astype(np.int64)
+        base = {i: rng.normal(0, 1, emb_dim) for i in np.unique(ids)}
+        kept = [i for i in order if keep[i]]
+        with open(osp.join(work, "dets_emb.txt"), "w", encoding="utf-8") as f:
+            for line, i in zip(lines, kept):
+                e = base[ids[i]] + rng.normal(0, 0.5, emb_dim)
+                e /= np.linalg.norm(e)
+                f.write(line + "," + ",".join(f"{v:.5f}" for v in e) + "\n")
     return dets_path, {"gt_rows": int(n), "det_rows": int(keep.sum()), "dropped": int((~keep).sum())}
 
 
@@ -166,9 +176,16 @@ def install_shims(bbox):
     try:
         import fast_reid.fast_reid_interfece  # noqa: F401
     except Exception:
-        class FastReIDInterface:  # only constructed when with_reid is True
+        class FastReIDInterface:  # with_reid: hands BoT-SORT the embeddings of the emb file
             def __init__(self, *a, **k):
-                raise RuntimeError("ReID is not part of this benchmark")
+                self.frame = None  # (N x 5 dets of this frame, N x D embeddings), set before update()
+
+            def inference(self, img, dets):
+                boxes, feats = self.frame
+                # BoT-SORT asks for the detections above track_high_thresh (0.6), in input order.
+                keep = feats[boxes[:, 4] > 0.6]
+                assert len(keep) == len(dets)
+                return keep
         fr = stub("fast_reid")
         fr.fast_reid_interfece = stub("fast_reid.fast_reid_interfece", FastReIDInterface=FastReIDInterface)
     used = "numpy stand-in"
@@ -205,7 +222,7 @@ def worker(kind, dets_path, frames, out_path, bbox, buffer, frame_rate):
         from tracker.bot_sort import BoTSORT
         args = types.SimpleNamespace(track_high_thresh=0.6, track_low_thresh=0.1, new_track_thresh=0.7,
                                      track_buffer=buffer, match_thresh=0.8, proximity_thresh=0.5,
-                                     appearance_thresh=0.25, with_reid=False, cmc_method="none",
+                                     appearance_thresh=0.25, with_reid=kind == "botsort-reid", cmc_method="none",
                                      name="bench", ablation=False, mot20=False,
                                      fast_reid_config=None, fast_reid_weights=None, device="cpu")
         tracker = BoTSORT(args, frame_rate=frame_rate)
@@ -213,11 +230,14 @@ def worker(kind, dets_path, frames, out_path, bbox, buffer, frame_rate):
 
     t0 = time.perf_counter()
     per_frame = load_dets(dets_path, frames)
+    feats = load_embeddings(dets_path.replace("dets.txt", "dets_emb.txt"), per_frame) if kind == "botsort-reid" else None
     load_s = time.perf_counter() - t0
     lines = []
     total = 0.0
     pc = time.perf_counter
     for f, dets in enumerate(per_frame, start=1):
+        if feats is not None:
+            tracker.encoder.frame = (dets, feats[f - 1])
         t = pc()
         out = step(dets)
         total += pc() - t
@@ -231,6 +251,17 @@ def worker(kind, dets_path, frames, out_path, bbox, buffer, frame_rate):
                       "lines": len(lines), "bbox": bbox_used, "stubbed": stubbed,
                       "lap": _dist_version("lap"), "numpy": np.__version__,
                       "scipy": _dist_version("scipy"), "lap_file": lap.__file__}))
+
+
+def load_embeddings(path, per_frame):
+    """Per frame, the N x D embeddings of its detections, in the order `load_dets` gives them."""
+    a = np.loadtxt(path, delimiter=",", ndmin=2)
+    out, at = [], 0
+    for dets in per_frame:
+        out.append(a[at:at + len(dets), 7:])
+        at += len(dets)
+    assert at == len(a)
+    return out
 
 
 # ----------------------------------------------------------------------------------------------------
@@ -258,7 +289,9 @@ def main():
     ap.add_argument("--seed", type=int, default=2)
     ap.add_argument("--buffer", type=int, default=30)
     ap.add_argument("--frame-rate", type=int, default=25)
-    ap.add_argument("--trackers", default="bytetrack,botsort")
+    ap.add_argument("--trackers", default="bytetrack,botsort",
+                    help="comma-separated: bytetrack, botsort (no ReID), botsort-reid (embeddings of --emb-dim)")
+    ap.add_argument("--emb-dim", type=int, default=128, help="embedding size for botsort-reid")
     ap.add_argument("--bbox", default="auto", choices=["auto", "cython", "numpy"],
                     help="IoU used by the official code: real cython_bbox if importable (auto), or our numpy stand-in")
     ap.add_argument("--also-numpy-bbox", action="store_true",
@@ -279,7 +312,8 @@ def main():
     if not osp.isfile(args.footing):
         raise SystemExit(f"footing binary not found: {args.footing}")
     ft_version = run([args.footing, "--version"]).stdout.strip()
-    dets, info = make_dets(args.footing, args.workdir, args.frames, args.persons, args.seed)
+    reid = "botsort-reid" in args.trackers.split(",")
+    dets, info = make_dets(args.footing, args.workdir, args.frames, args.persons, args.seed, emb_dim=args.emb_dim if reid else 0)
     print(f"detections: {info['det_rows']} rows over {args.frames} frames ({info['dropped']} of "
           f"{info['gt_rows']} GT boxes dropped) -> {dets}", flush=True)
 
@@ -300,8 +334,9 @@ def main():
         ft = []
         for i in range(args.ft_repeats):
             t0 = time.perf_counter()
-            run([args.footing, "track", "-q", dets, "-o", ft_out, "--tracker", kind,
-                 "--buffer", str(args.buffer), "--frame-rate", str(args.frame_rate)])
+            extra = ["--reid", "--emb-file", dets.replace("dets.txt", "dets_emb.txt")] if kind == "botsort-reid" else []
+            run([args.footing, "track", "-q", dets, "-o", ft_out, "--tracker", kind.replace("-reid", ""),
+                 "--buffer", str(args.buffer), "--frame-rate", str(args.frame_rate)] + extra)
             ft.append(time.perf_counter() - t0)
             print(f"  footing track {kind} run {i + 1}: {ft[-1]:.3f} s wall", flush=True)
         nfr = py[0]["frames"]

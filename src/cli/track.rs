@@ -25,6 +25,9 @@ pub struct Args {
     /// Embeddings as `frame,-1,x,y,w,h,score,e0,…` lines, one per detection line of DETS.
     #[arg(long)]
     pub emb_file: Option<PathBuf>,
+    /// Print how long reading, tracking and writing took (stderr), tracking also per frame.
+    #[arg(long)]
+    pub timings: bool,
     #[arg(long)]
     pub track_thresh: Option<f64>,
     #[arg(long)]
@@ -65,6 +68,7 @@ pub fn run(a: Args) -> super::CliResult {
     if a.reid && a.tracker != "botsort" {
         anyhow::bail!("--reid needs --tracker botsort");
     }
+    let clock = std::time::Instant::now();
     let source = a.emb_file.as_ref().unwrap_or(&a.dets);
     let rows = mot::read(source)?;
     if a.emb_file.is_some() {
@@ -77,9 +81,21 @@ pub fn run(a: Args) -> super::CliResult {
         anyhow::bail!("--reid: {} has no embedding columns (frame,-1,x,y,w,h,score,e0,…); pass --emb-file", source.display());
     }
     let frames = track::group_by_frame(&rows, cfg.reid);
+    let read = clock.elapsed();
     let empty = if a.skip_empty { EmptyFrames::Skip } else { EmptyFrames::Update };
     let out = track::run(&cfg, &frames, empty);
+    let tracked = clock.elapsed();
     crate::project::write_atomic(&a.output, mot::results_text(&out).as_bytes())?;
+    if a.timings {
+        let t = (tracked - read).as_secs_f64();
+        eprintln!(
+            "read {:.3} s, track {t:.3} s ({:.2} µs/frame over {} frames), write {:.3} s",
+            read.as_secs_f64(),
+            t * 1e6 / frames.len().max(1) as f64,
+            frames.len(),
+            (clock.elapsed() - tracked).as_secs_f64()
+        );
+    }
     let ids: std::collections::BTreeSet<i64> = out.iter().map(|r| r.1).collect();
     println!("{} rows, {} tracks over {} frames → {}", out.len(), ids.len(), frames.len(), a.output.display());
     Ok(ExitCode::SUCCESS)

@@ -30,9 +30,36 @@ pub struct MotRow {
 
 /// Parse a MOT file. Every row needs at least the 6 box columns; a 7th (confidence) defaults to 1.
 pub fn parse(text: &str, path: &Path) -> Result<Vec<MotRow>, FormatError> {
+    // Long files (detections with appearance vectors run to hundreds of MB) are parsed as two
+    // halves on two threads, split after a newline; the first half's error wins, as it would
+    // reading in order, and line numbers count on across the cut.
+    const PARALLEL_MIN_BYTES: usize = 4 << 20;
+    if text.len() < PARALLEL_MIN_BYTES {
+        return parse_lines(text, 0, path);
+    }
+    let bytes = text.as_bytes();
+    let mid = bytes.len() / 2;
+    let Some(nl) = memchr::memchr(b'\n', &bytes[mid..]) else {
+        return parse_lines(text, 0, path);
+    };
+    // A newline is always a char boundary.
+    let (first, second) = text.split_at(mid + nl + 1);
+    let lines_before = memchr::memchr_iter(b'\n', first.as_bytes()).count();
+    let (a, b) = std::thread::scope(|s| {
+        let a = s.spawn(|| parse_lines(first, 0, path));
+        let b = parse_lines(second, lines_before, path);
+        (a.join().unwrap_or_else(|e| std::panic::resume_unwind(e)), b)
+    });
+    let mut rows = a?;
+    rows.extend(b?);
+    Ok(rows)
+}
+
+/// Parse the lines of `text`, which starts after `lines_before` lines of the file.
+fn parse_lines(text: &str, lines_before: usize, path: &Path) -> Result<Vec<MotRow>, FormatError> {
     let mut rows = Vec::new();
     for (i, raw) in text.lines().enumerate() {
-        let line = i + 1;
+        let line = lines_before + i + 1;
         let content = raw.trim();
         if content.is_empty() {
             continue;
@@ -66,14 +93,17 @@ pub fn parse(text: &str, path: &Path) -> Result<Vec<MotRow>, FormatError> {
         if values[1].fract() != 0.0 {
             return Err(FormatError::at(path, line, None, format!("id {} is not a whole number", values[1])));
         }
+        let (class, visibility) = (values.get(7).copied(), values.get(8).copied());
+        // The columns after the confidence move into `tail` without a copy.
+        let tail = if values.len() > 7 { values.split_off(7) } else { Vec::new() };
         rows.push(MotRow {
             frame: frame as u32,
             id: values[1] as i64,
             bbox: BBox::new(values[2], values[3], values[4], values[5]),
             conf: values.get(6).copied().unwrap_or(1.0),
-            class: values.get(7).copied(),
-            visibility: values.get(8).copied(),
-            tail: values.get(7..).map(<[f64]>::to_vec).unwrap_or_default(),
+            class,
+            visibility,
+            tail,
             line,
         });
     }
@@ -237,4 +267,38 @@ pub fn results_text(rows: &[(u32, i64, BBox, f64)]) -> String {
         let _ = writeln!(out, "{frame},{id},{},{},{},{},{conf},-1,-1,-1", b.x, b.y, b.w, b.h);
     }
     out
+}
+
+#[cfg(test)]
+mod parallel_tests {
+    use super::*;
+
+    /// Over 4 MB, so `parse` takes the two-thread path.
+    fn long_file() -> String {
+        (0..200_000).map(|i| format!("{},{},10.5,20.25,30,40,0.9,1,1\n", i / 4 + 1, i % 4 + 1)).collect()
+    }
+
+    #[test]
+    fn two_halves_give_the_rows_and_line_numbers_of_one_pass() {
+        let text = long_file();
+        assert!(text.len() > 4 << 20);
+        let p = Path::new("long.txt");
+        let halves = parse(&text, p).unwrap();
+        let one = parse_lines(&text, 0, p).unwrap();
+        assert_eq!(halves, one);
+        assert_eq!(halves.last().unwrap().line, 200_000);
+    }
+
+    #[test]
+    fn an_error_in_either_half_names_its_own_line() {
+        let p = Path::new("long.txt");
+        for bad_line in [3usize, 150_000, 199_999] {
+            let mut lines: Vec<String> = long_file().lines().map(str::to_string).collect();
+            lines[bad_line - 1] = "1,1,x,2,3,4".into();
+            lines[199_999] = "1,1,y,2,3,4".into();
+            let text = lines.join("\n");
+            let err = parse(&text, p).unwrap_err().to_string();
+            assert!(err.contains(&format!("long.txt:{bad_line}:")) && err.contains("'x' is not a number"), "{err}");
+        }
+    }
 }
