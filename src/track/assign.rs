@@ -1,7 +1,8 @@
 //! Assignment with a cost limit as `lap.lapjv(cost, extend_cost=True, cost_limit=thr)` does it:
 //! the r×c costs are embedded in an (r+c)² matrix whose side blocks hold thr/2 and whose corner
 //! holds 0, and Jonker-Volgenant solves that. A pair is kept only when it beats leaving both
-//! unmatched — an optimal matching, not "Hungarian, then drop the expensive pairs".
+//! unmatched — an optimal matching, not "Hungarian, then drop the expensive pairs". The solver
+//! follows `lap`'s own steps (see `lapjv.rs`), so ties resolve as in the official trackers.
 
 /// Result of an assignment: matched (row, col) in ascending row order, then the unmatched.
 #[derive(Debug, Default, Clone, PartialEq, Eq)]
@@ -18,18 +19,14 @@ pub fn linear_assignment(cost: &[f64], rows: usize, cols: usize, limit: f64) -> 
         return Assignment { matches: vec![], unmatched_rows: (0..rows).collect(), unmatched_cols: (0..cols).collect() };
     }
     let n = rows + cols;
-    let mut m = ndarray::Array2::<f64>::from_elem((n, n), limit / 2.0);
+    let mut m = vec![limit / 2.0; n * n];
     for i in rows..n {
-        for j in cols..n {
-            m[(i, j)] = 0.0;
-        }
+        m[i * n + cols..(i + 1) * n].fill(0.0);
     }
     for i in 0..rows {
-        for j in 0..cols {
-            m[(i, j)] = cost[i * cols + j];
-        }
+        m[i * n..i * n + cols].copy_from_slice(&cost[i * cols..(i + 1) * cols]);
     }
-    let (x, y) = lapjv::lapjv(&m).expect("a square finite matrix always has an assignment");
+    let (x, y) = super::lapjv::lapjv(&m, n);
     let mut out = Assignment::default();
     for (i, &j) in x.iter().take(rows).enumerate() {
         if j < cols {

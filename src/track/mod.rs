@@ -4,10 +4,12 @@
 mod assign;
 mod engine;
 pub mod kalman;
+mod lapjv;
 mod run;
 
 pub use assign::{Assignment, linear_assignment};
 pub use engine::{Detection, TrackOutput, Tracker};
+pub use lapjv::lapjv;
 pub use run::{EmptyFrames, FrameDetections, group_by_frame, run};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
