@@ -17,7 +17,8 @@ const MIN_SPEED: f64 = 0.01;
 const NLM_FRAMES: u32 = 10;
 /// Prediction error, in box heights, above which motion counts as breaking a linear model.
 const NLM_ERROR: f64 = 0.2;
-/// A single turn is not erratic motion: a span needs this many separate deviations.
+/// A single turn is not erratic motion: a span needs this many deviations, each the other way
+/// from the one before.
 const NLM_PEAKS: usize = 2;
 /// Overlap of two bodies at which a tracker's association can swap them.
 const TAKEOVER_IOU: f64 = 0.5;
@@ -138,6 +139,9 @@ fn height(t: &Track, f: u32) -> f64 {
 /// starting (`forward` true) at `f`, where the person is present throughout.
 fn velocity(t: &Track, f: u32, forward: bool) -> Option<f64> {
     let (a, b) = if forward { (f, f + VELOCITY_FRAMES) } else { (f.checked_sub(VELOCITY_FRAMES)?, f) };
+    if !(a..=b).all(|g| t.is_present(g)) {
+        return None;
+    }
     Some((centre_x(t, b)? - centre_x(t, a)?) / f64::from(VELOCITY_FRAMES))
 }
 
@@ -174,33 +178,36 @@ fn nonlinear_motion(id: PersonId, t: &Track, out: &mut Vec<Tag>) {
         if b < a + 2 * h {
             continue;
         }
-        let error = |f: u32| -> f64 {
+        // The miss of the prediction, as (size in box heights, the way it points).
+        let error = |f: u32| -> (f64, (bool, bool)) {
             let c = |g: u32| t.box_at(g).map_or((0.0, 0.0), |x| x.bbox.center());
             let (p, q, r) = (c(f - h), c(f), c(f + h));
             let (ex, ey) = (r.0 - 2.0 * q.0 + p.0, r.1 - 2.0 * q.1 + p.1);
-            ex.hypot(ey) / height(t, f)
+            let way = if ex.abs() >= ey.abs() { (true, ex > 0.0) } else { (false, ey > 0.0) };
+            (ex.hypot(ey) / height(t, f), way)
         };
-        let errors: Vec<(u32, f64)> = (a + h..=b - h).map(|f| (f, error(f))).collect();
         // Runs of frames above the threshold, merged when closer than twice the horizon (a
-        // zig-zag's deviations come every half period); each run of raw frames is one peak.
-        let mut spans: Vec<(u32, u32, usize)> = Vec::new();
-        let mut in_peak = false;
-        for &(f, e) in &errors {
-            let above = e > NLM_ERROR;
-            if above {
-                match spans.last_mut() {
-                    Some(s) if f <= s.1 + 2 * h => {
-                        s.1 = f;
-                        if !in_peak {
-                            s.2 += 1;
-                        }
-                    }
-                    _ => spans.push((f, f, 1)),
-                }
+        // zig-zag's deviations come every half period). A new peak is a deviation the other way
+        // from the last one: a zig-zag alternates, while one turn whose error wavers around the
+        // threshold keeps pointing the same way and stays one peak.
+        let mut spans: Vec<(u32, u32, usize, (bool, bool))> = Vec::new();
+        for f in a + h..=b - h {
+            let (e, way) = error(f);
+            if e <= NLM_ERROR {
+                continue;
             }
-            in_peak = above;
+            match spans.last_mut() {
+                Some(s) if f < s.1 + 2 * h => {
+                    s.1 = f;
+                    if way != s.3 {
+                        s.2 += 1;
+                        s.3 = way;
+                    }
+                }
+                _ => spans.push((f, f, 1, way)),
+            }
         }
-        for (first, last, peaks) in spans.into_iter().filter(|s| s.2 >= NLM_PEAKS) {
+        for (first, last, peaks, _) in spans.into_iter().filter(|s| s.2 >= NLM_PEAKS) {
             let note = format!("{peaks} departures from straight-line motion of more than {NLM_ERROR} box heights over {h} frames");
             out.push(tag(TagCategory::NonlinearMotion, first - h, last + h, vec![id], TagTarget::Both, note));
         }
@@ -276,7 +283,7 @@ fn fragmentation(id: PersonId, target: Target, t: &Track, seq: &Sequence, out: &
     let mut clusters: Vec<(u32, u32, usize)> = Vec::new();
     for (a, b) in drops {
         match clusters.last_mut() {
-            Some(c) if a <= c.1 + FRAGMENT_CLUSTER => {
+            Some(c) if a < c.1 + FRAGMENT_CLUSTER => {
                 c.1 = b;
                 c.2 += 1;
             }

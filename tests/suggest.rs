@@ -130,6 +130,9 @@ fn zig_zags_are_nonlinear_motion_one_turn_is_not() {
     assert!(tags.iter().any(|t| t.category == TagCategory::NonlinearMotion && t.first_frame < 30 && t.last_frame > 270), "{tags:?}");
     let corner: Vec<Option<f64>> = (0..300).map(|f| Some(if f < 150 { 200.0 + 5.0 * f64::from(f) } else { 950.0 })).collect();
     assert!(!categories(&scene(vec![walker(1, &corner, |_| false)])).contains(&TagCategory::NonlinearMotion));
+    // A turn whose error wavers around the threshold (a jittery annotation) is still one turn.
+    let jitter: Vec<Option<f64>> = corner.iter().enumerate().map(|(f, x)| x.map(|x| x + [0.0, 4.0, -4.0][f % 3])).collect();
+    assert!(!categories(&scene(vec![walker(1, &jitter, |_| false)])).contains(&TagCategory::NonlinearMotion));
 }
 
 #[test]

@@ -15,7 +15,7 @@ use crate::model::{BBox, Keyframe, Person, PersonId, Sequence, Source, Target, T
 
 use super::{FormatError, error::line_col};
 
-#[derive(Clone, Default)]
+#[derive(Clone, Default, PartialEq)]
 struct Meta {
     name: Option<String>,
     size: Option<u32>,
@@ -181,6 +181,7 @@ fn parse_parallel(p: &Parser, min_bytes: usize) -> Option<Scan> {
     if !head.at_top_level() || head.stack[0] != "annotations" || !head.tracks.is_empty() || head.images_seen > 0 {
         return None;
     }
+    let header_meta = head.meta.clone();
     let (mut a, mut b) = (head.clone(), head);
     let (ra, rb) = std::thread::scope(|s| {
         let first_half = s.spawn(|| scan(p, &mut a, first, mid, true));
@@ -189,7 +190,9 @@ fn parse_parallel(p: &Parser, min_bytes: usize) -> Option<Scan> {
     });
     ra.ok()?.ok()?;
     rb.ok()?;
-    if !a.at_top_level() {
+    // Task or job settings after the first track (a `<job>` between tracks) change how later
+    // boxes read: only one pass sees them in order.
+    if !a.at_top_level() || a.meta != header_meta || b.meta != header_meta {
         return None;
     }
     a.tracks.append(&mut b.tracks);
@@ -225,6 +228,9 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
         let is_empty = matches!(event, Event::Empty(_));
         match event {
             Event::Start(ref e) | Event::Empty(ref e) => {
+                if !quick_xml_checks_ends {
+                    utf8_name(p, e.name().as_ref(), offset)?;
+                }
                 let name = intern(e.name().as_ref());
                 let parent = st.stack.last().map(|c| c.as_ref());
                 match (parent, name.as_ref()) {
@@ -337,6 +343,9 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                 }
             }
             Event::End(e) => {
+                if !quick_xml_checks_ends {
+                    utf8_name(p, e.name().as_ref(), offset)?;
+                }
                 let name = intern(e.name().as_ref());
                 // A scan that starts mid-document checks end names itself (see `parse_parallel`).
                 if !quick_xml_checks_ends && st.stack.last() != Some(&name) {
@@ -360,6 +369,12 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
         }
     }
     Ok(())
+}
+
+/// A scan that checks end names itself compares text, so it takes only names that are text (any
+/// error sends the file back to one pass, which reports quick-xml's own message).
+fn utf8_name(p: &Parser, name: &[u8], offset: usize) -> Result<(), FormatError> {
+    std::str::from_utf8(name).map(|_| ()).map_err(|_| p.err(offset, "element name is not UTF-8"))
 }
 
 /// After the last event: the checks on the whole file, then the sequence.
@@ -678,6 +693,16 @@ mod tests {
             assert!(parallel.is_none(), "a faulty file must not be read in halves");
             assert!(sequential.is_err());
         }
+        // A job's settings between tracks change how the boxes after it read: one pass only.
+        let between = text[n / 2..].find("<track ").unwrap() + n / 2;
+        let job = format!("{}<job><size>5</size></job>{}", &text[..between], &text[between..]);
+        assert!(both_ways(job.as_bytes()).0.is_none());
+        let late_job = format!("{}<job><start_frame>3</start_frame></job>{}", &text[..late], &text[late..]);
+        assert!(both_ways(late_job.as_bytes()).0.is_none());
+        // Element names that are not text: quick-xml's own comparison, in one pass.
+        let mut odd = text.clone().into_bytes();
+        odd.splice(late..late, b"<\xC0></\xC1>".iter().copied());
+        assert!(both_ways(&odd).0.is_none());
         // Comments in the body make the split unsafe: read in one pass.
         let commented = text.replacen("<track ", "<!-- x --><track ", 2);
         assert!(both_ways(commented.as_bytes()).0.is_none());

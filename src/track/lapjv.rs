@@ -50,7 +50,7 @@ impl Solver<'_> {
     }
 
     /// Each column goes to its cheapest row (the first such row); rows that got several columns
-    /// keep the lowest-numbered one; rows with exactly one pass their slack on to its price.
+    /// keep the highest-numbered one (the columns are dealt out from the last); rows with exactly one pass their slack on to its price.
     fn column_reduction(&mut self) -> Vec<usize> {
         let n = self.n;
         for i in 0..n {
