@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{FormatError, seqinfo};
+use super::FormatError;
 use crate::model::{Dataset, MediaRef, Sequence, Target};
 
 /// Video containers ffmpeg reads, by extension.
@@ -41,9 +41,7 @@ fn sequence_of(entry: &Path) -> Result<Option<Sequence>, FormatError> {
     let gt = entry.join("gt").join("gt.txt");
     let frames = if entry.join("img1").is_dir() { entry.join("img1") } else { entry.to_path_buf() };
     if gt.is_file() {
-        let info = seqinfo::SeqInfo::read(&entry.join("seqinfo.ini"))?;
-        let rows = super::mot::read(&gt)?;
-        let mut seq = super::mot::import_rows(&rows, Target::Body, &info.name, Some(&info), &gt)?.sequence;
+        let mut seq = super::import_folder(entry, Target::Body)?.dataset.sequences.remove(0);
         if has_images(&frames) {
             seq.media = MediaRef::ImageFolder { path: abs(&frames) };
         }
