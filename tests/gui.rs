@@ -367,8 +367,10 @@ fn suggested_tags_are_added_one_by_one_or_all_at_once_and_undone_as_one_step() {
     assert!(expected.len() >= 3, "{expected:?}");
     let mut h = harness(App::new(doc(seq)));
     h.run();
+    let lane_height = h.state().timeline_rect.height();
     h.get_by_label("Suggest tags").click();
     h.run();
+    assert!(h.state().timeline_rect.height() > lane_height, "suggestions are drawn on the timeline's tag lane too");
     let first = &expected[0];
     let row = format!("{} {}-{}", first.category, first.first_frame + 1, first.last_frame + 1);
     h.get_by_label_contains(&row).click();

@@ -7,6 +7,7 @@ use egui::{Align2, Color32, FontId, PointerButton, Rect, Sense, Stroke, StrokeKi
 
 use super::app::{App, UiCommand};
 use super::palette;
+use crate::model::Tag;
 
 const LANE: f32 = 16.0;
 const LABEL_W: f32 = 78.0;
@@ -14,7 +15,7 @@ const HEADER: f32 = 18.0;
 
 pub fn show(app: &mut App, ui: &mut egui::Ui) {
     let lanes = app.doc.sequence(app.seq).map_or(0, |s| s.persons.iter().map(|p| p.tracks().count()).sum::<usize>());
-    let tag_row_count = app.doc.sequence(app.seq).map_or(1, |s| tag_rows(s).into_iter().max().map_or(1, |m| m + 1));
+    let tag_row_count = tag_rows(&lane_tags(app)).into_iter().max().map_or(1, |m| m + 1);
     let height = HEADER + LANE * (lanes as f32 + 1.0 + tag_row_count as f32 * 0.8) + 8.0;
     egui::Panel::bottom("timeline").resizable(true).default_size(height.min(320.0)).show(ui, |ui| {
         egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| draw(app, ui, lanes));
@@ -24,7 +25,7 @@ pub fn show(app: &mut App, ui: &mut egui::Ui) {
 fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
     let n = app.sequence_len().max(1);
     let width = ui.available_width();
-    let tag_row_count = app.doc.sequence(app.seq).map_or(1, |s| tag_rows(s).into_iter().max().map_or(1, |m| m + 1));
+    let tag_row_count = tag_rows(&lane_tags(app)).into_iter().max().map_or(1, |m| m + 1);
     let height = HEADER + LANE * (lanes as f32 + 1.0 + tag_row_count as f32 * 0.8);
     let (response, painter) = ui.allocate_painter(vec2(width, height), Sense::click_and_drag());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "Timeline"));
@@ -74,21 +75,28 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
     let findings = app.qa_findings();
     let Some(seq) = app.doc.sequence(app.seq) else { return };
     let mut y = rect.top() + HEADER;
-    // Tags, packed into as many rows as overlaps need.
-    let rows = tag_rows(seq);
+    // Tags, packed into as many rows as overlaps need; open suggestions drawn as outlines.
+    let tags = lane_tags(app);
+    let rows = tag_rows(&tags);
     let row_h = LANE * 0.8;
     painter.text(pos2(rect.left() + 4.0, y + row_h / 2.0), Align2::LEFT_CENTER, "tags", FontId::proportional(11.0), Color32::LIGHT_GRAY);
-    for (tag, row) in seq.tags.iter().zip(&rows) {
+    for ((tag, suggested), row) in tags.iter().zip(&rows) {
         if tag.last_frame < f0 || tag.first_frame >= f1 {
             continue;
         }
         let top = y + *row as f32 * row_h;
         let r = Rect::from_min_max(pos2(x_of(f64::from(tag.first_frame)), top + 1.0), pos2(x_of(f64::from(tag.last_frame) + 1.0), top + row_h - 1.0));
-        painter.rect_filled(r, 2.0, palette::tag(&tag.category).gamma_multiply(0.8));
+        let colour = palette::tag(&tag.category);
+        if *suggested {
+            painter.rect_stroke(r, 2.0, Stroke::new(1.0, colour), StrokeKind::Inside);
+        } else {
+            painter.rect_filled(r, 2.0, colour.gamma_multiply(0.8));
+        }
         if r.width() > 40.0 {
             let who: Vec<String> = tag.persons.iter().map(|p| format!("P{p}")).collect();
-            let text = format!("{} {}", tag.category.name(), who.join(","));
-            painter.with_clip_rect(r).text(r.left_center() + vec2(3.0, 0.0), Align2::LEFT_CENTER, text, FontId::proportional(10.0), Color32::BLACK);
+            let text = format!("{}{} {}", if *suggested { "? " } else { "" }, tag.category.name(), who.join(","));
+            let ink = if *suggested { colour } else { Color32::BLACK };
+            painter.with_clip_rect(r).text(r.left_center() + vec2(3.0, 0.0), Align2::LEFT_CENTER, text, FontId::proportional(10.0), ink);
         }
     }
     y += row_h * (rows.iter().max().map_or(1, |m| m + 1) as f32);
@@ -169,14 +177,22 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
     }
 }
 
+/// The tags of the timeline's lane: the sequence's, then the suggestions while their list is open
+/// (`true`: suggested).
+fn lane_tags(app: &App) -> Vec<(&Tag, bool)> {
+    let Some(seq) = app.doc.sequence(app.seq) else { return Vec::new() };
+    let suggested = app.suggestions.iter().filter(|((s, _), _)| *s == app.seq).flat_map(|(_, list)| list);
+    seq.tags.iter().map(|t| (t, false)).chain(suggested.map(|t| (t, true))).collect()
+}
+
 /// A row for each tag such that tags in one row never overlap (greedy, by start frame).
-fn tag_rows(seq: &crate::model::Sequence) -> Vec<usize> {
-    let mut order: Vec<usize> = (0..seq.tags.len()).collect();
-    order.sort_by_key(|&i| seq.tags[i].first_frame);
+fn tag_rows(tags: &[(&Tag, bool)]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..tags.len()).collect();
+    order.sort_by_key(|&i| tags[i].0.first_frame);
     let mut row_end: Vec<u32> = Vec::new();
-    let mut rows = vec![0; seq.tags.len()];
+    let mut rows = vec![0; tags.len()];
     for i in order {
-        let t = &seq.tags[i];
+        let t = tags[i].0;
         let row = row_end.iter().position(|&end| end < t.first_frame).unwrap_or_else(|| {
             row_end.push(0);
             row_end.len() - 1
