@@ -391,3 +391,48 @@ fn suggested_tags_are_added_one_by_one_or_all_at_once_and_undone_as_one_step() {
     h.run();
     assert_eq!(h.state().doc.dataset.sequences[0].tags.len(), 1, "Add all is one undo step");
 }
+
+#[test]
+fn the_experiment_grid_runs_in_the_background_and_loads_a_configuration_into_the_preview() {
+    let seq = footing::synth::ground_truth(&footing::synth::sample_script(1, 250), &footing::synth::Sprite::load_default().unwrap());
+    let expected = footing::grid::run(&Dataset { name: "d".into(), sequences: vec![seq.clone()] }, |_, _| {});
+    let mut h = harness(App::new(doc(seq)));
+    h.run();
+    h.get_by_label("Experiment grid").scroll_to_me();
+    h.run();
+    h.get_by_label("Experiment grid").click_accesskit();
+    h.run();
+    let run = format!("Run all {} configurations", expected.len());
+    h.get_by_label(&run).scroll_to_me();
+    h.run();
+    h.get_by_label(&run).click_accesskit();
+    for _ in 0..500 {
+        h.step();
+        if h.state().grid.is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    h.run();
+    let got = &h.state().grid.as_ref().expect("the grid finished").results;
+    assert_eq!(got.len(), expected.len());
+    for (g, e) in got.iter().zip(&expected) {
+        assert_eq!((g.cell.name(), g.combined.clear.idsw, &g.failures), (e.cell.name(), e.combined.clear.idsw, &e.failures));
+    }
+    // A click on a configuration runs it in the tracker preview.
+    h.get_by_label("F-GT-BS-120").scroll_to_me();
+    h.run();
+    h.get_by_label("F-GT-BS-120").click_accesskit();
+    for _ in 0..500 {
+        h.step();
+        if h.state().preview.is_some() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    h.run();
+    let preview = h.state().preview.as_ref().expect("the preview ran");
+    assert_eq!(preview.name, "F-GT-BS-120");
+    let cell = expected.iter().find(|g| g.cell.name() == "F-GT-BS-120").unwrap();
+    assert_eq!(preview.result.clear.idsw, cell.combined.clear.idsw);
+}

@@ -41,6 +41,8 @@ pub enum UiCommand {
     Open(PathBuf),
     Export(ExportFormat, PathBuf),
     RunPreview,
+    /// Run every configuration of the experiment grid on the dataset.
+    RunGrid,
     RunPrefill,
     CancelPrefill,
     /// Make detector keyframes the annotator's own: one person (all targets when `None`), over a range or all frames.
@@ -83,6 +85,8 @@ pub struct App {
     pub preview_settings: Settings,
     pub preview_job: Option<Job>,
     pub preview: Option<Outcome>,
+    pub grid_job: Option<super::grid_job::Job>,
+    pub grid: Option<super::grid_job::Outcome>,
     pub prefill_settings: super::prefill_job::Settings,
     pub prefill_job: Option<super::prefill_job::Job>,
     /// What the last pre-fill did (or why it failed).
@@ -143,6 +147,8 @@ impl App {
             timeline_view: (0.0, 0.0),
             preview_settings: Settings::default(),
             preview_job: None,
+            grid_job: None,
+            grid: None,
             preview: None,
             prefill_settings: Default::default(),
             prefill_job: None,
@@ -312,6 +318,10 @@ impl App {
                     self.preview_job = Some(Job::start(s.clone(), &self.preview_settings, self.doc.history.revision(), self.ctx.clone()));
                     self.status = format!("running {}...", self.preview_settings.cell().name());
                 }
+            }
+            UiCommand::RunGrid => {
+                self.grid_job = Some(super::grid_job::Job::start(self.doc.dataset.clone(), self.doc.history.revision(), self.ctx.clone()));
+                self.status = "running the experiment grid...".into();
             }
             UiCommand::RunPrefill => self.start_prefill(),
             UiCommand::CancelPrefill => {
@@ -696,6 +706,11 @@ impl App {
             );
             self.preview = Some(out);
             self.preview_job = None;
+        }
+        if let Some(out) = self.grid_job.as_ref().and_then(super::grid_job::Job::poll) {
+            self.status = format!("experiment grid: {} configurations", out.results.len());
+            self.grid = Some(out);
+            self.grid_job = None;
         }
     }
 

@@ -170,6 +170,7 @@ pub fn side_panel(app: &mut App, ui: &mut egui::Ui) {
             egui::CollapsingHeader::new("Tags").default_open(true).show(ui, |ui| tags(app, ui));
             egui::CollapsingHeader::new("Pre-fill").default_open(true).show(ui, |ui| prefill(app, ui));
             egui::CollapsingHeader::new("Tracker preview").default_open(true).show(ui, |ui| preview(app, ui));
+            egui::CollapsingHeader::new("Experiment grid").default_open(false).show(ui, |ui| experiment_grid(app, ui));
             egui::CollapsingHeader::new("Sequence").default_open(false).show(ui, |ui| sequence(app, ui));
             egui::CollapsingHeader::new("Dataset").default_open(false).show(ui, |ui| dataset(app, ui));
         });
@@ -563,6 +564,60 @@ fn preview(app: &mut App, ui: &mut egui::Ui) {
         });
     }
     app.commands.extend(cmds);
+}
+
+/// Every configuration of the study's grid on the dataset, with its switches by failure event;
+/// clicking one loads it into the tracker preview and runs it on this sequence.
+fn experiment_grid(app: &mut App, ui: &mut egui::Ui) {
+    ui.horizontal(|ui| {
+        let n = crate::grid::cells(&app.doc.dataset).len();
+        if ui.add_enabled(app.grid_job.is_none(), egui::Button::new(format!("Run all {n} configurations"))).clicked() {
+            app.push(UiCommand::RunGrid);
+        }
+        if let Some(job) = &app.grid_job {
+            ui.spinner();
+            let (done, total) = job.progress();
+            ui.label(format!("{done}/{total}"));
+        }
+    });
+    let Some(out) = &app.grid else { return };
+    if out.revision != app.doc.history.revision() {
+        ui.label("(edited since: run again)");
+    }
+    let short = [("Occl", TagCategory::ProlongedOcclusion), ("InOut", TagCategory::InOutScreen), ("NLM", TagCategory::NonlinearMotion),
+        ("UTurn", TagCategory::UTurn), ("Takeov", TagCategory::IdTakeover), ("Frag", TagCategory::Fragmentation)];
+    let mut chosen = None;
+    egui::Grid::new("grid_results").striped(true).show(ui, |ui| {
+        for h in ["config", "HOTA", "IDF1", "IDSW"].into_iter().chain(short.iter().map(|(s, _)| *s)).chain(["untagged"]) {
+            ui.label(RichText::new(h).strong());
+        }
+        ui.end_row();
+        for g in &out.results {
+            let s = g.combined.summary();
+            if ui.link(g.cell.name()).on_hover_text("Load into the tracker preview and run on this sequence").clicked() {
+                chosen = Some(g.cell.clone());
+            }
+            ui.label(format!("{:.1}", 100.0 * s["HOTA"].as_f64().unwrap_or(0.0)));
+            ui.label(format!("{:.1}", 100.0 * s["IDF1"].as_f64().unwrap_or(0.0)));
+            ui.label(g.combined.clear.idsw.to_string());
+            for (_, c) in &short {
+                ui.label(g.failures.of(c).to_string());
+            }
+            ui.label(g.failures.untagged.to_string());
+            ui.end_row();
+        }
+    });
+    ui.label("Occl = Prolonged Occlusion, InOut = In-Out-Screen, NLM = Nonlinear Motion, Takeov = ID Takeover, Frag = Fragmentation");
+    if let Some(cell) = chosen {
+        let st = &mut app.preview_settings;
+        st.target = cell.target;
+        st.source = cell.source;
+        st.kind = cell.tracker.kind;
+        st.buffer = cell.tracker.buffer;
+        st.reid = cell.tracker.reid;
+        st.gating = cell.tracker.proximity_thresh < 1.0;
+        app.push(UiCommand::RunPreview);
+    }
 }
 
 fn sequence(app: &mut App, ui: &mut egui::Ui) {
