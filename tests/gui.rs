@@ -171,14 +171,7 @@ fn the_tracker_preview_lists_id_switches_and_seeks_to_them() {
     h.state_mut().preview_settings.target = Target::Face;
     h.run();
     h.get_by_label("Run F-GT-BT-30").click_accesskit();
-    for _ in 0..200 {
-        h.step();
-        if h.state().preview.is_some() {
-            break;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(10));
-    }
-    h.run();
+    wait_until(&mut h, |app| app.preview.is_some());
     let out = h.state().preview.as_ref().expect("the preview finished");
     let n = out.result.clear.idsw;
     assert!(n > 0, "the sample produces ID switches");
@@ -351,10 +344,15 @@ fn a_running_prefill_can_be_cancelled_and_changes_nothing() {
 
 /// Step the app (the spinner keeps it repainting) until the pre-fill job has landed or failed.
 fn wait_for_prefill(h: &mut Harness<'_, App>) {
+    wait_until(h, |app| app.prefill_job.is_none());
+}
+
+/// Step the app until `done` (a background job landed) or 180 s have passed.
+fn wait_until(h: &mut Harness<'_, App>, done: impl Fn(&App) -> bool) {
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(180);
-    while h.state().prefill_job.is_some() && std::time::Instant::now() < deadline {
+    while !done(h.state()) && std::time::Instant::now() < deadline {
         h.step();
-        std::thread::sleep(std::time::Duration::from_millis(20));
+        std::thread::sleep(std::time::Duration::from_millis(10));
     }
     h.run();
 }
@@ -406,14 +404,7 @@ fn the_experiment_grid_runs_in_the_background_and_loads_a_configuration_into_the
     h.get_by_label(&run).scroll_to_me();
     h.run();
     h.get_by_label(&run).click_accesskit();
-    for _ in 0..500 {
-        h.step();
-        if h.state().grid.is_some() {
-            break;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(10));
-    }
-    h.run();
+    wait_until(&mut h, |app| app.grid.is_some());
     let got = &h.state().grid.as_ref().expect("the grid finished").results;
     assert_eq!(got.len(), expected.len());
     for (g, e) in got.iter().zip(&expected) {
@@ -423,14 +414,7 @@ fn the_experiment_grid_runs_in_the_background_and_loads_a_configuration_into_the
     h.get_by_label("F-GT-BS-120").scroll_to_me();
     h.run();
     h.get_by_label("F-GT-BS-120").click_accesskit();
-    for _ in 0..500 {
-        h.step();
-        if h.state().preview.is_some() {
-            break;
-        }
-        std::thread::sleep(std::time::Duration::from_millis(10));
-    }
-    h.run();
+    wait_until(&mut h, |app| app.preview.is_some());
     let preview = h.state().preview.as_ref().expect("the preview ran");
     assert_eq!(preview.name, "F-GT-BS-120");
     let cell = expected.iter().find(|g| g.cell.name() == "F-GT-BS-120").unwrap();
