@@ -6,10 +6,12 @@ entries at exactly 1.0 as zero-IoU pairs give, and decimal steps whose differenc
 epsilon comparison and lap's exact ones part ways; costs stored as IEEE-754 bit patterns), each solved by `lap.lapjv(cost, extend_cost=True, cost_limit=limit)` (the trackers' call) and,
 for square ones, by plain `lap.lapjv(cost)`. Footing's own Jonker-Volgenant must reproduce every x and y.
 
-Usage: python scripts/lap_golden.py   (needs numpy and lap; lap version is recorded in the file)
+Usage: python scripts/lap_golden.py [OUT.json]   (needs numpy and lap; default OUT: the committed file;
+the lap version is recorded in it). CI regenerates it and checks the cases equal the committed ones.
 """
 import json
 import os
+import sys
 from importlib.metadata import version
 
 import lap
@@ -42,7 +44,8 @@ def main():
             _, x, y = lap.lapjv(cost)
             cases.append({"rows": rows, "cols": cols, "limit": None, "cost": bits(cost),
                           "x": x.tolist(), "y": y.tolist()})
-    out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "golden", "lap", "cases.json")
+    out = sys.argv[1] if len(sys.argv) > 1 else \
+        os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "golden", "lap", "cases.json")
     with open(out, "w", encoding="utf-8") as f:
         json.dump({"lap": version("lap"), "numpy": np.__version__, "cases": cases}, f, separators=(",", ":"))
     print(f"{len(cases)} cases -> {out}")

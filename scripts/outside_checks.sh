@@ -79,4 +79,14 @@ import onnxruntime
 print(f"outside: detector golden files regenerated with onnxruntime {onnxruntime.__version__}: same sha256 of every input tensor, max |diff| {worst:.1e}")
 PY
 
+# The assignment golden cases, regenerated with PyPI lap: the committed ones (which
+# tests/lap_reference.rs reproduces) must be what lap computes.
+"$py" "$here/lap_golden.py" "$work/lap.json" >/dev/null
+"$py" - "$here/../tests/golden/lap/cases.json" "$work/lap.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["cases"] == b["cases"], "regenerated lap cases differ from tests/golden/lap/cases.json"
+print(f"outside: lap {b['lap']} regenerated all {len(b['cases'])} golden assignments identically")
+PY
+
 echo "outside checks passed"
