@@ -97,20 +97,9 @@ fn print_failures(results: &[GridResult]) {
     }
     println!();
     println!("Failure modes - IDSW inside tagged events (a switch inside two categories counts in both)");
-    let short = |c: &TagCategory| -> String {
-        match c {
-            TagCategory::ProlongedOcclusion => "Occl".into(),
-            TagCategory::InOutScreen => "InOut".into(),
-            TagCategory::NonlinearMotion => "NLM".into(),
-            TagCategory::UTurn => "UTurn".into(),
-            TagCategory::IdTakeover => "Takeov".into(),
-            TagCategory::Fragmentation => "Frag".into(),
-            TagCategory::Custom(s) => s.chars().take(8).collect(),
-        }
-    };
     let mut header = format!("{:<16}", "configuration");
     for c in &categories {
-        header += &format!(" {:>8}", short(c));
+        header += &format!(" {:>8}", c.short());
     }
     println!("{header} {:>8} {:>6}", "untagged", "IDSW");
     for g in results {
@@ -120,5 +109,5 @@ fn print_failures(results: &[GridResult]) {
         }
         println!("{row} {:>8} {:>6}", g.failures.untagged, g.failures.total);
     }
-    println!("(Occl = Prolonged Occlusion, InOut = In-Out-Screen, NLM = Nonlinear Motion, Takeov = ID Takeover, Frag = Fragmentation)");
+    println!("({})", crate::model::SHORT_LEGEND);
 }

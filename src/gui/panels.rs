@@ -584,11 +584,10 @@ fn experiment_grid(app: &mut App, ui: &mut egui::Ui) {
     if out.revision != app.doc.history.revision() {
         ui.label("(edited since: run again)");
     }
-    let short = [("Occl", TagCategory::ProlongedOcclusion), ("InOut", TagCategory::InOutScreen), ("NLM", TagCategory::NonlinearMotion),
-        ("UTurn", TagCategory::UTurn), ("Takeov", TagCategory::IdTakeover), ("Frag", TagCategory::Fragmentation)];
+    let short = TagCategory::PRESETS;
     let mut chosen = None;
     egui::Grid::new("grid_results").striped(true).show(ui, |ui| {
-        for h in ["config", "HOTA", "IDF1", "IDSW"].into_iter().chain(short.iter().map(|(s, _)| *s)).chain(["untagged"]) {
+        for h in ["config", "HOTA", "IDF1", "IDSW"].into_iter().map(String::from).chain(short.iter().map(TagCategory::short)).chain(["untagged".into()]) {
             ui.label(RichText::new(h).strong());
         }
         ui.end_row();
@@ -600,22 +599,16 @@ fn experiment_grid(app: &mut App, ui: &mut egui::Ui) {
             ui.label(format!("{:.1}", 100.0 * s["HOTA"].as_f64().unwrap_or(0.0)));
             ui.label(format!("{:.1}", 100.0 * s["IDF1"].as_f64().unwrap_or(0.0)));
             ui.label(g.combined.clear.idsw.to_string());
-            for (_, c) in &short {
+            for c in &short {
                 ui.label(g.failures.of(c).to_string());
             }
             ui.label(g.failures.untagged.to_string());
             ui.end_row();
         }
     });
-    ui.label("Occl = Prolonged Occlusion, InOut = In-Out-Screen, NLM = Nonlinear Motion, Takeov = ID Takeover, Frag = Fragmentation");
+    ui.label(crate::model::SHORT_LEGEND);
     if let Some(cell) = chosen {
-        let st = &mut app.preview_settings;
-        st.target = cell.target;
-        st.source = cell.source;
-        st.kind = cell.tracker.kind;
-        st.buffer = cell.tracker.buffer;
-        st.reid = cell.tracker.reid;
-        st.gating = cell.tracker.proximity_thresh < 1.0;
+        app.preview_settings = super::preview::Settings::from_cell(&cell);
         app.push(UiCommand::RunPreview);
     }
 }

@@ -26,6 +26,18 @@ impl Default for Settings {
 }
 
 impl Settings {
+    /// The settings that give `cell` back (the inverse of [`Settings::cell`]).
+    pub fn from_cell(cell: &Cell) -> Self {
+        Self {
+            target: cell.target,
+            source: cell.source,
+            kind: cell.tracker.kind,
+            buffer: cell.tracker.buffer,
+            reid: cell.tracker.reid,
+            gating: cell.tracker.proximity_thresh < 1.0,
+        }
+    }
+
     pub fn cell(&self) -> Cell {
         let base = match self.kind {
             TrackerKind::ByteTrack => TrackerConfig::bytetrack(),
@@ -90,5 +102,26 @@ impl Job {
     /// Wait for the result (tests and the CLI path).
     pub fn wait(self) -> Option<Outcome> {
         self.rx.recv().ok()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Settings;
+
+    #[test]
+    fn every_grid_cell_survives_a_round_trip_through_the_settings() {
+        let mut seq = crate::model::Sequence::new("s", 64, 48, 10, 25.0);
+        seq.proposals.push(crate::model::Proposal {
+            target: crate::model::Target::Face,
+            frame: 0,
+            bbox: crate::model::BBox::new(1.0, 1.0, 5.0, 5.0),
+            score: 0.9,
+            feature: Some(vec![1.0, 0.0]),
+        });
+        let ds = crate::model::Dataset { name: "d".into(), sequences: vec![seq] };
+        for cell in crate::grid::cells(&ds) {
+            assert_eq!(Settings::from_cell(&cell).cell(), cell, "{}", cell.name());
+        }
     }
 }

@@ -6,7 +6,7 @@ mod tags;
 mod track;
 
 pub use geometry::BBox;
-pub use tags::{Tag, TagCategory, TagTarget};
+pub use tags::{SHORT_LEGEND, Tag, TagCategory, TagTarget};
 pub use track::{FrameBox, Keyframe, Source, Track};
 
 use serde::{Deserialize, Serialize};

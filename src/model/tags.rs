@@ -40,6 +40,24 @@ impl TagCategory {
     }
 }
 
+impl TagCategory {
+    /// A column heading for tables of counts per category.
+    pub fn short(&self) -> String {
+        match self {
+            TagCategory::ProlongedOcclusion => "Occl".into(),
+            TagCategory::InOutScreen => "InOut".into(),
+            TagCategory::NonlinearMotion => "NLM".into(),
+            TagCategory::UTurn => "UTurn".into(),
+            TagCategory::IdTakeover => "Takeov".into(),
+            TagCategory::Fragmentation => "Frag".into(),
+            TagCategory::Custom(s) => s.chars().take(8).collect(),
+        }
+    }
+}
+
+/// What the short headings of the study's categories stand for.
+pub const SHORT_LEGEND: &str = "Occl = Prolonged Occlusion, InOut = In-Out-Screen, NLM = Nonlinear Motion, Takeov = ID Takeover, Frag = Fragmentation";
+
 impl From<String> for TagCategory {
     fn from(s: String) -> Self {
         Self::PRESETS.into_iter().find(|p| p.name() == s).unwrap_or(TagCategory::Custom(s))
