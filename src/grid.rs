@@ -24,6 +24,9 @@ pub struct Cell {
     pub target: Target,
     pub source: DetectorSource,
     pub tracker: TrackerConfig,
+    /// The study's code of the detector behind the proposals (`YX`, `RF`, `YN`; `DET` when
+    /// unknown), see [`detector_code`].
+    pub detector: &'static str,
 }
 
 impl Cell {
@@ -35,15 +38,58 @@ impl Cell {
         };
         let d = match self.source {
             DetectorSource::GroundTruth => "GT",
-            DetectorSource::Proposals => "DET",
+            DetectorSource::Proposals => self.detector,
         };
-        let k = match (self.tracker.kind, self.tracker.reid) {
-            (TrackerKind::ByteTrack, _) => "BT",
-            (TrackerKind::BotSort, true) => "BSR",
-            (TrackerKind::BotSort, false) => "BS",
+        // The study's BS is BoT-SORT for bodies and BoT-FaceSORT for faces; BoT-SORT run on
+        // faces is named in full so the two are never confused.
+        let k = match (self.tracker.kind, self.tracker.reid, self.target) {
+            (TrackerKind::ByteTrack, _, _) => "BT",
+            (TrackerKind::BotSort, true, Target::Body) => "BSR",
+            (TrackerKind::BotSort, false, Target::Body) => "BS",
+            (TrackerKind::BotSort, true, Target::Face) => "BOTSORTR",
+            (TrackerKind::BotSort, false, Target::Face) => "BOTSORT",
+            (TrackerKind::BotFaceSort, _, Target::Face) => "BS",
+            (TrackerKind::BotFaceSort, _, Target::Body) => "BFS",
         };
         format!("{t}-{d}-{k}-{}", self.tracker.buffer)
     }
+
+    /// The same cell named after the detector behind `seq`'s proposals.
+    pub fn with_detector_of(mut self, seqs: &[&Sequence]) -> Self {
+        self.detector = detector_code(seqs, self.target);
+        self
+    }
+}
+
+/// The study's detector code for the model that made the proposals of `target` (read off the
+/// detector keyframes pre-fill wrote): YOLOX `YX`, RetinaFace `RF`, YuNet `YN`; `DET` otherwise.
+pub fn detector_code(seqs: &[&Sequence], target: Target) -> &'static str {
+    for s in seqs {
+        for p in &s.persons {
+            for k in p.track(target).into_iter().flat_map(|t| &t.keyframes) {
+                if let crate::model::Source::Detector { model, .. } = &k.source {
+                    let m = model.to_ascii_lowercase();
+                    if m.starts_with("yolox") {
+                        return "YX";
+                    } else if m.starts_with("retinaface") {
+                        return "RF";
+                    } else if m.starts_with("yunet") {
+                        return "YN";
+                    }
+                }
+            }
+        }
+    }
+    "DET"
+}
+
+/// Which frames of `seq` are shot changes, from its media as BoT-FaceSORT's `--sc` finds them;
+/// none when the media is absent or unreadable.
+pub fn shot_changes(seq: &Sequence, base: &std::path::Path) -> Vec<bool> {
+    let Some(path) = seq.media.resolve(base) else { return Vec::new() };
+    let Ok(src) = crate::media::open(&path) else { return Vec::new() };
+    let n = src.len().min(seq.frame_count);
+    track::shot::shot_changes((0..n).map(|i| src.frame(i))).unwrap_or_default()
 }
 
 pub const BUFFERS: [u32; 3] = [30, 120, 2500];
@@ -74,7 +120,7 @@ pub fn gt_rows(seq: &Sequence, target: Target) -> Vec<MotRow> {
 /// Tracker input for every frame of the sequence.
 pub fn detections(seq: &Sequence, target: Target, source: DetectorSource) -> Vec<FrameDetections> {
     let mut frames: Vec<FrameDetections> =
-        (1..=seq.frame_count).map(|frame| FrameDetections { frame, detections: Vec::new() }).collect();
+        (1..=seq.frame_count).map(|frame| FrameDetections { frame, detections: Vec::new(), shot_change: false }).collect();
     match source {
         DetectorSource::GroundTruth => {
             for r in gt_rows(seq, target) {
@@ -95,7 +141,15 @@ pub fn detections(seq: &Sequence, target: Target, source: DetectorSource) -> Vec
 
 /// The tracker's output rows, as `footing track` writes them.
 pub fn track_rows(seq: &Sequence, cell: &Cell) -> Vec<MotRow> {
-    let frames = detections(seq, cell.target, cell.source);
+    track_rows_with(seq, cell, &[])
+}
+
+/// [`track_rows`] with the sequence's shot changes (0-based frame flags; BoT-FaceSORT reads them).
+pub fn track_rows_with(seq: &Sequence, cell: &Cell, shots: &[bool]) -> Vec<MotRow> {
+    let mut frames = detections(seq, cell.target, cell.source);
+    for (f, &cut) in frames.iter_mut().zip(shots) {
+        f.shot_change = cut;
+    }
     let mut cfg = cell.tracker.clone();
     cfg.frame_rate = seq.fps;
     track::run(&cfg, &frames, EmptyFrames::Update)
@@ -106,7 +160,11 @@ pub fn track_rows(seq: &Sequence, cell: &Cell) -> Vec<MotRow> {
 
 /// Run and score one cell on one sequence.
 pub fn run_cell(seq: &Sequence, cell: &Cell) -> SequenceResult {
-    score(seq, cell.target, &track_rows(seq, cell))
+    run_cell_with(seq, cell, &[])
+}
+
+pub fn run_cell_with(seq: &Sequence, cell: &Cell, shots: &[bool]) -> SequenceResult {
+    score(seq, cell.target, &track_rows_with(seq, cell, shots))
 }
 
 /// Score tracker rows of `target` against the sequence's ground truth.
@@ -117,8 +175,10 @@ pub fn score(seq: &Sequence, target: Target, results: &[MotRow]) -> SequenceResu
 }
 
 /// The cells the study ran that this dataset can feed: proposals only where a sequence has
-/// them, ReID only where the proposals carry appearance vectors.
+/// them, ReID only where the proposals carry appearance vectors. Faces run ByteTrack and
+/// BoT-FaceSORT (the study's F-*-BS-*), bodies ByteTrack and BoT-SORT.
 pub fn cells(ds: &Dataset) -> Vec<Cell> {
+    let all: Vec<&Sequence> = ds.sequences.iter().collect();
     let mut out = Vec::new();
     for target in Target::ALL {
         let props: Vec<_> = ds.sequences.iter().flat_map(|s| &s.proposals).filter(|p| p.target == target).collect();
@@ -128,9 +188,14 @@ pub fn cells(ds: &Dataset) -> Vec<Cell> {
         }
         for source in sources {
             let reid = source == DetectorSource::Proposals && props.iter().all(|p| p.feature.is_some());
+            let detector = if source == DetectorSource::Proposals { detector_code(&all, target) } else { "GT" };
             for buffer in BUFFERS {
-                out.push(Cell { target, source, tracker: TrackerConfig { buffer, ..TrackerConfig::bytetrack() } });
-                out.push(Cell { target, source, tracker: TrackerConfig { buffer, reid, ..TrackerConfig::botsort() } });
+                out.push(Cell { target, source, detector, tracker: TrackerConfig { buffer, ..TrackerConfig::bytetrack() } });
+                let second = match target {
+                    Target::Body => TrackerConfig { buffer, reid, ..TrackerConfig::botsort() },
+                    Target::Face => TrackerConfig { buffer, ..TrackerConfig::botfacesort() },
+                };
+                out.push(Cell { target, source, detector, tracker: second });
             }
         }
     }
@@ -149,9 +214,14 @@ pub struct GridResult {
     pub failures: FailureCounts,
 }
 
-pub fn run(ds: &Dataset, mut progress: impl FnMut(usize, usize)) -> Vec<GridResult> {
+/// Run every cell; `base` is the project's folder (media paths are relative to it), for the
+/// shot changes BoT-FaceSORT reads from the media.
+pub fn run(ds: &Dataset, base: &std::path::Path, mut progress: impl FnMut(usize, usize)) -> Vec<GridResult> {
     let cells = cells(ds);
     let total = cells.len();
+    let needs_shots = cells.iter().any(|c| c.tracker.kind == TrackerKind::BotFaceSort);
+    let shots: Vec<Vec<bool>> = ds.sequences.iter().map(|s| if needs_shots { shot_changes(s, base) } else { Vec::new() }).collect();
+    let shots_of = |s: &Sequence| ds.sequences.iter().position(|x| std::ptr::eq(x, s)).map_or(&[][..], |i| &shots[i][..]);
     cells
         .into_iter()
         .enumerate()
@@ -163,7 +233,7 @@ pub fn run(ds: &Dataset, mut progress: impl FnMut(usize, usize)) -> Vec<GridResu
                 .filter(|s| s.persons.iter().any(|p| p.track(cell.target).is_some()))
                 .filter(|s| cell.source == DetectorSource::GroundTruth || s.proposals.iter().any(|p| p.target == cell.target))
                 .collect();
-            let sequences: Vec<SequenceResult> = seqs.iter().map(|s| run_cell(s, &cell)).collect();
+            let sequences: Vec<SequenceResult> = seqs.iter().map(|s| run_cell_with(s, &cell, shots_of(s))).collect();
             let combined = eval::combine(&sequences);
             let mut groups: BTreeMap<String, Vec<SequenceResult>> = BTreeMap::new();
             for (s, r) in seqs.iter().zip(&sequences) {

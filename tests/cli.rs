@@ -13,7 +13,7 @@ fn footing(args: &[&str]) -> (i32, String, String) {
 fn import_export_and_evaluate_the_exported_ground_truth_against_itself() {
     let dir = tempfile::tempdir().unwrap();
     let d = |p: &str| dir.path().join(p).to_string_lossy().into_owned();
-    let gt = common::reference::tud("gt.txt");
+    let gt = need!(common::reference::tud_with("gt.txt", "import_export_and_evaluate_the_exported_ground_truth_against_itself"));
     let (code, out, err) = footing(&["import", gt.to_str().unwrap(), "-o", &d("p.footing.json")]);
     assert_eq!(code, 0, "{out}{err}");
     assert!(out.contains("8 persons"), "{out}");
@@ -68,11 +68,11 @@ fn a_failed_import_does_not_touch_the_output() {
 fn track_reproduces_the_official_bytetrack_file() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("bt.txt");
-    let dets = common::reference::tud("dets_jitter.txt");
+    let dets = need!(common::reference::tud_with("dets_jitter.txt", "track_reproduces_the_official_bytetrack_file"));
     let (code, _, err) = footing(&["track", dets.to_str().unwrap(), "-o", out.to_str().unwrap(), "--buffer", "30"]);
     assert_eq!(code, 0, "{err}");
     let ours = footing::formats::mot::read(&out).unwrap();
-    let official = footing::formats::mot::read(&common::reference::tud("official/bt_TUD-Campus_jitter_buf30.txt")).unwrap();
+    let official = footing::formats::mot::read(&need!(common::reference::tud_with("official/bt_TUD-Campus_jitter_buf30.txt", "track_reproduces_the_official_bytetrack_file"))).unwrap();
     assert_eq!(ours.len(), official.len());
     assert!(ours.iter().zip(&official).all(|(a, b)| a.id == b.id && (a.bbox.x - b.bbox.x).abs() < 1e-6));
 }

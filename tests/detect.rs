@@ -12,8 +12,17 @@ use footing::detect::{DetectError, Model};
 use serde_json::Value;
 use sha2::Digest;
 
+/// Every test here needs the shared models (and photos): it returns early, saying so, without them.
+fn have(file: &str, test: &str) -> bool {
+    common::reference::models_with(file, test).is_some() && common::reference::shared_with("testdata", test).is_some()
+}
+
 fn models_dir() -> PathBuf {
-    std::env::var_os("FOOTING_MODELS").map(PathBuf::from).unwrap_or_else(|| common::reference::shared().join("models"))
+    std::env::var_os("FOOTING_MODELS").map(PathBuf::from).unwrap_or_else(|| shared().join("models"))
+}
+
+fn shared() -> PathBuf {
+    common::reference::shared_with("", "detect").expect("checked by have()")
 }
 
 fn runtime() {
@@ -36,7 +45,7 @@ fn golden(name: &str) -> Value {
 }
 
 fn image(name: &str) -> image::RgbImage {
-    image::open(common::reference::shared().join("testdata").join(format!("{name}.png"))).unwrap().to_rgb8()
+    image::open(shared().join("testdata").join(format!("{name}.png"))).unwrap().to_rgb8()
 }
 
 fn sha(data: &[f32]) -> String {
@@ -55,6 +64,9 @@ fn assert_close(ours: f64, theirs: &Value, tol: f64, what: &str) {
 const IMAGES: [&str; 2] = ["astronaut", "astronaut_640x480"];
 
 fn check_detector(file: &str, key: &str, list: &str) {
+    if !have(file, &format!("{key}_{list}_match_onnxruntime")) {
+        return;
+    }
     let mut m = load(file);
     for name in IMAGES {
         let g = &golden(name)[key];
@@ -98,6 +110,9 @@ fn yunet_faces_match_onnxruntime() {
 
 #[test]
 fn sface_embedding_matches_onnxruntime() {
+    if !have("sface_2021dec.onnx", "sface_embedding_matches_onnxruntime") {
+        return;
+    }
     let mut m = load("sface_2021dec.onnx");
     for name in IMAGES {
         let g = &golden(name)["sface"];
@@ -122,6 +137,9 @@ fn sface_embedding_matches_onnxruntime() {
 
 #[test]
 fn wrong_kind_of_model_is_refused_with_its_shapes() {
+    if !have("sface_2021dec.onnx", "wrong_kind_of_model_is_refused_with_its_shapes") {
+        return;
+    }
     runtime();
     let mut file = model_file("sface_2021dec.onnx");
     file.kind = ModelKind::Yolox(footing::detect::YoloxStyle::Raw);

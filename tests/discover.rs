@@ -31,7 +31,7 @@ fn mot_sequences_frame_folders_and_videos_become_one_dataset() {
     std::fs::write(d.join("notes.txt"), "not a sequence").unwrap();
     std::fs::create_dir_all(d.join("empty")).unwrap();
 
-    let ds = folder_of_sequences(&d).unwrap().expect("three sequences");
+    let ds = folder_of_sequences(&d, &footing::formats::ImportOptions::new(footing::model::Target::Body)).unwrap().expect("three sequences");
     assert_eq!(ds.name, "recordings");
     let names: Vec<&str> = ds.sequences.iter().map(|s| s.name.as_str()).collect();
     assert_eq!(names, ["a-corridor", "b-hall", "c-lab"]);
@@ -43,7 +43,7 @@ fn mot_sequences_frame_folders_and_videos_become_one_dataset() {
     assert!(matches!(&c.media, MediaRef::Video { path } if path.ends_with("c-lab.mp4")));
     assert_eq!((c.width, c.height, c.frame_count), (640, 480, 500));
 
-    assert!(folder_of_sequences(&d.join("empty")).unwrap().is_none());
+    assert!(folder_of_sequences(&d.join("empty"), &footing::formats::ImportOptions::new(footing::model::Target::Body)).unwrap().is_none());
 }
 
 #[test]

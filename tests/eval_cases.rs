@@ -64,6 +64,7 @@ fn gap_frames(back: u32) -> Vec<FrameDetections> {
             } else {
                 vec![]
             },
+            shot_change: false,
         })
         .collect()
 }
@@ -96,7 +97,16 @@ fn the_grid_names_its_cells_as_the_study_does() {
     let names: Vec<String> = footing::grid::cells(&ds).iter().map(|c| c.name()).collect();
     assert_eq!(names.len(), 12);
     assert!(names.contains(&"B-GT-BT-30".to_string()) && names.contains(&"F-GT-BS-2500".to_string()), "{names:?}");
-    // With proposals (with appearance vectors) the grid adds the detector cells with ReID.
+    // The study's F-*-BS-* cells are BoT-FaceSORT, B-*-BS-* BoT-SORT.
+    for c in footing::grid::cells(&ds) {
+        let kind = c.tracker.kind;
+        if c.name().contains("-BS-") {
+            let want = if c.target == footing::model::Target::Face { footing::track::TrackerKind::BotFaceSort } else { footing::track::TrackerKind::BotSort };
+            assert_eq!(kind, want, "{}", c.name());
+        }
+    }
+    // With proposals (with appearance vectors) the grid adds the detector cells with ReID, named
+    // after the detector that made them (the generated persons' detector keyframes: YOLOX).
     let seq = &mut ds.sequences[0];
     let rows = footing::grid::gt_rows(seq, footing::model::Target::Body);
     seq.proposals = rows
@@ -105,8 +115,8 @@ fn the_grid_names_its_cells_as_the_study_does() {
         .collect();
     let names: Vec<String> = footing::grid::cells(&ds).iter().map(|c| c.name()).collect();
     assert_eq!(names.len(), 18);
-    assert!(names.contains(&"B-DET-BSR-120".to_string()), "{names:?}");
-    let results = footing::grid::run(&ds, |_, _| {});
-    let oracle = results.iter().find(|g| g.cell.name() == "B-DET-BSR-2500").unwrap();
+    assert!(names.contains(&"B-YX-BSR-120".to_string()), "{names:?}");
+    let results = footing::grid::run(&ds, std::path::Path::new("."), |_, _| {});
+    let oracle = results.iter().find(|g| g.cell.name() == "B-YX-BSR-2500").unwrap();
     assert!(oracle.combined.summary()["DetA"].as_f64().unwrap() > 0.99, "proposals equal to the GT are all detected");
 }

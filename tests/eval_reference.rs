@@ -3,7 +3,6 @@
 
 mod common;
 
-use common::reference::tud;
 use footing::eval;
 use footing::formats::mot::{self, MotRow};
 use serde_json::Value;
@@ -27,6 +26,14 @@ fn compare(ours: &Value, theirs: &Value, path: &str) {
             assert!((x - y).abs() <= 1e-9, "{path}: ours {x}, TrackEval {y}");
         }
     }
+}
+
+fn tud(rel: &str) -> std::path::PathBuf {
+    common::reference::tud_with(rel, "eval_reference").expect("checked by have_reference()")
+}
+
+fn have_reference(test: &str) -> bool {
+    common::reference::tud_with("", test).is_some()
 }
 
 fn rounded(rows: Vec<MotRow>) -> Vec<MotRow> {
@@ -64,6 +71,9 @@ fn check_file(json_rel: &str) {
 
 #[test]
 fn every_trackeval_field_matches_on_all_shared_references() {
+    if !have_reference("every_trackeval_field_matches_on_all_shared_references") {
+        return;
+    }
     let mut n = 0;
     for dir in ["eval", "emb/eval"] {
         let mut names: Vec<String> = std::fs::read_dir(tud(dir)).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
@@ -78,6 +88,9 @@ fn every_trackeval_field_matches_on_all_shared_references() {
 
 #[test]
 fn combined_over_one_sequence_equals_the_sequence() {
+    if !have_reference("combined_over_one_sequence_equals_the_sequence") {
+        return;
+    }
     let gt = mot::read(&tud("gt.txt")).unwrap();
     let tr = mot::read(&tud("test.txt")).unwrap();
     let r = eval::evaluate("TUD-Campus", &eval::prepare(&gt, &tr, Some(71)).unwrap());

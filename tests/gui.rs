@@ -2,6 +2,8 @@
 //! tools, timeline seek and range tagging, and the tracker preview with its ID-switch list.
 #![cfg(feature = "gui")]
 
+mod common;
+
 use egui::{Event, Modifiers, PointerButton, Pos2, vec2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
@@ -256,7 +258,9 @@ fn renaming_a_person_is_one_undoable_edit() {
 fn prefill_runs_in_the_background_then_its_persons_are_checked_and_accepted() {
     footing::setup::ensure_ffmpeg(false).unwrap();
     footing::detect::runtime::ensure_runtime(false).expect("ONNX Runtime (footing setup)");
-    let models = std::env::var_os("FOOTING_MODELS").map(std::path::PathBuf::from).unwrap_or_else(|| common_shared().join("models"));
+    let Some(models) = models_or_skip("prefill in the app") else {
+        return;
+    };
     // What `footing setup --models DIR` does: the app finds models in its cache.
     for line in footing::detect::model::install_models(&models) {
         assert!(line.contains("sha256 ok") || line.contains("installed"), "{line}");
@@ -302,10 +306,9 @@ fn prefill_runs_in_the_background_then_its_persons_are_checked_and_accepted() {
     assert!(h.state().doc.dataset.sequences[0].proposals.is_empty());
 }
 
-fn common_shared() -> std::path::PathBuf {
-    std::env::var_os("FOOTING_SHARED")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join("shared"))
+/// The pre-fill models, or `None` after saying why the test skips (see tests/common/reference.rs).
+fn models_or_skip(test: &str) -> Option<std::path::PathBuf> {
+    ["yolox_nano.onnx", "retinaface_mnet025.onnx"].iter().map(|f| common::reference::models_with(f, test)).collect::<Option<Vec<_>>>()?.pop()
 }
 
 #[test]
@@ -323,7 +326,9 @@ fn opening_a_video_file_gives_an_empty_sequence_over_it() {
 fn a_running_prefill_can_be_cancelled_and_changes_nothing() {
     footing::setup::ensure_ffmpeg(false).unwrap();
     footing::detect::runtime::ensure_runtime(false).expect("ONNX Runtime (footing setup)");
-    let models = std::env::var_os("FOOTING_MODELS").map(std::path::PathBuf::from).unwrap_or_else(|| common_shared().join("models"));
+    let Some(models) = models_or_skip("prefill in the app") else {
+        return;
+    };
     footing::detect::model::install_models(&models);
     let video = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4");
     let mut seq = Sequence::new("sample", 640, 480, 500, 25.0);
@@ -393,7 +398,7 @@ fn suggested_tags_are_added_one_by_one_or_all_at_once_and_undone_as_one_step() {
 #[test]
 fn the_experiment_grid_runs_in_the_background_and_loads_a_configuration_into_the_preview() {
     let seq = footing::synth::ground_truth(&footing::synth::sample_script(1, 250), &footing::synth::Sprite::load_default().unwrap());
-    let expected = footing::grid::run(&Dataset { name: "d".into(), sequences: vec![seq.clone()] }, |_, _| {});
+    let expected = footing::grid::run(&Dataset { name: "d".into(), sequences: vec![seq.clone()] }, std::path::Path::new("."), |_, _| {});
     let mut h = harness(App::new(doc(seq)));
     h.run();
     h.get_by_label("Experiment grid").scroll_to_me();

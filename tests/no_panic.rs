@@ -26,7 +26,7 @@ fn feed(kind: &str, bytes: &[u8]) {
     match kind {
         "mot" => {
             let _ = footing::formats::mot::parse(&String::from_utf8_lossy(bytes), p).map(|rows| {
-                footing::formats::mot::import_rows(&rows, footing::model::Target::Body, "s", None, p).ok()
+                footing::formats::mot::import_rows(&rows, footing::model::Target::Body, "s", None, p, None).ok()
             });
         }
         "xml" => {

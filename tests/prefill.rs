@@ -8,7 +8,12 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
 fn models() -> PathBuf {
-    std::env::var_os("FOOTING_MODELS").map(PathBuf::from).unwrap_or_else(|| common::reference::shared().join("models"))
+    std::env::var_os("FOOTING_MODELS").map(PathBuf::from).unwrap_or_else(|| common::reference::shared_with("models", "prefill").unwrap().join("models"))
+}
+
+/// The default pre-fill models (YOLOX-nano, RetinaFace) and SFace, or a printed skip.
+fn have_models(test: &str) -> bool {
+    ["yolox_nano.onnx", "retinaface_mnet025.onnx", "sface_2021dec.onnx"].iter().all(|f| common::reference::models_with(f, test).is_some())
 }
 
 fn sample_video() -> PathBuf {
@@ -39,6 +44,9 @@ fn summary(gt: &Path, res: &Path) -> serde_json::Value {
 
 #[test]
 fn prefill_the_sample_and_score_the_proposals_against_its_ground_truth() {
+    if !have_models("prefill_the_sample_and_score_the_proposals_against_its_ground_truth") {
+        return;
+    }
     setup();
     let dir = tempfile::tempdir().unwrap();
     let project = dir.path().join("pf.footing.json");
@@ -77,6 +85,9 @@ fn prefill_the_sample_and_score_the_proposals_against_its_ground_truth() {
 
 #[test]
 fn an_interrupted_prefill_resumes_from_its_checkpoint() {
+    if !have_models("an_interrupted_prefill_resumes_from_its_checkpoint") {
+        return;
+    }
     setup();
     let dir = tempfile::tempdir().unwrap();
     let project = dir.path().join("r.footing.json");
@@ -118,6 +129,9 @@ fn an_interrupted_prefill_resumes_from_its_checkpoint() {
 
 #[test]
 fn missing_runtime_model_or_wrong_hash_are_clear_errors() {
+    if !have_models("missing_runtime_model_or_wrong_hash_are_clear_errors") {
+        return;
+    }
     let dir = tempfile::tempdir().unwrap();
     let empty = dir.path().join("empty");
     std::fs::create_dir_all(&empty).unwrap();

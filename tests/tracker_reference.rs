@@ -3,9 +3,16 @@
 
 mod common;
 
-use common::reference::tud;
 use footing::formats::mot;
 use footing::track::{self, EmptyFrames, TrackerConfig};
+
+fn tud(rel: &str) -> std::path::PathBuf {
+    common::reference::tud_with(rel, "tracker_reference").expect("checked by have_reference()")
+}
+
+fn have_reference(test: &str) -> bool {
+    common::reference::tud_with("", test).is_some()
+}
 
 fn check(cfg: &TrackerConfig, input: &str, force_score_one: bool, features: bool, expected: &str) {
     let mut rows = mot::read(&tud(input)).unwrap();
@@ -25,6 +32,10 @@ fn check(cfg: &TrackerConfig, input: &str, force_score_one: bool, features: bool
         }
         assert!((o.3 - r.conf).abs() <= 1e-12, "{expected} line {}: score", r.line);
     }
+}
+
+fn botfacesort(buffer: u32, proximity: f64) -> TrackerConfig {
+    TrackerConfig { buffer, proximity_thresh: proximity, ..TrackerConfig::botfacesort() }
 }
 
 fn bytetrack(buffer: u32) -> TrackerConfig {
@@ -48,6 +59,9 @@ fn botsort(buffer: u32, reid: bool, proximity: f64) -> TrackerConfig {
 
 #[test]
 fn bytetrack_matches_the_official_code() {
+    if !have_reference("bytetrack_matches_the_official_code") {
+        return;
+    }
     for buf in [30, 120, 2500] {
         let cfg = bytetrack(buf);
         check(&cfg, "gt.txt", true, false, &format!("official/bt_TUD-Campus_gtdets_buf{buf}.txt"));
@@ -58,6 +72,9 @@ fn bytetrack_matches_the_official_code() {
 
 #[test]
 fn botsort_without_reid_matches_the_official_code() {
+    if !have_reference("botsort_without_reid_matches_the_official_code") {
+        return;
+    }
     check(&botsort(30, false, 0.5), "dets_jitter.txt", false, false, "official/bs_TUD-Campus_jitter_noreid.txt");
     for variant in ["gaps", "jitter"] {
         for buf in [30, 120, 2500] {
@@ -69,11 +86,29 @@ fn botsort_without_reid_matches_the_official_code() {
 
 #[test]
 fn botsort_with_reid_matches_the_official_code_gated_and_ungated() {
+    if !have_reference("botsort_with_reid_matches_the_official_code_gated_and_ungated") {
+        return;
+    }
     for variant in ["gaps", "jitter"] {
         for buf in [30, 120, 2500] {
             let input = format!("emb/TUD-Campus_{variant}_emb32.txt");
             check(&botsort(buf, true, 0.5), &input, false, true, &format!("emb/bs_TUD-Campus_{variant}_reid_gated_buf{buf}.txt"));
             check(&botsort(buf, true, 1.0), &input, false, true, &format!("emb/bs_TUD-Campus_{variant}_reid_ungated_buf{buf}.txt"));
+        }
+    }
+}
+
+#[test]
+fn botfacesort_matches_the_official_code_gated_and_ungated() {
+    if !have_reference("botfacesort_matches_the_official_code_gated_and_ungated") {
+        return;
+    }
+    for variant in ["gaps", "jitter"] {
+        for buf in [30, 120, 2500] {
+            let input = format!("emb/TUD-Campus_{variant}_emb32.txt");
+            for (gate, prox) in [("gated", 0.35), ("ungated", 1.0)] {
+                check(&botfacesort(buf, prox), &input, false, true, &format!("botfacesort/bfs_TUD-Campus_{variant}_{gate}_buf{buf}.txt"));
+            }
         }
     }
 }

@@ -1,14 +1,40 @@
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use crate::eval;
-use crate::formats::mot;
+use crate::eval::{self, SequenceResult};
+use crate::formats::mot::{self, MotBenchmark};
+use crate::formats::seqinfo::SeqInfo;
 
 #[derive(clap::Args, Debug)]
+#[command(group(clap::ArgGroup::new("mode").required(true).args(["files", "gt_folder"])))]
 pub struct Args {
     /// Pairs of files: GT RESULTS [GT RESULTS …], each in MOT layout.
-    #[arg(required = true, num_args = 2..)]
+    #[arg(num_args = 2..)]
     pub files: Vec<PathBuf>,
+    /// TrackEval's GT_FOLDER: `<gt>/<benchmark>-<split>/<seq>/{gt/gt.txt,seqinfo.ini}` and
+    /// `<gt>/seqmaps/<benchmark>-<split>.txt`, as `run_mot_challenge.py` reads it.
+    #[arg(long, requires = "trackers_folder")]
+    pub gt_folder: Option<PathBuf>,
+    /// TrackEval's TRACKERS_FOLDER: `<trackers>/<benchmark>-<split>/<tracker>/data/<seq>.txt`.
+    #[arg(long, requires = "gt_folder")]
+    pub trackers_folder: Option<PathBuf>,
+    /// TrackEval's BENCHMARK (MOT15, MOT16, MOT17, MOT20, or another name such as Footing's
+    /// own exports' `footing`, read by the MOT17 rule).
+    #[arg(long, default_value = "MOT17")]
+    pub benchmark: String,
+    /// TrackEval's SPLIT_TO_EVAL (Footing's exports: `body` or `face`).
+    #[arg(long, default_value = "train")]
+    pub split: String,
+    /// TrackEval's TRACKERS_TO_EVAL (repeatable; default: every tracker folder).
+    #[arg(long = "tracker")]
+    pub trackers: Vec<String>,
+    /// TrackEval's SEQMAP_FILE (default: `<gt>/seqmaps/<benchmark>-<split>.txt`).
+    #[arg(long)]
+    pub seqmap: Option<PathBuf>,
+    /// The ground-truth rule (default: the benchmark's in folder mode; none for file pairs,
+    /// which only drop zero-marked GT rows).
+    #[arg(long, value_name = "MOT15|MOT16|MOT17|MOT20", value_parser = super::import::parse_benchmark)]
+    pub mot_benchmark: Option<MotBenchmark>,
     /// Print one JSON object with TrackEval's field names, per sequence and COMBINED.
     #[arg(long)]
     pub json: bool,
@@ -18,6 +44,9 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> super::CliResult {
+    if let Some(gt) = &a.gt_folder {
+        return run_folders(&a, gt, a.trackers_folder.as_deref().expect("clap requires it"));
+    }
     if a.files.len() % 2 != 0 {
         anyhow::bail!("eval takes pairs GT RESULTS; got {} paths", a.files.len());
     }
@@ -27,20 +56,15 @@ pub fn run(a: Args) -> super::CliResult {
         let gt = mot::read(gt_path)?;
         let tr = mot::read(tr_path)?;
         let info = gt_path.parent().and_then(|p| p.parent()).map(|p| p.join("seqinfo.ini")).filter(|p| p.exists());
-        let info = info.map(|p| crate::formats::seqinfo::SeqInfo::read(&p)).transpose()?;
-        let frames = a.frames.or(info.as_ref().map(|i| i.length as usize));
+        let info = info.map(|p| SeqInfo::read(&p)).transpose()?;
+        let frames = a.frames.or(info.as_ref().filter(|i| !i.missing.contains(&"seqLength")).map(|i| i.length as usize));
         let name = info.map(|i| i.name).unwrap_or_else(|| tr_path.file_stem().map_or("seq".into(), |s| s.to_string_lossy().into_owned()));
-        let data = eval::prepare(&gt, &tr, frames).map_err(|e| anyhow::anyhow!("{} vs {}: {e}", gt_path.display(), tr_path.display()))?;
+        let data = eval::prepare_with(&gt, &tr, frames, a.mot_benchmark).map_err(|e| anyhow::anyhow!("{} vs {}: {e}", gt_path.display(), tr_path.display()))?;
         results.push(eval::evaluate(&name, &data));
     }
     let combined = eval::combine(&results);
     if a.json {
-        let mut out = serde_json::Map::new();
-        for r in &results {
-            out.insert(r.name.clone(), r.to_json());
-        }
-        out.insert("COMBINED".into(), combined.to_json());
-        println!("{}", serde_json::to_string_pretty(&out)?);
+        println!("{}", serde_json::to_string_pretty(&results_json(&results, &combined))?);
     } else {
         println!("{:<24} {:>7} {:>7} {:>7} {:>7} {:>7} {:>6}", "sequence", "HOTA", "DetA", "AssA", "IDF1", "MOTA", "IDSW");
         for r in results.iter().chain(std::iter::once(&combined)) {
@@ -56,4 +80,176 @@ pub fn run(a: Args) -> super::CliResult {
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+fn results_json(results: &[SequenceResult], combined: &SequenceResult) -> serde_json::Value {
+    let mut out = serde_json::Map::new();
+    for r in results {
+        out.insert(r.name.clone(), r.to_json());
+    }
+    out.insert("COMBINED".into(), combined.to_json());
+    serde_json::Value::Object(out)
+}
+
+/// The sequences a TrackEval seqmap lists: a CSV whose first row is a header; rows with an
+/// empty first cell are skipped.
+fn read_seqmap(path: &Path) -> anyhow::Result<Vec<String>> {
+    let text = std::fs::read_to_string(path).map_err(|e| anyhow::anyhow!("{}: {e} (no seqmap found)", path.display()))?;
+    Ok(text.lines().skip(1).filter_map(|l| l.split(',').next().map(str::trim)).filter(|s| !s.is_empty()).map(str::to_string).collect())
+}
+
+/// One sequence of a tracker, read and evaluated; errors name the file.
+fn evaluate_sequence(split_dir: &Path, tracker_dir: &Path, seq: &str, rule: MotBenchmark) -> anyhow::Result<SequenceResult> {
+    let seq_dir = split_dir.join(seq);
+    let ini = seq_dir.join("seqinfo.ini");
+    if !ini.exists() {
+        anyhow::bail!("{}: ini file does not exist (TrackEval needs seqLength for every sequence of the seqmap)", ini.display());
+    }
+    let info = SeqInfo::read(&ini)?;
+    if info.missing.contains(&"seqLength") {
+        anyhow::bail!("{}: no seqLength", ini.display());
+    }
+    let gt = mot::read(&seq_dir.join("gt").join("gt.txt"))?;
+    let tracker_file = tracker_dir.join("data").join(format!("{seq}.txt"));
+    if !tracker_file.exists() {
+        let name = tracker_dir.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+        anyhow::bail!("Tracker file not found: {name}/data/{seq}.txt ({})", tracker_file.display());
+    }
+    let tr = mot::read(&tracker_file)?;
+    let data = eval::prepare_with(&gt, &tr, Some(info.length as usize), Some(rule))
+        .map_err(|e| anyhow::anyhow!("{} vs {}: {e}", seq_dir.join("gt/gt.txt").display(), tracker_file.display()))?;
+    Ok(eval::evaluate(seq, &data))
+}
+
+/// TrackEval's `run_mot_challenge.py` layout, every tracker, sequences on all cores.
+fn run_folders(a: &Args, gt: &Path, trackers: &Path) -> super::CliResult {
+    let split = format!("{}-{}", a.benchmark, a.split);
+    let split_dir = gt.join(&split);
+    let seqmap = a.seqmap.clone().unwrap_or_else(|| gt.join("seqmaps").join(format!("{split}.txt")));
+    let seqs = read_seqmap(&seqmap)?;
+    let rule = a.mot_benchmark.or_else(|| MotBenchmark::parse(&a.benchmark)).unwrap_or(MotBenchmark::Mot17);
+    let tracker_root = trackers.join(&split);
+    let names: Vec<String> = if a.trackers.is_empty() {
+        let mut n: Vec<String> = std::fs::read_dir(&tracker_root)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", tracker_root.display()))?
+            .flatten()
+            .filter(|e| e.path().is_dir())
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .collect();
+        n.sort();
+        n
+    } else {
+        a.trackers.clone()
+    };
+    if names.is_empty() {
+        anyhow::bail!("{}: no tracker folders", tracker_root.display());
+    }
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(seqs.len().max(1));
+    let mut all = serde_json::Map::new();
+    let mut tables = String::new();
+    for name in &names {
+        let tracker_dir = tracker_root.join(name);
+        // Sequences in parallel, results kept in seqmap order; the first error (in order) wins.
+        let next = std::sync::atomic::AtomicUsize::new(0);
+        let slots: Vec<std::sync::Mutex<Option<anyhow::Result<SequenceResult>>>> = seqs.iter().map(|_| std::sync::Mutex::new(None)).collect();
+        std::thread::scope(|s| {
+            for _ in 0..threads {
+                s.spawn(|| {
+                    loop {
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        let Some(seq) = seqs.get(i) else { break };
+                        let r = evaluate_sequence(&split_dir, &tracker_dir, seq, rule);
+                        *slots[i].lock().expect("slot") = Some(r);
+                    }
+                });
+            }
+        });
+        let mut results = Vec::with_capacity(seqs.len());
+        for slot in slots {
+            results.push(slot.into_inner().expect("slot").expect("every sequence ran")?);
+        }
+        let combined = eval::combine(&results);
+        if a.json {
+            all.insert(name.clone(), results_json(&results, &combined));
+        } else {
+            tables.push_str(&trackeval_tables(name, &results, &combined));
+        }
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&serde_json::Value::Object(all))?);
+    } else {
+        print!("{tables}");
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// TrackEval's printed summary: HOTA, CLEAR, Identity and Count tables, sequences by name then
+/// COMBINED, floats as `{:1.5g}` of 100 × value, integers as they are.
+fn trackeval_tables(tracker: &str, results: &[SequenceResult], combined: &SequenceResult) -> String {
+    const TABLES: [(&str, &[&str]); 4] = [
+        ("HOTA", &["HOTA", "DetA", "AssA", "DetRe", "DetPr", "AssRe", "AssPr", "LocA", "OWTA", "HOTA(0)", "LocA(0)", "HOTALocA(0)"]),
+        ("CLEAR", &["MOTA", "MOTP", "MODA", "CLR_Re", "CLR_Pr", "MTR", "PTR", "MLR", "sMOTA", "CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT", "PT", "ML", "Frag"]),
+        ("Identity", &["IDF1", "IDR", "IDP", "IDTP", "IDFN", "IDFP"]),
+        ("Count", &["Dets", "GT_Dets", "IDs", "GT_IDs"]),
+    ];
+    let mut sorted: Vec<&SequenceResult> = results.iter().collect();
+    sorted.sort_by(|a, b| a.name.cmp(&b.name));
+    let mut out = String::new();
+    for (metric, fields) in TABLES {
+        out.push('\n');
+        out.push_str(&format!("{:<35}", format!("{metric}: {tracker}-pedestrian")));
+        for f in fields {
+            out.push_str(&format!("{f:<10}"));
+        }
+        out.push('\n');
+        for r in sorted.iter().copied().chain(std::iter::once(combined)) {
+            let raw = r.raw();
+            out.push_str(&format!("{:<35}", r.name));
+            for f in fields {
+                let v = &raw[metric][*f];
+                let cell = match v {
+                    serde_json::Value::Array(xs) => g5(100.0 * xs.iter().filter_map(serde_json::Value::as_f64).sum::<f64>() / xs.len().max(1) as f64),
+                    serde_json::Value::Number(n) if n.is_i64() || n.is_u64() => n.to_string(),
+                    serde_json::Value::Number(n) => g5(100.0 * n.as_f64().unwrap_or(0.0)),
+                    _ => String::new(),
+                };
+                out.push_str(&format!("{cell:<10}"));
+            }
+            out.push('\n');
+        }
+    }
+    out
+}
+
+/// Python's `'{:1.5g}'.format(x)`: 5 significant digits, trailing zeros dropped, exponent form
+/// outside 1e-4 ≤ |x| < 1e5.
+fn g5(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return if x.is_nan() { "nan".into() } else if x == 0.0 { "0".into() } else { format!("{x}") };
+    }
+    let exp = x.abs().log10().floor() as i32;
+    let rounded: f64 = format!("{x:.4e}").parse().unwrap_or(x);
+    let exp = if rounded.abs() >= 10f64.powi(exp + 1) { exp + 1 } else { exp };
+    if !(-4..5).contains(&exp) {
+        let s = format!("{x:.4e}");
+        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+        let m = if m.contains('.') { m.trim_end_matches('0').trim_end_matches('.') } else { m };
+        let e: i32 = e.parse().unwrap_or(0);
+        return format!("{m}e{}{:02}", if e < 0 { '-' } else { '+' }, e.abs());
+    }
+    let decimals = (4 - exp).max(0) as usize;
+    let s = format!("{x:.decimals$}");
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::g5;
+
+    #[test]
+    fn five_significant_digits_as_python_prints_them() {
+        for (x, want) in [(49.9146, "49.915"), (100.0, "100"), (0.5, "0.5"), (62.51234, "62.512"), (99.999999, "100"), (0.00012345, "0.00012345"), (123456.0, "1.2346e+05"), (-3.14159, "-3.1416")] {
+            assert_eq!(g5(x), want, "{x}");
+        }
+    }
 }

@@ -23,7 +23,8 @@ fn pct(r: &crate::eval::SequenceResult, k: &str) -> f64 {
 pub fn run(a: Args, quiet: bool) -> super::CliResult {
     let ds = super::load_project(&a.project)?;
     let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(0) };
-    let results = grid::run(&ds, |i, n| {
+    let base = a.project.parent().map(std::path::Path::to_path_buf).unwrap_or_default();
+    let results = grid::run(&ds, &base, |i, n| {
         bar.set_length(n as u64);
         bar.set_position(i as u64);
     });

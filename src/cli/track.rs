@@ -2,7 +2,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use crate::formats::mot;
-use crate::track::{self, EmptyFrames, TrackerConfig};
+use crate::track::{self, EmptyFrames, TrackerConfig, TrackerKind};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -11,17 +11,26 @@ pub struct Args {
     /// Results file to write (MOT results layout, full precision).
     #[arg(short, long)]
     pub output: PathBuf,
-    #[arg(long, default_value = "bytetrack", value_parser = ["bytetrack", "botsort"])]
+    /// bytetrack, botsort, or botfacesort (the study's face tracker: needs face embeddings).
+    #[arg(long, default_value = "bytetrack", value_parser = ["bytetrack", "botsort", "botfacesort"])]
     pub tracker: String,
-    /// Frames a lost track is kept (at 30 fps; scaled by the frame rate).
+    /// Frames a lost track is kept (ByteTrack/BoT-SORT: at 30 fps, scaled by the frame rate;
+    /// BoT-FaceSORT: tracker calls, unscaled).
     #[arg(long, default_value_t = 30)]
     pub buffer: u32,
     /// BoT-SORT: associate with appearance embeddings (from --emb-file).
     #[arg(long)]
     pub reid: bool,
-    /// BoT-SORT: no spatial gating of ReID matches (proximity threshold 1.0).
+    /// BoT-SORT, BoT-FaceSORT: no spatial gating of ReID matches (proximity threshold 1.0).
     #[arg(long)]
     pub no_gating: bool,
+    /// BoT-FaceSORT: frames that are shot changes: a FILE of 1-based frame numbers (one per
+    /// line), `auto` (histograms of --media, as BoT-FaceSORT's track.py --sc), or `off`.
+    #[arg(long, default_value = "off", value_name = "FILE|auto|off")]
+    pub shot_changes: String,
+    /// The video or frame folder of DETS, for `--shot-changes auto`.
+    #[arg(long)]
+    pub media: Option<PathBuf>,
     /// Embeddings as `frame,-1,x,y,w,h,score,e0,…` lines, one per detection line of DETS.
     #[arg(long)]
     pub emb_file: Option<PathBuf>,
@@ -46,8 +55,16 @@ pub struct Args {
 }
 
 pub fn config(a: &Args) -> TrackerConfig {
-    let mut cfg = if a.tracker == "botsort" { TrackerConfig::botsort() } else { TrackerConfig::bytetrack() };
-    cfg.reid = a.tracker == "botsort" && a.reid;
+    let mut cfg = match a.tracker.as_str() {
+        "botsort" => TrackerConfig::botsort(),
+        "botfacesort" => TrackerConfig::botfacesort(),
+        _ => TrackerConfig::bytetrack(),
+    };
+    cfg.reid = match cfg.kind {
+        TrackerKind::BotSort => a.reid,
+        TrackerKind::BotFaceSort => true,
+        TrackerKind::ByteTrack => false,
+    };
     if let Some(t) = a.track_thresh {
         cfg = cfg.with_track_thresh(t);
     }
@@ -65,8 +82,11 @@ pub fn config(a: &Args) -> TrackerConfig {
 
 pub fn run(a: Args) -> super::CliResult {
     let cfg = config(&a);
-    if a.reid && a.tracker != "botsort" {
-        anyhow::bail!("--reid needs --tracker botsort");
+    if a.reid && a.tracker == "bytetrack" {
+        anyhow::bail!("--reid needs --tracker botsort (botfacesort always uses appearance)");
+    }
+    if a.shot_changes != "off" && cfg.kind != TrackerKind::BotFaceSort {
+        anyhow::bail!("--shot-changes is BoT-FaceSORT's (--tracker botfacesort)");
     }
     let clock = std::time::Instant::now();
     let source = a.emb_file.as_ref().unwrap_or(&a.dets);
@@ -78,9 +98,14 @@ pub fn run(a: Args) -> super::CliResult {
         }
     }
     if cfg.reid && !rows.iter().any(|r| r.tail.len() > 3) {
-        anyhow::bail!("--reid: {} has no embedding columns (frame,-1,x,y,w,h,score,e0,…); pass --emb-file", source.display());
+        anyhow::bail!("{}: {} has no embedding columns (frame,-1,x,y,w,h,score,e0,…); pass --emb-file", if cfg.kind == TrackerKind::BotFaceSort { "botfacesort" } else { "--reid" }, source.display());
     }
-    let frames = track::group_by_frame(&rows, cfg.reid);
+    let mut frames = track::group_by_frame(&rows, cfg.reid);
+    for f in shot_change_frames(&a, frames.len())? {
+        if let Some(fr) = frames.get_mut(f as usize - 1) {
+            fr.shot_change = true;
+        }
+    }
     let read = clock.elapsed();
     let empty = if a.skip_empty { EmptyFrames::Skip } else { EmptyFrames::Update };
     let out = track::run(&cfg, &frames, empty);
@@ -99,4 +124,22 @@ pub fn run(a: Args) -> super::CliResult {
     let ids: std::collections::BTreeSet<i64> = out.iter().map(|r| r.1).collect();
     println!("{} rows, {} tracks over {} frames → {}", out.len(), ids.len(), frames.len(), a.output.display());
     Ok(ExitCode::SUCCESS)
+}
+
+/// The 1-based frames `--shot-changes` names.
+fn shot_change_frames(a: &Args, frames: usize) -> anyhow::Result<Vec<u32>> {
+    match a.shot_changes.as_str() {
+        "off" => Ok(Vec::new()),
+        "auto" => {
+            let media = a.media.as_ref().ok_or_else(|| anyhow::anyhow!("--shot-changes auto needs --media VIDEO|FOLDER"))?;
+            let src = crate::media::open(media)?;
+            let n = src.len().min(frames as u32);
+            let flags = track::shot::shot_changes((0..n).map(|i| src.frame(i)))?;
+            Ok(flags.iter().enumerate().filter(|(_, c)| **c).map(|(i, _)| i as u32 + 1).collect())
+        }
+        file => {
+            let text = std::fs::read_to_string(file).map_err(|e| anyhow::anyhow!("{file}: {e}"))?;
+            track::shot::parse_frame_list(&text).map_err(|e| anyhow::anyhow!("{file}: {e}"))
+        }
+    }
 }

@@ -1,7 +1,7 @@
 //! One sequence's boxes as TrackEval holds them: ids relabelled to 0..N in ascending order of
 //! the original ids, and per frame the IoU matrix between ground truth (rows) and tracker (cols).
 
-use crate::formats::mot::MotRow;
+use crate::formats::mot::{MotBenchmark, MotRow};
 
 #[derive(Clone, Debug, Default)]
 pub struct SequenceData {
@@ -76,10 +76,60 @@ fn relabel(frames: &Frames) -> (Vec<Vec<usize>>, Vec<i64>) {
 /// Build the evaluation data. GT rows with confidence 0 ("ignore") are dropped as TrackEval
 /// does; `num_timesteps` defaults to the last frame of either file.
 pub fn prepare(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usize>) -> Result<SequenceData, String> {
+    prepare_with(gt, tracker, num_timesteps, None)
+}
+
+/// [`prepare`] with a benchmark's preprocessing, as TrackEval's `MotChallenge2DBox` runs it
+/// (`mot_challenge_2d_box.py`, `get_preprocessed_seq_data`). With a benchmark that has classes
+/// (MOT16/17/20), per frame:
+/// 1. tracker boxes matched to a distractor-class GT box are removed. The match is an optimal
+///    assignment maximising IoU over *all* GT boxes of the frame (every class, zero-marked rows
+///    too), with IoU below 0.5 − eps counted as 0 and only pairs above 0 + eps matched;
+/// 2. GT keeps the rows with `int(conf) != 0` and class 1;
+/// 3. ids are relabelled after that, so a tracker id seen only in removed boxes is gone.
+///
+/// MOT15 (no class column) and `None` only drop zero-marked GT rows (`int(conf) == 0`).
+pub fn prepare_with(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usize>, benchmark: Option<MotBenchmark>) -> Result<SequenceData, String> {
     let last = gt.iter().chain(tracker).map(|r| r.frame as usize).max().unwrap_or(0);
     let t = num_timesteps.unwrap_or(last);
-    let gt_frames = by_frame(gt, t, |r| r.conf != 0.0, "ground truth")?;
-    let tr_frames = by_frame(tracker, t, |_| true, "tracker")?;
+    let zero_marked = |r: &MotRow| r.conf.trunc() == 0.0;
+    let classes = benchmark.filter(|b| b.has_classes());
+    let class_of = |r: &MotRow| r.class.map_or(-1, |c| c.trunc() as i64);
+    let gt_frames = by_frame(gt, t, |r| !zero_marked(r) && classes.is_none_or(|_| class_of(r) == 1), "ground truth")?;
+    let mut tr_frames = by_frame(tracker, t, |_| true, "tracker")?;
+    if let Some(bench) = classes {
+        // Every GT row of the frame takes part in the distractor match.
+        let mut all_gt: Vec<Vec<(&MotRow, [f64; 4])>> = vec![Vec::new(); t];
+        for r in gt {
+            if let Some(slot) = all_gt.get_mut(r.frame as usize - 1) {
+                slot.push((r, [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h]));
+            }
+        }
+        for (g, k) in all_gt.iter().zip(tr_frames.iter_mut()) {
+            if g.is_empty() || k.is_empty() || !g.iter().any(|(r, _)| bench.is_distractor(class_of(r))) {
+                continue;
+            }
+            let (rows, cols) = (g.len(), k.len());
+            let mut cost = vec![0.0; rows * cols];
+            for (i, (_, a)) in g.iter().enumerate() {
+                for (j, (_, b)) in k.iter().enumerate() {
+                    let iou = box_iou(a, b);
+                    cost[i * cols + j] = -(if iou < 0.5 - super::EPS { 0.0 } else { iou });
+                }
+            }
+            let mut remove = vec![false; cols];
+            for (i, j) in super::lsa(&cost, rows, cols) {
+                if -cost[i * cols + j] > 0.0 + super::EPS && bench.is_distractor(class_of(g[i].0)) {
+                    remove[j] = true;
+                }
+            }
+            let mut j = 0;
+            k.retain(|_| {
+                j += 1;
+                !remove[j - 1]
+            });
+        }
+    }
     let (gt_ids, gt_original) = relabel(&gt_frames);
     let (tracker_ids, tracker_original) = relabel(&tr_frames);
     let similarity = gt_frames

@@ -9,7 +9,7 @@ mod identity;
 mod report;
 
 pub use clear::{Clear, IdSwitch};
-pub use data::{SequenceData, prepare};
+pub use data::{SequenceData, prepare, prepare_with};
 pub use hota::{ALPHAS, Hota};
 pub use identity::Identity;
 pub use report::{Count, SequenceResult, combine, evaluate};

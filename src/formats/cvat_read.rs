@@ -1,9 +1,14 @@
-//! Reading CVAT for video 1.1 and CVAT for images 1.1 XML, following CVAT's own import rules:
-//! only keyframes are kept (the rest re-interpolated), frame numbers are absolute
-//! (`start_frame + i * step`), frames increase within a track, unknown labels or attributes are
-//! refused with their line.
+//! Reading CVAT for video and CVAT for images XML (1.1, and 1.0 whose boxes read the same) as
+//! CVAT writes them for a task, a job or a project, following CVAT's own import rules: only
+//! keyframes are kept (the rest re-interpolated), frame numbers are absolute
+//! (`start_frame + i * step`), frames increase within a track.
+//!
+//! What Footing does not model is read past, not refused: polygons, polylines, points,
+//! skeletons (with their nested shapes), masks, cuboids, ellipses and tags are counted per kind
+//! for the import note; attributes other than `person_id` and `track_id` are ignored; a rotated
+//! box becomes its axis-aligned bounds. Labels map to body/face through a [`LabelMap`].
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
 use std::borrow::Cow;
@@ -13,17 +18,70 @@ use quick_xml::events::{BytesStart, Event};
 
 use crate::model::{BBox, Keyframe, Person, PersonId, Sequence, Source, Target, Track};
 
+use super::labels::{LabelCounts, LabelMap, ShapeKind, UnmappedLabels};
 use super::{FormatError, error::line_col};
 
-#[derive(Clone, Default, PartialEq)]
-struct Meta {
+/// One task (or the job) of the file: the frame numbering of its boxes and its size.
+#[derive(Clone, Debug, PartialEq)]
+struct TaskMeta {
+    id: Option<u32>,
     name: Option<String>,
     size: Option<u32>,
     start_frame: u32,
     step: u32,
     width: Option<u32>,
     height: Option<u32>,
-    labels: Vec<(String, usize)>,
+    subset: Option<String>,
+    /// Where the task's frames start in a project export's numbering (see `Meta::number_tasks`).
+    offset: u32,
+}
+
+impl Default for TaskMeta {
+    fn default() -> Self {
+        TaskMeta { id: None, name: None, size: None, start_frame: 0, step: 1, width: None, height: None, subset: None, offset: 0 }
+    }
+}
+
+#[derive(Clone, Default, PartialEq)]
+struct Meta {
+    version: Option<(String, usize)>,
+    project: Option<String>,
+    /// Tasks in file order; a task or job export has one, a project export one per task.
+    tasks: Vec<TaskMeta>,
+    /// `<original_size>` directly under `<meta>` (job exports).
+    width: Option<u32>,
+    height: Option<u32>,
+}
+
+impl Meta {
+    fn task(&self, i: usize) -> TaskMeta {
+        self.tasks.get(i).cloned().unwrap_or_default()
+    }
+
+    /// A project export numbers frames across its tasks (CVAT's `abs_frame_id`): task frames
+    /// follow each other in (subset, task id) order, each subset counting from 0.
+    fn number_tasks(&mut self) {
+        if self.project.is_none() || self.tasks.len() < 2 {
+            return;
+        }
+        let mut order: Vec<usize> = (0..self.tasks.len()).collect();
+        order.sort_by(|&a, &b| (&self.tasks[a].subset, self.tasks[a].id).cmp(&(&self.tasks[b].subset, self.tasks[b].id)));
+        let mut next: BTreeMap<Option<String>, u32> = BTreeMap::new();
+        for i in order {
+            let t = &mut self.tasks[i];
+            let at = next.entry(t.subset.clone()).or_default();
+            t.offset = *at;
+            *at = at.saturating_add(t.size.unwrap_or(0));
+        }
+    }
+
+    /// The task a `task_id` attribute names (the first task when there is none or one task).
+    fn task_index(&self, task_id: Option<u32>) -> Option<usize> {
+        match task_id {
+            Some(id) if self.tasks.len() > 1 => self.tasks.iter().position(|t| t.id == Some(id)),
+            _ => Some(0),
+        }
+    }
 }
 
 #[derive(Clone)]
@@ -36,15 +94,18 @@ struct RawBox {
     person_id: Option<u32>,
     track_id: Option<u32>,
     group_id: Option<u32>,
-    label: Option<Target>,
+    /// Image boxes only (a track's boxes carry its label).
+    label: Option<Box<str>>,
+    task: usize,
     /// Byte offset of the element (lines are counted only for error messages).
     at: usize,
 }
 
 #[derive(Clone)]
 struct RawTrack {
-    label: Target,
+    label: String,
     group_id: Option<u32>,
+    task: usize,
     /// Byte offset of the element (lines are counted only for error messages).
     at: usize,
     boxes: Vec<RawBox>,
@@ -102,21 +163,37 @@ fn get<'v>(attrs: &'v Attrs<'_>, key: &str) -> Option<&'v str> {
     attrs.iter().find(|(k, _)| *k == key).map(|(_, v)| v.as_ref())
 }
 
-/// Parsed CVAT dump, before identities are assigned.
+/// A parsed CVAT file: one sequence per task (a project export may hold several).
 #[derive(Debug)]
 pub struct Parsed {
-    pub sequence: Sequence,
+    pub sequences: Vec<Sequence>,
     pub mode_images: bool,
+    /// The project's name in a project export.
+    pub project: Option<String>,
+    /// What was read past or changed on the way in, for the import note.
+    pub notes: Vec<String>,
+    /// Every label with its shapes per kind (boxes included).
+    pub counts: LabelCounts,
+    /// Boxes the file holds of labels mapped to skip.
+    pub skipped_boxes: usize,
 }
 
-pub fn parse(text: &[u8], path: &Path) -> Result<Parsed, FormatError> {
+pub fn parse(text: &[u8], path: &Path, labels: &LabelMap) -> Result<Parsed, FormatError> {
     let p = Parser { text, path };
     if let Some(st) = parse_parallel(&p, PARALLEL_MIN_BYTES) {
-        return finish(&p, st);
+        return finish(&p, st, labels);
     }
     let mut st = Scan::start();
     scan(&p, &mut st, 0, text.len(), true)?;
-    finish(&p, st)
+    finish(&p, st, labels)
+}
+
+/// The attribute a `<box>` is reading: one Footing knows, or one it reads past.
+#[derive(Clone, Copy, PartialEq)]
+enum BoxAttr {
+    PersonId,
+    TrackId,
+    Other,
 }
 
 /// Everything the scanner carries from one event to the next.
@@ -126,22 +203,31 @@ struct Scan {
     stack: Vec<Cow<'static, str>>,
     tracks: Vec<RawTrack>,
     image_boxes: Vec<RawBox>,
-    image_frame: Option<(u32, usize)>,
+    /// The open `<image>`: its frame, task and offset.
+    image_frame: Option<(u32, usize, usize)>,
     images_seen: usize,
-    image_size: Option<(u32, u32)>,
+    /// Images per task so far (a project export numbers frames within each task).
+    task_images: Vec<u32>,
+    /// The largest image size per task.
+    image_size: BTreeMap<usize, (u32, u32)>,
     current_box: Option<RawBox>,
-    current_attr: Option<(&'static str, usize)>,
+    current_attr: Option<(BoxAttr, usize)>,
+    /// Inside a shape Footing reads past: the stack depth of that element.
+    skip_at: Option<usize>,
+    /// Shapes other than boxes, per label and kind.
+    other_shapes: LabelCounts,
+    rotated: usize,
     saw_root: bool,
 }
 
 impl Scan {
     fn start() -> Self {
-        Scan { meta: Meta { step: 1, ..Default::default() }, ..Default::default() }
+        Scan::default()
     }
 
     /// Between two top-level elements: nothing half-read.
     fn at_top_level(&self) -> bool {
-        self.stack.len() == 1 && self.current_box.is_none() && self.current_attr.is_none() && self.image_frame.is_none()
+        self.stack.len() == 1 && self.current_box.is_none() && self.current_attr.is_none() && self.image_frame.is_none() && self.skip_at.is_none()
     }
 }
 
@@ -191,18 +277,18 @@ fn parse_parallel(p: &Parser, min_bytes: usize) -> Option<Scan> {
     ra.ok()?.ok()?;
     rb.ok()?;
     // Task or job settings after the first track (a `<job>` between tracks) change how later
-    // boxes read: only one pass sees them in order.
-    if !a.at_top_level() || a.meta != header_meta || b.meta != header_meta {
+    // boxes read: only one pass sees them in order. Images, too, are numbered in file order.
+    if !a.at_top_level() || a.meta != header_meta || b.meta != header_meta || a.images_seen + b.images_seen > 0 {
         return None;
     }
     a.tracks.append(&mut b.tracks);
-    a.image_boxes.append(&mut b.image_boxes);
-    a.images_seen += b.images_seen;
-    a.image_size = a.image_size.or(b.image_size);
+    a.other_shapes.merge(&b.other_shapes);
+    a.rotated += b.rotated;
     a.stack = b.stack;
     a.current_box = b.current_box;
     a.current_attr = b.current_attr;
     a.image_frame = b.image_frame;
+    a.skip_at = b.skip_at;
     Some(a)
 }
 
@@ -232,30 +318,49 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                     utf8_name(p, e.name().as_ref(), offset)?;
                 }
                 let name = intern(e.name().as_ref());
+                if st.skip_at.is_some() {
+                    // Inside a shape Footing reads past (a skeleton's points, a mask's children).
+                    if !is_empty {
+                        st.stack.push(name);
+                    }
+                    continue;
+                }
                 let parent = st.stack.last().map(|c| c.as_ref());
+                let mut skipped = false;
                 match (parent, name.as_ref()) {
                     (None, "annotations") => st.saw_root = true,
                     (None, other) => return Err(p.err(offset, format!("root element is <{other}>, expected <annotations>"))),
+                    (Some("meta" | "tasks"), "task" | "job") => st.meta.tasks.push(TaskMeta::default()),
+                    (Some("meta"), "project") => st.meta.project = Some(String::new()),
                     (Some("annotations"), "track") => {
                         let a = p.attrs(e, offset)?;
-                        let label = parse_label(p, get(&a, "label"), offset)?;
+                        let label = get(&a, "label").ok_or_else(|| p.err(offset, "missing label"))?.to_string();
                         let group_id = opt_u32(p, &a, "group_id", offset)?.filter(|g| *g != 0);
-                        st.tracks.push(RawTrack { label, group_id, at: offset, boxes: Vec::new() });
+                        let task = task_of(p, st, &a, offset)?;
+                        st.tracks.push(RawTrack { label, group_id, task, at: offset, boxes: Vec::new() });
                     }
                     (Some("annotations"), "image") => {
                         let a = p.attrs(e, offset)?;
                         let id = req_u32(p, &a, "id", offset)?;
-                        let frame = st.meta.relative(p, id, offset)?;
+                        let task = task_of(p, st, &a, offset)?;
+                        let frame = relative(&st.meta.task(task), p, id, offset)?;
+                        if st.task_images.len() <= task {
+                            st.task_images.resize(task + 1, 0);
+                        }
+                        st.task_images[task] += 1;
                         if let (Some(w), Some(h)) = (opt_u32(p, &a, "width", offset)?, opt_u32(p, &a, "height", offset)?) {
-                            st.image_size.get_or_insert((w, h));
+                            let size = st.image_size.entry(task).or_insert((w, h));
+                            *size = (size.0.max(w), size.1.max(h));
                         }
                         st.images_seen += 1;
-                        st.image_frame = Some((frame, offset));
+                        st.image_frame = Some((frame, task, offset));
                     }
                     (Some("track"), "box") => {
                         let a = p.attrs(e, offset)?;
+                        let track = st.tracks.last().ok_or_else(|| p.err(offset, "<box> outside a <track> or <image>"))?;
+                        let task = track.task;
                         let abs = req_u32(p, &a, "frame", offset)?;
-                        let frame = st.meta.relative(p, abs, offset)?;
+                        let frame = relative(&st.meta.task(task), p, abs, offset)?;
                         let keyframe = flag(p, &a, "keyframe", offset)?
                             .ok_or_else(|| p.err(offset, "<box> in a track needs keyframe=\"0|1\""))?;
                         st.current_box = Some(RawBox {
@@ -263,80 +368,107 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                             keyframe,
                             outside: flag(p, &a, "outside", offset)?.unwrap_or(false),
                             occluded: flag(p, &a, "occluded", offset)?.unwrap_or(false),
-                            bbox: corners(p, &a, offset)?,
+                            bbox: corners(p, &a, offset, &mut st.rotated)?,
                             person_id: None,
                             track_id: None,
                             group_id: None,
                             label: None,
+                            task,
                             at: offset,
                         });
                     }
                     (Some("image"), "box") => {
                         let a = p.attrs(e, offset)?;
-                        let Some((frame, _)) = st.image_frame else {
+                        let Some((frame, task, _)) = st.image_frame else {
                             return Err(p.err(offset, "<box> inside an <image> that is not directly under <annotations>"));
                         };
+                        let label = get(&a, "label").ok_or_else(|| p.err(offset, "missing label"))?;
                         st.current_box = Some(RawBox {
                             frame,
                             keyframe: true,
                             outside: false,
                             occluded: flag(p, &a, "occluded", offset)?.unwrap_or(false),
-                            bbox: corners(p, &a, offset)?,
+                            bbox: corners(p, &a, offset, &mut st.rotated)?,
                             person_id: None,
                             track_id: None,
                             group_id: opt_u32(p, &a, "group_id", offset)?.filter(|g| *g != 0),
-                            label: Some(parse_label(p, get(&a, "label"), offset)?),
+                            label: Some(label.into()),
+                            task,
                             at: offset,
                         });
                     }
-                    (Some("track" | "image"), other @ ("polygon" | "polyline" | "points" | "ellipse" | "cuboid" | "mask" | "skeleton" | "tag")) => {
-                        return Err(p.err(offset, format!("<{other}> is not supported: Footing reads rectangles (<box>) only")));
+                    (Some(parent @ ("track" | "image" | "annotations")), other) if ShapeKind::from_element(other).is_some() && other != "box" => {
+                        let kind = ShapeKind::from_element(other).expect("checked");
+                        let label = if parent == "track" {
+                            st.tracks.last().map(|t| t.label.clone())
+                        } else {
+                            p.attrs(e, offset)?.iter().find(|(k, _)| *k == "label").map(|(_, v)| v.to_string())
+                        };
+                        // A shape of another kind directly under <annotations> is only a tag (video tags).
+                        if parent != "annotations" || kind == ShapeKind::Tag {
+                            st.other_shapes.add(label.as_deref().unwrap_or("(no label)"), kind, 1);
+                        }
+                        skipped = true;
                     }
                     (Some("box"), "attribute") => {
                         let a = p.attrs(e, offset)?;
                         let n = get(&a, "name").ok_or_else(|| p.err(offset, "<attribute> without name"))?;
-                        let n: &'static str = match n {
-                            "person_id" => "person_id",
-                            "track_id" => "track_id",
-                            _ => return Err(p.err(offset, format!("unknown attribute '{n}' (Footing knows person_id and track_id)"))),
+                        let which = match n {
+                            "person_id" => BoxAttr::PersonId,
+                            "track_id" => BoxAttr::TrackId,
+                            _ => BoxAttr::Other,
                         };
-                        st.current_attr = Some((n, offset));
+                        st.current_attr = Some((which, offset));
                     }
                     _ => {}
                 }
                 if is_empty {
-                    close(p, &name, &mut st.current_box, &mut st.tracks, &mut st.image_boxes, &mut st.image_frame, offset)?;
+                    close(p, &name, st, offset)?;
                     if name == "attribute" {
-                        if let Some((n, at)) = st.current_attr.take() {
-                            return Err(p.err(at, format!("attribute '{n}' has no value")));
+                        if let Some((which, at)) = st.current_attr.take().filter(|(w, _)| *w != BoxAttr::Other) {
+                            return Err(p.err(at, format!("attribute '{}' has no value", attr_name(which))));
                         }
                     }
                 } else {
                     st.stack.push(name);
+                    if skipped {
+                        st.skip_at = Some(st.stack.len());
+                    }
                 }
             }
             Event::Text(t) => {
+                if st.skip_at.is_some() {
+                    continue;
+                }
                 let value = t.unescape().map_err(|e| p.err(offset, format!("bad text: {e}")))?;
                 let n = st.stack.len();
                 let up = |i: usize| n.checked_sub(i).map_or("", |j| st.stack[j].as_ref());
-                match (up(3), up(2), up(1)) {
-                    (_, "task" | "job", "name") => st.meta.name = Some(value.into_owned()),
-                    (_, "task" | "job", "size") => st.meta.size = Some(num(p, "size", &value, offset)?),
-                    (_, "task" | "job", "start_frame") => st.meta.start_frame = num(p, "start_frame", &value, offset)?,
-                    (_, "task" | "job", "frame_filter") => st.meta.step = parse_step(p, &value, offset)?,
-                    (_, "original_size", "width") => st.meta.width = Some(num(p, "width", &value, offset)?),
-                    (_, "original_size", "height") => st.meta.height = Some(num(p, "height", &value, offset)?),
-                    ("labels", "label", "name") => st.meta.labels.push((value.into_owned(), offset)),
-                    (_, "box", "attribute") => {
+                let task = st.meta.tasks.last_mut();
+                match (up(3), up(2), up(1), task) {
+                    (_, "annotations", "version", _) => st.meta.version = Some((value.trim().to_string(), offset)),
+                    (_, "meta", "project", _) => {}
+                    (_, "project", "name", _) => st.meta.project = Some(value.into_owned()),
+                    (_, "task" | "job", "id", Some(t)) => t.id = Some(num(p, "id", &value, offset)?),
+                    (_, "task" | "job", "name", Some(t)) => t.name = Some(value.into_owned()),
+                    (_, "task" | "job", "size", Some(t)) => t.size = Some(num(p, "size", &value, offset)?),
+                    (_, "task" | "job", "start_frame", Some(t)) => t.start_frame = num(p, "start_frame", &value, offset)?,
+                    (_, "task" | "job", "frame_filter", Some(t)) => t.step = parse_step(p, &value, offset)?,
+                    (_, "task" | "job", "subset", Some(t)) => t.subset = Some(value.into_owned()),
+                    ("task" | "job", "original_size", "width", Some(t)) => t.width = Some(num(p, "width", &value, offset)?),
+                    ("task" | "job", "original_size", "height", Some(t)) => t.height = Some(num(p, "height", &value, offset)?),
+                    (_, "original_size", "width", _) => st.meta.width = Some(num(p, "width", &value, offset)?),
+                    (_, "original_size", "height", _) => st.meta.height = Some(num(p, "height", &value, offset)?),
+                    (_, "box", "attribute", _) => {
                         // Text split in two (a comment or CDATA inside) or an attribute of a box
                         // that did not open inside a track or image: both are malformed.
-                        let (Some((n, at)), Some(b)) = (st.current_attr.take(), st.current_box.as_mut()) else {
-                            return Err(p.err(offset, "unexpected text: an <attribute> value must be one number inside a <box> of a <track> or <image>"));
+                        let (Some((which, at)), Some(b)) = (st.current_attr.take(), st.current_box.as_mut()) else {
+                            return Err(p.err(offset, "unexpected text: an <attribute> value must be inside a <box> of a <track> or <image>"));
                         };
-                        let v = num(p, n, &value, at)?;
-                        match n {
-                            "person_id" => b.person_id = Some(v),
-                            _ => b.track_id = Some(v),
+                        match which {
+                            BoxAttr::PersonId => b.person_id = Some(num(p, "person_id", &value, at)?),
+                            BoxAttr::TrackId => b.track_id = Some(num(p, "track_id", &value, at)?),
+                            // Read past, but only once: a second text in one attribute is malformed.
+                            BoxAttr::Other => st.current_attr = None,
                         }
                     }
                     _ => {}
@@ -352,17 +484,22 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                     return Err(p.err(offset, format!("</{name}> does not close <{}>", st.stack.last().map_or("", |s| s.as_ref()))));
                 }
                 st.stack.pop();
-                if name == "labels" {
-                    if let Some((l, at)) = st.meta.labels.iter().find(|(l, _)| Target::parse(l).is_none()) {
-                        return Err(p.err(*at, format!("unknown label '{l}' (Footing knows body and face)")));
+                if let Some(depth) = st.skip_at {
+                    if st.stack.len() >= depth {
+                        continue;
                     }
+                    st.skip_at = None;
+                    continue;
                 }
                 if name == "attribute" {
-                    if let Some((n, at)) = st.current_attr.take() {
-                        return Err(p.err(at, format!("attribute '{n}' has no value")));
+                    if let Some((which, at)) = st.current_attr.take().filter(|(w, _)| *w != BoxAttr::Other) {
+                        return Err(p.err(at, format!("attribute '{}' has no value", attr_name(which))));
                     }
                 }
-                close(p, &name, &mut st.current_box, &mut st.tracks, &mut st.image_boxes, &mut st.image_frame, offset)?;
+                if name == "meta" {
+                    st.meta.number_tasks();
+                }
+                close(p, &name, st, offset)?;
             }
             Event::Eof => break,
             _ => {}
@@ -371,61 +508,147 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
     Ok(())
 }
 
+fn attr_name(a: BoxAttr) -> &'static str {
+    match a {
+        BoxAttr::PersonId => "person_id",
+        BoxAttr::TrackId => "track_id",
+        BoxAttr::Other => "?",
+    }
+}
+
+/// The task index of a track or image: its `task_id` attribute in a project export.
+fn task_of(p: &Parser, st: &Scan, a: &Attrs<'_>, offset: usize) -> Result<usize, FormatError> {
+    let id = opt_u32(p, a, "task_id", offset)?;
+    st.meta.task_index(id).ok_or_else(|| p.err(offset, format!("task_id {} is not a task of this project's <meta>", id.unwrap_or(0))))
+}
+
 /// A scan that checks end names itself compares text, so it takes only names that are text (any
 /// error sends the file back to one pass, which reports quick-xml's own message).
 fn utf8_name(p: &Parser, name: &[u8], offset: usize) -> Result<(), FormatError> {
     std::str::from_utf8(name).map(|_| ()).map_err(|_| p.err(offset, "element name is not UTF-8"))
 }
 
-/// After the last event: the checks on the whole file, then the sequence.
-fn finish(p: &Parser, st: Scan) -> Result<Parsed, FormatError> {
+/// After the last event: the checks on the whole file, then one sequence per task.
+fn finish(p: &Parser, st: Scan, labels: &LabelMap) -> Result<Parsed, FormatError> {
     if !st.saw_root {
         return Err(FormatError::file(p.path, "no <annotations> element: not a CVAT XML file"));
     }
     if let Some(open) = st.stack.last() {
         return Err(p.err(p.text.len(), format!("file ends inside <{open}>: truncated?")));
     }
-    let mode_images = st.tracks.is_empty() && st.images_seen > 0;
-    let max_frame = st.tracks.iter().flat_map(|t| t.boxes.iter()).chain(&st.image_boxes).map(|b| b.frame + 1).max().unwrap_or(0);
-    let frame_count = st.meta.size.unwrap_or(max_frame.max(st.images_seen as u32));
-    let (width, height) = match (st.meta.width, st.meta.height, st.image_size) {
-        (Some(w), Some(h), _) => (w, h),
-        (_, _, Some(wh)) => wh,
-        _ => {
-            let all = st.tracks.iter().flat_map(|t| t.boxes.iter()).chain(&st.image_boxes);
-            let w = all.clone().map(|b| b.bbox.right()).fold(1.0f64, f64::max).ceil() as u32;
-            let h = all.map(|b| b.bbox.bottom()).fold(1.0f64, f64::max).ceil() as u32;
-            (w, h)
-        }
-    };
-    let name = st.meta.name.clone().unwrap_or_else(|| {
-        p.path.file_stem().map_or_else(|| "sequence".into(), |s| s.to_string_lossy().into_owned())
-    });
-    let mut seq = Sequence::new(name, width, height, frame_count, 25.0);
-    if mode_images {
-        assemble_images(p, &mut seq, st.image_boxes)?;
-    } else {
-        assemble_tracks(p, &mut seq, st.tracks)?;
+    let mut notes = Vec::new();
+    match &st.meta.version {
+        None | Some((_, _)) if st.meta.version.as_ref().is_none_or(|(v, _)| v == "1.1") => {}
+        Some((v, _)) if v == "1.0" => notes.push(format!(
+            "{}: CVAT XML 1.0 (the 2018 format): boxes and tracks read as in 1.1; its attribute syntax is not read",
+            p.path.display()
+        )),
+        Some((v, at)) => return Err(p.err(*at, format!("CVAT XML version {v} is not known (Footing reads 1.1 and 1.0)"))),
+        None => {}
     }
-    Ok(Parsed { sequence: seq, mode_images })
+    // Every label with what it holds; the unmapped ones stop the import here, all named at once.
+    let mut counts = st.other_shapes.clone();
+    for t in &st.tracks {
+        counts.add(&t.label, ShapeKind::Box, t.boxes.len());
+    }
+    for b in &st.image_boxes {
+        counts.add(b.label.as_deref().unwrap_or_default(), ShapeKind::Box, 1);
+    }
+    let unmapped = counts.unmapped(labels);
+    if !unmapped.is_empty() {
+        let refusal = UnmappedLabels(unmapped);
+        return Err(FormatError { unmapped: Some(Box::new(refusal.clone())), ..FormatError::file(p.path, refusal.to_string()) });
+    }
+    let target_of = |label: &str| labels.resolve(label).and_then(|c| c.target());
+    let mode_images = st.tracks.is_empty() && st.images_seen > 0;
+    let skipped_boxes = st.tracks.iter().filter(|t| target_of(&t.label).is_none()).map(|t| t.boxes.len()).sum::<usize>()
+        + st.image_boxes.iter().filter(|b| target_of(b.label.as_deref().unwrap_or_default()).is_none()).count();
+    let other: Vec<String> = {
+        let mut per_kind: BTreeMap<ShapeKind, usize> = BTreeMap::new();
+        for kinds in st.other_shapes.0.values() {
+            for (k, n) in kinds {
+                *per_kind.entry(*k).or_default() += n;
+            }
+        }
+        per_kind.iter().map(|(k, n)| format!("{n} {}", k.name())).collect()
+    };
+    if !other.is_empty() {
+        notes.push(format!("{}: read past what Footing does not model: {}", p.path.display(), other.join(", ")));
+    }
+    if skipped_boxes > 0 {
+        let names: BTreeSet<&str> = st
+            .tracks
+            .iter()
+            .map(|t| t.label.as_str())
+            .chain(st.image_boxes.iter().map(|b| b.label.as_deref().unwrap_or_default()))
+            .filter(|l| target_of(l).is_none())
+            .collect();
+        notes.push(format!(
+            "{}: left out {skipped_boxes} boxes of labels mapped to skip ({})",
+            p.path.display(),
+            names.into_iter().collect::<Vec<_>>().join(", ")
+        ));
+    }
+    if st.rotated > 0 {
+        notes.push(format!("{}: {} rotated boxes imported as their axis-aligned bounds", p.path.display(), st.rotated));
+    }
+    let task_count = st.meta.tasks.len().max(1);
+    let mut tracks: Vec<Vec<RawTrack>> = vec![Vec::new(); task_count];
+    for t in st.tracks {
+        if let Some(target) = target_of(&t.label) {
+            let _ = target;
+            tracks[t.task].push(t);
+        }
+    }
+    let mut image_boxes: Vec<Vec<RawBox>> = vec![Vec::new(); task_count];
+    for b in st.image_boxes {
+        if target_of(b.label.as_deref().unwrap_or_default()).is_some() {
+            image_boxes[b.task].push(b);
+        }
+    }
+    let mut sequences = Vec::with_capacity(task_count);
+    let mut names_seen: BTreeSet<String> = BTreeSet::new();
+    for (i, (task_tracks, task_boxes)) in tracks.into_iter().zip(image_boxes).enumerate() {
+        let task = st.meta.task(i);
+        let images = st.task_images.get(i).copied().unwrap_or(if task_count == 1 { st.images_seen as u32 } else { 0 });
+        let max_frame = task_tracks.iter().flat_map(|t| t.boxes.iter()).chain(&task_boxes).map(|b| b.frame + 1).max().unwrap_or(0);
+        let frame_count = task.size.unwrap_or(max_frame.max(images)).max(max_frame);
+        let (width, height) = match (task.width.or(st.meta.width), task.height.or(st.meta.height), st.image_size.get(&i)) {
+            (Some(w), Some(h), _) => (w, h),
+            (_, _, Some(wh)) => *wh,
+            _ => {
+                let all = task_tracks.iter().flat_map(|t| t.boxes.iter()).chain(&task_boxes);
+                let w = all.clone().map(|b| b.bbox.right()).fold(1.0f64, f64::max).ceil() as u32;
+                let h = all.map(|b| b.bbox.bottom()).fold(1.0f64, f64::max).ceil() as u32;
+                (w, h)
+            }
+        };
+        let mut name = task.name.clone().filter(|n| !n.trim().is_empty()).unwrap_or_else(|| {
+            p.path.file_stem().map_or_else(|| "sequence".into(), |s| s.to_string_lossy().into_owned())
+        });
+        if !names_seen.insert(name.clone()) {
+            name = format!("{name} (task {})", task.id.map_or_else(|| (i + 1).to_string(), |id| id.to_string()));
+            names_seen.insert(name.clone());
+        }
+        let mut seq = Sequence::new(name, width, height, frame_count, 25.0);
+        if mode_images {
+            assemble_images(p, &mut seq, task_boxes, &target_of, &mut notes)?;
+        } else {
+            assemble_tracks(p, &mut seq, task_tracks, &target_of, &mut notes)?;
+        }
+        sequences.push(seq);
+    }
+    Ok(Parsed { sequences, mode_images, project: st.meta.project.filter(|n| !n.is_empty()), notes, counts, skipped_boxes })
 }
 
-fn close(
-    p: &Parser,
-    name: &str,
-    current_box: &mut Option<RawBox>,
-    tracks: &mut [RawTrack],
-    image_boxes: &mut Vec<RawBox>,
-    image_frame: &mut Option<(u32, usize)>,
-    offset: usize,
-) -> Result<(), FormatError> {
+fn close(p: &Parser, name: &str, st: &mut Scan, offset: usize) -> Result<(), FormatError> {
     match name {
         "box" => {
-            let Some(b) = current_box.take() else {
+            let Some(b) = st.current_box.take() else {
                 return Err(p.err(offset, "<box> outside a <track> or <image>"));
             };
-            match (tracks.last_mut(), b.label) {
-                (_, Some(_)) => image_boxes.push(b),
+            match (st.tracks.last_mut(), &b.label) {
+                (_, Some(_)) => st.image_boxes.push(b),
                 (Some(t), None) => {
                     if let Some(prev) = t.boxes.last().filter(|prev| prev.frame >= b.frame) {
                         return Err(p.err(
@@ -438,28 +661,26 @@ fn close(
                 (None, None) => return Err(p.err(offset, "<box> outside a <track> or <image>")),
             }
         }
-        "image" => *image_frame = None,
+        "image" => st.image_frame = None,
         _ => {}
     }
     Ok(())
 }
 
-impl Meta {
-    /// CVAT's rel_frame_id: absolute frame number to 0-based index in the task.
-    fn relative(&self, p: &Parser, abs: u32, offset: usize) -> Result<u32, FormatError> {
-        let unknown = || {
-            p.err(offset, format!("unknown frame {abs} (task frames are start_frame {} + i·{}, i < {})", self.start_frame, self.step, self.size.map_or("?".into(), |s| s.to_string())))
-        };
-        let d = abs.checked_sub(self.start_frame).ok_or_else(unknown)?;
-        if d % self.step != 0 {
-            return Err(unknown());
-        }
-        let rel = d / self.step;
-        if self.size.is_some_and(|s| rel >= s) {
-            return Err(unknown());
-        }
-        Ok(rel)
+/// CVAT's rel_frame_id: absolute frame number to 0-based index in the task.
+fn relative(task: &TaskMeta, p: &Parser, abs: u32, offset: usize) -> Result<u32, FormatError> {
+    let unknown = || {
+        p.err(offset, format!("unknown frame {abs} (task frames are {}start_frame {} + i·{}, i < {})", if task.offset > 0 { format!("{} + ", task.offset) } else { String::new() }, task.start_frame, task.step, task.size.map_or("?".into(), |s| s.to_string())))
+    };
+    let d = abs.checked_sub(task.offset).and_then(|a| a.checked_sub(task.start_frame)).ok_or_else(unknown)?;
+    if d % task.step != 0 {
+        return Err(unknown());
     }
+    let rel = d / task.step;
+    if task.size.is_some_and(|s| rel >= s) {
+        return Err(unknown());
+    }
+    Ok(rel)
 }
 
 fn parse_step(p: &Parser, value: &str, offset: usize) -> Result<u32, FormatError> {
@@ -471,11 +692,6 @@ fn parse_step(p: &Parser, value: &str, offset: usize) -> Result<u32, FormatError
     rest.and_then(|r| r.trim().parse::<u32>().ok())
         .filter(|s| *s >= 1)
         .ok_or_else(|| p.err(offset, format!("frame_filter '{v}' is not 'step=N' with N ≥ 1")))
-}
-
-fn parse_label(p: &Parser, label: Option<&str>, offset: usize) -> Result<Target, FormatError> {
-    let l = label.ok_or_else(|| p.err(offset, "missing label"))?;
-    Target::parse(l).ok_or_else(|| p.err(offset, format!("unknown label '{l}' (Footing knows body and face)")))
 }
 
 fn num<T: std::str::FromStr>(p: &Parser, what: &str, value: &str, offset: usize) -> Result<T, FormatError> {
@@ -491,16 +707,21 @@ fn opt_u32(p: &Parser, a: &Attrs<'_>, key: &str, offset: usize) -> Result<Option
     get(a, key).map(|v| num(p, key, v, offset)).transpose()
 }
 
+/// `0`/`1` as CVAT writes flags; `true`/`false` (any case) as some converters do.
 fn flag(p: &Parser, a: &Attrs<'_>, key: &str, offset: usize) -> Result<Option<bool>, FormatError> {
     match get(a, key) {
         None => Ok(None),
         Some("0") => Ok(Some(false)),
         Some("1") => Ok(Some(true)),
+        Some(v) if v.eq_ignore_ascii_case("false") => Ok(Some(false)),
+        Some(v) if v.eq_ignore_ascii_case("true") => Ok(Some(true)),
         Some(v) => Err(p.err(offset, format!("{key}=\"{v}\": expected 0 or 1"))),
     }
 }
 
-fn corners(p: &Parser, a: &Attrs<'_>, offset: usize) -> Result<BBox, FormatError> {
+/// The box's corners; a rotated box (CVAT: degrees clockwise about its centre) becomes the
+/// axis-aligned bounds of its four corners.
+fn corners(p: &Parser, a: &Attrs<'_>, offset: usize, rotated: &mut usize) -> Result<BBox, FormatError> {
     let mut c = [0.0f64; 4];
     for (slot, key) in c.iter_mut().zip(["xtl", "ytl", "xbr", "ybr"]) {
         let v = get(a, key).ok_or_else(|| p.err(offset, format!("<box> without '{key}'")))?;
@@ -509,14 +730,30 @@ fn corners(p: &Parser, a: &Attrs<'_>, offset: usize) -> Result<BBox, FormatError
             return Err(p.err(offset, format!("{key}=\"{v}\" is not finite")));
         }
     }
-    if let Some(r) = get(a, "rotation").and_then(|r| r.parse::<f64>().ok()).filter(|r| *r != 0.0) {
-        return Err(p.err(offset, format!("rotated box ({r}°): Footing boxes are axis-aligned")));
-    }
     let b = BBox::new(c[0], c[1], c[2] - c[0], c[3] - c[1]);
     if !b.is_valid() {
         return Err(p.err(offset, format!("box with xbr ≤ xtl or ybr ≤ ytl ({} {} {} {})", c[0], c[1], c[2], c[3])));
     }
+    if let Some(v) = get(a, "rotation") {
+        let deg: f64 = num(p, "rotation", v, offset)?;
+        if !deg.is_finite() {
+            return Err(p.err(offset, format!("rotation=\"{v}\" is not finite")));
+        }
+        if deg.rem_euclid(360.0) != 0.0 {
+            *rotated += 1;
+            return Ok(rotated_bounds(&b, deg));
+        }
+    }
     Ok(b)
+}
+
+/// Axis-aligned bounds of `b` turned by `deg` degrees about its centre.
+fn rotated_bounds(b: &BBox, deg: f64) -> BBox {
+    let (s, c) = deg.to_radians().sin_cos();
+    let (hw, hh) = (b.w / 2.0, b.h / 2.0);
+    let (ew, eh) = (hw * c.abs() + hh * s.abs(), hw * s.abs() + hh * c.abs());
+    let (cx, cy) = (b.x + hw, b.y + hh);
+    BBox::new(cx - ew, cy - eh, 2.0 * ew, 2.0 * eh)
 }
 
 /// Identity of a track or box: its `person_id` attribute, else its group, else a fresh id.
@@ -533,8 +770,22 @@ fn identities(explicit: &[Option<u32>]) -> Vec<PersonId> {
         .collect()
 }
 
-fn assemble_tracks(p: &Parser, seq: &mut Sequence, tracks: Vec<RawTrack>) -> Result<(), FormatError> {
+/// Frames where a track shows a box (from its first to its last non-outside box).
+fn present_span(t: &RawTrack) -> Option<(u32, u32)> {
+    let first = t.boxes.iter().find(|b| !b.outside)?.frame;
+    let last = t.boxes.iter().rev().find(|b| !b.outside)?.frame;
+    Some((first, last))
+}
+
+fn assemble_tracks(
+    p: &Parser,
+    seq: &mut Sequence,
+    tracks: Vec<RawTrack>,
+    target_of: &dyn Fn(&str) -> Option<Target>,
+    notes: &mut Vec<String>,
+) -> Result<(), FormatError> {
     let mut explicit = Vec::with_capacity(tracks.len());
+    let mut from_group = Vec::with_capacity(tracks.len());
     for t in &tracks {
         let mut id = None;
         for b in &t.boxes {
@@ -546,11 +797,47 @@ fn assemble_tracks(p: &Parser, seq: &mut Sequence, tracks: Vec<RawTrack>) -> Res
                 _ => {}
             }
         }
+        from_group.push(id.is_none() && t.group_id.is_some());
         explicit.push(id.or(t.group_id));
     }
+    // A group (CVAT's group_id) ties the parts of one object: a body box and a face box, or a
+    // box and a skeleton. It is the person only while it holds one box per target per frame; a
+    // group of two overlapping body tracks is two people, each then gets an id of its own.
+    let mut broken_groups = BTreeSet::new();
+    {
+        let mut spans: BTreeMap<(u32, Target), Vec<(u32, u32)>> = BTreeMap::new();
+        for (i, t) in tracks.iter().enumerate() {
+            if let (true, Some(g), Some(target), Some(span)) = (from_group[i], t.group_id, target_of(&t.label), present_span(t)) {
+                let list = spans.entry((g, target)).or_default();
+                if list.iter().any(|s| s.0 <= span.1 && span.0 <= s.1) {
+                    broken_groups.insert(g);
+                }
+                list.push(span);
+            }
+        }
+    }
+    if !broken_groups.is_empty() {
+        for (e, (t, g)) in explicit.iter_mut().zip(tracks.iter().zip(&from_group)) {
+            if *g && t.group_id.is_some_and(|g| broken_groups.contains(&g)) {
+                *e = None;
+            }
+        }
+        notes.push(format!(
+            "{}: group_id {} holds two boxes of one target on one frame: its tracks are imported as separate persons",
+            p.path.display(),
+            broken_groups.iter().map(u32::to_string).collect::<Vec<_>>().join(", ")
+        ));
+    }
     let ids = identities(&explicit);
+    let mut kept_interpolated_boxes = 0;
+    let kept_interpolated = &mut kept_interpolated_boxes;
     let mut parts: BTreeMap<(PersonId, Target), Vec<(Track, usize)>> = BTreeMap::new();
     for (t, id) in tracks.into_iter().zip(ids) {
+        let Some(target) = target_of(&t.label) else { continue };
+        // A track of polygons, points or a skeleton holds no box (its shapes were counted).
+        if t.boxes.is_empty() {
+            continue;
+        }
         if !t.boxes.iter().any(|b| b.keyframe) {
             return Err(FormatError::at(p.path, p.line(t.at), None, "track without any keyframe"));
         }
@@ -564,6 +851,25 @@ fn assemble_tracks(p: &Parser, seq: &mut Sequence, tracks: Vec<RawTrack>) -> Res
         if let Some(last) = keyframes.last().filter(|k| !k.outside && k.frame + 1 < seq.frame_count).cloned() {
             keyframes.push(Keyframe { frame: seq.frame_count - 1, ..last });
         }
+        // CVAT's rule drops interpolated boxes; one that re-interpolation would not give back
+        // (moved by a script or a hand, or flagged occluded on its own) stays, as a keyframe.
+        let interpolated = Track { keyframes: keyframes.clone() };
+        let mut kept = 0;
+        for b in t.boxes.iter().filter(|b| !b.keyframe && !b.outside) {
+            let differs = interpolated.box_at(b.frame).is_none_or(|fb| {
+                fb.occluded != b.occluded || [(fb.bbox.x, b.bbox.x), (fb.bbox.y, b.bbox.y), (fb.bbox.w, b.bbox.w), (fb.bbox.h, b.bbox.h)].iter().any(|(u, v)| (u - v).abs() > KEEP_INTERPOLATED_PX)
+            });
+            if differs {
+                kept += 1;
+                keyframes.push(Keyframe { frame: b.frame, bbox: b.bbox, occluded: b.occluded, outside: false, source: Source::Imported });
+            }
+        }
+        if kept > 0 {
+            keyframes.sort_by_key(|k| k.frame);
+            *kept_interpolated += kept;
+        }
+        // Consecutive outside keyframes say the same as the first of them.
+        keyframes.dedup_by(|b, a| a.outside && b.outside);
         // An outside keyframe right after the last visible one only closes the track: drop it.
         if let [.., a, b] = keyframes.as_slice() {
             if b.outside && !a.outside && b.frame == a.frame + 1 {
@@ -575,7 +881,7 @@ fn assemble_tracks(p: &Parser, seq: &mut Sequence, tracks: Vec<RawTrack>) -> Res
             keyframes.remove(0);
         }
         if !keyframes.is_empty() {
-            parts.entry((id, t.label)).or_default().push((Track { keyframes }, t.at));
+            parts.entry((id, target)).or_default().push((Track { keyframes }, t.at));
         }
     }
     for ((id, target), mut list) in parts {
@@ -597,29 +903,60 @@ fn assemble_tracks(p: &Parser, seq: &mut Sequence, tracks: Vec<RawTrack>) -> Res
         }
         *seq.person_entry(id).track_slot(target) = Some(merged);
     }
+    if kept_interpolated_boxes > 0 {
+        notes.push(format!(
+            "{}: {kept_interpolated_boxes} interpolated boxes (keyframe=0) differ from the re-interpolation of their keyframes by more than {KEEP_INTERPOLATED_PX} px or in 'occluded': kept as keyframes",
+            p.path.display()
+        ));
+    }
     Ok(())
 }
 
-fn assemble_images(p: &Parser, seq: &mut Sequence, boxes: Vec<RawBox>) -> Result<(), FormatError> {
-    // A box's track: (person_id or group_id or track_id, label); boxes with none of them stand alone.
-    let explicit: Vec<Option<u32>> = boxes.iter().map(|b| b.person_id.or(b.group_id)).collect();
-    let by_track: Vec<Option<u32>> = boxes.iter().map(|b| b.track_id).collect();
+/// CVAT writes coordinates with two decimals: below this, an interpolated box is CVAT's own.
+const KEEP_INTERPOLATED_PX: f64 = 0.5;
+
+fn assemble_images(
+    p: &Parser,
+    seq: &mut Sequence,
+    boxes: Vec<RawBox>,
+    target_of: &dyn Fn(&str) -> Option<Target>,
+    notes: &mut Vec<String>,
+) -> Result<(), FormatError> {
+    // Images are independent: a box is a person of its own unless its `person_id` (the person
+    // across images) or `track_id` attribute says otherwise, or its group ties it to the other
+    // target's box on the same image (a body and its face). A group holding two boxes of one
+    // target on an image is two people: its boxes stand alone.
+    let target = |b: &RawBox| target_of(b.label.as_deref().unwrap_or_default()).expect("only mapped boxes reach here");
+    let mut group_use: BTreeMap<(u32, u32, Target), usize> = BTreeMap::new();
+    for b in boxes.iter().filter(|b| b.person_id.is_none() && b.track_id.is_none()) {
+        if let Some(g) = b.group_id {
+            *group_use.entry((b.frame, g, target(b))).or_default() += 1;
+        }
+    }
+    let broken: BTreeSet<(u32, u32)> = group_use.iter().filter(|(_, n)| **n > 1).map(|((f, g, _), _)| (*f, *g)).collect();
+    if !broken.is_empty() {
+        notes.push(format!(
+            "{}: {} groups hold two boxes of one target on one image: their boxes are imported as separate persons",
+            p.path.display(),
+            broken.len()
+        ));
+    }
+    let mut next = boxes.iter().filter_map(|b| b.person_id).max().map_or(1, |m| m + 1);
+    let mut fresh = || {
+        next += 1;
+        next - 1
+    };
     let mut track_person: BTreeMap<u32, PersonId> = BTreeMap::new();
-    let mut next = explicit.iter().flatten().max().map_or(1, |m| m + 1);
+    let mut group_person: BTreeMap<(u32, u32), PersonId> = BTreeMap::new();
     let mut rows: BTreeMap<(PersonId, Target), Vec<RawBox>> = BTreeMap::new();
-    for ((b, e), t) in boxes.into_iter().zip(explicit).zip(by_track) {
-        let id = match (e, t) {
-            (Some(id), _) => id,
-            (None, Some(t)) => *track_person.entry(t).or_insert_with(|| {
-                next += 1;
-                next - 1
-            }),
-            (None, None) => {
-                next += 1;
-                next - 1
-            }
+    for b in boxes {
+        let id = match (b.person_id, b.track_id, b.group_id) {
+            (Some(id), _, _) => id,
+            (None, Some(t), _) => *track_person.entry(t).or_insert_with(&mut fresh),
+            (None, None, Some(g)) if !broken.contains(&(b.frame, g)) => *group_person.entry((b.frame, g)).or_insert_with(&mut fresh),
+            _ => fresh(),
         };
-        rows.entry((id, b.label.expect("image boxes carry a label"))).or_default().push(b);
+        rows.entry((id, target(&b))).or_default().push(b);
     }
     for ((id, target), mut list) in rows {
         list.sort_by_key(|b| b.frame);
@@ -634,7 +971,7 @@ fn assemble_images(p: &Parser, seq: &mut Sequence, boxes: Vec<RawBox>) -> Result
                 ));
             }
             keyframes.push(Keyframe { frame: b.frame, bbox: b.bbox, occluded: b.occluded, outside: false, source: Source::Imported });
-            if list.get(i + 1).is_some_and(|n| n.frame > b.frame + 1) {
+            if list.get(i + 1).is_some_and(|n| n.frame > b.frame + 1) || (i + 1 == list.len() && b.frame + 1 < seq.frame_count) {
                 keyframes.push(Keyframe::outside(b.frame + 1, b.bbox));
             }
         }
@@ -662,9 +999,9 @@ mod tests {
 
     fn both_ways(text: &[u8]) -> (Option<Result<Parsed, FormatError>>, Result<Parsed, FormatError>) {
         let p = Parser { text, path: Path::new("t.xml") };
-        let parallel = parse_parallel(&p, 0).map(|st| finish(&p, st));
+        let parallel = parse_parallel(&p, 0).map(|st| finish(&p, st, &LabelMap::default()));
         let mut st = Scan::start();
-        let sequential = scan(&p, &mut st, 0, text.len(), true).and_then(|()| finish(&p, st));
+        let sequential = scan(&p, &mut st, 0, text.len(), true).and_then(|()| finish(&p, st, &LabelMap::default()));
         (parallel, sequential)
     }
 
@@ -674,8 +1011,8 @@ mod tests {
         let (parallel, sequential) = both_ways(&xml);
         let parallel = parallel.expect("a plain export splits").unwrap();
         let sequential = sequential.unwrap();
-        assert_eq!(parallel.sequence, sequential.sequence);
-        assert!(!parallel.sequence.persons.is_empty());
+        assert_eq!(parallel.sequences, sequential.sequences);
+        assert!(!parallel.sequences[0].persons.is_empty());
     }
 
     #[test]

@@ -4,8 +4,8 @@
 
 use std::path::{Path, PathBuf};
 
-use super::FormatError;
-use crate::model::{Dataset, MediaRef, Sequence, Target};
+use super::{FormatError, ImportOptions};
+use crate::model::{Dataset, MediaRef, Sequence};
 
 /// Video containers ffmpeg reads, by extension.
 pub fn is_video(path: &Path) -> bool {
@@ -24,7 +24,7 @@ fn has_images(dir: &Path) -> bool {
 }
 
 /// One sequence for an entry of the folder, if it is one.
-fn sequence_of(entry: &Path) -> Result<Option<Sequence>, FormatError> {
+fn sequence_of(entry: &Path, opts: &ImportOptions) -> Result<Option<Sequence>, FormatError> {
     let name = entry.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let open_err = |e: crate::media::MediaError| FormatError::file(entry, e.to_string());
     if entry.is_file() {
@@ -41,7 +41,7 @@ fn sequence_of(entry: &Path) -> Result<Option<Sequence>, FormatError> {
     let gt = entry.join("gt").join("gt.txt");
     let frames = if entry.join("img1").is_dir() { entry.join("img1") } else { entry.to_path_buf() };
     if gt.is_file() {
-        let mut seq = super::import_folder(entry, Target::Body)?.dataset.sequences.remove(0);
+        let mut seq = super::import_folder(entry, opts)?.dataset.sequences.remove(0);
         if has_images(&frames) {
             seq.media = MediaRef::ImageFolder { path: abs(&frames) };
         }
@@ -58,12 +58,12 @@ fn sequence_of(entry: &Path) -> Result<Option<Sequence>, FormatError> {
 }
 
 /// The sequences of `dir`, in name order; `None` when it holds none.
-pub fn folder_of_sequences(dir: &Path) -> Result<Option<Dataset>, FormatError> {
+pub fn folder_of_sequences(dir: &Path, opts: &ImportOptions) -> Result<Option<Dataset>, FormatError> {
     let mut entries: Vec<PathBuf> = std::fs::read_dir(dir).map_err(|e| FormatError::io(dir, e))?.flatten().map(|e| e.path()).collect();
     entries.sort();
     let mut sequences = Vec::new();
     for e in &entries {
-        if let Some(mut seq) = sequence_of(e)? {
+        if let Some(mut seq) = sequence_of(e, opts)? {
             // Sequence names must be unique in a dataset (exports use them as folder names).
             let base = seq.name.clone();
             let mut k = 2;

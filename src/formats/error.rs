@@ -11,15 +11,17 @@ pub struct FormatError {
     /// 1-based, in characters... in bytes for XML (what the parser reports).
     pub column: Option<usize>,
     pub message: String,
+    /// Set when a file was refused for labels nobody mapped: the app asks about each of them.
+    pub unmapped: Option<Box<super::labels::UnmappedLabels>>,
 }
 
 impl FormatError {
     pub fn file(path: &Path, message: impl Into<String>) -> Self {
-        Self { path: path.to_path_buf(), line: None, column: None, message: message.into() }
+        Self { path: path.to_path_buf(), line: None, column: None, message: message.into(), unmapped: None }
     }
 
     pub fn at(path: &Path, line: usize, column: Option<usize>, message: impl Into<String>) -> Self {
-        Self { path: path.to_path_buf(), line: Some(line), column, message: message.into() }
+        Self { path: path.to_path_buf(), line: Some(line), column, message: message.into(), unmapped: None }
     }
 
     pub fn io(path: &Path, e: std::io::Error) -> Self {

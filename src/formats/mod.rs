@@ -6,12 +6,15 @@ mod cvat_write;
 mod error;
 pub mod discover;
 mod extras;
+pub mod labels;
 pub mod mot;
 pub mod seqinfo;
 
 pub use cvat_write::DumpCounts;
 pub use error::FormatError;
 pub use extras::Extras;
+pub use labels::{LabelChoice, LabelMap};
+pub use mot::MotBenchmark;
 
 use std::path::{Path, PathBuf};
 
@@ -20,7 +23,7 @@ use crate::project;
 
 /// Parse CVAT XML bytes (video or images 1.1) into a sequence; `path` names the source in errors.
 pub fn cvat_parse(bytes: &[u8], path: &Path) -> Result<Sequence, FormatError> {
-    cvat_read::parse(bytes, path).map(|p| p.sequence)
+    cvat_read::parse(bytes, path, &LabelMap::default()).map(|mut p| p.sequences.remove(0))
 }
 
 /// Write one output file atomically, creating its folder.
@@ -119,13 +122,39 @@ pub struct Imported {
     pub notes: Vec<String>,
 }
 
+/// How to read what `import` is given.
+#[derive(Clone, Debug)]
+pub struct ImportOptions {
+    /// What the boxes of a MOT file are.
+    pub target: Target,
+    /// What each CVAT label becomes (labels called body or face need no entry).
+    pub labels: LabelMap,
+    /// The ground-truth rule for MOT files; `None`: chosen from the columns, with a note.
+    pub mot_benchmark: Option<MotBenchmark>,
+    /// Accept an import that reads no box from a file that holds rows or shapes.
+    pub allow_empty: bool,
+}
+
+impl ImportOptions {
+    pub fn new(target: Target) -> Self {
+        ImportOptions { target, labels: LabelMap::default(), mot_benchmark: None, allow_empty: false }
+    }
+}
+
 /// Import a CVAT XML file, a MOT text file, a MOT sequence folder (`gt/gt.txt` + `seqinfo.ini`)
 /// or a TrackEval GT folder as Footing writes it (`<bench>-body`, `<bench>-face`, `seqmaps`).
 /// `target` says what a MOT file holds.
 pub fn import(input: &Path, target: Target) -> Result<Imported, FormatError> {
-    if input.is_dir() {
-        return import_folder(input, target);
-    }
+    import_with(input, &ImportOptions::new(target))
+}
+
+/// [`import`] with labels mapped, a MOT benchmark rule and the empty-import check as asked.
+pub fn import_with(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatError> {
+    let imported = if input.is_dir() { import_folder(input, opts)? } else { import_file(input, opts)? };
+    Ok(imported)
+}
+
+fn import_file(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatError> {
     let head = std::fs::read(input).map_err(|e| FormatError::io(input, e))?;
     let text_start = String::from_utf8_lossy(&head[..head.len().min(512)]).trim_start().to_string();
     if text_start.starts_with('<') {
@@ -133,56 +162,134 @@ pub fn import(input: &Path, target: Target) -> Result<Imported, FormatError> {
         // The sidecar (tens of MB of JSON for a long sequence) parses beside the XML.
         let (parsed, sidecar) = std::thread::scope(|s| {
             let sidecar = s.spawn(|| extras.exists().then(|| Extras::read(&extras)).transpose());
-            let parsed = cvat_read::parse(&head, input);
+            let parsed = cvat_read::parse(&head, input, &opts.labels);
             (parsed, sidecar.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
         });
         let parsed = parsed?;
-        let mut seq = parsed.sequence;
-        let mut notes = Vec::new();
+        let mut sequences = parsed.sequences;
+        let mut notes = parsed.notes;
         if let Some(ex) = sidecar? {
-            ex.apply(&mut seq, &extras)?;
-            notes.push(format!("read {}", extras.display()));
+            if sequences.len() == 1 {
+                ex.apply(&mut sequences[0], &extras)?;
+                notes.push(format!("read {}", extras.display()));
+            }
+        }
+        let boxes: u64 = sequences.iter().map(Sequence::box_count).sum();
+        if boxes == 0 && !opts.allow_empty {
+            return Err(FormatError::file(input, empty_cvat_reason(&parsed.counts, parsed.skipped_boxes)));
         }
         let kind = if parsed.mode_images { InputKind::CvatImages } else { InputKind::CvatVideo };
-        return Ok(Imported { dataset: Dataset { name: seq.name.clone(), sequences: vec![seq] }, kind, notes });
+        let name = parsed.project.unwrap_or_else(|| sequences[0].name.clone());
+        return Ok(Imported { dataset: Dataset { name, sequences }, kind, notes });
     }
     let text = String::from_utf8(head).map_err(|e| FormatError::file(input, format!("not UTF-8 text: {e}")))?;
     let rows = mot::parse(&text, input)?;
     let info_path = input.parent().and_then(Path::parent).map(|p| p.join("seqinfo.ini"));
     let info = match info_path.filter(|p| p.exists()) {
-        Some(p) => Some(seqinfo::SeqInfo::read(&p)?),
+        Some(p) => Some((seqinfo::SeqInfo::read(&p)?, p)),
         None => None,
     };
-    let name = info.as_ref().map(|i| i.name.clone()).unwrap_or_else(|| stem(input));
-    let imp = mot::import_rows(&rows, target, &name, info.as_ref(), input)?;
-    let notes = skipped_note(imp.skipped, input);
-    Ok(Imported { dataset: Dataset { name, sequences: vec![imp.sequence] }, kind: InputKind::MotFile, notes })
+    let name = info.as_ref().map(|(i, _)| i.name.clone()).unwrap_or_else(|| stem(input));
+    let one = import_mot(&rows, &name, info, input, input.parent().and_then(Path::parent), opts)?;
+    Ok(Imported { kind: InputKind::MotFile, ..one })
+}
+
+/// Why a CVAT import read no box.
+fn empty_cvat_reason(counts: &labels::LabelCounts, skipped_boxes: usize) -> String {
+    let mut what: Vec<String> = counts.0.iter().map(|(l, kinds)| format!("{l}: {}", kinds.iter().map(|(k, n)| format!("{n} {}", k.name())).collect::<Vec<_>>().join(", "))).collect();
+    if what.is_empty() {
+        what.push("no annotations at all".into());
+    }
+    let why = if skipped_boxes > 0 { "every box has a label mapped to skip" } else { "the file holds no boxes (only shapes Footing does not model, or none)" };
+    format!("0 boxes imported: {why}; the file holds {} (pass --allow-empty to import the empty sequence anyway)", what.join("; "))
+}
+
+/// MOT rows (a gt.txt or a results file) into one sequence, with the rule and defaults noted.
+fn import_mot(
+    rows: &[mot::MotRow],
+    name: &str,
+    info: Option<(seqinfo::SeqInfo, PathBuf)>,
+    path: &Path,
+    seq_dir: Option<&Path>,
+    opts: &ImportOptions,
+) -> Result<Imported, FormatError> {
+    let mut notes = Vec::new();
+    let info = match info {
+        Some((mut i, ini)) => {
+            if ini.exists() {
+                notes.extend(i.defaults_note(&ini));
+            }
+            if i.width == 0 || i.height == 0 {
+                if let Some((w, h)) = seq_dir.and_then(|d| first_image_size(&d.join(&i.im_dir))) {
+                    (i.width, i.height) = (w, h);
+                }
+            }
+            Some(i)
+        }
+        None => None,
+    };
+    let imp = mot::import_rows(rows, opts.target, name, info.as_ref(), path, opts.mot_benchmark)?;
+    if let (Some(b), true) = (imp.benchmark, imp.detected) {
+        if b == MotBenchmark::Mot15 {
+            notes.push(format!(
+                "{}: columns 8–10 are not class/visibility: read as MOT15 ground truth (TrackEval's rule: rows with column 7 ≠ 0); force a rule with --mot-benchmark",
+                path.display()
+            ));
+        }
+    }
+    if imp.skipped.total() > 0 {
+        notes.push(format!(
+            "{}: left out {} rows as TrackEval does ({} rule): {}",
+            path.display(),
+            imp.skipped.total(),
+            imp.benchmark.map_or("", MotBenchmark::name),
+            imp.skipped.describe()
+        ));
+    }
+    if imp.sequence.box_count() == 0 && !rows.is_empty() && !opts.allow_empty {
+        let hint = if imp.benchmark.is_some_and(MotBenchmark::has_classes) { "; if columns 8–10 are not class and visibility, pass --mot-benchmark MOT15" } else { "" };
+        return Err(FormatError::file(
+            path,
+            format!("0 boxes imported from {} rows: {}{hint} (pass --allow-empty to import the empty sequence anyway)", rows.len(), imp.skipped.describe()),
+        ));
+    }
+    Ok(Imported { dataset: Dataset { name: name.to_string(), sequences: vec![imp.sequence] }, kind: InputKind::MotSequence, notes })
+}
+
+/// The size of the first image in a frame folder, read from its header only.
+fn first_image_size(dir: &Path) -> Option<(u32, u32)> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir).ok()?.flatten().map(|e| e.path()).filter(|p| p.is_file()).collect();
+    files.sort();
+    files.iter().find_map(|f| image::image_dimensions(f).ok())
 }
 
 fn stem(p: &Path) -> String {
     p.file_stem().map_or_else(|| "sequence".into(), |s| s.to_string_lossy().into_owned())
 }
 
-fn skipped_note(skipped: usize, path: &Path) -> Vec<String> {
-    if skipped == 0 {
-        Vec::new()
-    } else {
-        vec![format!("{}: left out {skipped} rows marked ignore (conf 0) or not of class 1, as TrackEval does", path.display())]
-    }
-}
-
-fn import_folder(dir: &Path, target: Target) -> Result<Imported, FormatError> {
+fn import_folder(dir: &Path, opts: &ImportOptions) -> Result<Imported, FormatError> {
     let gt = dir.join("gt").join("gt.txt");
     if gt.exists() {
-        let info = seqinfo::SeqInfo::read(&dir.join("seqinfo.ini"))?;
+        // A sequence folder without seqinfo.ini (Datumaro writes them) is named after itself.
+        let ini = dir.join("seqinfo.ini");
+        let info = if ini.exists() { Some((seqinfo::SeqInfo::read(&ini)?, ini)) } else { None };
+        let mut notes = Vec::new();
+        if info.is_none() {
+            notes.push(format!("{}: no seqinfo.ini: name from the folder, size from img1/ or the boxes, length from the rows, 25 fps", dir.display()));
+        }
+        let name = info.as_ref().map(|(i, _)| i.name.clone()).unwrap_or_else(|| stem(dir));
         let rows = mot::read(&gt)?;
-        let imp = mot::import_rows(&rows, target, &info.name, Some(&info), &gt)?;
-        let notes = skipped_note(imp.skipped, &gt);
-        return Ok(Imported {
-            dataset: Dataset { name: info.name.clone(), sequences: vec![imp.sequence] },
-            kind: InputKind::MotSequence,
-            notes,
-        });
+        let info = match info {
+            Some(i) => Some(i),
+            None => first_image_size(&dir.join("img1")).map(|(w, h)| {
+                let mut i = seqinfo::SeqInfo::of(&Sequence::new(&name, w, h, 0, 25.0));
+                i.missing = vec!["seqLength"];
+                (i, dir.join("seqinfo.ini"))
+            }),
+        };
+        let one = import_mot(&rows, &name, info, &gt, Some(dir), opts)?;
+        notes.extend(one.notes);
+        return Ok(Imported { notes, ..one });
     }
     // The TrackEval layout: <bench>-body/<seq>/gt/gt.txt and <bench>-face/<seq>/gt/gt.txt.
     let mut dataset = Dataset::default();
@@ -201,7 +308,7 @@ fn import_folder(dir: &Path, target: Target) -> Result<Imported, FormatError> {
         }
     }
     if splits.is_empty() {
-        if let Some(dataset) = discover::folder_of_sequences(dir)? {
+        if let Some(dataset) = discover::folder_of_sequences(dir, opts)? {
             return Ok(Imported { dataset, kind: InputKind::SequenceFolder, notes });
         }
         return Err(FormatError::file(
@@ -219,7 +326,7 @@ fn import_folder(dir: &Path, target: Target) -> Result<Imported, FormatError> {
             .collect();
         seqs.sort();
         for s in seqs {
-            let one = import_folder(&s, t)?;
+            let one = import_folder(&s, &ImportOptions { target: t, ..opts.clone() })?;
             notes.extend(one.notes);
             let incoming = one.dataset.sequences.into_iter().next().expect("one sequence");
             match dataset.sequence_index(&incoming.name) {

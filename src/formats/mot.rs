@@ -61,13 +61,22 @@ fn parse_lines(text: &str, lines_before: usize, path: &Path) -> Result<Vec<MotRo
     for (i, raw) in text.lines().enumerate() {
         let line = lines_before + i + 1;
         let content = raw.trim();
-        if content.is_empty() {
+        // Blank lines and `#` comments (converters write a header) carry no row.
+        if content.is_empty() || content.starts_with('#') {
             continue;
         }
         let mut values = Vec::with_capacity(10);
         let mut col = 1;
-        for field in content.split(',') {
+        // `,` (with or without spaces after it) as MOTChallenge writes, else whitespace.
+        let comma = content.contains(',');
+        let fields: Box<dyn Iterator<Item = &str>> = if comma { Box::new(content.split(',')) } else { Box::new(content.split_ascii_whitespace()) };
+        let mut fields = fields.peekable();
+        while let Some(field) = fields.next() {
             let f = field.trim();
+            // One trailing empty field (`1,2,...,-1,`) is a writer's habit, as TrackEval allows.
+            if f.is_empty() && comma && fields.peek().is_none() && !values.is_empty() {
+                break;
+            }
             let v: f64 = f.parse().map_err(|_| {
                 let what = if f.is_empty() { "an empty field".to_string() } else { format!("'{f}'") };
                 FormatError::at(path, line, Some(col), format!("{what} is not a number (column {})", values.len() + 1))
@@ -115,32 +124,160 @@ pub fn read(path: &Path) -> Result<Vec<MotRow>, FormatError> {
     parse(&text, path)
 }
 
+/// Which MOTChallenge benchmark's rule reads a ground-truth file, as TrackEval's `BENCHMARK`:
+/// MOT15 files have no class column (columns 8–10 are world coordinates or -1), later ones
+/// keep class 1 rows not zero-marked and drop tracker boxes on distractors.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MotBenchmark {
+    Mot15,
+    Mot16,
+    Mot17,
+    Mot20,
+}
+
+impl MotBenchmark {
+    pub const NAMES: [&'static str; 4] = ["MOT15", "MOT16", "MOT17", "MOT20"];
+
+    pub fn parse(s: &str) -> Option<MotBenchmark> {
+        match s.to_ascii_uppercase().as_str() {
+            "MOT15" | "2D_MOT_2015" => Some(MotBenchmark::Mot15),
+            "MOT16" => Some(MotBenchmark::Mot16),
+            "MOT17" => Some(MotBenchmark::Mot17),
+            "MOT20" => Some(MotBenchmark::Mot20),
+            _ => None,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            MotBenchmark::Mot15 => "MOT15",
+            MotBenchmark::Mot16 => "MOT16",
+            MotBenchmark::Mot17 => "MOT17",
+            MotBenchmark::Mot20 => "MOT20",
+        }
+    }
+
+    /// The file has a class column.
+    pub fn has_classes(self) -> bool {
+        self != MotBenchmark::Mot15
+    }
+
+    /// TrackEval's distractor classes (person on vehicle, static person, distractor,
+    /// reflection; MOT20 adds non-motorized vehicle).
+    pub fn is_distractor(self, class: i64) -> bool {
+        match self {
+            MotBenchmark::Mot15 => false,
+            MotBenchmark::Mot20 => matches!(class, 2 | 6 | 7 | 8 | 12),
+            _ => matches!(class, 2 | 7 | 8 | 12),
+        }
+    }
+
+    /// The rule a file's own columns call for: a class column of whole numbers 1–13 and a
+    /// visibility in [0, 1] make it MOT16+ ground truth; 0/1 flags in column 7 with other
+    /// columns 8–10 (or none) make it MOT15 ground truth; anything else is tracker output.
+    pub fn detect(rows: &[MotRow]) -> Option<MotBenchmark> {
+        let first = rows.first()?;
+        let classes = rows.iter().all(|r| {
+            r.class.is_some_and(|c| c.fract() == 0.0 && (1.0..=13.0).contains(&c))
+                && r.visibility.is_some_and(|v| (0.0..=1.0).contains(&v))
+                && r.tail.len() <= 3
+        });
+        if classes {
+            return Some(MotBenchmark::Mot17);
+        }
+        let flags = rows.iter().all(|r| r.conf == 0.0 || r.conf == 1.0);
+        (flags && first.tail.len() <= 3).then_some(MotBenchmark::Mot15)
+    }
+
+    /// TrackEval keeps a GT row when `int(conf) != 0` (and, with classes, `class == 1`).
+    fn keeps(self, r: &MotRow) -> Result<(), Skip> {
+        if r.conf.trunc() == 0.0 {
+            return Err(Skip::ZeroMarked);
+        }
+        match r.class {
+            Some(c) if self.has_classes() && c != 1.0 => Err(Skip::Class(c as i64)),
+            _ => Ok(()),
+        }
+    }
+}
+
+enum Skip {
+    ZeroMarked,
+    Class(i64),
+}
+
+/// Rows a ground-truth rule left out, and why.
+#[derive(Debug, Default, Clone, PartialEq, Eq)]
+pub struct Skipped {
+    pub zero_marked: usize,
+    pub by_class: BTreeMap<i64, usize>,
+}
+
+impl Skipped {
+    pub fn total(&self) -> usize {
+        self.zero_marked + self.by_class.values().sum::<usize>()
+    }
+
+    pub fn describe(&self) -> String {
+        let mut parts = Vec::new();
+        if self.zero_marked > 0 {
+            parts.push(format!("{} marked ignore (column 7 is 0)", self.zero_marked));
+        }
+        if !self.by_class.is_empty() {
+            let classes: Vec<String> = self.by_class.iter().map(|(c, n)| format!("class {c}: {n}")).collect();
+            parts.push(format!("{} not of class 1 ({})", self.by_class.values().sum::<usize>(), classes.join(", ")));
+        }
+        parts.join(", ")
+    }
+}
+
 /// What an imported MOT file holds, and how rows were filtered.
 #[derive(Debug)]
 pub struct MotImport {
     pub sequence: Sequence,
-    /// Rows left out: GT rows marked "ignore" (conf 0) or of a class other than pedestrian.
-    pub skipped: usize,
+    /// Rows a ground-truth rule left out.
+    pub skipped: Skipped,
+    /// The rule the rows were read by (`None`: tracker output or detections, every row kept).
+    pub benchmark: Option<MotBenchmark>,
+    /// The rule was chosen from the columns, not given.
+    pub detected: bool,
 }
 
 /// Turn MOT rows into persons of `target`: every row a keyframe, gaps closed by `outside`.
 /// `info` gives the sequence's size and length; without it they come from the boxes.
+/// `benchmark` forces a ground-truth rule; without it the columns decide ([`MotBenchmark::detect`]).
 pub fn import_rows(
     rows: &[MotRow],
     target: Target,
     name: &str,
     info: Option<&SeqInfo>,
     path: &Path,
+    benchmark: Option<MotBenchmark>,
 ) -> Result<MotImport, FormatError> {
-    let is_gt = rows.first().is_some_and(|r| r.class.is_some() && r.visibility.is_some() && r.tail.len() <= 3)
-        && rows.iter().all(|r| r.class.is_some_and(|c| c >= 0.0));
-    let mut skipped = 0;
+    let detected = benchmark.is_none();
+    let benchmark = benchmark.or_else(|| MotBenchmark::detect(rows));
+    if let Some(b) = benchmark.filter(|b| b.has_classes()) {
+        if let Some(r) = rows.iter().find(|r| r.class.is_none()) {
+            return Err(FormatError::at(path, r.line, None, format!("{} ground truth needs a class in column 8 (use --mot-benchmark MOT15 for files without one)", b.name())));
+        }
+    }
+    let is_gt = benchmark.is_some();
+    let mut skipped = Skipped::default();
     let mut by_id: BTreeMap<i64, Vec<&MotRow>> = BTreeMap::new();
     for r in rows {
-        // TrackEval scores only class-1 rows not marked zero; keep the same ones.
-        if is_gt && (r.conf == 0.0 || r.class.is_some_and(|c| c != 1.0)) {
-            skipped += 1;
-            continue;
+        // TrackEval scores only the rows its benchmark rule keeps; keep the same ones.
+        if let Some(b) = benchmark {
+            match b.keeps(r) {
+                Ok(()) => {}
+                Err(Skip::ZeroMarked) => {
+                    skipped.zero_marked += 1;
+                    continue;
+                }
+                Err(Skip::Class(c)) => {
+                    *skipped.by_class.entry(c).or_default() += 1;
+                    continue;
+                }
+            }
         }
         if r.id < 0 {
             return Err(FormatError::at(
@@ -156,11 +293,19 @@ pub fn import_rows(
         by_id.entry(r.id).or_default().push(r);
     }
     let last_frame = rows.iter().map(|r| r.frame).max().unwrap_or(0);
+    let from_boxes = || {
+        let w = rows.iter().map(|r| r.bbox.right()).fold(1.0f64, f64::max).ceil() as u32;
+        let h = rows.iter().map(|r| r.bbox.bottom()).fold(1.0f64, f64::max).ceil() as u32;
+        (w, h)
+    };
     let (width, height, frame_count, fps) = match info {
-        Some(i) => (i.width, i.height, i.length, i.frame_rate),
+        Some(i) => {
+            let (bw, bh) = if i.width == 0 || i.height == 0 { from_boxes() } else { (i.width, i.height) };
+            let length = if i.missing.contains(&"seqLength") { last_frame } else { i.length };
+            (if i.width == 0 { bw } else { i.width }, if i.height == 0 { bh } else { i.height }, length, i.frame_rate)
+        }
         None => {
-            let w = rows.iter().map(|r| r.bbox.right()).fold(1.0f64, f64::max).ceil() as u32;
-            let h = rows.iter().map(|r| r.bbox.bottom()).fold(1.0f64, f64::max).ceil() as u32;
+            let (w, h) = from_boxes();
             (w, h, last_frame, 25.0)
         }
     };
@@ -172,6 +317,7 @@ pub fn import_rows(
         seq.media = MediaRef::ImageFolder { path: i.im_dir.clone() };
     }
     let image = seq.image_rect();
+    let visibility_column = benchmark.is_some_and(MotBenchmark::has_classes);
     for (id, mut list) in by_id {
         list.sort_by_key(|r| r.frame);
         if let Some(w) = list.windows(2).find(|w| w[0].frame == w[1].frame) {
@@ -188,7 +334,7 @@ pub fn import_rows(
                 return Err(FormatError::at(path, r.line, None, format!("box {}x{} needs a positive width and height", r.bbox.w, r.bbox.h)));
             }
             let source = if is_gt { Source::Imported } else { Source::Detector { model: "mot".into(), score: r.conf } };
-            let occluded = r.visibility.is_some_and(|v| is_gt && v < occluded_below(&r.bbox, &image));
+            let occluded = r.visibility.is_some_and(|v| visibility_column && v < occluded_below(&r.bbox, &image));
             // (A box wholly off the image has visibility 0 either way: it reads as not occluded.)
             keyframes.push(Keyframe { frame: r.frame - 1, bbox: r.bbox, occluded, outside: false, source });
             if list.get(i + 1).is_some_and(|n| n.frame > r.frame + 1) {
@@ -198,7 +344,7 @@ pub fn import_rows(
         let person = seq.person_entry(id as PersonId);
         *person.track_slot(target) = Some(Track { keyframes });
     }
-    Ok(MotImport { sequence: seq, skipped })
+    Ok(MotImport { sequence: seq, skipped, benchmark, detected })
 }
 
 /// Visibility written for a box: the share of it inside the image, halved when occluded.

@@ -15,6 +15,9 @@ pub struct SeqInfo {
     pub width: u32,
     pub height: u32,
     pub im_ext: String,
+    /// Keys the file lacked, taken by default (frameRate 25; size and length 0 = unknown, for
+    /// the importer to take from `img1/` or the rows).
+    pub missing: Vec<&'static str>,
 }
 
 impl SeqInfo {
@@ -33,7 +36,15 @@ impl SeqInfo {
             width: seq.width,
             height: seq.height,
             im_ext: ".jpg".into(),
+            missing: Vec::new(),
         }
+    }
+
+    /// A note for the keys taken by default, if any.
+    pub fn defaults_note(&self, path: &Path) -> Option<String> {
+        (!self.missing.is_empty()).then(|| {
+            format!("{}: no {} (defaults: frameRate 25; size from the images or boxes; length from the rows)", path.display(), self.missing.join(", "))
+        })
     }
 
     /// Exactly the seven standard keys (Datumaro's reader refuses any other).
@@ -60,21 +71,33 @@ impl SeqInfo {
         let text_of = |k: &str| -> Result<(String, usize), FormatError> {
             get.get(k).cloned().ok_or_else(|| FormatError::file(path, format!("missing key '{k}'")))
         };
-        let num = |k: &str| -> Result<f64, FormatError> {
-            let (v, line) = text_of(k)?;
+        let mut missing = Vec::new();
+        // Only `name` is needed; TrackEval itself reads just seqLength (and mmtracking's and
+        // others' files hold no more than name and seqLength).
+        let mut num = |k: &'static str, default: f64| -> Result<f64, FormatError> {
+            let Some((v, line)) = get.get(k).cloned() else {
+                missing.push(k);
+                return Ok(default);
+            };
             v.parse::<f64>()
                 .ok()
-                .filter(|x| x.is_finite() && *x >= 0.0)
+                .filter(|x| x.is_finite() && *x >= 0.0 && *x <= f64::from(u32::MAX))
                 .ok_or_else(|| FormatError::at(path, line, None, format!("{k}={v} is not a non-negative number")))
         };
+        let frame_rate = num("frameRate", 25.0)?;
+        let length = num("seqLength", 0.0)? as u32;
+        let width = num("imWidth", 0.0)? as u32;
+        let height = num("imHeight", 0.0)? as u32;
+        let frame_rate = if frame_rate > 0.0 { frame_rate } else { 25.0 };
         Ok(SeqInfo {
             name: text_of("name")?.0,
             im_dir: text_of("imDir").map(|v| v.0).unwrap_or_else(|_| "img1".into()),
-            frame_rate: num("frameRate")?,
-            length: num("seqLength")? as u32,
-            width: num("imWidth")? as u32,
-            height: num("imHeight")? as u32,
+            frame_rate,
+            length,
+            width,
+            height,
             im_ext: text_of("imExt").map(|v| v.0).unwrap_or_else(|_| ".jpg".into()),
+            missing,
         })
     }
 

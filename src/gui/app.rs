@@ -315,12 +315,12 @@ impl App {
             },
             UiCommand::RunPreview => {
                 if let Some(s) = self.doc.sequence(seq) {
-                    self.preview_job = Some(Job::start(s.clone(), &self.preview_settings, self.doc.history.revision(), self.ctx.clone()));
+                    self.preview_job = Some(Job::start(s.clone(), self.doc.base_dir.clone(), &self.preview_settings, self.doc.history.revision(), self.ctx.clone()));
                     self.status = format!("running {}...", self.preview_settings.cell().name());
                 }
             }
             UiCommand::RunGrid => {
-                self.grid_job = Some(super::grid_job::Job::start(self.doc.dataset.clone(), self.doc.history.revision(), self.ctx.clone()));
+                self.grid_job = Some(super::grid_job::Job::start(self.doc.dataset.clone(), self.doc.base_dir.clone(), self.doc.history.revision(), self.ctx.clone()));
                 self.status = "running the experiment grid...".into();
             }
             UiCommand::RunPrefill => self.start_prefill(),

@@ -22,14 +22,14 @@ pub struct Job {
 }
 
 impl Job {
-    pub fn start(ds: Dataset, revision: u64, ctx: Option<egui::Context>) -> Job {
+    pub fn start(ds: Dataset, base: std::path::PathBuf, revision: u64, ctx: Option<egui::Context>) -> Job {
         let (tx, rx) = channel();
         let (done, total) = (Arc::new(AtomicUsize::new(0)), Arc::new(AtomicUsize::new(0)));
         let (d, t) = (done.clone(), total.clone());
         std::thread::Builder::new()
             .name("footing-grid".into())
             .spawn(move || {
-                let results = grid::run(&ds, |i, n| {
+                let results = grid::run(&ds, &base, |i, n| {
                     d.store(i, Ordering::Relaxed);
                     t.store(n, Ordering::Relaxed);
                     if let Some(ctx) = &ctx {

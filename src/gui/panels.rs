@@ -479,6 +479,8 @@ fn preview(app: &mut App, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             ui.selectable_value(&mut st.kind, TrackerKind::ByteTrack, "ByteTrack");
             ui.selectable_value(&mut st.kind, TrackerKind::BotSort, "BoT-SORT");
+            ui.selectable_value(&mut st.kind, TrackerKind::BotFaceSort, "BoT-FaceSORT")
+                .on_hover_text("The study's face tracker: shared memory of face features, shot changes from the media");
         });
         ui.end_row();
         ui.label("buffer");
@@ -493,7 +495,7 @@ fn preview(app: &mut App, ui: &mut egui::Ui) {
         ui.label("ReID");
         ui.horizontal(|ui| {
             ui.add_enabled(st.kind == TrackerKind::BotSort, egui::Checkbox::new(&mut st.reid, "appearance"));
-            ui.add_enabled(st.kind == TrackerKind::BotSort, egui::Checkbox::new(&mut st.gating, "spatial gating"));
+            ui.add_enabled(st.kind != TrackerKind::ByteTrack, egui::Checkbox::new(&mut st.gating, "spatial gating"));
         });
         ui.end_row();
     });

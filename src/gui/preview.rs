@@ -17,11 +17,13 @@ pub struct Settings {
     pub buffer: u32,
     pub reid: bool,
     pub gating: bool,
+    /// The proposals' detector code (set from the sequence when the preview runs).
+    pub detector: &'static str,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Self { target: Target::Body, source: DetectorSource::GroundTruth, kind: TrackerKind::ByteTrack, buffer: 30, reid: false, gating: true }
+        Self { target: Target::Body, source: DetectorSource::GroundTruth, kind: TrackerKind::ByteTrack, buffer: 30, reid: false, gating: true, detector: "DET" }
     }
 }
 
@@ -35,6 +37,7 @@ impl Settings {
             buffer: cell.tracker.buffer,
             reid: cell.tracker.reid,
             gating: cell.tracker.proximity_thresh < 1.0,
+            detector: cell.detector,
         }
     }
 
@@ -42,14 +45,20 @@ impl Settings {
         let base = match self.kind {
             TrackerKind::ByteTrack => TrackerConfig::bytetrack(),
             TrackerKind::BotSort => TrackerConfig::botsort(),
+            TrackerKind::BotFaceSort => TrackerConfig::botfacesort(),
         };
         let tracker = TrackerConfig {
             buffer: self.buffer,
-            reid: self.kind == TrackerKind::BotSort && self.reid,
+            reid: match self.kind {
+                TrackerKind::ByteTrack => false,
+                TrackerKind::BotSort => self.reid,
+                TrackerKind::BotFaceSort => true,
+            },
             proximity_thresh: if self.gating { base.proximity_thresh } else { 1.0 },
             ..base
         };
-        Cell { target: self.target, source: self.source, tracker }
+        let detector = if self.source == DetectorSource::GroundTruth { "GT" } else { self.detector };
+        Cell { target: self.target, source: self.source, tracker, detector }
     }
 }
 
@@ -74,13 +83,19 @@ pub struct Job {
 }
 
 impl Job {
-    pub fn start(seq: Sequence, settings: &Settings, revision: u64, ctx: Option<egui::Context>) -> Job {
+    /// Run `settings` on `seq` in the background; `base` is the project's folder (BoT-FaceSORT
+    /// reads shot changes from the media there).
+    pub fn start(seq: Sequence, base: std::path::PathBuf, settings: &Settings, revision: u64, ctx: Option<egui::Context>) -> Job {
         let (tx, rx) = channel();
-        let cell = settings.cell();
+        let mut cell = settings.cell();
+        if cell.source == DetectorSource::Proposals {
+            cell = cell.with_detector_of(&[&seq]);
+        }
         std::thread::Builder::new()
             .name("footing-preview".into())
             .spawn(move || {
-                let rows = grid::track_rows(&seq, &cell);
+                let shots = if cell.tracker.kind == TrackerKind::BotFaceSort { grid::shot_changes(&seq, &base) } else { Vec::new() };
+                let rows = grid::track_rows_with(&seq, &cell, &shots);
                 let result = grid::score(&seq, cell.target, &rows);
                 let mut boxes: HashMap<u32, Vec<(i64, BBox)>> = HashMap::new();
                 for r in rows {

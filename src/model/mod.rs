@@ -135,6 +135,16 @@ pub enum MediaRef {
     None,
 }
 
+impl MediaRef {
+    /// The media's path, relative paths taken from `base` (the project's folder).
+    pub fn resolve(&self, base: &std::path::Path) -> Option<std::path::PathBuf> {
+        match self {
+            MediaRef::Video { path } | MediaRef::ImageFolder { path } => Some(base.join(path)),
+            MediaRef::None => None,
+        }
+    }
+}
+
 /// The sequence categories of the study's dataset (1 = one main actor, 2 = two).
 pub const CATEGORY_PRESETS: [&str; 7] = [
     "1-Basic",

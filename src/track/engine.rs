@@ -1,4 +1,5 @@
-//! The association engine both official trackers share, with their differences as switches.
+//! The association engine ByteTrack and BoT-SORT share, with their differences as switches, and
+//! the track book every tracker keeps (BoT-FaceSORT's association is in `botfacesort.rs`).
 //! Tracks live in one arena; the tracked/lost lists hold handles in the official list order,
 //! because that order decides matrix rows, tie-breaks and output order.
 
@@ -9,23 +10,23 @@ use super::kalman::{Layout, Mat8, Vec8};
 use super::{TrackerConfig, TrackerKind, iou_plus_one};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum State {
+pub(super) enum State {
     Tracked,
     Lost,
     Removed,
 }
 
 #[derive(Clone, Debug)]
-struct Track {
-    id: u64,
-    state: State,
-    activated: bool,
-    score: f64,
-    start_frame: u32,
-    frame_id: u32,
-    mean: Vec8,
-    cov: Mat8,
-    smooth_feat: Option<Vec<f64>>,
+pub(super) struct Track {
+    pub(super) id: u64,
+    pub(super) state: State,
+    pub(super) activated: bool,
+    pub(super) score: f64,
+    pub(super) start_frame: u32,
+    pub(super) frame_id: u32,
+    pub(super) mean: Vec8,
+    pub(super) cov: Mat8,
+    pub(super) smooth_feat: Option<Vec<f64>>,
 }
 
 /// One detection: `left, top, width, height`, score, and an appearance vector when ReID is on.
@@ -52,19 +53,113 @@ struct Det {
     feat: Option<Vec<f64>>,
 }
 
-pub struct Tracker {
+/// Every track a tracker made, and its tracked and lost lists in the official order.
+#[derive(Default)]
+pub(super) struct Book {
+    pub(super) arena: Vec<Track>,
+    pub(super) tracked: Vec<usize>,
+    pub(super) lost: Vec<usize>,
+    /// Ids of removed tracks (the official `removed_stracks`, used only by id).
+    pub(super) removed_ids: HashSet<u64>,
+    pub(super) frame_id: u32,
+    pub(super) next_id: u64,
+}
+
+impl Book {
+    pub(super) fn tlwh_of(&self, layout: Layout, h: usize) -> [f64; 4] {
+        layout.tlwh(&self.arena[h].mean)
+    }
+
+    /// Kalman predict for the pool; a track not tracked has its size velocity zeroed first
+    /// (ByteTrack's h velocity; BoT-SORT's w and h velocities), as both official codes do.
+    pub(super) fn predict(&mut self, layout: Layout, pool: &[usize]) {
+        for &h in pool {
+            let t = &mut self.arena[h];
+            if t.state != State::Tracked {
+                t.mean[7] = 0.0;
+                if layout == Layout::Xywh {
+                    t.mean[6] = 0.0;
+                }
+            }
+            layout.predict(&mut t.mean, &mut t.cov);
+        }
+    }
+
+    /// A new track from a detection's measurement `z`, activated at once only on the first frame.
+    pub(super) fn birth(&mut self, layout: Layout, z: [f64; 4], score: f64, feat: Option<Vec<f64>>) -> usize {
+        self.next_id += 1;
+        let (mean, cov) = layout.initiate(z);
+        self.arena.push(Track {
+            id: self.next_id,
+            state: State::Tracked,
+            activated: self.frame_id == 1,
+            score,
+            start_frame: self.frame_id,
+            frame_id: self.frame_id,
+            mean,
+            cov,
+            smooth_feat: feat,
+        });
+        self.arena.len() - 1
+    }
+
+    /// Lost tracks (the list as it was before this frame) older than `max_time_lost` become Removed.
+    pub(super) fn age_out(&mut self, max_time_lost: u32, newly_removed: &mut Vec<usize>) {
+        for &h in &self.lost {
+            if self.frame_id - self.arena[h].frame_id > max_time_lost {
+                self.arena[h].state = State::Removed;
+                newly_removed.push(h);
+            }
+        }
+    }
+
+    /// Merge the lists in the official order. Removed ids of this frame apply to the lost list
+    /// only from the next frame on, as in the official code.
+    pub(super) fn merge(&mut self, layout: Layout, iou: fn(&[f64; 4], &[f64; 4]) -> f64, activated: &[usize], refind: &[usize], newly_lost: Vec<usize>, newly_removed: &[usize]) {
+        let mut tracked_now: Vec<usize> = self.tracked.iter().copied().filter(|&h| self.arena[h].state == State::Tracked).collect();
+        tracked_now = joint(&self.arena, &tracked_now, activated);
+        tracked_now = joint(&self.arena, &tracked_now, refind);
+        let mut lost_now = sub(&self.arena, &self.lost, &tracked_now);
+        lost_now.extend(newly_lost);
+        let removed = &self.removed_ids;
+        lost_now.retain(|&h| !removed.contains(&self.arena[h].id));
+        for &h in newly_removed {
+            self.removed_ids.insert(self.arena[h].id);
+        }
+        let (t, l) = self.remove_duplicates(layout, iou, &tracked_now, &lost_now);
+        self.tracked = t;
+        self.lost = l;
+    }
+
+    /// Tracked/lost pairs with 1 − IoU < 0.15: the younger one goes (a tie drops the tracked one).
+    fn remove_duplicates(&self, layout: Layout, iou: fn(&[f64; 4], &[f64; 4]) -> f64, a: &[usize], b: &[usize]) -> (Vec<usize>, Vec<usize>) {
+        let mut drop_a = vec![false; a.len()];
+        let mut drop_b = vec![false; b.len()];
+        for (p, &ha) in a.iter().enumerate() {
+            let ba = tlbr(&self.tlwh_of(layout, ha));
+            for (q, &hb) in b.iter().enumerate() {
+                if 1.0 - iou(&ba, &tlbr(&self.tlwh_of(layout, hb))) < 0.15 {
+                    let (ta, tb) = (&self.arena[ha], &self.arena[hb]);
+                    let age_a = i64::from(ta.frame_id) - i64::from(ta.start_frame);
+                    let age_b = i64::from(tb.frame_id) - i64::from(tb.start_frame);
+                    if age_a > age_b { drop_b[q] = true } else { drop_a[p] = true }
+                }
+            }
+        }
+        let keep = |v: &[usize], d: &[bool]| v.iter().zip(d).filter(|(_, x)| !**x).map(|(h, _)| *h).collect();
+        (keep(a, &drop_a), keep(b, &drop_b))
+    }
+}
+
+/// ByteTrack or BoT-SORT.
+pub(super) struct Classic {
     cfg: TrackerConfig,
     layout: Layout,
-    arena: Vec<Track>,
-    tracked: Vec<usize>,
-    lost: Vec<usize>,
-    removed_ids: HashSet<u64>,
-    frame_id: u32,
-    next_id: u64,
+    book: Book,
     max_time_lost: u32,
 }
 
-fn normalize(v: &mut [f64]) {
+pub(super) fn normalize(v: &mut [f64]) {
     let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
     if n > 0.0 {
         for x in v {
@@ -73,22 +168,22 @@ fn normalize(v: &mut [f64]) {
     }
 }
 
-fn tlbr(t: &[f64; 4]) -> [f64; 4] {
+pub(super) fn tlbr(t: &[f64; 4]) -> [f64; 4] {
     [t[0], t[1], t[0] + t[2], t[1] + t[3]]
 }
 
-impl Tracker {
-    pub fn new(cfg: TrackerConfig) -> Self {
+impl Classic {
+    pub(super) fn new(cfg: TrackerConfig) -> Self {
         let layout = match cfg.kind {
             TrackerKind::ByteTrack => Layout::Xyah,
-            TrackerKind::BotSort => Layout::Xywh,
+            _ => Layout::Xywh,
         };
         let max_time_lost = cfg.max_time_lost();
-        Self { cfg, layout, arena: vec![], tracked: vec![], lost: vec![], removed_ids: HashSet::new(), frame_id: 0, next_id: 0, max_time_lost }
+        Self { cfg, layout, book: Book::default(), max_time_lost }
     }
 
     fn tlwh_of(&self, h: usize) -> [f64; 4] {
-        self.layout.tlwh(&self.arena[h].mean)
+        self.book.tlwh_of(self.layout, h)
     }
 
     fn uses_reid(&self) -> bool {
@@ -105,7 +200,7 @@ impl Tracker {
                 let gated = iou_dist > self.cfg.proximity_thresh;
                 let mut cost = if fuse { 1.0 - (1.0 - iou_dist) * d.score } else { iou_dist };
                 if reid {
-                    let emb = match (&self.arena[t].smooth_feat, &d.feat) {
+                    let emb = match (&self.book.arena[t].smooth_feat, &d.feat) {
                         (Some(a), Some(b)) => {
                             let dot: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
                             let na = a.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -125,8 +220,8 @@ impl Tracker {
 
     fn update_track(&mut self, h: usize, d: &Det) {
         let z = self.layout.measure(d.tlwh);
-        let frame = self.frame_id;
-        let t = &mut self.arena[h];
+        let frame = self.book.frame_id;
+        let t = &mut self.book.arena[h];
         self.layout.update(&mut t.mean, &mut t.cov, z);
         t.state = State::Tracked;
         t.activated = true;
@@ -147,26 +242,9 @@ impl Tracker {
         }
     }
 
-    fn activate(&mut self, d: &Det) -> usize {
-        self.next_id += 1;
-        let (mean, cov) = self.layout.initiate(self.layout.measure(d.tlwh));
-        self.arena.push(Track {
-            id: self.next_id,
-            state: State::Tracked,
-            activated: self.frame_id == 1,
-            score: d.score,
-            start_frame: self.frame_id,
-            frame_id: self.frame_id,
-            mean,
-            cov,
-            smooth_feat: d.feat.clone(),
-        });
-        self.arena.len() - 1
-    }
-
     /// One frame. Returns the tracks the official code reports for it.
-    pub fn update(&mut self, detections: &[Detection]) -> Vec<TrackOutput> {
-        self.frame_id += 1;
+    pub(super) fn update(&mut self, detections: &[Detection]) -> Vec<TrackOutput> {
+        self.book.frame_id += 1;
         let reid = self.uses_reid();
         let cfg = self.cfg.clone();
         let make = |d: &Detection, with_feat: bool| {
@@ -191,18 +269,9 @@ impl Tracker {
         let mut newly_lost: Vec<usize> = Vec::new();
         let mut newly_removed: Vec<usize> = Vec::new();
 
-        let (unconfirmed, tracked): (Vec<usize>, Vec<usize>) = self.tracked.iter().partition(|h| !self.arena[**h].activated);
-        let pool = joint(&self.arena, &tracked, &self.lost);
-        for &h in &pool {
-            let t = &mut self.arena[h];
-            if t.state != State::Tracked {
-                t.mean[7] = 0.0;
-                if self.layout == Layout::Xywh {
-                    t.mean[6] = 0.0;
-                }
-            }
-            self.layout.predict(&mut t.mean, &mut t.cov);
-        }
+        let (unconfirmed, tracked): (Vec<usize>, Vec<usize>) = self.book.tracked.iter().partition(|h| !self.book.arena[**h].activated);
+        let pool = joint(&self.book.arena, &tracked, &self.book.lost);
+        self.book.predict(self.layout, &pool);
 
         // First association: tracked + lost against high detections.
         let high_refs: Vec<&Det> = high.iter().collect();
@@ -210,13 +279,13 @@ impl Tracker {
         let a1 = linear_assignment(&c1, pool.len(), high.len(), cfg.match_thresh);
         for &(ti, di) in &a1.matches {
             let h = pool[ti];
-            let was_tracked = self.arena[h].state == State::Tracked;
+            let was_tracked = self.book.arena[h].state == State::Tracked;
             self.update_track(h, &high[di]);
             if was_tracked { activated.push(h) } else { refind.push(h) }
         }
 
         // Second association: the still-tracked against low detections, IoU only.
-        let r_tracked: Vec<usize> = a1.unmatched_rows.iter().map(|&i| pool[i]).filter(|&h| self.arena[h].state == State::Tracked).collect();
+        let r_tracked: Vec<usize> = a1.unmatched_rows.iter().map(|&i| pool[i]).filter(|&h| self.book.arena[h].state == State::Tracked).collect();
         let low_refs: Vec<&Det> = low.iter().collect();
         let c2 = self.cost(&r_tracked, &low_refs, false, false);
         let a2 = linear_assignment(&c2, r_tracked.len(), low.len(), 0.5);
@@ -226,8 +295,8 @@ impl Tracker {
         }
         for &ti in &a2.unmatched_rows {
             let h = r_tracked[ti];
-            if self.arena[h].state != State::Lost {
-                self.arena[h].state = State::Lost;
+            if self.book.arena[h].state != State::Lost {
+                self.book.arena[h].state = State::Lost;
                 newly_lost.push(h);
             }
         }
@@ -242,7 +311,7 @@ impl Tracker {
         }
         for &ti in &a3.unmatched_rows {
             let h = unconfirmed[ti];
-            self.arena[h].state = State::Removed;
+            self.book.arena[h].state = State::Removed;
             newly_removed.push(h);
         }
 
@@ -251,62 +320,24 @@ impl Tracker {
             if rest[di].score < cfg.new_track_thresh {
                 continue;
             }
-            let h = self.activate(rest[di]);
+            let h = self.book.birth(self.layout, self.layout.measure(rest[di].tlwh), rest[di].score, rest[di].feat.clone());
             activated.push(h);
         }
 
-        // Age out lost tracks (the list as it was before this frame).
-        for &h in &self.lost {
-            if self.frame_id - self.arena[h].frame_id > self.max_time_lost {
-                self.arena[h].state = State::Removed;
-                newly_removed.push(h);
-            }
-        }
+        self.book.age_out(self.max_time_lost, &mut newly_removed);
+        self.book.merge(self.layout, iou_plus_one, &activated, &refind, newly_lost, &newly_removed);
 
-        // Merge the lists in the official order. Removed ids of this frame apply to the lost
-        // list only from the next frame on, as in the official code.
-        let mut tracked_now: Vec<usize> = self.tracked.iter().copied().filter(|&h| self.arena[h].state == State::Tracked).collect();
-        tracked_now = joint(&self.arena, &tracked_now, &activated);
-        tracked_now = joint(&self.arena, &tracked_now, &refind);
-        let mut lost_now = sub(&self.arena, &self.lost, &tracked_now);
-        lost_now.extend(newly_lost);
-        let removed = &self.removed_ids;
-        lost_now.retain(|&h| !removed.contains(&self.arena[h].id));
-        for &h in &newly_removed {
-            self.removed_ids.insert(self.arena[h].id);
-        }
-        let (t, l) = self.remove_duplicates(&tracked_now, &lost_now);
-        self.tracked = t;
-        self.lost = l;
-
-        self.tracked
+        let book = &self.book;
+        book.tracked
             .iter()
-            .filter(|&&h| cfg.kind == TrackerKind::BotSort || self.arena[h].activated)
-            .map(|&h| TrackOutput { id: self.arena[h].id, tlwh: self.tlwh_of(h), score: self.arena[h].score })
+            .filter(|&&h| cfg.kind == TrackerKind::BotSort || book.arena[h].activated)
+            .map(|&h| TrackOutput { id: book.arena[h].id, tlwh: self.tlwh_of(h), score: book.arena[h].score })
             .collect()
-    }
-
-    fn remove_duplicates(&self, a: &[usize], b: &[usize]) -> (Vec<usize>, Vec<usize>) {
-        let mut drop_a = vec![false; a.len()];
-        let mut drop_b = vec![false; b.len()];
-        for (p, &ha) in a.iter().enumerate() {
-            let ba = tlbr(&self.tlwh_of(ha));
-            for (q, &hb) in b.iter().enumerate() {
-                if 1.0 - iou_plus_one(&ba, &tlbr(&self.tlwh_of(hb))) < 0.15 {
-                    let (ta, tb) = (&self.arena[ha], &self.arena[hb]);
-                    let age_a = i64::from(ta.frame_id) - i64::from(ta.start_frame);
-                    let age_b = i64::from(tb.frame_id) - i64::from(tb.start_frame);
-                    if age_a > age_b { drop_b[q] = true } else { drop_a[p] = true }
-                }
-            }
-        }
-        let keep = |v: &[usize], d: &[bool]| v.iter().zip(d).filter(|(_, x)| !**x).map(|(h, _)| *h).collect();
-        (keep(a, &drop_a), keep(b, &drop_b))
     }
 }
 
 /// `a`, then the items of `b` whose id is not in it yet.
-fn joint(arena: &[Track], a: &[usize], b: &[usize]) -> Vec<usize> {
+pub(super) fn joint(arena: &[Track], a: &[usize], b: &[usize]) -> Vec<usize> {
     let mut seen: HashSet<u64> = a.iter().map(|&h| arena[h].id).collect();
     let mut out = a.to_vec();
     for &h in b {
@@ -318,7 +349,7 @@ fn joint(arena: &[Track], a: &[usize], b: &[usize]) -> Vec<usize> {
 }
 
 /// `a` without the ids in `b`, order kept.
-fn sub(arena: &[Track], a: &[usize], b: &[usize]) -> Vec<usize> {
+pub(super) fn sub(arena: &[Track], a: &[usize], b: &[usize]) -> Vec<usize> {
     let ids: HashSet<u64> = b.iter().map(|&h| arena[h].id).collect();
     a.iter().copied().filter(|&h| !ids.contains(&arena[h].id)).collect()
 }

@@ -1,7 +1,7 @@
 //! Running a tracker over a sequence of per-frame detections.
 
-use super::engine::{Detection, Tracker};
-use super::TrackerConfig;
+use super::engine::Detection;
+use super::{Tracker, TrackerConfig, TrackerKind};
 use crate::formats::mot::MotRow;
 use crate::model::BBox;
 
@@ -21,12 +21,14 @@ pub enum EmptyFrames {
 pub struct FrameDetections {
     pub frame: u32,
     pub detections: Vec<Detection>,
+    /// The frame is a shot change (a cut: BoT-FaceSORT matches on appearance alone).
+    pub shot_change: bool,
 }
 
 /// Group MOT rows by frame (file order inside a frame); rows with extra columns carry a feature.
 pub fn group_by_frame(rows: &[MotRow], with_features: bool) -> Vec<FrameDetections> {
     let last = rows.iter().map(|r| r.frame).max().unwrap_or(0);
-    let mut frames: Vec<FrameDetections> = (1..=last).map(|frame| FrameDetections { frame, detections: vec![] }).collect();
+    let mut frames: Vec<FrameDetections> = (1..=last).map(|frame| FrameDetections { frame, detections: vec![], shot_change: false }).collect();
     for r in rows {
         // Embedding files: frame,-1,x,y,w,h,score,e0,e1,… (the vector follows the score).
         let feature = (with_features && !r.tail.is_empty()).then(|| r.tail.clone());
@@ -42,14 +44,26 @@ pub fn group_by_frame(rows: &[MotRow], with_features: bool) -> Vec<FrameDetectio
 /// One output row: frame (1-based), track id, box, score.
 pub type ResultRow = (u32, i64, BBox, f64);
 
+/// Run a tracker over the frames. BoT-FaceSORT's loop (`track.py`) keeps the detections scoring
+/// at least `high_thresh` and calls `update()` only on frames where one is left, whatever
+/// `empty` says: its frame counter counts those calls.
 pub fn run(cfg: &TrackerConfig, frames: &[FrameDetections], empty: EmptyFrames) -> Vec<ResultRow> {
     let mut tracker = Tracker::new(cfg.clone());
     let mut out = Vec::new();
+    let face = cfg.kind == TrackerKind::BotFaceSort;
+    let mut kept = Vec::new();
     for f in frames {
-        if empty == EmptyFrames::Skip && f.detections.is_empty() {
+        let dets: &[Detection] = if face {
+            kept.clear();
+            kept.extend(f.detections.iter().filter(|d| d.score >= cfg.high_thresh).cloned());
+            &kept
+        } else {
+            &f.detections
+        };
+        if (empty == EmptyFrames::Skip || face) && dets.is_empty() {
             continue;
         }
-        for t in tracker.update(&f.detections) {
+        for t in tracker.update_frame(dets, f.shot_change) {
             out.push((f.frame, t.id as i64, BBox::new(t.tlwh[0], t.tlwh[1], t.tlwh[2], t.tlwh[3]), t.score));
         }
     }

@@ -2,10 +2,10 @@
 <annotations>
 <version>1.1</version>
 <meta><task><size>10</size><start_frame>0</start_frame><stop_frame>9</stop_frame><frame_filter></frame_filter><labels><label><name>body</name></label><label><name>face</name></label></labels><original_size><width>640</width><height>480</height></original_size></task></meta>
-<track id="0" label="body" group_id="4">
-<box frame="0" keyframe="1" outside="0" occluded="0" xtl="10" ytl="10" xbr="50" ybr="90" z_order="0"></box>
-<box frame="5" keyframe="1" outside="0" occluded="0" xtl="10" ytl="10" xbr="50" ybr="90" z_order="0"></box>
+<track id="0" label="body">
+<box frame="0" keyframe="1" outside="0" occluded="0" xtl="10" ytl="10" xbr="50" ybr="90" z_order="0"><attribute name="person_id">4</attribute></box>
+<box frame="5" keyframe="1" outside="0" occluded="0" xtl="10" ytl="10" xbr="50" ybr="90" z_order="0"><attribute name="person_id">4</attribute></box>
 </track>
-<track id="1" label="body" group_id="4">
-<box frame="3" keyframe="1" outside="0" occluded="0" xtl="10" ytl="10" xbr="50" ybr="90" z_order="0"></box>
+<track id="1" label="body">
+<box frame="3" keyframe="1" outside="0" occluded="0" xtl="10" ytl="10" xbr="50" ybr="90" z_order="0"><attribute name="person_id">4</attribute></box>
 </track></annotations>
