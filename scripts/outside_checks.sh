@@ -42,6 +42,34 @@ trackeval_check "$work/tud.footing.json" TUD
 sample="$here/../sample_data/sample.footing.json"
 trackeval_check "$sample" SAMPLE
 
+# Real CVAT files nobody here wrote: each imports with the mapping a user would pass and holds
+# the boxes an independent count (scripts/cvat_count.py, Python's own XML parser) finds.
+while IFS=$'\t' read -r file args refusal; do
+  [[ -z "$file" || "$file" == \#* ]] && continue
+  xml="$shared/outside/cvat/$file"
+  # shellcheck disable=SC2086
+  if [[ -n "$refusal" ]]; then
+    if err=$("$bin" import "$xml" -o "$work/cvat.footing.json" $args --quiet 2>&1); then echo "FAIL: $file imported, expected «$refusal»"; exit 1; fi
+    grep -q "$refusal" <<<"$err" || { echo "FAIL: $file: $err"; exit 1; }
+    echo "outside: $file refused as expected: $refusal"
+    continue
+  fi
+  "$bin" import "$xml" -o "$work/cvat.footing.json" $args --quiet >/dev/null 2>&1
+  ours=$("$bin" info "$work/cvat.footing.json" --json | "$py" -c 'import json,sys; d=json.load(sys.stdin); print(json.dumps({"body": sum(s["body_boxes"] for s in d), "face": sum(s["face_boxes"] for s in d), "persons": sum(s["persons"] for s in d)}, sort_keys=True))')
+  # shellcheck disable=SC2086
+  theirs=$("$py" "$here/cvat_count.py" "$xml" $args)
+  [[ "$ours" == "$theirs" ]] || { echo "FAIL: $file: footing $ours, independent count $theirs"; exit 1; }
+  echo "outside: $file with $args: $ours, as the independent count"
+done < "$here/outside_cvat.tsv"
+
+# MOTChallenge ground truth as TrackEval reads it, and TrackEval's own numbers on MOT17.
+out=$("$bin" import "$shared/outside/mot/TUD-seqinfo-minimal/TUD-Stadtmitte" -o "$work/st.footing.json" --quiet 2>/dev/null)
+grep -q "10 persons, 1156 boxes" <<<"$out" || { echo "FAIL: TUD-Stadtmitte (MOT15): $out"; exit 1; }
+echo "outside: TUD-Stadtmitte (MOT15 columns, seqinfo with name and seqLength only): $out"
+mot17="$shared/outside/mot/MOT17-MPNTrack"
+"$bin" eval --gt-folder "$mot17/gt/mot_challenge" --trackers-folder "$mot17/trackers/mot_challenge" --benchmark MOT17 --split train --json > "$work/mot17.json"
+"$py" "$here/trackeval_json_compare.py" "$work/mot17.json" MPNTrack "$mot17/trackeval_1.3.0_MPNTrack.json"
+
 # footing eval against TrackEval itself: py-motmetrics' TUD sequences and generated ones.
 "$py" "$here/trackeval_compare.py" "$bin" "$work/compare"
 

@@ -165,3 +165,28 @@ fn missing_runtime_model_or_wrong_hash_are_clear_errors() {
     assert!(err.contains("yolox_nano.onnx: sha256") && err.contains("is not yolox-nano's"), "{err}");
     assert!(!out.exists(), "no project written on error");
 }
+
+#[test]
+fn a_folder_of_one_image_prefills_into_persons() {
+    if !have_models("a_folder_of_one_image_prefills_into_persons") {
+        return;
+    }
+    let Some(shared) = common::reference::shared_with("testdata/astronaut.png", "a_folder_of_one_image_prefills_into_persons") else { return };
+    setup();
+    let dir = tempfile::tempdir().unwrap();
+    let photos = dir.path().join("photos");
+    std::fs::create_dir_all(&photos).unwrap();
+    std::fs::copy(shared.join("testdata/astronaut.png"), photos.join("000001.png")).unwrap();
+    let project = dir.path().join("one.footing.json");
+    let (code, out, err) = footing(&["prefill", photos.to_str().unwrap(), "-o", project.to_str().unwrap()], &[]);
+    assert_eq!(code, 0, "{out}{err}");
+    let ds = footing::project::load(&project).unwrap();
+    let seq = &ds.sequences[0];
+    assert_eq!(seq.frame_count, 1);
+    assert!(!seq.persons.is_empty(), "a single image keeps its detections as persons: {out}");
+    assert!(seq.persons.iter().any(|p| p.body.is_some() && p.face.is_some()), "the astronaut's body and face are one person");
+    // Asking for tracks of two detections drops them again.
+    let (code, out, err) = footing(&["prefill", photos.to_str().unwrap(), "-o", dir.path().join("two.footing.json").to_str().unwrap(), "--min-track-len", "2"], &[]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(footing::project::load(&dir.path().join("two.footing.json")).unwrap().sequences[0].persons.is_empty());
+}

@@ -18,7 +18,9 @@ pub fn run(a: Args) -> super::CliResult {
         .sequences
         .iter()
         .map(|s| {
+            let boxes_of = |t: crate::model::Target| s.persons.iter().filter_map(|p| p.track(t)).map(|t| t.present_frames()).sum::<u64>();
             serde_json::json!({
+                "body_boxes": boxes_of(crate::model::Target::Body), "face_boxes": boxes_of(crate::model::Target::Face),
                 "name": s.name, "frames": s.frame_count, "fps": s.fps, "width": s.width, "height": s.height,
                 "category": s.meta.category, "persons": s.persons.len(), "boxes": s.box_count(),
                 "keyframes": s.keyframe_count(), "tags": s.tags.len(),

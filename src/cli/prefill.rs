@@ -63,6 +63,10 @@ pub struct Args {
     /// Keep face detections scoring above this (default: the model's, 0.5).
     #[arg(long)]
     pub face_min_score: Option<f64>,
+    /// Drop linked tracks with fewer detections than this (default: 2, or 1 when a single
+    /// frame is detected: a photo or a folder of unrelated images keeps every detection).
+    #[arg(long)]
+    pub min_track_len: Option<usize>,
     /// Write the detections so far to `<output>.prefill-checkpoint.json` every N frames.
     #[arg(long, default_value_t = 200)]
     pub checkpoint_every: usize,
@@ -229,7 +233,8 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     };
     all.sort_by_key(|d| d.frame);
 
-    let landing = Landing::new(seq_index, first, last, a.every, &models);
+    let mut landing = Landing::new(seq_index, first, last, a.every, &models);
+    landing.min_track_len = a.min_track_len.unwrap_or_else(|| prefill::default_min_track_len(frames.len()));
     let (cmds, summary) = prefill::land(&input.ds.sequences[seq_index], &all, &landing);
     for c in cmds {
         crate::edit::apply(&mut input.ds, c).map_err(|e| anyhow::anyhow!("pre-fill could not land: {e}"))?;

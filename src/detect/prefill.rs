@@ -221,6 +221,52 @@ pub fn link(frames: &[FrameDets], target: Target, fps: f64, every: u32) -> Vec<L
     tracks.into_iter().map(|(_, t)| t).collect()
 }
 
+/// For tracks of one detection (a single image, or a person seen on one detection frame):
+/// ByteTrack reports a track from its second frame on, so each track gets back the detection it
+/// was born from (the best match above 0.3 IoU on the detection frame before), and every
+/// detection still unused becomes a track of its own.
+pub fn keep_singletons(frames: &[FrameDets], target: Target, tracks: &mut Vec<Linked>) {
+    let dets_of = |fd: &FrameDets| match target {
+        Target::Body => fd.body.clone(),
+        Target::Face => fd.face.clone(),
+    };
+    let mut used: Vec<Vec<bool>> = frames.iter().map(|fd| vec![false; dets_of(fd).len()]).collect();
+    let index_of = |frame: u32| frames.iter().position(|fd| fd.frame == frame);
+    for tr in tracks.iter() {
+        for (f, d) in tr {
+            if let Some(i) = index_of(*f) {
+                let dets = dets_of(&frames[i]);
+                if let Some(j) = dets.iter().position(|x| x.bbox == d.bbox) {
+                    used[i][j] = true;
+                }
+            }
+        }
+    }
+    for tr in tracks.iter_mut() {
+        let Some(i) = tr.first().and_then(|(f, _)| index_of(*f)).filter(|i| *i > 0) else { continue };
+        let first = tr[0].1.to_bbox();
+        let dets = dets_of(&frames[i - 1]);
+        let best = dets.iter().enumerate().filter(|(j, _)| !used[i - 1][*j]).map(|(j, d)| (j, d.to_bbox().iou(&first))).max_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((j, _)) = best.filter(|(_, iou)| *iou > 0.3) {
+            used[i - 1][j] = true;
+            tr.insert(0, (frames[i - 1].frame, dets[j].clone()));
+        }
+    }
+    for (i, fd) in frames.iter().enumerate() {
+        for (j, d) in dets_of(fd).into_iter().enumerate() {
+            if !used[i][j] {
+                tracks.push(vec![(fd.frame, d)]);
+            }
+        }
+    }
+}
+
+/// The default shortest linked track: 1 where there is nothing to link (one frame to detect),
+/// else 2 (one-frame tracks of a video are mostly false positives).
+pub fn default_min_track_len(frames_detected: usize) -> usize {
+    if frames_detected <= 1 { 1 } else { 2 }
+}
+
 /// Is the face's centre inside the top half of the body box?
 fn face_in_body(face: &BBox, body: &BBox) -> bool {
     let (cx, cy) = face.center();
@@ -348,7 +394,10 @@ pub fn land(seq: &Sequence, frames: &[FrameDets], how: &Landing) -> (Vec<Command
     };
     let mut linked: [Vec<Linked>; 2] = [Vec::new(), Vec::new()];
     for &t in &ran {
-        let tracks = link(frames, t, seq.fps, how.every);
+        let mut tracks = link(frames, t, seq.fps, how.every);
+        if how.min_track_len <= 1 {
+            keep_singletons(frames, t, &mut tracks);
+        }
         linked[t as usize] = tracks
             .into_iter()
             .map(|tr| {

@@ -861,6 +861,8 @@ fn assemble_tracks(
             });
             if differs {
                 kept += 1;
+                // (It may fall on the frame of the extension keyframe above, which it replaces.)
+                keyframes.retain(|k| k.frame != b.frame);
                 keyframes.push(Keyframe { frame: b.frame, bbox: b.bbox, occluded: b.occluded, outside: false, source: Source::Imported });
             }
         }

@@ -151,6 +151,10 @@ pub fn import(input: &Path, target: Target) -> Result<Imported, FormatError> {
 /// [`import`] with labels mapped, a MOT benchmark rule and the empty-import check as asked.
 pub fn import_with(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatError> {
     let imported = if input.is_dir() { import_folder(input, opts)? } else { import_file(input, opts)? };
+    // What reaches the app holds the model's invariants, whatever the reader.
+    for s in &imported.dataset.sequences {
+        crate::edit::invariants::check_sequence(s).map_err(|e| FormatError::file(input, format!("sequence '{}': {e}", s.name)))?;
+    }
     Ok(imported)
 }
 

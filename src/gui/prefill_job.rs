@@ -91,7 +91,8 @@ impl Job {
                         wake();
                     })
                     .map_err(|e| e.to_string())?;
-                    let landing = Landing::new(seq, first, last, s.every, &models);
+                    let mut landing = Landing::new(seq, first, last, s.every, &models);
+                    landing.min_track_len = crate::detect::prefill::default_min_track_len(frames.len());
                     Ok(Finished { frames: dets, stats, landing })
                 };
                 let _ = tx.send(run());
