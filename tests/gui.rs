@@ -425,3 +425,57 @@ fn the_experiment_grid_runs_in_the_background_and_loads_a_configuration_into_the
     let cell = expected.iter().find(|g| g.cell.name() == "F-GT-BS-120").unwrap();
     assert_eq!(preview.result.clear.idsw, cell.combined.clear.idsw);
 }
+
+/// A CVAT for video file of `frames` frames with one `label` track over frames 0..=frames-1.
+fn cvat_file(dir: &std::path::Path, name: &str, label: &str, frames: u32) -> std::path::PathBuf {
+    let last = frames - 1;
+    let xml = format!(
+        "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n<annotations><version>1.1</version><meta><task><size>{frames}</size><start_frame>0</start_frame><stop_frame>{last}</stop_frame><labels><label><name>{label}</name></label></labels><original_size><width>640</width><height>480</height></original_size></task></meta>\n<track id=\"0\" label=\"{label}\"><box frame=\"0\" keyframe=\"1\" outside=\"0\" occluded=\"0\" xtl=\"10\" ytl=\"10\" xbr=\"60\" ybr=\"160\"/><box frame=\"{last}\" keyframe=\"1\" outside=\"0\" occluded=\"0\" xtl=\"110\" ytl=\"10\" xbr=\"160\" ybr=\"160\"/></track></annotations>\n"
+    );
+    let p = dir.join(name);
+    std::fs::write(&p, xml).unwrap();
+    p
+}
+
+#[test]
+fn a_cvat_file_with_unknown_labels_asks_for_a_mapping_and_lands_as_one_undo_step() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut seq = Sequence::new("video", 640, 480, 50, 25.0);
+    seq.media = footing::model::MediaRef::Video { path: "robot.mp4".into() };
+    let mut p = Person::new(1);
+    p.body = Some(Track::new(vec![Keyframe::new(0, BBox::new(300.0, 100.0, 50.0, 120.0))]));
+    seq.persons.push(p);
+    let mut h = harness(App::new(doc(seq)));
+    h.run();
+    let file = cvat_file(dir.path(), "task.xml", "person", 50);
+    h.state_mut().push(footing::gui::UiCommand::Open(file));
+    h.run();
+    // The dialog lists the label with what it holds, preset from its name.
+    let dialog = h.state().label_dialog.as_ref().expect("asks what 'person' becomes");
+    assert_eq!(dialog.rows.len(), 1);
+    assert_eq!((dialog.rows[0].0.as_str(), dialog.rows[0].1.as_str(), dialog.rows[0].2), ("person", "2 box", footing::formats::LabelChoice::Body));
+    h.get_by_label("Import").click();
+    h.run();
+    assert!(h.state().label_dialog.is_none());
+    // Same length as the sequence on screen: its persons land beside P1, as one undo step.
+    let seq = &h.state().doc.dataset.sequences[0];
+    assert_eq!(seq.name, "video");
+    assert_eq!(seq.persons.len(), 2);
+    assert_eq!(seq.person(2).unwrap().box_at(Target::Body, 49).unwrap().bbox.x, 110.0);
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().doc.dataset.sequences[0].persons.len(), 1);
+    // The choice is remembered: a second file with the label asks again, preset to it.
+    h.state_mut().label_memory.insert("walker".into(), footing::formats::LabelChoice::Face);
+    let other = cvat_file(dir.path(), "other.xml", "walker", 20);
+    h.state_mut().push(footing::gui::UiCommand::Open(other));
+    h.run();
+    assert_eq!(h.state().label_dialog.as_ref().unwrap().rows[0].2, footing::formats::LabelChoice::Face);
+    h.get_by_label("Import").click();
+    h.run();
+    // Another length: a new document, the walker a face.
+    let seq = &h.state().doc.dataset.sequences[0];
+    assert_eq!(seq.frame_count, 20);
+    assert!(seq.persons[0].face.is_some() && seq.persons[0].body.is_none());
+    assert_eq!(h.state().label_memory.get("walker"), Some(&footing::formats::LabelChoice::Face));
+}

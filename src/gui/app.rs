@@ -39,6 +39,8 @@ pub enum UiCommand {
     Save,
     SaveAs(PathBuf),
     Open(PathBuf),
+    /// Open (or import into the current sequence) with CVAT labels mapped as given.
+    OpenWith(PathBuf, crate::formats::LabelMap),
     Export(ExportFormat, PathBuf),
     RunPreview,
     /// Run every configuration of the experiment grid on the dataset.
@@ -99,6 +101,10 @@ pub struct App {
     close_dialog: bool,
     allow_close: bool,
     pub recover_offer: Option<PathBuf>,
+    /// Asking what a CVAT file's labels become.
+    pub label_dialog: Option<super::label_dialog::LabelDialog>,
+    /// The last choice per label name, offered again for the next file.
+    pub label_memory: std::collections::BTreeMap<String, crate::formats::LabelChoice>,
     last_autosave: f64,
     /// Canvas and timeline rectangles of the last frame, for hit tests (and tests).
     pub canvas_rect: egui::Rect,
@@ -161,6 +167,8 @@ impl App {
             close_dialog: false,
             allow_close: false,
             recover_offer: None,
+            label_dialog: None,
+            label_memory: Default::default(),
             last_autosave: 0.0,
             canvas_rect: egui::Rect::NOTHING,
             timeline_rect: egui::Rect::NOTHING,
@@ -297,18 +305,13 @@ impl App {
                 Ok(p) => self.status = format!("saved {}", p.display()),
                 Err(e) => self.status = e,
             },
-            UiCommand::Open(p) => match super::open::open(&p) {
-                Ok(doc) => {
-                    let recent = std::mem::take(&mut self.recent);
-                    let ctx = self.ctx.clone();
-                    *self = App::new(doc);
-                    self.ctx = ctx;
-                    let older: Vec<PathBuf> = recent.into_iter().filter(|r| !self.recent.contains(r)).collect();
-                    self.recent.extend(older);
-                    self.status = format!("opened {}", p.display());
+            UiCommand::Open(p) => self.open_with(p, crate::formats::LabelMap::default()),
+            UiCommand::OpenWith(p, labels) => {
+                for (l, c) in &labels.0 {
+                    self.label_memory.insert(l.clone(), *c);
                 }
-                Err(e) => self.status = e,
-            },
+                self.open_with(p, labels);
+            }
             UiCommand::Export(fmt, p) => match formats::export(&self.doc.dataset, fmt, &p, "footing") {
                 Ok(s) => self.status = format!("exported {} tracks, {} boxes -> {}", s.tracks, s.boxes, p.display()),
                 Err(e) => self.status = e.to_string(),
@@ -611,6 +614,72 @@ impl App {
         }
     }
 
+    /// Open `p`; a CVAT file with labels nobody mapped asks first. An annotation file for the
+    /// sequence on screen (same length, one sequence) lands in it as one undo step, its persons
+    /// added beside the ones there; anything else opens as a new document.
+    fn open_with(&mut self, p: PathBuf, labels: crate::formats::LabelMap) {
+        use super::open::OpenError;
+        let doc = match super::open::open_with(&p, &labels) {
+            Ok(doc) => doc,
+            Err(OpenError::Labels(u)) => {
+                self.label_dialog = Some(super::label_dialog::LabelDialog::new(p, &u, &self.label_memory, labels));
+                // Drawn on the next frame: ask for one (the command ran after this frame's windows).
+                if let Some(ctx) = &self.ctx {
+                    ctx.request_repaint();
+                }
+                return;
+            }
+            Err(OpenError::Message(e)) => {
+                self.status = e;
+                return;
+            }
+        };
+        let is_annotations = doc.path.is_none() && !crate::formats::discover::is_video(&p) && p.is_file();
+        let here = self.doc.sequence(self.seq).filter(|s| s.media != crate::model::MediaRef::None);
+        if let (true, [incoming], Some(here)) = (is_annotations, doc.dataset.sequences.as_slice(), here) {
+            if incoming.frame_count == here.frame_count && !incoming.persons.is_empty() {
+                let mut next = here.next_person_id();
+                let persons: Vec<(PersonId, Option<Person>)> = incoming
+                    .persons
+                    .iter()
+                    .map(|p| {
+                        let mut q = p.clone();
+                        q.id = next;
+                        next += 1;
+                        (q.id, Some(q))
+                    })
+                    .collect();
+                let n = persons.len();
+                self.push(UiCommand::Edit(Command::Restore { seq: self.seq, persons, tags: None }));
+                self.status = format!("imported {n} persons from {} into this sequence (undo with Ctrl+Z)", p.display());
+                return;
+            }
+        }
+        let recent = std::mem::take(&mut self.recent);
+        let memory = std::mem::take(&mut self.label_memory);
+        let ctx = self.ctx.clone();
+        *self = App::new(doc);
+        self.ctx = ctx;
+        self.label_memory = memory;
+        let older: Vec<PathBuf> = recent.into_iter().filter(|r| !self.recent.contains(r)).collect();
+        self.recent.extend(older);
+        self.status = format!("opened {}", p.display());
+    }
+
+    fn label_dialog(&mut self, ui: &egui::Ui) {
+        let Some(d) = self.label_dialog.as_mut() else { return };
+        match d.show(ui.ctx()) {
+            Some(super::label_dialog::Decision::Import(map)) => {
+                let path = d.path.clone();
+                self.label_dialog = None;
+                self.push(UiCommand::OpenWith(path, map));
+                ui.ctx().request_repaint();
+            }
+            Some(super::label_dialog::Decision::Cancel) => self.label_dialog = None,
+            None => {}
+        }
+    }
+
     fn dropped_files(&mut self, ui: &egui::Ui) {
         let dropped: Vec<PathBuf> = ui.input(|i| i.raw.dropped_files.iter().map(|f| f.path().to_path_buf()).collect());
         if let Some(p) = dropped.into_iter().next() {
@@ -728,6 +797,7 @@ impl App {
         super::panels::side_panel(self, ui);
         egui::CentralPanel::default().show(ui, |ui| super::canvas::show(self, ui));
         super::panels::windows(self, ui);
+        self.label_dialog(ui);
         self.close_guard(ui);
         self.drain();
         self.tick_playback(ui);

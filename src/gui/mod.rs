@@ -4,6 +4,7 @@ mod app;
 pub mod bench;
 pub mod canvas;
 mod document;
+pub mod label_dialog;
 pub mod grid_job;
 mod open;
 mod palette;

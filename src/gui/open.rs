@@ -3,13 +3,40 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::formats;
+use crate::formats::{self, ImportOptions, LabelMap, labels::UnmappedLabels};
 use crate::model::{Dataset, MediaRef, Sequence, Target};
 use crate::project;
 
 use super::document::Document;
 
+/// Why a path did not open: a message for the status line, or labels the user must map first.
+#[derive(Debug)]
+pub enum OpenError {
+    Message(String),
+    Labels(UnmappedLabels),
+}
+
+impl From<String> for OpenError {
+    fn from(m: String) -> Self {
+        OpenError::Message(m)
+    }
+}
+
+impl std::fmt::Display for OpenError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            OpenError::Message(m) => f.write_str(m),
+            OpenError::Labels(u) => write!(f, "{u}"),
+        }
+    }
+}
+
 pub fn open(path: &Path) -> Result<Document, String> {
+    open_with(path, &LabelMap::default()).map_err(|e| e.to_string())
+}
+
+/// Open with CVAT labels mapped as `labels` says.
+pub fn open_with(path: &Path, labels: &LabelMap) -> Result<Document, OpenError> {
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
     if name.ends_with(project::EXTENSION) {
@@ -25,7 +52,7 @@ pub fn open(path: &Path) -> Result<Document, String> {
             .filter(|p| p.to_string_lossy().ends_with(project::EXTENSION))
             .collect();
         if let [only] = projects.as_slice() {
-            return open(only);
+            return open_with(only, labels);
         }
         if path.join("gt").join("gt.txt").exists() {
             let imported = formats::import(path, Target::Body).map_err(|e| e.to_string())?;
@@ -58,7 +85,11 @@ pub fn open(path: &Path) -> Result<Document, String> {
         seq.media = MediaRef::Video { path: std::path::absolute(path).unwrap_or(path.to_path_buf()).to_string_lossy().into_owned() };
         return Ok(Document::new(Dataset { name: stem, sequences: vec![seq] }, None, PathBuf::new()));
     }
-    let imported = formats::import(path, Target::Body).map_err(|e| e.to_string())?;
+    let opts = ImportOptions { labels: labels.clone(), ..ImportOptions::new(Target::Body) };
+    let imported = formats::import_with(path, &opts).map_err(|e| match e.unmapped {
+        Some(u) => OpenError::Labels(*u),
+        None => OpenError::Message(e.to_string()),
+    })?;
     Ok(Document::new(imported.dataset, None, dir))
 }
 
