@@ -14,6 +14,7 @@ pub mod grid;
 pub mod gui;
 pub mod media;
 pub mod model;
+pub mod names;
 pub mod project;
 pub mod qa;
 pub mod setup;

@@ -26,9 +26,9 @@ pub fn cvat_parse(bytes: &[u8], path: &Path) -> Result<Sequence, FormatError> {
     cvat_read::parse(bytes, path, &LabelMap::default()).map(|mut p| p.sequences.remove(0))
 }
 
-/// Write one output file atomically, creating its folder.
+/// Write one output file atomically, creating its folder; an error names the file.
 pub(crate) fn write_file(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    project::write_atomic(path, bytes)
+    project::write_atomic(path, bytes).map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", path.display())))
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -67,8 +67,19 @@ pub fn export(ds: &Dataset, format: ExportFormat, out: &Path, bench: &str) -> st
                     ds.sequences.len()
                 )));
             }
-            for seq in &ds.sequences {
-                let path = if single_file { out.to_path_buf() } else { out.join(format!("{}.xml", seq.name)) };
+            // One `<name>.xml` per sequence, the name made safe; inside, `<task><name>` keeps it.
+            let (root, files) = if single_file {
+                (None, Vec::new())
+            } else {
+                let root = crate::names::OutputRoot::create(out)?;
+                let files = crate::names::unique_components(ds.sequences.iter().map(|s| s.name.as_str()));
+                (Some(root), files)
+            };
+            for (i, seq) in ds.sequences.iter().enumerate() {
+                let path = match &root {
+                    None => out.to_path_buf(),
+                    Some(r) => r.file(&[&format!("{}.xml", files[i])])?,
+                };
                 // The sidecar is written beside the XML, on a second thread.
                 let (counts, sidecar) = std::thread::scope(|s| {
                     let sidecar = s.spawn(|| write_file(&Extras::path_for(&path), &Extras::of(seq).to_json()));
@@ -79,6 +90,7 @@ pub fn export(ds: &Dataset, format: ExportFormat, out: &Path, bench: &str) -> st
                             Ok(())
                         })
                         .map(|()| counts)
+                        .map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", path.display())))
                     } else {
                         let (xml, counts) = cvat_write::images(seq, |f| image_name(seq, f));
                         write_file(&path, xml.as_bytes()).map(|()| counts)

@@ -384,23 +384,26 @@ pub struct ExportCounts {
 }
 
 /// Write the TrackEval GT layout: `out/<bench>-{body,face}/<seq>/{gt/gt.txt,seqinfo.ini}` and
-/// `out/seqmaps/<bench>-{body,face}.txt`. Each file is written atomically.
+/// `out/seqmaps/<bench>-{body,face}.txt`. Each file is written atomically, and only below `out`:
+/// folder names are the sequences' names made safe ([`crate::names`]), which the seqmap lists
+/// (TrackEval finds the folders by it); `seqinfo.ini` keeps the name itself.
 pub fn export(ds: &Dataset, out: &Path, bench: &str) -> std::io::Result<ExportCounts> {
     let mut counts = ExportCounts::default();
+    let root = crate::names::OutputRoot::create(out)?;
+    let folders = crate::names::unique_components(ds.sequences.iter().map(|s| s.name.as_str()));
     for target in Target::ALL {
-        let split = format!("{bench}-{target}");
+        let split = crate::names::component(&format!("{bench}-{target}"));
         let mut seqmap = String::from("name\n");
-        for seq in &ds.sequences {
-            let dir = out.join(&split).join(&seq.name);
+        for (seq, folder) in ds.sequences.iter().zip(&folders) {
             let text = gt_text(seq, target);
             counts.boxes += text.lines().count();
             counts.tracks += seq.persons.iter().filter(|p| p.track(target).is_some_and(|t| t.present_frames() > 0)).count();
-            super::write_file(&dir.join("gt").join("gt.txt"), text.as_bytes())?;
-            super::write_file(&dir.join("seqinfo.ini"), SeqInfo::of(seq).to_ini().as_bytes())?;
-            seqmap.push_str(&seq.name);
+            super::write_file(&root.file(&[&split, folder, "gt", "gt.txt"])?, text.as_bytes())?;
+            super::write_file(&root.file(&[&split, folder, "seqinfo.ini"])?, SeqInfo::of(seq).to_ini().as_bytes())?;
+            seqmap.push_str(folder);
             seqmap.push('\n');
         }
-        super::write_file(&out.join("seqmaps").join(format!("{split}.txt")), seqmap.as_bytes())?;
+        super::write_file(&root.file(&["seqmaps", &format!("{split}.txt")])?, seqmap.as_bytes())?;
     }
     counts.sequences = ds.sequences.len();
     Ok(counts)

@@ -51,7 +51,13 @@ impl SeqInfo {
     pub fn to_ini(&self) -> String {
         format!(
             "[Sequence]\nname={}\nimDir={}\nframeRate={}\nseqLength={}\nimWidth={}\nimHeight={}\nimExt={}\n",
-            self.name, self.im_dir, self.frame_rate, self.length, self.width, self.height, self.im_ext
+            crate::names::one_line(&self.name),
+            crate::names::one_line(&self.im_dir),
+            self.frame_rate,
+            self.length,
+            self.width,
+            self.height,
+            crate::names::one_line(&self.im_ext)
         )
     }
 
