@@ -9,6 +9,7 @@ pub mod eval;
 pub mod failures;
 pub mod formats;
 pub mod generate;
+pub mod limits;
 pub mod grid;
 #[cfg(feature = "gui")]
 pub mod gui;

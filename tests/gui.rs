@@ -479,3 +479,72 @@ fn a_cvat_file_with_unknown_labels_asks_for_a_mapping_and_lands_as_one_undo_step
     assert!(seq.persons[0].face.is_some() && seq.persons[0].body.is_none());
     assert_eq!(h.state().label_memory.get("walker"), Some(&footing::formats::LabelChoice::Face));
 }
+
+#[test]
+fn a_second_window_on_a_project_is_read_only_until_it_takes_over() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("shared.footing.json");
+    let mut seq = Sequence::new("s", 640, 480, 20, 25.0);
+    let mut p = Person::new(1);
+    p.body = Some(Track::new(vec![Keyframe::new(0, BBox::new(10.0, 10.0, 50.0, 100.0))]));
+    seq.persons.push(p);
+    footing::project::save(&Dataset { name: "d".into(), sequences: vec![seq] }, &path).unwrap();
+    // The first window holds the lock; a CLI command that writes the project is refused.
+    let first = App::open_path(&path).unwrap();
+    assert!(first.doc.read_only.is_none());
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_footing")).args(["suggest", path.to_str().unwrap(), "--apply", "--quiet"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("is being written by footing app") && err.contains(&format!("pid {}", std::process::id())), "{err}");
+    // A second window (same process here, like a second app on the drive) opens read-only and asks.
+    let second = App::open_path(&path).unwrap();
+    assert!(second.doc.read_only.is_none(), "the same process holds it: that is ours");
+    drop(second);
+    let holder = footing::project::LockInfo { pid: 1, host: footing::project::lock::host_name(), what: "footing app".into(), owner: "ann".into(), since: 1, refreshed: u64::MAX / 2 };
+    drop(first);
+    assert!(!footing::project::lock::lock_path(&path).exists(), "closing releases the lock");
+    std::fs::write(footing::project::lock::lock_path(&path), serde_json::to_vec(&holder).unwrap()).unwrap();
+    let mut h = harness(App::open_path(&path).unwrap());
+    h.run();
+    assert!(h.state().doc.read_only.is_some());
+    assert_eq!(h.state().question, Some(footing::gui::project_dialogs::ProjectQuestion::Held));
+    // Saving is refused while read-only; taking over makes it ours.
+    h.state_mut().push(footing::gui::UiCommand::Save);
+    h.run();
+    assert!(h.state().status.contains("read-only"), "{}", h.state().status);
+    h.get_by_label("Take over").click();
+    h.run();
+    assert!(h.state().doc.read_only.is_none());
+    h.state_mut().push(footing::gui::UiCommand::Save);
+    h.run();
+    assert!(h.state().status.starts_with("saved"), "{}", h.state().status);
+}
+
+#[test]
+fn a_file_changed_on_disk_is_never_overwritten_without_asking() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("p.footing.json");
+    let seq = Sequence::new("s", 640, 480, 20, 25.0);
+    footing::project::save(&Dataset { name: "d".into(), sequences: vec![seq.clone()] }, &path).unwrap();
+    let mut h = harness(App::open_path(&path).unwrap());
+    h.run();
+    // Someone else saves the file (a colleague on the shared drive, without the lock).
+    let mut theirs = seq;
+    theirs.meta.notes = "their work".into();
+    footing::project::write_atomic(&path, &footing::project::to_json(&Dataset { name: "d".into(), sequences: vec![theirs] })).unwrap();
+    h.state_mut().push(footing::gui::UiCommand::Save);
+    h.run();
+    assert!(matches!(h.state().question, Some(footing::gui::project_dialogs::ProjectQuestion::ChangedOnDisk(_))));
+    assert_eq!(footing::project::load(&path).unwrap().sequences[0].meta.notes, "their work", "not overwritten");
+    // Save a copy keeps both.
+    h.get_by_label("Save a copy").click();
+    h.run();
+    assert!(dir.path().join("p-mine.footing.json").exists());
+    assert_eq!(footing::project::load(&path).unwrap().sequences[0].meta.notes, "their work");
+    // Reload shows theirs.
+    h.state_mut().question = Some(footing::gui::project_dialogs::ProjectQuestion::ChangedOnDisk(path.clone()));
+    h.run();
+    h.get_by_label("Reload from disk").click();
+    h.run();
+    assert_eq!(h.state().doc.dataset.sequences[0].meta.notes, "their work");
+}

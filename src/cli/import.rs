@@ -41,6 +41,7 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     let imported = formats::import_with(&a.input, &opts);
     bar.finish_and_clear();
     let imported = imported?;
+    let _lock = super::lock_project(&a.output, "footing import")?;
     let bar = super::spinner(quiet, format!("writing {}", a.output.display()));
     project::save(&imported.dataset, &a.output)?;
     bar.finish_and_clear();

@@ -27,6 +27,10 @@ pub struct Cli {
     /// No progress bars.
     #[arg(long, short, global = true)]
     pub quiet: bool,
+    /// Write a project even while another Footing (the app, another command, another machine)
+    /// holds its lock: that writer's unsaved work may then be lost.
+    #[arg(long, global = true)]
+    pub force: bool,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -87,6 +91,7 @@ pub type CliResult = anyhow::Result<ExitCode>;
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let quiet = cli.quiet;
+    FORCE.store(cli.force, std::sync::atomic::Ordering::Relaxed);
     let result = match cli.command {
         Some(Command::Import(a)) => import::run(a, quiet),
         Some(Command::Export(a)) => export::run(a, quiet),
@@ -119,6 +124,22 @@ pub(crate) fn spinner(quiet: bool, message: impl Into<String>) -> indicatif::Pro
     let bar = indicatif::ProgressBar::new_spinner().with_message(message.into());
     bar.enable_steady_tick(std::time::Duration::from_millis(120));
     bar
+}
+
+/// `--force`, for the commands that write projects.
+static FORCE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Hold the lock of the project `path` for as long as the command writes it: refused (exit 2,
+/// naming the holder) while another writer holds it, unless `--force`.
+pub(crate) fn lock_project(path: &std::path::Path, what: &str) -> anyhow::Result<crate::project::ProjectLock> {
+    Ok(crate::project::ProjectLock::acquire(path, what, FORCE.load(std::sync::atomic::Ordering::Relaxed))?)
+}
+
+/// Save a project the command loaded (with `loaded` its fingerprint then); a file changed on
+/// disk meanwhile is not overwritten unless `--force`.
+pub(crate) fn save_project(ds: &footing_model::Dataset, path: &std::path::Path, loaded: Option<&crate::project::Fingerprint>) -> anyhow::Result<()> {
+    crate::project::save_checked(ds, path, loaded, FORCE.load(std::sync::atomic::Ordering::Relaxed))?;
+    Ok(())
 }
 
 pub(crate) fn load_project(path: &PathBuf) -> anyhow::Result<footing_model::Dataset> {

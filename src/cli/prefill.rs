@@ -119,6 +119,8 @@ fn checkpoint_path(output: &Path) -> PathBuf {
 }
 
 struct Input {
+    /// The project file as loaded, when the input was one (its save checks it is unchanged).
+    loaded: Option<project::Fingerprint>,
     ds: Dataset,
     /// Folder media paths are relative to.
     base: PathBuf,
@@ -128,9 +130,10 @@ struct Input {
 fn open_input(a: &Args) -> anyhow::Result<Input> {
     let base_of = |p: &Path| p.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
     if a.input.to_string_lossy().ends_with(project::EXTENSION) {
-        let ds = project::load(&a.input)?;
+        let (ds, fingerprint) = project::load_with_fingerprint(&a.input)?;
         let output = a.output.clone().unwrap_or_else(|| a.input.clone());
-        return Ok(Input { ds, base: base_of(&a.input), output });
+        let loaded = (output == a.input).then_some(fingerprint);
+        return Ok(Input { ds, base: base_of(&a.input), output, loaded });
     }
     let source = crate::media::open(&a.input)?;
     let name = a.input.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "sequence".into());
@@ -142,7 +145,7 @@ fn open_input(a: &Args) -> anyhow::Result<Input> {
     let media_abs = std::path::absolute(&a.input)?;
     let rel = media_abs.strip_prefix(&out_dir).map(Path::to_path_buf).unwrap_or(media_abs.clone()).to_string_lossy().into_owned();
     seq.media = if a.input.is_dir() { MediaRef::ImageFolder { path: rel } } else { MediaRef::Video { path: rel } };
-    Ok(Input { ds: Dataset { name, sequences: vec![seq] }, base: out_dir, output })
+    Ok(Input { ds: Dataset { name, sequences: vec![seq] }, base: out_dir, output, loaded: None })
 }
 
 fn pick_sequence(ds: &Dataset, which: Option<&str>) -> anyhow::Result<usize> {
@@ -162,7 +165,11 @@ fn pick_sequence(ds: &Dataset, which: Option<&str>) -> anyhow::Result<usize> {
 pub fn run(a: Args, quiet: bool) -> super::CliResult {
     anyhow::ensure!(a.every >= 1, "--every must be at least 1");
     anyhow::ensure!(!(a.no_body && a.no_face), "--no-body and --no-face leave nothing to detect");
+    // The project is held from before it is read until it is saved: a pre-fill runs for minutes.
+    let target = a.output.clone().unwrap_or_else(|| a.input.clone());
+    let _lock = if target.to_string_lossy().ends_with(project::EXTENSION) { Some(super::lock_project(&target, "footing prefill")?) } else { None };
     let mut input = open_input(&a)?;
+    let _lock2 = if _lock.is_none() { Some(super::lock_project(&input.output, "footing prefill")?) } else { None };
     let seq_index = pick_sequence(&input.ds, a.sequence.as_deref())?;
     let seq = &input.ds.sequences[seq_index];
     let media = match &seq.media {
@@ -239,7 +246,11 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     for c in cmds {
         crate::edit::apply(&mut input.ds, c).map_err(|e| anyhow::anyhow!("pre-fill could not land: {e}"))?;
     }
-    project::save(&input.ds, &input.output)?;
+    if input.loaded.is_some() {
+        super::save_project(&input.ds, &input.output, input.loaded.as_ref())?;
+    } else {
+        project::save(&input.ds, &input.output)?;
+    }
     let _ = std::fs::remove_file(&ckpt_path);
 
     let secs = stats.wall.as_secs_f64();

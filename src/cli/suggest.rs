@@ -18,7 +18,10 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> super::CliResult {
-    let mut ds = super::load_project(&a.project)?;
+    // --apply writes: hold the lock from before the load, so nobody saves in between.
+    let out = a.output.clone().unwrap_or_else(|| a.project.clone());
+    let _lock = if a.apply { Some(super::lock_project(&out, "footing suggest --apply")?) } else { None };
+    let (mut ds, loaded) = crate::project::load_with_fingerprint(&a.project)?;
     let found: Vec<(usize, Vec<crate::model::Tag>)> =
         ds.sequences.iter().enumerate().map(|(i, s)| (i, crate::suggest::suggest(s))).collect();
     if a.json {
@@ -60,8 +63,12 @@ pub fn run(a: Args) -> super::CliResult {
                 edit::apply(&mut ds, Command::AddTag { seq, tag })?;
             }
         }
-        let out = a.output.unwrap_or(a.project);
-        crate::project::save(&ds, &out)?;
+        if out == a.project {
+            // Another writer may have saved since the load: that is refused, not overwritten.
+            super::save_project(&ds, &out, Some(&loaded))?;
+        } else {
+            crate::project::save(&ds, &out)?;
+        }
         eprintln!("added {total} tag(s) -> {}", out.display());
     } else {
         eprintln!("{total} suggestion(s); frames are 1-based here, `--apply` adds them as tags");

@@ -49,6 +49,9 @@ pub fn check_tag(seq: &Sequence, t: &Tag) -> Result<(), String> {
 
 /// The whole sequence: unique sorted ids plus every person and tag.
 pub fn check_sequence(seq: &Sequence) -> Result<(), String> {
+    if let Some(e) = crate::limits::frames_error(u64::from(seq.frame_count)) {
+        return Err(e);
+    }
     for pair in seq.persons.windows(2) {
         if pair[0].id >= pair[1].id {
             return Err(format!("person id P{} is not unique", pair[1].id));

@@ -613,6 +613,9 @@ fn finish(p: &Parser, st: Scan, labels: &LabelMap) -> Result<Parsed, FormatError
         let images = st.task_images.get(i).copied().unwrap_or(if task_count == 1 { st.images_seen as u32 } else { 0 });
         let max_frame = task_tracks.iter().flat_map(|t| t.boxes.iter()).chain(&task_boxes).map(|b| b.frame + 1).max().unwrap_or(0);
         let frame_count = task.size.unwrap_or(max_frame.max(images)).max(max_frame);
+        if let Some(e) = crate::limits::frames_error(u64::from(frame_count)) {
+            return Err(FormatError::file(p.path, format!("task {}: {e}", task.name.as_deref().unwrap_or("?"))));
+        }
         let (width, height) = match (task.width.or(st.meta.width), task.height.or(st.meta.height), st.image_size.get(&i)) {
             (Some(w), Some(h), _) => (w, h),
             (_, _, Some(wh)) => *wh,

@@ -171,7 +171,7 @@ pub fn import_with(input: &Path, opts: &ImportOptions) -> Result<Imported, Forma
 }
 
 fn import_file(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatError> {
-    let head = std::fs::read(input).map_err(|e| FormatError::io(input, e))?;
+    let head = crate::limits::read_file(input).map_err(|e| FormatError::io(input, e))?;
     let text_start = String::from_utf8_lossy(&head[..head.len().min(512)]).trim_start().to_string();
     if text_start.starts_with('<') {
         let extras = Extras::path_for(input);

@@ -99,6 +99,9 @@ fn parse_lines(text: &str, lines_before: usize, path: &Path) -> Result<Vec<MotRo
         if frame < 1.0 || frame.fract() != 0.0 || frame > f64::from(u32::MAX) {
             return Err(FormatError::at(path, line, Some(1), format!("frame {frame} is not a whole number ≥ 1 (MOT frames start at 1)")));
         }
+        if let Some(e) = crate::limits::frames_error(frame as u64) {
+            return Err(FormatError::at(path, line, Some(1), format!("frame {frame}: {e}")));
+        }
         if values[1].fract() != 0.0 {
             return Err(FormatError::at(path, line, None, format!("id {} is not a whole number", values[1])));
         }
@@ -120,7 +123,8 @@ fn parse_lines(text: &str, lines_before: usize, path: &Path) -> Result<Vec<MotRo
 }
 
 pub fn read(path: &Path) -> Result<Vec<MotRow>, FormatError> {
-    let text = std::fs::read_to_string(path).map_err(|e| FormatError::io(path, e))?;
+    let bytes = crate::limits::read_file(path).map_err(|e| FormatError::io(path, e))?;
+    let text = String::from_utf8(bytes).map_err(|e| FormatError::file(path, format!("not UTF-8 text: {e}")))?;
     parse(&text, path)
 }
 
@@ -311,6 +315,19 @@ pub fn import_rows(
     };
     if let Some(r) = rows.iter().find(|r| r.frame > frame_count) {
         return Err(FormatError::at(path, r.line, Some(1), format!("frame {} is past the sequence's length {frame_count}", r.frame)));
+    }
+    if let Some(e) = crate::limits::frames_error(u64::from(frame_count)) {
+        return Err(FormatError::file(path, e));
+    }
+    // A crowd has hundreds of people, not millions: refuse a frame past the limit, naming it.
+    let max_boxes = crate::limits::max_boxes_per_frame();
+    let mut per_frame: std::collections::HashMap<u32, usize> = std::collections::HashMap::new();
+    for r in by_id.values().flatten() {
+        let n = per_frame.entry(r.frame).or_default();
+        *n += 1;
+        if *n > max_boxes {
+            return Err(FormatError::at(path, r.line, None, format!("frame {} holds more than {max_boxes} boxes, Footing's limit (raise it with FOOTING_MAX_BOXES_PER_FRAME)", r.frame)));
+        }
     }
     let mut seq = Sequence::new(name, width, height, frame_count, fps);
     if let Some(i) = info {

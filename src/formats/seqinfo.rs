@@ -92,6 +92,10 @@ impl SeqInfo {
         };
         let frame_rate = num("frameRate", 25.0)?;
         let length = num("seqLength", 0.0)? as u32;
+        if let Some(e) = crate::limits::frames_error(u64::from(length)) {
+            let line = get.get("seqLength").map_or(0, |v| v.1);
+            return Err(FormatError::at(path, line, None, format!("seqLength={length}: {e}")));
+        }
         let width = num("imWidth", 0.0)? as u32;
         let height = num("imHeight", 0.0)? as u32;
         let frame_rate = if frame_rate > 0.0 { frame_rate } else { 25.0 };
@@ -108,7 +112,8 @@ impl SeqInfo {
     }
 
     pub fn read(path: &Path) -> Result<SeqInfo, FormatError> {
-        let text = std::fs::read_to_string(path).map_err(|e| FormatError::io(path, e))?;
+        let bytes = crate::limits::read_file(path).map_err(|e| FormatError::io(path, e))?;
+        let text = String::from_utf8_lossy(&bytes);
         Self::parse(&text, path)
     }
 }

@@ -100,6 +100,8 @@ pub struct App {
     pub show_help: bool,
     close_dialog: bool,
     allow_close: bool,
+    /// A question about the project file (held by another writer, changed on disk).
+    pub question: Option<super::project_dialogs::ProjectQuestion>,
     pub recover_offer: Option<PathBuf>,
     /// Asking what a CVAT file's labels become.
     pub label_dialog: Option<super::label_dialog::LabelDialog>,
@@ -121,7 +123,7 @@ pub struct App {
     pub name_text: (Option<PersonId>, String),
     pub recent: Vec<PathBuf>,
     /// The egui context, for background jobs to wake the UI.
-    ctx: Option<egui::Context>,
+    pub(super) ctx: Option<egui::Context>,
     title: String,
     /// QA findings of the current sequence and the (sequence, revision) they were computed for.
     qa_cache: Option<((usize, u64), std::rc::Rc<Vec<crate::qa::Finding>>)>,
@@ -166,6 +168,7 @@ impl App {
             show_help: false,
             close_dialog: false,
             allow_close: false,
+            question: None,
             recover_offer: None,
             label_dialog: None,
             label_memory: Default::default(),
@@ -202,6 +205,9 @@ impl App {
         self.load_media();
         self.timeline_view = (0.0, f64::from(self.sequence_len().max(1)));
         self.recover_offer = self.doc.path.as_deref().and_then(crate::project::recoverable);
+        if self.doc.read_only.is_some() {
+            self.question = Some(super::project_dialogs::ProjectQuestion::Held);
+        }
         if let Some(p) = &self.doc.path {
             self.recent.retain(|r| r != p);
             self.recent.insert(0, p.clone());
@@ -297,10 +303,7 @@ impl App {
                     self.timeline_view = (0.0, f64::from(self.sequence_len().max(1)));
                 }
             }
-            UiCommand::Save => match self.doc.save(None) {
-                Ok(p) => self.status = format!("saved {}", p.display()),
-                Err(e) => self.status = e,
-            },
+            UiCommand::Save => self.save_own(false),
             UiCommand::SaveAs(p) => match self.doc.save(Some(p)) {
                 Ok(p) => self.status = format!("saved {}", p.display()),
                 Err(e) => self.status = e,
@@ -571,6 +574,7 @@ impl App {
         let lost_focus = !focused && self.doc.is_dirty();
         if now - self.last_autosave >= AUTOSAVE_SECS || lost_focus {
             self.last_autosave = now;
+            self.doc.refresh_lock();
             if let Some(Err(e)) = self.doc.autosave() {
                 self.status = format!("autosave failed: {e}");
             }
@@ -798,6 +802,7 @@ impl App {
         egui::CentralPanel::default().show(ui, |ui| super::canvas::show(self, ui));
         super::panels::windows(self, ui);
         self.label_dialog(ui);
+        self.project_questions(ui);
         self.close_guard(ui);
         self.drain();
         self.tick_playback(ui);

@@ -5,7 +5,27 @@ use std::path::{Path, PathBuf};
 
 use crate::edit::{Command, EditError, History};
 use crate::model::{Dataset, MediaRef, Sequence};
-use crate::project;
+use crate::project::{self, Fingerprint, LockInfo, ProjectLock};
+
+/// Why a save did not happen.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SaveError {
+    /// The file changed on disk since it was loaded or saved here: ask before overwriting.
+    ChangedOnDisk(PathBuf),
+    /// Another Footing holds the project: this one is read-only until it takes over.
+    ReadOnly(LockInfo),
+    Other(String),
+}
+
+impl std::fmt::Display for SaveError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SaveError::ChangedOnDisk(p) => write!(f, "{} changed on disk since it was loaded: not overwritten", p.display()),
+            SaveError::ReadOnly(h) => write!(f, "read-only: {h} holds this project (take over, or save under another name)"),
+            SaveError::Other(m) => f.write_str(m),
+        }
+    }
+}
 
 pub struct Document {
     pub dataset: Dataset,
@@ -16,11 +36,57 @@ pub struct Document {
     pub base_dir: PathBuf,
     saved_revision: u64,
     autosaved_revision: u64,
+    /// The project's lock while this document may write it.
+    lock: Option<ProjectLock>,
+    /// Set when another Footing holds the project: saves to it are refused.
+    pub read_only: Option<LockInfo>,
+    /// The file as this document last read or wrote it.
+    disk: Option<Fingerprint>,
 }
 
 impl Document {
     pub fn new(dataset: Dataset, path: Option<PathBuf>, base_dir: PathBuf) -> Self {
-        Self { dataset, history: History::new(), path, base_dir, saved_revision: 0, autosaved_revision: 0 }
+        Self { dataset, history: History::new(), path, base_dir, saved_revision: 0, autosaved_revision: 0, lock: None, read_only: None, disk: None }
+    }
+
+    /// Open a project file: take its lock, or open read-only when another writer holds it.
+    pub fn open_project(path: &Path) -> Result<Self, String> {
+        let (ds, disk) = project::load_with_fingerprint(path).map_err(|e| e.to_string())?;
+        let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
+        let mut doc = Document::new(ds, Some(path.to_path_buf()), dir);
+        doc.disk = Some(disk);
+        match ProjectLock::acquire(path, "footing app", false) {
+            Ok(l) => doc.lock = Some(l),
+            Err(project::lock::LockError::Held { holder, .. }) => doc.read_only = Some(holder),
+            // A folder one cannot write to: read-only in effect; saving will say why.
+            Err(e) => doc.read_only = Some(LockInfo { owner: String::new(), host: String::new(), pid: 0, what: e.to_string(), since: 0, refreshed: 0 }),
+        }
+        Ok(doc)
+    }
+
+    /// Take the lock from its holder (the user was warned that its unsaved work is at risk).
+    pub fn take_over(&mut self) -> Result<(), String> {
+        let path = self.path.clone().ok_or("no project file")?;
+        self.lock = Some(ProjectLock::acquire(&path, "footing app", true).map_err(|e| e.to_string())?);
+        self.read_only = None;
+        Ok(())
+    }
+
+    /// Keep the lock fresh; if someone took it over, become read-only.
+    pub fn refresh_lock(&mut self) {
+        let Some(lock) = self.lock.as_mut() else { return };
+        if !lock.refresh() {
+            self.lock = None;
+            self.read_only = self.path.as_deref().and_then(project::lock::holder);
+        }
+    }
+
+    /// The file changed on disk since this document read or wrote it.
+    pub fn changed_on_disk(&self) -> bool {
+        match (&self.path, &self.disk) {
+            (Some(p), Some(d)) => Fingerprint::of_file(p).is_some_and(|now| !now.same_content(d)),
+            _ => false,
+        }
     }
 
     pub fn apply(&mut self, cmd: Command) -> Result<(), EditError> {
@@ -45,8 +111,29 @@ impl Document {
 
     /// Save to `path` (or the current path) atomically; the autosave is then obsolete.
     pub fn save(&mut self, path: Option<PathBuf>) -> Result<PathBuf, String> {
-        let path = path.or_else(|| self.path.clone()).ok_or("no project path yet: use Save As")?;
-        project::save(&self.dataset, &path).map_err(|e| e.to_string())?;
+        self.save_with(path, false).map_err(|e| e.to_string())
+    }
+
+    /// Save; to the document's own file only while this document holds it and the file is
+    /// still what it read or wrote (unless `overwrite`). Another path takes that path's lock.
+    pub fn save_with(&mut self, path: Option<PathBuf>, overwrite: bool) -> Result<PathBuf, SaveError> {
+        let path = path.or_else(|| self.path.clone()).ok_or_else(|| SaveError::Other("no project path yet: use Save As".into()))?;
+        let own = self.path.as_deref() == Some(path.as_path());
+        if own {
+            if let Some(h) = &self.read_only {
+                return Err(SaveError::ReadOnly(h.clone()));
+            }
+        } else {
+            let lock = ProjectLock::acquire(&path, "footing app", false).map_err(|e| SaveError::Other(e.to_string()))?;
+            self.lock = Some(lock);
+            self.read_only = None;
+        }
+        let loaded = if own { self.disk.clone() } else { None };
+        let written = project::save_checked(&self.dataset, &path, loaded.as_ref(), overwrite || !own).map_err(|e| match e {
+            project::ProjectError::ChangedOnDisk { path } => SaveError::ChangedOnDisk(path),
+            other => SaveError::Other(other.to_string()),
+        })?;
+        self.disk = Some(written);
         let _ = std::fs::remove_file(project::autosave_path(&path));
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
             self.rebase_media(dir);
@@ -72,6 +159,12 @@ impl Document {
 
     pub fn autosave_target(&self) -> PathBuf {
         match &self.path {
+            // A read-only window keeps its work in an autosave of its own, not the holder's.
+            Some(p) if self.read_only.is_some() => {
+                let mut s = project::autosave_path(p).into_os_string();
+                s.push(format!(".{}", std::process::id()));
+                PathBuf::from(s)
+            }
             Some(p) => project::autosave_path(p),
             None => project::autosave_path(&self.base_dir.join(format!("untitled{}", project::EXTENSION))),
         }

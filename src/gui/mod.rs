@@ -9,6 +9,7 @@ pub mod grid_job;
 mod open;
 mod palette;
 mod panels;
+pub mod project_dialogs;
 pub mod prefill_job;
 pub mod preview;
 mod timeline;

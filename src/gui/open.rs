@@ -40,8 +40,8 @@ pub fn open_with(path: &Path, labels: &LabelMap) -> Result<Document, OpenError> 
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
     if name.ends_with(project::EXTENSION) {
-        let ds = project::load(path).map_err(|e| e.to_string())?;
-        return Ok(Document::new(ds, Some(path.to_path_buf()), dir));
+        let _ = dir;
+        return Ok(Document::open_project(path)?);
     }
     if path.is_dir() {
         // A folder holding exactly one project opens that project (the sample_data/ case).

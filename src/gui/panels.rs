@@ -124,6 +124,12 @@ pub fn status_bar(app: &mut App, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             let n = app.sequence_len();
             let fps = app.doc.sequence(app.seq).map_or(25.0, |s| s.fps);
+            if let Some(h) = &app.doc.read_only {
+                if ui.button(egui::RichText::new("read-only").color(egui::Color32::from_rgb(230, 160, 40))).on_hover_text(format!("{h} holds this project; click to take over")).clicked() {
+                    app.question = Some(super::project_dialogs::ProjectQuestion::Held);
+                }
+                ui.separator();
+            }
             ui.label(format!("frame {} / {}", app.frame + 1, n));
             ui.separator();
             let secs = f64::from(app.frame) / fps.max(1.0);

@@ -1,8 +1,10 @@
 //! The project file `*.footing.json`: a versioned envelope around the dataset, saved atomically.
 
 mod atomic;
+pub mod lock;
 
 pub use atomic::{write_atomic, write_atomic_with};
+pub use lock::{Fingerprint, LockInfo, ProjectLock};
 
 use std::path::{Path, PathBuf};
 
@@ -30,6 +32,8 @@ pub enum ProjectError {
     TooNew { path: PathBuf, found: u32 },
     #[error("{path}: sequence '{sequence}': {message}")]
     Invalid { path: PathBuf, sequence: String, message: String },
+    #[error("{path} changed on disk since it was loaded (someone else saved it): not overwritten; reload it, save under another name, or overwrite on purpose")]
+    ChangedOnDisk { path: PathBuf },
 }
 
 #[derive(Serialize)]
@@ -102,6 +106,10 @@ fn parse_unchecked(bytes: &[u8], path: &Path) -> Result<Dataset, ProjectError> {
         return Err(err);
     }
     let mut ds = env.dataset;
+    // Even `validate` loops over frames: a sequence past the limit is refused before anything.
+    if let Some((seq, e)) = ds.sequences.iter().find_map(|s| crate::limits::frames_error(u64::from(s.frame_count)).map(|e| (s.name.clone(), e))) {
+        return Err(ProjectError::Invalid { path: path.to_path_buf(), sequence: seq, message: e });
+    }
     for seq in &mut ds.sequences {
         seq.persons.sort_by_key(|p| p.id);
         seq.tags.sort_by_key(|t| t.id);
@@ -113,13 +121,44 @@ fn parse_unchecked(bytes: &[u8], path: &Path) -> Result<Dataset, ProjectError> {
 }
 
 pub fn load(path: &Path) -> Result<Dataset, ProjectError> {
-    let bytes = std::fs::read(path).map_err(|source| ProjectError::Io { path: path.to_path_buf(), source })?;
+    let bytes = crate::limits::read_file(path).map_err(|source| ProjectError::Io { path: path.to_path_buf(), source })?;
     from_json(&bytes, path)
+}
+
+/// Load, and say what the file was (for [`save_checked`]).
+pub fn load_with_fingerprint(path: &Path) -> Result<(Dataset, Fingerprint), ProjectError> {
+    let bytes = crate::limits::read_file(path).map_err(|source| ProjectError::Io { path: path.to_path_buf(), source })?;
+    let ds = from_json(&bytes, path)?;
+    Ok((ds, Fingerprint::of_bytes(&bytes, path)))
+}
+
+/// [`save`], unless the file on disk is no longer `loaded` (`None`: it must not exist, or be
+/// whatever it is when `overwrite`). Returns the new file's fingerprint.
+pub fn save_checked(ds: &Dataset, path: &Path, loaded: Option<&Fingerprint>, overwrite: bool) -> Result<Fingerprint, ProjectError> {
+    if !overwrite {
+        let now = Fingerprint::of_file(path);
+        let unchanged = match (loaded, &now) {
+            (Some(a), Some(b)) => a.same_content(b),
+            (None, None) => true,
+            (Some(_), None) => true,
+            (None, Some(_)) => false,
+        };
+        if !unchanged {
+            return Err(ProjectError::ChangedOnDisk { path: path.to_path_buf() });
+        }
+    }
+    let bytes = to_json(ds);
+    let io = |source| ProjectError::Io { path: path.to_path_buf(), source };
+    if path.exists() {
+        std::fs::copy(path, backup_path(path)).map_err(io)?;
+    }
+    write_atomic(path, &bytes).map_err(io)?;
+    Ok(Fingerprint::of_bytes(&bytes, path))
 }
 
 /// Load a project that may break the invariants, so its problems can be listed.
 pub fn load_unchecked(path: &Path) -> Result<Dataset, ProjectError> {
-    let bytes = std::fs::read(path).map_err(|source| ProjectError::Io { path: path.to_path_buf(), source })?;
+    let bytes = crate::limits::read_file(path).map_err(|source| ProjectError::Io { path: path.to_path_buf(), source })?;
     parse_unchecked(&bytes, path)
 }
 

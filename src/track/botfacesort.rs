@@ -62,6 +62,14 @@ impl FaceTracker {
         Self { cfg, book: Book::default(), memory: VecDeque::with_capacity(MEMORY_LEN) }
     }
 
+    pub(super) fn is_idle(&self) -> bool {
+        self.book.is_idle()
+    }
+
+    pub(super) fn advance_idle(&mut self, n: u32) {
+        self.book.frame_id += n;
+    }
+
     /// `update_features`: normalise, EMA with the track's smoothed feature (the first one is
     /// the feature itself), normalise, and append `(smoothed, id)` to the shared memory.
     fn push_feature(&mut self, h: usize, feat: &[f64]) {

@@ -66,6 +66,10 @@ pub(super) struct Book {
 }
 
 impl Book {
+    pub(super) fn is_idle(&self) -> bool {
+        self.tracked.is_empty() && self.lost.is_empty()
+    }
+
     pub(super) fn tlwh_of(&self, layout: Layout, h: usize) -> [f64; 4] {
         layout.tlwh(&self.arena[h].mean)
     }
@@ -240,6 +244,14 @@ impl Classic {
                 None => t.smooth_feat = Some(f),
             }
         }
+    }
+
+    pub(super) fn is_idle(&self) -> bool {
+        self.book.is_idle()
+    }
+
+    pub(super) fn advance_idle(&mut self, n: u32) {
+        self.book.frame_id += n;
     }
 
     /// One frame. Returns the tracks the official code reports for it.

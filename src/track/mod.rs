@@ -64,6 +64,23 @@ impl Tracker {
         self.update_frame(detections, false)
     }
 
+    /// No track is tracked or lost: an update without detections would only move the clock.
+    pub fn is_idle(&self) -> bool {
+        match &self.0 {
+            Inner::Classic(t) => t.is_idle(),
+            Inner::Face(t) => t.is_idle(),
+        }
+    }
+
+    /// `n` updates without detections on an idle tracker, in O(1): its clock moves on.
+    pub fn advance_idle(&mut self, n: u32) {
+        debug_assert!(self.is_idle());
+        match &mut self.0 {
+            Inner::Classic(t) => t.advance_idle(n),
+            Inner::Face(t) => t.advance_idle(n),
+        }
+    }
+
     /// One frame that may be a shot change (only BoT-FaceSORT reads it).
     pub fn update_frame(&mut self, detections: &[Detection], shot_changed: bool) -> Vec<TrackOutput> {
         match &mut self.0 {

@@ -63,6 +63,12 @@ pub fn run(cfg: &TrackerConfig, frames: &[FrameDetections], empty: EmptyFrames) 
         if (empty == EmptyFrames::Skip || face) && dets.is_empty() {
             continue;
         }
+        // An empty frame on an idle tracker (after a long gap every track has aged out) only
+        // moves its clock: count it instead of running the association on nothing.
+        if dets.is_empty() && tracker.is_idle() {
+            tracker.advance_idle(1);
+            continue;
+        }
         for t in tracker.update_frame(dets, f.shot_change) {
             out.push((f.frame, t.id as i64, BBox::new(t.tlwh[0], t.tlwh[1], t.tlwh[2], t.tlwh[3]), t.score));
         }

@@ -1,0 +1,97 @@
+//! The two questions about the project file itself: another Footing holds it (open read-only
+//! or take over), and it changed on disk since it was loaded (reload, save a copy, overwrite).
+
+use std::path::PathBuf;
+
+use super::app::{App, UiCommand};
+use super::document::SaveError;
+
+/// Which question is open.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ProjectQuestion {
+    /// Another writer holds the project; this window is read-only until it takes over.
+    Held,
+    /// The file on disk is not what this window loaded or saved.
+    ChangedOnDisk(PathBuf),
+}
+
+/// `<stem>-mine.footing.json` beside `path`: where "Save a copy" writes.
+pub fn copy_path(path: &std::path::Path) -> PathBuf {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let stem = name.strip_suffix(crate::project::EXTENSION).unwrap_or(&name);
+    path.with_file_name(format!("{stem}-mine{}", crate::project::EXTENSION))
+}
+
+impl App {
+    /// Save to the project's own file, turning a refusal into the matching question.
+    pub(super) fn save_own(&mut self, overwrite: bool) {
+        match self.doc.save_with(None, overwrite) {
+            Ok(p) => self.status = format!("saved {}", p.display()),
+            Err(SaveError::ChangedOnDisk(p)) => {
+                self.status = format!("{} changed on disk: not saved", p.display());
+                self.question = Some(ProjectQuestion::ChangedOnDisk(p));
+            }
+            Err(e @ SaveError::ReadOnly(_)) => {
+                self.status = e.to_string();
+                self.question = Some(ProjectQuestion::Held);
+            }
+            Err(e) => self.status = e.to_string(),
+        }
+        // A question set while commands drain is drawn on the next frame: ask for one.
+        if let (Some(_), Some(ctx)) = (&self.question, &self.ctx) {
+            ctx.request_repaint();
+        }
+    }
+
+    pub(super) fn project_questions(&mut self, ui: &egui::Ui) {
+        let Some(q) = self.question.clone() else { return };
+        let ctx = ui.ctx().clone();
+        let mut close = false;
+        let modal = egui::Modal::new(egui::Id::unique("project_question")).show(&ctx, |ui| match &q {
+            ProjectQuestion::Held => {
+                ui.heading("Project in use");
+                let who = self.doc.read_only.as_ref().map_or_else(|| "another Footing".to_string(), ToString::to_string);
+                ui.label(format!("{who} is writing this project."));
+                ui.label("Open it read-only (your edits can be saved under another name), or take it over: whatever the other window has not saved may then be lost when it saves.");
+                ui.horizontal(|ui| {
+                    if ui.button("Open read-only").clicked() {
+                        close = true;
+                    }
+                    if ui.button("Take over").clicked() {
+                        match self.doc.take_over() {
+                            Ok(()) => self.status = "took the project over: this window writes it now".into(),
+                            Err(e) => self.status = e,
+                        }
+                        close = true;
+                    }
+                });
+            }
+            ProjectQuestion::ChangedOnDisk(path) => {
+                ui.heading("Changed on disk");
+                ui.label(format!("{} was saved by someone else since this window loaded it.", path.display()));
+                ui.horizontal(|ui| {
+                    if ui.button("Reload from disk").on_hover_text("Your unsaved edits here are dropped").clicked() {
+                        self.push(UiCommand::Open(path.clone()));
+                        close = true;
+                    }
+                    if ui.button("Save a copy").on_hover_text(copy_path(path).display().to_string()).clicked() {
+                        self.push(UiCommand::SaveAs(copy_path(path)));
+                        close = true;
+                    }
+                    if ui.button("Overwrite").on_hover_text("Their changes on disk are replaced by yours").clicked() {
+                        self.save_own(true);
+                        close = true;
+                    }
+                    if ui.button("Cancel").clicked() {
+                        close = true;
+                    }
+                });
+            }
+        });
+        if close || modal.should_close() {
+            if self.question == Some(q) {
+                self.question = None;
+            }
+        }
+    }
+}

@@ -1,0 +1,225 @@
+//! One writer per project. Whoever writes a project (the app while it is open, a CLI command
+//! while it runs) holds `<project>.lock` beside it: who, on which host, which process, since
+//! when, refreshed while open. Another writer refuses (the CLI, exit 2, naming the holder) or
+//! opens read-only (the app) unless told to take over. A lock whose process is gone (same host)
+//! or that was not refreshed for [`STALE_AFTER_SECS`] (another host: a crashed machine on a
+//! shared drive) is stale and taken without asking.
+//!
+//! Saves also check that the file on disk is still the one that was loaded ([`Fingerprint`]),
+//! so that a writer who did not hold the lock never loses silently.
+
+use std::path::{Path, PathBuf};
+use std::time::{SystemTime, UNIX_EPOCH};
+
+use serde::{Deserialize, Serialize};
+use sha2::Digest;
+
+/// A lock of another host not refreshed for this long is stale (the app refreshes every 30 s).
+pub const STALE_AFTER_SECS: u64 = 10 * 60;
+
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct LockInfo {
+    pub owner: String,
+    pub host: String,
+    pub pid: u32,
+    /// What holds it: `footing app`, `footing prefill`, …
+    pub what: String,
+    /// Unix seconds.
+    pub since: u64,
+    pub refreshed: u64,
+}
+
+impl std::fmt::Display for LockInfo {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} ({}@{}, pid {}, since {}, refreshed {} s ago)", self.what, self.owner, self.host, self.pid, self.since, now().saturating_sub(self.refreshed))
+    }
+}
+
+fn now() -> u64 {
+    SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs())
+}
+
+/// This machine's name, for telling our locks from other hosts'.
+pub fn host_name() -> String {
+    std::fs::read_to_string("/proc/sys/kernel/hostname")
+        .or_else(|_| std::fs::read_to_string("/etc/hostname"))
+        .map(|s| s.trim().to_string())
+        .ok()
+        .filter(|s| !s.is_empty())
+        .or_else(|| std::env::var("HOSTNAME").ok())
+        .or_else(|| std::env::var("COMPUTERNAME").ok())
+        .unwrap_or_else(|| "unknown-host".into())
+}
+
+fn user_name() -> String {
+    std::env::var("USER").or_else(|_| std::env::var("USERNAME")).unwrap_or_else(|_| "someone".into())
+}
+
+/// Is process `pid` of this host alive? Where that cannot be told, it is taken as alive.
+fn alive(pid: u32) -> bool {
+    if cfg!(target_os = "linux") { Path::new(&format!("/proc/{pid}")).exists() } else { true }
+}
+
+pub fn lock_path(project: &Path) -> PathBuf {
+    let mut s = project.as_os_str().to_owned();
+    s.push(".lock");
+    PathBuf::from(s)
+}
+
+impl LockInfo {
+    fn mine(what: &str) -> Self {
+        let t = now();
+        LockInfo { owner: user_name(), host: host_name(), pid: std::process::id(), what: what.into(), since: t, refreshed: t }
+    }
+
+    pub fn is_ours(&self) -> bool {
+        self.pid == std::process::id() && self.host == host_name()
+    }
+
+    /// Its holder is gone: a dead process of this host, or a lock no one refreshed.
+    pub fn is_stale(&self) -> bool {
+        if self.host == host_name() { !alive(self.pid) } else { now().saturating_sub(self.refreshed) > STALE_AFTER_SECS }
+    }
+}
+
+/// Who holds the lock of `project`, if anyone does (stale ones included).
+pub fn holder(project: &Path) -> Option<LockInfo> {
+    let bytes = std::fs::read(lock_path(project)).ok()?;
+    // An unreadable lock (half written, another version) is somebody's: say so.
+    Some(serde_json::from_slice(&bytes).unwrap_or(LockInfo { owner: "?".into(), host: "?".into(), pid: 0, what: "an unreadable lock file".into(), since: 0, refreshed: now() }))
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum LockError {
+    #[error("{path} is being written by {holder}; wait for it, or pass --force to take it over")]
+    Held { path: PathBuf, holder: LockInfo },
+    #[error("{path}: {source}")]
+    Io { path: PathBuf, source: std::io::Error },
+}
+
+/// A held lock; dropping it releases it (if it is still ours).
+#[derive(Debug)]
+pub struct ProjectLock {
+    path: PathBuf,
+    info: LockInfo,
+}
+
+impl ProjectLock {
+    /// Take the lock of `project` for `what`. A live holder refuses unless `take_over`.
+    pub fn acquire(project: &Path, what: &str, take_over: bool) -> Result<ProjectLock, LockError> {
+        let path = lock_path(project);
+        let info = LockInfo::mine(what);
+        let bytes = serde_json::to_vec_pretty(&info).expect("plain data");
+        let io = |source| LockError::Io { path: path.clone(), source };
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(io)?;
+        }
+        // create_new is the atomic test-and-set; an existing lock is looked at first.
+        match std::fs::OpenOptions::new().write(true).create_new(true).open(&path) {
+            Ok(mut f) => {
+                use std::io::Write;
+                f.write_all(&bytes).and_then(|()| f.sync_all()).map_err(io)?;
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                let current = holder(project);
+                if let Some(h) = current.filter(|h| !h.is_ours() && !h.is_stale() && !take_over) {
+                    return Err(LockError::Held { path: project.to_path_buf(), holder: h });
+                }
+                super::write_atomic(&path, &bytes).map_err(io)?;
+            }
+            Err(e) => return Err(io(e)),
+        }
+        Ok(ProjectLock { path, info })
+    }
+
+    /// Say we are still here (the app calls it with its autosave tick). Returns false when
+    /// somebody took the lock over: the holder must stop writing.
+    pub fn refresh(&mut self) -> bool {
+        match std::fs::read(&self.path).ok().and_then(|b| serde_json::from_slice::<LockInfo>(&b).ok()) {
+            Some(h) if h.pid == self.info.pid && h.host == self.info.host && h.since == self.info.since => {
+                self.info.refreshed = now();
+                let _ = super::write_atomic(&self.path, &serde_json::to_vec_pretty(&self.info).expect("plain data"));
+                true
+            }
+            _ => false,
+        }
+    }
+
+    pub fn still_ours(&self) -> bool {
+        holder_of(&self.path).is_some_and(|h| h.pid == self.info.pid && h.host == self.info.host && h.since == self.info.since)
+    }
+}
+
+fn holder_of(lock: &Path) -> Option<LockInfo> {
+    serde_json::from_slice(&std::fs::read(lock).ok()?).ok()
+}
+
+impl Drop for ProjectLock {
+    fn drop(&mut self) {
+        if self.still_ours() {
+            let _ = std::fs::remove_file(&self.path);
+        }
+    }
+}
+
+/// What a project file on disk was when it was loaded or saved: size, modification time and
+/// content hash. A save refuses when the file no longer matches.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Fingerprint {
+    pub len: u64,
+    pub modified: Option<SystemTime>,
+    pub sha256: [u8; 32],
+}
+
+impl Fingerprint {
+    pub fn of_bytes(bytes: &[u8], path: &Path) -> Fingerprint {
+        let modified = std::fs::metadata(path).and_then(|m| m.modified()).ok();
+        Fingerprint { len: bytes.len() as u64, modified, sha256: sha2::Sha256::digest(bytes).into() }
+    }
+
+    /// The file as it is now (`None`: there is none).
+    pub fn of_file(path: &Path) -> Option<Fingerprint> {
+        let bytes = std::fs::read(path).ok()?;
+        Some(Self::of_bytes(&bytes, path))
+    }
+
+    /// Same content: the hash decides (a copy with the same bytes but a new time is the same).
+    pub fn same_content(&self, other: &Fingerprint) -> bool {
+        self.len == other.len && self.sha256 == other.sha256
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_live_holder_refuses_a_dead_one_is_stale_and_a_release_removes_the_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("a.footing.json");
+        // Someone else, alive: pid 1 on this host.
+        let other = LockInfo { pid: 1, what: "footing app".into(), ..LockInfo::mine("x") };
+        std::fs::write(lock_path(&p), serde_json::to_vec(&other).unwrap()).unwrap();
+        let err = ProjectLock::acquire(&p, "footing prefill", false).unwrap_err().to_string();
+        assert!(err.contains("is being written by footing app") && err.contains("pid 1") && err.contains("--force"), "{err}");
+        // Taken over on request; the other's refresh then says it lost the lock.
+        let lock = ProjectLock::acquire(&p, "footing prefill", true).unwrap();
+        assert!(lock.still_ours());
+        drop(lock);
+        assert!(!lock_path(&p).exists());
+        // A dead process of this host, and an old lock of another host, are stale.
+        let dead = LockInfo { pid: u32::MAX - 7, ..other.clone() };
+        assert!(dead.is_stale());
+        let far = LockInfo { host: "elsewhere".into(), refreshed: now() - STALE_AFTER_SECS - 5, ..other.clone() };
+        assert!(far.is_stale());
+        let fresh_far = LockInfo { host: "elsewhere".into(), ..other };
+        assert!(!fresh_far.is_stale());
+        std::fs::write(lock_path(&p), serde_json::to_vec(&dead).unwrap()).unwrap();
+        let mut lock = ProjectLock::acquire(&p, "footing import", false).expect("a stale lock is taken");
+        assert!(lock.refresh());
+        std::fs::write(lock_path(&p), serde_json::to_vec(&fresh_far).unwrap()).unwrap();
+        assert!(!lock.refresh(), "taken over by another host");
+        drop(lock);
+        assert!(lock_path(&p).exists(), "not ours any more: left alone");
+    }
+}
