@@ -89,6 +89,11 @@ fn open_app(_path: Option<PathBuf>) -> CliResult {
 pub type CliResult = anyhow::Result<ExitCode>;
 
 pub fn main() -> ExitCode {
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to SIG_IGN at start-up, before any thread exists.
+    unsafe {
+        libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+    }
     let cli = Cli::parse();
     let quiet = cli.quiet;
     FORCE.store(cli.force, std::sync::atomic::Ordering::Relaxed);

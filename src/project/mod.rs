@@ -149,6 +149,12 @@ pub fn save_checked(ds: &Dataset, path: &Path, loaded: Option<&Fingerprint>, ove
     }
     let bytes = to_json(ds);
     let io = |source| ProjectError::Io { path: path.to_path_buf(), source };
+    // A project that was loaded from a folder that is gone (an unmounted share) is not saved
+    // into a new empty folder of the same name: that is an error to see.
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    if loaded.is_some() && !dir.is_dir() {
+        return Err(io(std::io::Error::new(std::io::ErrorKind::NotFound, format!("its folder {} no longer exists", dir.display()))));
+    }
     if path.exists() {
         std::fs::copy(path, backup_path(path)).map_err(io)?;
     }
