@@ -1,11 +1,22 @@
 #![no_main]
-//! MOT text: parse, then import as ground truth. Errors are fine; panics are bugs.
+//! MOT text: parse, import under every benchmark rule (chosen from the columns, MOT15, MOT17),
+//! and evaluate the rows against themselves with MOT17's distractor preprocessing. Errors are
+//! fine; panics are bugs.
 
+use footing::formats::mot::{self, MotBenchmark};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let path = std::path::Path::new("fuzz.txt");
-    if let Ok(rows) = footing::formats::mot::parse(&String::from_utf8_lossy(data), path) {
-        let _ = footing::formats::mot::import_rows(&rows, footing::model::Target::Body, "s", None, path, None);
+    let Ok(rows) = mot::parse(&String::from_utf8_lossy(data), path) else { return };
+    for rule in [None, Some(MotBenchmark::Mot15), Some(MotBenchmark::Mot17)] {
+        if let Ok(imp) = mot::import_rows(&rows, footing::model::Target::Body, "s", None, path, rule) {
+            footing::edit::invariants::check_sequence(&imp.sequence).expect("imports are valid");
+        }
+    }
+    if rows.iter().all(|r| r.frame <= 5000) {
+        if let Ok(d) = footing::eval::prepare_with(&rows, &rows, None, Some(MotBenchmark::Mot17)) {
+            let _ = footing::eval::evaluate("s", &d);
+        }
     }
 });

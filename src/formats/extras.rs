@@ -73,8 +73,13 @@ impl Extras {
     }
 
     pub fn read(path: &Path) -> Result<Self, FormatError> {
-        let bytes = std::fs::read(path).map_err(|e| FormatError::io(path, e))?;
-        let ex: Extras = serde_json::from_slice(&bytes)
+        let bytes = crate::limits::read_file(path).map_err(|e| FormatError::io(path, e))?;
+        Self::from_bytes(&bytes, path)
+    }
+
+    /// Parse sidecar JSON; `path` names it in errors.
+    pub fn from_bytes(bytes: &[u8], path: &Path) -> Result<Self, FormatError> {
+        let ex: Extras = serde_json::from_slice(bytes)
             .map_err(|e| FormatError::at(path, e.line(), Some(e.column()), e.to_string()))?;
         if ex.format != FORMAT {
             return Err(FormatError::file(path, format!("not a Footing sidecar (format '{}')", ex.format)));

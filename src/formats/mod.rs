@@ -26,6 +26,11 @@ pub fn cvat_parse(bytes: &[u8], path: &Path) -> Result<Sequence, FormatError> {
     cvat_read::parse(bytes, path, &LabelMap::default()).map(|mut p| p.sequences.remove(0))
 }
 
+/// Parse CVAT XML with labels mapped (one sequence per task); for fuzzing and tools.
+pub fn cvat_parse_with(bytes: &[u8], path: &Path, labels: &LabelMap) -> Result<Vec<Sequence>, FormatError> {
+    cvat_read::parse(bytes, path, labels).map(|p| p.sequences)
+}
+
 /// Write one output file atomically, creating its folder; an error names the file.
 pub(crate) fn write_file(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     project::write_atomic(path, bytes).map_err(|e| std::io::Error::new(e.kind(), format!("{}: {e}", path.display())))
