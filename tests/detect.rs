@@ -214,11 +214,16 @@ fn node(op: &str, input: &str, output: &str) -> Vec<u8> {
 
 /// `images [N,3,16,8] -> emb [N,3]`: the mean of each (normalised) colour channel.
 fn tiny_reid_model() -> Vec<u8> {
+    mean_pool_model(16, 8)
+}
+
+/// `images [N,3,h,w] -> emb [N,3]`, the mean of each input channel.
+fn mean_pool_model(h: u64, w: u64) -> Vec<u8> {
     let mut graph = Vec::new();
     field_bytes(1, &node("GlobalAveragePool", "images", "pooled"), &mut graph);
     field_bytes(1, &node("Flatten", "pooled", "emb"), &mut graph);
     field_bytes(2, b"tiny_reid", &mut graph);
-    field_bytes(11, &value_info("images", &[None, Some(3), Some(16), Some(8)]), &mut graph);
+    field_bytes(11, &value_info("images", &[None, Some(3), Some(h), Some(w)]), &mut graph);
     field_bytes(12, &value_info("emb", &[None, Some(3)]), &mut graph);
     let mut opset = Vec::new();
     field_bytes(1, b"", &mut opset);
@@ -259,4 +264,38 @@ fn a_users_reid_model_loads_and_embeds_crops() {
     wrong.kind = ModelKind::YuNet;
     let msg = Model::load(&wrong, 1).err().unwrap().to_string();
     assert!(msg.contains("not a yunet model"), "{msg}");
+}
+
+#[test]
+fn a_users_face_embedding_model_embeds_faces_aligned_by_their_landmarks() {
+    runtime();
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("tiny_face.onnx");
+    std::fs::write(&path, mean_pool_model(112, 112)).unwrap();
+    // A face: a warm colour where the ArcFace template's face is, after alignment.
+    let img = image::RgbImage::from_fn(200, 200, |x, y| if (50..150).contains(&x) && (40..160).contains(&y) { image::Rgb([200, 120, 40]) } else { image::Rgb([10, 10, 10]) });
+    let lms = [[80.0, 90.0], [120.0, 90.0], [100.0, 110.0], [84.0, 130.0], [116.0, 130.0]];
+    let det = footing::detect::RawDet { bbox: [60.0, 60.0, 140.0, 150.0], score: 0.9, landmarks: Some(lms) };
+    let (_, hwc) = Preprocessor::aligned_face(&img, &lms);
+    let mean = |c: usize| hwc.iter().skip(c).step_by(3).map(|v| f64::from(*v)).sum::<f64>() / (112.0 * 112.0);
+    for (norm, order) in [(model::FaceNorm::Arcface, [0, 1, 2]), (model::FaceNorm::Adaface, [2, 1, 0])] {
+        let file = model::resolve(&path.to_string_lossy(), Some(ModelKind::FaceEmbedding(norm))).unwrap();
+        let mut m = Model::load(&file, 1).unwrap();
+        let got = m.embed(&img, &det).unwrap();
+        let want: Vec<f64> = order.iter().map(|&c| (mean(c) - 127.5) / 127.5).collect();
+        let n = want.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for (g, w) in got.iter().zip(&want) {
+            assert!((f64::from(*g) - w / n).abs() < 1e-4, "{norm:?}: {got:?} vs {:?}", want.iter().map(|w| w / n).collect::<Vec<_>>());
+        }
+    }
+    // Without landmarks there is nothing to align: a clear error; another input size is refused.
+    let file = model::resolve(&path.to_string_lossy(), Some(ModelKind::FaceEmbedding(model::FaceNorm::Arcface))).unwrap();
+    let mut m = Model::load(&file, 1).unwrap();
+    let err = m.embed(&img, &footing::detect::RawDet { landmarks: None, ..det }).unwrap_err().to_string();
+    assert!(err.contains("landmarks"), "{err}");
+    let small = dir.path().join("small.onnx");
+    std::fs::write(&small, mean_pool_model(16, 8)).unwrap();
+    let file = model::resolve(&small.to_string_lossy(), Some(ModelKind::FaceEmbedding(model::FaceNorm::Arcface))).unwrap();
+    let msg = Model::load(&file, 1).err().unwrap().to_string();
+    assert!(msg.contains("112x112"), "{msg}");
 }

@@ -41,9 +41,17 @@ pub struct Args {
     pub no_body: bool,
     #[arg(long)]
     pub no_face: bool,
-    /// Store SFace embeddings on face proposals (for BoT-SORT with ReID on faces).
+    /// Store SFace embeddings on face proposals (for BoT-FaceSORT, or BoT-SORT with ReID on faces).
     #[arg(long)]
     pub face_embeddings: bool,
+    /// Your face embedding model instead of SFace (.onnx, N x 3 x 112 x 112 -> N x D, e.g. an
+    /// AdaFace or ArcFace export); faces are aligned by the detector's 5 landmarks.
+    #[arg(long)]
+    pub face_embedding_model: Option<PathBuf>,
+    /// How that model wants its aligned face: arcface (RGB, (x-127.5)/127.5), adaface (BGR,
+    /// the same scaling), raw (RGB 0..255).
+    #[arg(long, default_value = "arcface", value_parser = ["arcface", "adaface", "raw"])]
+    pub face_embedding_norm: String,
     /// A person ReID model (.onnx, N x 3 x H x W -> N x D, e.g. OSNet) for body proposal embeddings.
     /// Footing ships none.
     #[arg(long)]
@@ -182,7 +190,14 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     let choice = ModelChoice {
         body: (!a.no_body).then(|| model::resolve(&a.body_model, a.body_format)).transpose()?,
         face: (!a.no_face).then(|| model::resolve(&a.face_model, a.face_format)).transpose()?,
-        face_embedder: (a.face_embeddings && !a.no_face).then(|| model::resolve(model::DEFAULT_FACE_EMBEDDER, None)).transpose()?,
+        face_embedder: match (&a.face_embedding_model, a.face_embeddings && !a.no_face) {
+            (Some(p), _) if !a.no_face => {
+                let norm = model::FaceNorm::parse(&a.face_embedding_norm).expect("clap checked the value");
+                Some(model::resolve(&p.to_string_lossy(), Some(ModelKind::FaceEmbedding(norm)))?)
+            }
+            (_, true) => Some(model::resolve(model::DEFAULT_FACE_EMBEDDER, None)?),
+            _ => None,
+        },
         reid: a.reid_model.as_ref().map(|p| model::resolve(&p.to_string_lossy(), Some(ModelKind::Reid))).transpose()?,
     };
     let mut models = Models::load(&choice, a.threads)?;

@@ -31,17 +31,54 @@ pub enum ModelKind {
     SFace,
     /// A person re-identification model: `N×3×H×W` RGB crops (ImageNet-normalised) → `N×D`.
     Reid,
+    /// A user's face embedding model (an AdaFace or ArcFace export): `N×3×112×112` faces aligned
+    /// by the detector's 5 landmarks on the ArcFace template, normalised as `FaceNorm` says → `N×D`.
+    FaceEmbedding(FaceNorm),
+}
+
+/// How a face embedding model wants its aligned 112×112 face.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FaceNorm {
+    /// RGB, `(x − 127.5) / 127.5` (insightface's ArcFace exports).
+    Arcface,
+    /// BGR, `(x − 127.5) / 127.5` (AdaFace's `to_input`: BGR, `(x/255 − 0.5) / 0.5`).
+    Adaface,
+    /// RGB 0..255, as SFace.
+    Raw,
+}
+
+impl FaceNorm {
+    pub const NAMES: [(&'static str, FaceNorm); 3] = [("arcface", FaceNorm::Arcface), ("adaface", FaceNorm::Adaface), ("raw", FaceNorm::Raw)];
+
+    pub fn parse(s: &str) -> Option<FaceNorm> {
+        Self::NAMES.iter().find(|(n, _)| *n == s).map(|(_, k)| *k)
+    }
+
+    /// The model input from an aligned face (`hwc`: RGB 0..255, 112×112).
+    pub fn tensor(self, hwc: &[f32]) -> Vec<f32> {
+        let plane = hwc.len() / 3;
+        let mut out = hwc_to_chw(hwc, plane, self == FaceNorm::Adaface);
+        if self != FaceNorm::Raw {
+            for v in &mut out {
+                *v = (*v - 127.5) / 127.5;
+            }
+        }
+        out
+    }
 }
 
 impl ModelKind {
     /// The names `--body-format` / `--face-format` accept.
-    pub const NAMES: [(&'static str, ModelKind); 6] = [
+    pub const NAMES: [(&'static str, ModelKind); 9] = [
         ("yolox", ModelKind::Yolox(YoloxStyle::Raw)),
         ("yolox-bytetrack", ModelKind::Yolox(YoloxStyle::ByteTrack)),
         ("retinaface", ModelKind::RetinaFace),
         ("yunet", ModelKind::YuNet),
         ("sface", ModelKind::SFace),
         ("reid", ModelKind::Reid),
+        ("face-embedding-arcface", ModelKind::FaceEmbedding(FaceNorm::Arcface)),
+        ("face-embedding-adaface", ModelKind::FaceEmbedding(FaceNorm::Adaface)),
+        ("face-embedding-raw", ModelKind::FaceEmbedding(FaceNorm::Raw)),
     ];
 
     pub fn parse(s: &str) -> Option<ModelKind> {
@@ -251,15 +288,20 @@ impl Preprocessor {
                 }
                 Input { data, shape: [1, 3, ph, pw], image_wh: (w, h), ratio: 1.0 }
             }
-            ModelKind::SFace | ModelKind::Reid => Input { data: Vec::new(), shape: [0, 3, 0, 0], image_wh: (w, h), ratio: 1.0 },
+            ModelKind::SFace | ModelKind::Reid | ModelKind::FaceEmbedding(_) => Input { data: Vec::new(), shape: [0, 3, 0, 0], image_wh: (w, h), ratio: 1.0 },
         }
     }
 
     /// The SFace input for a face with landmarks: aligned to the ArcFace template.
     pub fn align_face(img: &RgbImage, landmarks: &[[f64; 2]; 5]) -> (imageops::Affine, Vec<f32>) {
-        let m = imageops::similarity_fit(landmarks, &SFACE_TEMPLATE);
-        let hwc = imageops::warp_affine(img, &m, 112, 112);
+        let (m, hwc) = Self::aligned_face(img, landmarks);
         (m, hwc_to_chw(&hwc, 112 * 112, false))
+    }
+
+    /// The face warped onto the ArcFace template: 112×112 RGB 0..255, HWC.
+    pub fn aligned_face(img: &RgbImage, landmarks: &[[f64; 2]; 5]) -> (imageops::Affine, Vec<f32>) {
+        let m = imageops::similarity_fit(landmarks, &SFACE_TEMPLATE);
+        (m, imageops::warp_affine(img, &m, 112, 112))
     }
 
     /// A ReID crop: the box (clipped to the image) resized to the model's input, RGB,
@@ -396,12 +438,15 @@ impl Model {
                     }
                 }
             }
-            ModelKind::SFace | ModelKind::Reid => {
+            ModelKind::SFace | ModelKind::Reid | ModelKind::FaceEmbedding(_) => {
                 if outputs.len() != 1 || out_shapes[0].len() != 2 {
                     return Err(shape_err(format!("expected one [N, D] embedding output, found {out_shapes:?}")));
                 }
                 if input_wh.is_none() {
                     return Err(shape_err(format!("expected a fixed input size, found {in_shape:?}")));
+                }
+                if matches!(file.kind, ModelKind::FaceEmbedding(_)) && input_wh != Some((112, 112)) {
+                    return Err(shape_err(format!("a face embedding model takes aligned 112x112 faces ([N, 3, 112, 112]), found {in_shape:?}")));
                 }
             }
         }
@@ -409,7 +454,7 @@ impl Model {
             ModelKind::Yolox(_) => (0.1, 0.45),
             ModelKind::RetinaFace => (0.5, 0.4),
             ModelKind::YuNet => (0.5, 0.3),
-            ModelKind::SFace | ModelKind::Reid => (0.0, 1.0),
+            ModelKind::SFace | ModelKind::Reid | ModelKind::FaceEmbedding(_) => (0.0, 1.0),
         };
         Ok(Model { file: file.clone(), session, pre: Preprocessor { kind: file.kind, input_wh }, outputs, min_score, nms_iou, run_time: Default::default() })
     }
@@ -483,7 +528,7 @@ impl Model {
                 }
                 decode::yunet(&levels, self.min_score)
             }
-            ModelKind::SFace | ModelKind::Reid => return Err(bad("an embedding model cannot detect".into())),
+            ModelKind::SFace | ModelKind::Reid | ModelKind::FaceEmbedding(_) => return Err(bad("an embedding model cannot detect".into())),
         };
         Ok(decode::nms(cands, self.nms_iou))
     }
@@ -501,6 +546,16 @@ impl Model {
                     });
                 };
                 (Preprocessor::align_face(img, lms).1, [1, 3, 112, 112])
+            }
+            ModelKind::FaceEmbedding(norm) => {
+                let Some(lms) = det.landmarks.as_ref() else {
+                    return Err(DetectError::ModelShape {
+                        path: self.file.path.clone(),
+                        kind: "face embedding",
+                        detail: "a face embedding model needs face landmarks to align the face: use RetinaFace or YuNet as the face detector".into(),
+                    });
+                };
+                (norm.tensor(&Preprocessor::aligned_face(img, lms).1), [1, 3, 112, 112])
             }
             ModelKind::Reid => {
                 let (w, h) = self.pre.input_wh.unwrap_or((128, 256));

@@ -25,7 +25,9 @@ pub fn shared_with(sub: &str, test: &str) -> Option<PathBuf> {
     }
     let why = format!("{} not found (set FOOTING_SHARED to the shared/ folder)", dir.join(sub).display());
     assert!(!required(), "FOOTING_REQUIRE_SHARED is set but {why}");
-    eprintln!("skipped {test}: {why}");
+    // Straight to stderr, past the test harness's capture: a skip must be seen in a normal run.
+    use std::io::Write as _;
+    let _ = writeln!(std::io::stderr(), "skipped {test}: {why}");
     None
 }
 
