@@ -14,12 +14,15 @@ fn env_or<T: std::str::FromStr>(key: &str, default: T) -> T {
     std::env::var(key).ok().and_then(|v| v.trim().parse().ok()).unwrap_or(default)
 }
 
+/// Read once: the parsers ask for every row.
 pub fn max_frames() -> u32 {
-    env_or("FOOTING_MAX_FRAMES", DEFAULT_MAX_FRAMES)
+    static V: std::sync::OnceLock<u32> = std::sync::OnceLock::new();
+    *V.get_or_init(|| env_or("FOOTING_MAX_FRAMES", DEFAULT_MAX_FRAMES))
 }
 
 pub fn max_boxes_per_frame() -> usize {
-    env_or("FOOTING_MAX_BOXES_PER_FRAME", DEFAULT_MAX_BOXES_PER_FRAME)
+    static V: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *V.get_or_init(|| env_or("FOOTING_MAX_BOXES_PER_FRAME", DEFAULT_MAX_BOXES_PER_FRAME))
 }
 
 pub fn max_file_bytes() -> u64 {
@@ -29,6 +32,9 @@ pub fn max_file_bytes() -> u64 {
 /// The message for a sequence of `frames` frames past the limit, or `None`.
 pub fn frames_error(frames: u64) -> Option<String> {
     let max = max_frames();
+    if frames <= u64::from(max) {
+        return None;
+    }
     (frames > u64::from(max)).then(|| format!("{frames} frames is past Footing's limit of {max} frames per sequence (raise it with FOOTING_MAX_FRAMES)"))
 }
 

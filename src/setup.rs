@@ -65,3 +65,14 @@ pub fn ensure_ffmpeg(force: bool) -> anyhow::Result<String> {
     from_wheel(FFMPEG_WHEEL, "imageio_ffmpeg/binaries/ffmpeg-", &dest)?;
     Ok(format!("ffmpeg: installed {} (from the PyPI package {FFMPEG_WHEEL})", dest.display()))
 }
+
+/// The pinned ffmpeg (what `footing setup` installs), fetched if the cache lacks it, whatever
+/// else is on `PATH`: the sample video is byte-identical only when encoded by this build.
+pub fn pinned_ffmpeg() -> anyhow::Result<PathBuf> {
+    let dest = cache_dir().join("bin").join("ffmpeg");
+    if !dest.is_file() {
+        std::fs::create_dir_all(dest.parent().expect("has a parent"))?;
+        from_wheel(FFMPEG_WHEEL, "imageio_ffmpeg/binaries/ffmpeg-", &dest)?;
+    }
+    Ok(dest)
+}

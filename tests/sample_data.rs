@@ -9,13 +9,16 @@ fn same_bytes(a: &Path, b: &Path) {
 
 #[test]
 fn sample_data_regenerates_byte_identically() {
-    if footing::media::find_ffmpeg().is_none() {
-        footing::setup::ensure_ffmpeg(false).expect("fetching the pinned ffmpeg (footing setup)");
-    }
+    // Other ffmpeg builds (Debian's on PATH) encode other bytes: this test uses the pinned one.
+    let pinned = footing::setup::pinned_ffmpeg().expect("fetching the pinned ffmpeg (footing setup)");
     let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("sample_data");
     let dir = tempfile::tempdir().unwrap();
-    let script = footing::synth::sample_script(1, 500);
-    footing::synth::write(&script, dir.path(), footing::synth::Output { frames: false, video: true }, |_, _| {}).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_footing"))
+        .args(["synth", "-o", dir.path().to_str().unwrap(), "--seed", "1", "--frames", "500", "--video", "--quiet"])
+        .env("FOOTING_FFMPEG", &pinned)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     for rel in ["sample.footing.json", "sample.mp4", "mot/sample-body/sample/gt/gt.txt", "mot/sample-face/sample/gt/gt.txt", "cvat/sample.xml", "cvat/sample.footing-extras.json"] {
         same_bytes(&committed.join(rel), &dir.path().join(rel));
     }

@@ -118,11 +118,17 @@ impl Video {
         }
         if nopts {
             // AVI packets carry no presentation times: take them from a decode without pixels.
-            let out = run(
-                &ffmpeg,
-                &["-v", "error", "-nostdin", "-i", &p, "-map", "0:v:0", "-fps_mode", "passthrough", "-enc_time_base", "demux", "-c:v", "wrapped_avframe", "-f", "framecrc", "-"],
-            )
-            .map_err(|e| err(e.to_string()))?;
+            // The demuxer's time base is `demux` since ffmpeg 6 and `-1` before (Debian 12 ships 5.1).
+            let decode = |tb: &str| {
+                run(&ffmpeg, &["-v", "error", "-nostdin", "-i", &p, "-map", "0:v:0", "-fps_mode", "passthrough", "-enc_time_base", tb, "-c:v", "wrapped_avframe", "-f", "framecrc", "-"])
+            };
+            let mut out = decode("demux").map_err(|e| err(e.to_string()))?;
+            if !out.status.success() {
+                out = decode("-1").map_err(|e| err(e.to_string()))?;
+            }
+            if !out.status.success() {
+                return Err(err(format!("reading frame times: {}", cause(&String::from_utf8_lossy(&out.stderr)))));
+            }
             let table = String::from_utf8_lossy(&out.stdout);
             let keys: Vec<bool> = packets.iter().map(|p| p.1).collect();
             packets = table

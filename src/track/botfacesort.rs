@@ -53,6 +53,21 @@ pub struct FaceTracker {
     memory: VecDeque<Entry>,
 }
 
+/// A dot product in four lanes, so that the compiler vectorises it (the memory makes every
+/// association O(tracks × 1000 × D)).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
+
 fn l2(v: &[f64]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
@@ -99,8 +114,9 @@ impl FaceTracker {
 
     /// `e` for every (track, detection): the smallest cosine distance between the detection and
     /// the track's memory entries, halved, `> threshold → 1`. A track with no entry left in the
-    /// memory gets 0 against every detection, as the official code does.
-    fn appearance(&self, tracks: &[usize], dets: &[&Det]) -> Vec<f64> {
+    /// memory gets 0 against every detection, as the official code does. Pairs `skip` marks are
+    /// not computed (left at 1): stage 1's gate sets them to 1 whatever they would be.
+    fn appearance(&self, tracks: &[usize], dets: &[&Det], skip: Option<&[bool]>) -> Vec<f64> {
         let mut by_id: HashMap<u64, Vec<&Entry>> = HashMap::new();
         for e in &self.memory {
             by_id.entry(e.id).or_default().push(e);
@@ -110,17 +126,20 @@ impl FaceTracker {
         for (i, &h) in tracks.iter().enumerate() {
             let Some(entries) = by_id.get(&self.book.arena[h].id) else { continue };
             for (j, d) in dets.iter().enumerate() {
+                let k = i * dets.len() + j;
                 if d.feat.is_empty() {
-                    c[i * dets.len() + j] = 1.0;
+                    continue;
+                }
+                if skip.is_some_and(|s| s[k]) {
+                    c[k] = 1.0;
                     continue;
                 }
                 let mut best = f64::INFINITY;
                 for e in entries {
-                    let dot: f64 = e.feat.iter().zip(&d.feat).map(|(a, b)| a * b).sum();
-                    best = best.min(1.0 - dot / (e.norm * d.norm));
+                    best = best.min(1.0 - dot(&e.feat, &d.feat) / (e.norm * d.norm));
                 }
                 let v = best.max(0.0) / 2.0;
-                c[i * dets.len() + j] = if v > self.cfg.appearance_thresh { 1.0 } else { v };
+                c[k] = if v > self.cfg.appearance_thresh { 1.0 } else { v };
             }
         }
         c
@@ -172,20 +191,18 @@ impl FaceTracker {
 
         // Stage 1: min(1 − IoU, gated appearance), or appearance alone on a shot change.
         let refs: Vec<&Det> = dets.iter().collect();
-        let mut c1 = self.appearance(&pool, &refs);
-        if !shot_changed {
-            for (i, &h) in pool.iter().enumerate() {
+        let c1 = if shot_changed {
+            self.appearance(&pool, &refs, None)
+        } else {
+            let mut iou_dist = Vec::with_capacity(pool.len() * refs.len());
+            for &h in &pool {
                 let tb = tlbr(&self.book.tlwh_of(LAYOUT, h));
-                for (j, d) in refs.iter().enumerate() {
-                    let iou_dist = 1.0 - iou_plain(&tb, &d.xyxy);
-                    let k = i * refs.len() + j;
-                    if iou_dist > self.cfg.proximity_thresh {
-                        c1[k] = 1.0;
-                    }
-                    c1[k] = iou_dist.min(c1[k]);
-                }
+                iou_dist.extend(refs.iter().map(|d| 1.0 - iou_plain(&tb, &d.xyxy)));
             }
-        }
+            let gated: Vec<bool> = iou_dist.iter().map(|d| *d > self.cfg.proximity_thresh).collect();
+            let e = self.appearance(&pool, &refs, Some(&gated));
+            iou_dist.iter().zip(&e).map(|(d, e)| d.min(*e)).collect()
+        };
         let a1 = linear_assignment(&c1, pool.len(), refs.len(), self.cfg.match_thresh);
         for &(ti, di) in &a1.matches {
             let h = pool[ti];
@@ -198,7 +215,7 @@ impl FaceTracker {
         let left: Vec<usize> = a1.unmatched_rows.iter().map(|&i| pool[i]).filter(|&h| self.book.arena[h].state == State::Tracked).collect();
         let remain = joint(&self.book.arena, &left, &unconfirmed);
         let dets2: Vec<&Det> = a1.unmatched_cols.iter().map(|&j| refs[j]).collect();
-        let c2 = self.appearance(&remain, &dets2);
+        let c2 = self.appearance(&remain, &dets2, None);
         let a2 = linear_assignment(&c2, remain.len(), dets2.len(), self.cfg.match_thresh);
         for &(ti, di) in &a2.matches {
             let h = remain[ti];
@@ -279,11 +296,11 @@ mod tests {
         assert!(t.memory.iter().all(|e| e.id != t.book.arena[first].id));
         let far = Det { xywh: [0.0; 4], xyxy: [0.0; 4], score: 1.0, feat: vec![0.0, 1.0], norm: 1.0 };
         // An orthogonal face costs 0 for the forgotten track, 0 for the other (same vector).
-        let e = t.appearance(&[first, t.book.tracked[1]], &[&far]);
+        let e = t.appearance(&[first, t.book.tracked[1]], &[&far], None);
         assert_eq!(e, vec![0.0, 0.0]);
         // A face of the other direction costs the remembered track 1 (over the threshold).
         let opposite = Det { feat: vec![1.0, 0.0], ..far };
-        assert_eq!(t.appearance(&[first, t.book.tracked[1]], &[&opposite]), vec![0.0, 1.0]);
+        assert_eq!(t.appearance(&[first, t.book.tracked[1]], &[&opposite], None), vec![0.0, 1.0]);
         assert_eq!(t.memory_len(), MEMORY_LEN);
     }
 
