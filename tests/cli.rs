@@ -111,3 +111,35 @@ fn suggest_adds_failure_tags_once_and_grid_attributes_switches_to_them() {
     assert!(face["failures"]["total"].as_u64().unwrap() > 0);
     assert_eq!(face["failures"]["untagged"], 0, "the sample's face switches all happen inside its tagged events");
 }
+
+#[test]
+fn track_runs_botfacesort_as_the_official_code_with_shot_changes_from_the_media() {
+    let Some(emb) = common::reference::tud_with("emb/TUD-Campus_gaps_emb32.txt", "track_runs_botfacesort_as_the_official_code_with_shot_changes_from_the_media") else { return };
+    let official = need!(common::reference::tud_with("botfacesort/bfs_TUD-Campus_gaps_ungated_buf30.txt", "track_runs_botfacesort"));
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("bfs.txt");
+    let e = emb.to_str().unwrap();
+    let (code, _, err) = footing(&["track", e, "--emb-file", e, "--tracker", "botfacesort", "--buffer", "30", "--no-gating", "-o", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    let ours = footing::formats::mot::read(&out).unwrap();
+    let theirs = footing::formats::mot::read(&official).unwrap();
+    assert_eq!(ours.len(), theirs.len());
+    assert!(ours.iter().zip(&theirs).all(|(a, b)| a.frame == b.frame && a.id == b.id && (a.bbox.x - b.bbox.x).abs() < 1e-6));
+    // Shot changes read off a video with none (the sample scene is one shot) change nothing;
+    // a file naming frame 20 as a cut makes that frame appearance-only.
+    footing::setup::ensure_ffmpeg(false).unwrap();
+    let video = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4");
+    let auto = dir.path().join("auto.txt");
+    let (code, _, err) = footing(&["track", e, "--emb-file", e, "--tracker", "botfacesort", "--no-gating", "--shot-changes", "auto", "--media", video.to_str().unwrap(), "-o", auto.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(std::fs::read(&auto).unwrap(), std::fs::read(&out).unwrap());
+    let cuts = dir.path().join("cuts.txt");
+    std::fs::write(&cuts, "# a cut\n20\n").unwrap();
+    let cut = dir.path().join("cut.txt");
+    let (code, _, err) = footing(&["track", e, "--emb-file", e, "--tracker", "botfacesort", "--no-gating", "--shot-changes", cuts.to_str().unwrap(), "-o", cut.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert_ne!(std::fs::read(&cut).unwrap(), std::fs::read(&out).unwrap(), "frame 20 restarts the filters of its matched tracks");
+    let (code, _, err) = footing(&["track", e, "--tracker", "bytetrack", "--shot-changes", "auto", "-o", cut.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("BoT-FaceSORT"), "{err}");
+}
