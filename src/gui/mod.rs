@@ -22,7 +22,16 @@ pub use panels::SHORTCUTS;
 /// Open `path` (or the bundled sample) in a window.
 pub fn run(path: Option<std::path::PathBuf>) -> anyhow::Result<()> {
     let path = path.unwrap_or_else(default_path);
-    let mut app = App::open_path(&path).map_err(|e| anyhow::anyhow!(e))?;
+    let mut app = match open::open_with(&path, &crate::formats::LabelMap::default()) {
+        Ok(doc) => App::new(doc),
+        // A CVAT file whose labels need mapping: the window opens and asks.
+        Err(open::OpenError::Labels(_)) => {
+            let mut app = App::new(Document::new(crate::model::Dataset::default(), None, std::path::PathBuf::from(".")));
+            app.push(UiCommand::Open(path.clone()));
+            app
+        }
+        Err(e) => anyhow::bail!("{e}"),
+    };
     // A video needs ffmpeg; fetch the pinned one once rather than show blank frames.
     let wants_video = app.doc.dataset.sequences.iter().any(|s| matches!(s.media, crate::model::MediaRef::Video { .. }));
     if wants_video && crate::media::find_ffmpeg().is_none() {
