@@ -537,14 +537,13 @@ fn finish(p: &Parser, st: Scan, labels: &LabelMap) -> Result<Parsed, FormatError
         return Err(p.err(p.text.len(), format!("file ends inside <{open}>: truncated?")));
     }
     let mut notes = Vec::new();
-    match &st.meta.version {
-        None | Some((_, _)) if st.meta.version.as_ref().is_none_or(|(v, _)| v == "1.1") => {}
-        Some((v, _)) if v == "1.0" => notes.push(format!(
-            "{}: CVAT XML 1.0 (the 2018 format): boxes and tracks read as in 1.1; its attribute syntax is not read",
-            p.path.display()
-        )),
-        Some((v, at)) => return Err(p.err(*at, format!("CVAT XML version {v} is not known (Footing reads 1.1 and 1.0)"))),
-        None => {}
+    // No version (hand-written files) reads as 1.1.
+    if let Some((v, at)) = &st.meta.version {
+        match v.as_str() {
+            "1.1" => {}
+            "1.0" => notes.push(format!("{}: CVAT XML 1.0 (the 2018 format): boxes and tracks read as in 1.1; its attribute syntax is not read", p.path.display())),
+            _ => return Err(p.err(*at, format!("CVAT XML version {v} is not known (Footing reads 1.1 and 1.0)"))),
+        }
     }
     // Every label with what it holds; the unmapped ones stop the import here, all named at once.
     let mut counts = st.other_shapes.clone();
@@ -594,11 +593,8 @@ fn finish(p: &Parser, st: Scan, labels: &LabelMap) -> Result<Parsed, FormatError
     }
     let task_count = st.meta.tasks.len().max(1);
     let mut tracks: Vec<Vec<RawTrack>> = vec![Vec::new(); task_count];
-    for t in st.tracks {
-        if let Some(target) = target_of(&t.label) {
-            let _ = target;
-            tracks[t.task].push(t);
-        }
+    for t in st.tracks.into_iter().filter(|t| target_of(&t.label).is_some()) {
+        tracks[t.task].push(t);
     }
     let mut image_boxes: Vec<Vec<RawBox>> = vec![Vec::new(); task_count];
     for b in st.image_boxes {

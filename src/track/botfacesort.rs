@@ -145,6 +145,13 @@ impl FaceTracker {
         c
     }
 
+    /// A match: a tracked track goes to `activated`, a lost one (re-activated) to `refind`.
+    fn match_into(&mut self, h: usize, d: &Det, shot_changed: bool, activated: &mut Vec<usize>, refind: &mut Vec<usize>) {
+        let was_tracked = self.book.arena[h].state == State::Tracked;
+        self.match_track(h, d, shot_changed);
+        if was_tracked { activated.push(h) } else { refind.push(h) }
+    }
+
     fn match_track(&mut self, h: usize, d: &Det, shot_changed: bool) {
         let frame = self.book.frame_id;
         {
@@ -205,10 +212,7 @@ impl FaceTracker {
         };
         let a1 = linear_assignment(&c1, pool.len(), refs.len(), self.cfg.match_thresh);
         for &(ti, di) in &a1.matches {
-            let h = pool[ti];
-            let was_tracked = self.book.arena[h].state == State::Tracked;
-            self.match_track(h, refs[di], shot_changed);
-            if was_tracked { activated.push(h) } else { refind.push(h) }
+            self.match_into(pool[ti], refs[di], shot_changed, &mut activated, &mut refind);
         }
 
         // Stage 2: appearance only, the leftovers still tracked and the unconfirmed.
@@ -218,10 +222,7 @@ impl FaceTracker {
         let c2 = self.appearance(&remain, &dets2, None);
         let a2 = linear_assignment(&c2, remain.len(), dets2.len(), self.cfg.match_thresh);
         for &(ti, di) in &a2.matches {
-            let h = remain[ti];
-            let was_tracked = self.book.arena[h].state == State::Tracked;
-            self.match_track(h, dets2[di], shot_changed);
-            if was_tracked { activated.push(h) } else { refind.push(h) }
+            self.match_into(remain[ti], dets2[di], shot_changed, &mut activated, &mut refind);
         }
         for &ti in &a2.unmatched_rows {
             let h = remain[ti];
