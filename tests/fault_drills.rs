@@ -131,15 +131,20 @@ fn kill_dash_nine_during_saves_never_leaves_a_broken_project() {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("big.footing.json");
     previous(&p);
-    // How long one save of the big project takes, to spread the kills over it.
-    let t0 = std::time::Instant::now();
-    assert!(big_generate(&p).status().unwrap().success());
-    let full = t0.elapsed().as_micros() as u64;
+    // How long one save of the big project takes (the quicker of two), to spread the kills over it.
+    let mut full = u64::MAX;
+    for _ in 0..2 {
+        let t0 = std::time::Instant::now();
+        assert!(big_generate(&p).status().unwrap().success());
+        full = full.min(t0.elapsed().as_micros() as u64);
+    }
     let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
-    let mut killed = 0;
-    for _ in 0..50 {
+    let (mut killed, mut runs) = (0, 0);
+    // 50 kills at random moments in the first 70 % of a save (a run that finished first does not count).
+    while killed < 50 && runs < 300 {
+        runs += 1;
         seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-        let delay = std::time::Duration::from_micros((seed >> 33) % full.max(1));
+        let delay = std::time::Duration::from_micros((seed >> 33) % (full * 7 / 10).max(1));
         let mut child = big_generate(&p).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
         std::thread::sleep(delay);
         if child.try_wait().unwrap().is_none() {
@@ -149,5 +154,5 @@ fn kill_dash_nine_during_saves_never_leaves_a_broken_project() {
         let _ = child.wait();
         footing::project::load(&p).unwrap_or_else(|e| panic!("after a kill at {delay:?}: {e}"));
     }
-    assert!(killed >= 25, "most runs were killed mid-way ({killed} of 50)");
+    assert_eq!(killed, 50, "50 kills mid-save ({runs} runs)");
 }
