@@ -135,17 +135,33 @@ struct Input {
     output: PathBuf,
 }
 
+fn base_of(p: &Path) -> PathBuf {
+    p.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf()
+}
+
+/// The project pre-fill writes: `-o`, else the input project itself, else `<media stem>.footing.json`
+/// beside the media.
+fn output_of(a: &Args) -> PathBuf {
+    if let Some(o) = &a.output {
+        return o.clone();
+    }
+    if a.input.to_string_lossy().ends_with(project::EXTENSION) {
+        return a.input.clone();
+    }
+    let name = a.input.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "sequence".into());
+    base_of(&a.input).join(format!("{name}{}", project::EXTENSION))
+}
+
 fn open_input(a: &Args) -> anyhow::Result<Input> {
-    let base_of = |p: &Path| p.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
     if a.input.to_string_lossy().ends_with(project::EXTENSION) {
         let (ds, fingerprint) = project::load_with_fingerprint(&a.input)?;
-        let output = a.output.clone().unwrap_or_else(|| a.input.clone());
+        let output = output_of(a);
         let loaded = (output == a.input).then_some(fingerprint);
         return Ok(Input { ds, base: base_of(&a.input), output, loaded });
     }
     let source = crate::media::open(&a.input)?;
     let name = a.input.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "sequence".into());
-    let output = a.output.clone().unwrap_or_else(|| base_of(&a.input).join(format!("{name}{}", project::EXTENSION)));
+    let output = output_of(a);
     let (w, h) = source.size();
     let mut seq = Sequence::new(name.clone(), w, h, source.len(), source.fps());
     // Media is stored relative to the project file, as the app does.
@@ -174,10 +190,8 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     anyhow::ensure!(a.every >= 1, "--every must be at least 1");
     anyhow::ensure!(!(a.no_body && a.no_face), "--no-body and --no-face leave nothing to detect");
     // The project is held from before it is read until it is saved: a pre-fill runs for minutes.
-    let target = a.output.clone().unwrap_or_else(|| a.input.clone());
-    let _lock = if target.to_string_lossy().ends_with(project::EXTENSION) { Some(super::lock_project(&target, "footing prefill")?) } else { None };
+    let _lock = super::lock_project(&output_of(&a), "footing prefill")?;
     let mut input = open_input(&a)?;
-    let _lock2 = if _lock.is_none() { Some(super::lock_project(&input.output, "footing prefill")?) } else { None };
     let seq_index = pick_sequence(&input.ds, a.sequence.as_deref())?;
     let seq = &input.ds.sequences[seq_index];
     let media = match &seq.media {
