@@ -68,8 +68,7 @@ impl FailureCounts {
     }
 
     pub fn to_json(&self) -> serde_json::Value {
-        let by: serde_json::Map<String, serde_json::Value> =
-            self.by_category.iter().map(|(c, n)| (c.name().to_string(), (*n).into())).collect();
+        let by: serde_json::Map<String, serde_json::Value> = self.by_category.iter().map(|(c, n)| (c.name().to_string(), (*n).into())).collect();
         serde_json::json!({ "by_category": by, "untagged": self.untagged, "total": self.total, "takeovers": self.takeovers })
     }
 }
@@ -104,9 +103,9 @@ mod tests {
             tag(TagCategory::Custom("Lighting".into()), 0, 299, &[], TagTarget::Face),
         ];
         let events = [
-            switch(62, 3, false),  // frame 61: first frame after the first occlusion, inside U-turn and the 2nd occlusion
-            switch(83, 3, true),   // frame 82: two frames after the last tag of person 3
-            switch(50, 4, false),  // another person
+            switch(62, 3, false), // frame 61: first frame after the first occlusion, inside U-turn and the 2nd occlusion
+            switch(83, 3, true),  // frame 82: two frames after the last tag of person 3
+            switch(50, 4, false), // another person
         ];
         let mut body = FailureCounts::default();
         body.add(&seq, Target::Body, &events);

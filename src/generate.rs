@@ -90,11 +90,8 @@ fn sequence(spec: &Spec, name: &str, rng: &mut Rng) -> Sequence {
                 continue;
             }
             let occluded = rng.chance(0.1);
-            let source = if detector {
-                Source::Detector { model: "yolox_nano".into(), score: (rng.range(0.3, 1.0) * 1000.0).round() / 1000.0 }
-            } else {
-                Source::Manual
-            };
+            let source =
+                if detector { Source::Detector { model: "yolox_nano".into(), score: (rng.range(0.3, 1.0) * 1000.0).round() / 1000.0 } } else { Source::Manual };
             let b = BBox::new(round2(x), round2(y), round2(bw), round2(bh));
             body.push(Keyframe { frame: f, bbox: b, occluded, outside: false, source: source.clone() });
             if rng.chance(0.9) {

@@ -119,8 +119,7 @@ pub fn gt_rows(seq: &Sequence, target: Target) -> Vec<MotRow> {
 
 /// Tracker input for every frame of the sequence.
 pub fn detections(seq: &Sequence, target: Target, source: DetectorSource) -> Vec<FrameDetections> {
-    let mut frames: Vec<FrameDetections> =
-        (1..=seq.frame_count).map(|frame| FrameDetections { frame, detections: Vec::new(), shot_change: false }).collect();
+    let mut frames: Vec<FrameDetections> = (1..=seq.frame_count).map(|frame| FrameDetections { frame, detections: Vec::new(), shot_change: false }).collect();
     match source {
         DetectorSource::GroundTruth => {
             for r in gt_rows(seq, target) {

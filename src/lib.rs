@@ -3,23 +3,26 @@
 //! The library is GUI-free. `model` holds the data, `edit` is the only way to change it,
 //! `project` and `formats` read and write files, `track` and `eval` run and score trackers.
 
+pub mod cli;
 pub mod detect;
 pub mod edit;
 pub mod eval;
 pub mod failures;
 pub mod formats;
 pub mod generate;
-pub mod limits;
 pub mod grid;
 #[cfg(feature = "gui")]
 pub mod gui;
+pub mod jobs;
+pub mod limits;
 pub mod media;
 pub mod model;
 pub mod names;
+pub mod open;
+pub mod paths;
 pub mod project;
 pub mod qa;
 pub mod setup;
 pub mod suggest;
 pub mod synth;
 pub mod track;
-pub mod cli;

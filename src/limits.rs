@@ -43,7 +43,10 @@ pub fn read_file(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
     let len = std::fs::metadata(path)?.len();
     let max = max_file_bytes();
     if len > max {
-        return Err(std::io::Error::new(std::io::ErrorKind::InvalidData, format!("{len} bytes is past Footing's limit of {max} bytes for a file read into memory (raise it with FOOTING_MAX_FILE_BYTES)")));
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("{len} bytes is past Footing's limit of {max} bytes for a file read into memory (raise it with FOOTING_MAX_FILE_BYTES)"),
+        ));
     }
     std::fs::read(path)
 }

@@ -7,7 +7,8 @@ use std::path::{Component, Path, PathBuf};
 
 /// Windows device names: a file called `CON` (or `con.txt`) cannot be written there.
 const RESERVED: [&str; 22] = [
-    "CON", "PRN", "AUX", "NUL", "COM1", "COM2", "COM3", "COM4", "COM5", "COM6", "COM7", "COM8", "COM9", "LPT1", "LPT2", "LPT3", "LPT4", "LPT5", "LPT6", "LPT7", "LPT8", "LPT9",
+    "CON", "PRN", "AUX", "NUL", "COM1", "COM2", "COM3", "COM4", "COM5", "COM6", "COM7", "COM8", "COM9", "LPT1", "LPT2", "LPT3", "LPT4", "LPT5", "LPT6", "LPT7",
+    "LPT8", "LPT9",
 ];
 
 /// Longest component in bytes (file systems allow 255; room is left for suffixes).
@@ -85,7 +86,9 @@ impl OutputRoot {
     /// The path of a file `parts` (each already a [`component`]) below the root, its folders
     /// created; an error if a part is not a plain name or the folder resolves outside the root.
     pub fn file(&self, parts: &[&str]) -> std::io::Result<PathBuf> {
-        let refuse = |p: &Path, why: &str| std::io::Error::new(std::io::ErrorKind::PermissionDenied, format!("{} {why} (output folder {})", p.display(), self.root.display()));
+        let refuse = |p: &Path, why: &str| {
+            std::io::Error::new(std::io::ErrorKind::PermissionDenied, format!("{} {why} (output folder {})", p.display(), self.root.display()))
+        };
         let mut p = self.root.clone();
         for (i, part) in parts.iter().enumerate() {
             let mut c = Path::new(part).components();
@@ -95,7 +98,9 @@ impl OutputRoot {
             p.push(part);
             // Folder by folder, before anything is created: a symlink in the tree could lead out.
             match std::fs::symlink_metadata(&p) {
-                Ok(m) if m.file_type().is_symlink() => return Err(refuse(&p, "is a symlink: it could lead outside the output folder, so it is not written through")),
+                Ok(m) if m.file_type().is_symlink() => {
+                    return Err(refuse(&p, "is a symlink: it could lead outside the output folder, so it is not written through"));
+                }
                 Ok(m) if i + 1 < parts.len() && !m.is_dir() => return Err(refuse(&p, "is not a folder")),
                 Ok(_) => {}
                 Err(_) if i + 1 < parts.len() => std::fs::create_dir(&p)?,

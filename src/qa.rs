@@ -95,9 +95,8 @@ pub fn check_sequence(seq: &Sequence) -> Vec<Finding> {
     }
     for t in &seq.tags {
         for id in &t.persons {
-            let present = seq.person(*id).is_some_and(|p| {
-                p.tracks().any(|(_, tr)| tr.present_runs().iter().any(|(a, b)| *a <= t.last_frame && *b >= t.first_frame))
-            });
+            let present =
+                seq.person(*id).is_some_and(|p| p.tracks().any(|(_, tr)| tr.present_runs().iter().any(|(a, b)| *a <= t.last_frame && *b >= t.first_frame)));
             if !present {
                 push(
                     FindingKind::TagPersonAbsent,

@@ -152,8 +152,7 @@ fn u_turns(id: PersonId, t: &Track, seq: &Sequence, out: &mut Vec<Tag>) {
         // Where the span is annotated (amodal boxes of an occluded person) or just outside it.
         let entry = if t.is_present(a.saturating_sub(1)) && a > 0 { a - 1 } else { a };
         let exit = if t.is_present(b + 1) { b + 1 } else { b };
-        let (Some(v0), Some(x0), Some(x1)) = (velocity(t, entry, false).or_else(|| velocity(t, entry, true)), centre_x(t, entry), centre_x(t, exit))
-        else {
+        let (Some(v0), Some(x0), Some(x1)) = (velocity(t, entry, false).or_else(|| velocity(t, entry, true)), centre_x(t, entry), centre_x(t, exit)) else {
             continue;
         };
         let width = t.box_at(entry).map_or(1.0, |x| x.bbox.w);

@@ -72,7 +72,11 @@ fn track_reproduces_the_official_bytetrack_file() {
     let (code, _, err) = footing(&["track", dets.to_str().unwrap(), "-o", out.to_str().unwrap(), "--buffer", "30"]);
     assert_eq!(code, 0, "{err}");
     let ours = footing::formats::mot::read(&out).unwrap();
-    let official = footing::formats::mot::read(&need!(common::reference::tud_with("official/bt_TUD-Campus_jitter_buf30.txt", "track_reproduces_the_official_bytetrack_file"))).unwrap();
+    let official = footing::formats::mot::read(&need!(common::reference::tud_with(
+        "official/bt_TUD-Campus_jitter_buf30.txt",
+        "track_reproduces_the_official_bytetrack_file"
+    )))
+    .unwrap();
     assert_eq!(ours.len(), official.len());
     assert!(ours.iter().zip(&official).all(|(a, b)| a.id == b.id && (a.bbox.x - b.bbox.x).abs() < 1e-6));
 }
@@ -114,7 +118,11 @@ fn suggest_adds_failure_tags_once_and_grid_attributes_switches_to_them() {
 
 #[test]
 fn track_runs_botfacesort_as_the_official_code_with_shot_changes_from_the_media() {
-    let Some(emb) = common::reference::tud_with("emb/TUD-Campus_gaps_emb32.txt", "track_runs_botfacesort_as_the_official_code_with_shot_changes_from_the_media") else { return };
+    let Some(emb) =
+        common::reference::tud_with("emb/TUD-Campus_gaps_emb32.txt", "track_runs_botfacesort_as_the_official_code_with_shot_changes_from_the_media")
+    else {
+        return;
+    };
     let official = need!(common::reference::tud_with("botfacesort/bfs_TUD-Campus_gaps_ungated_buf30.txt", "track_runs_botfacesort"));
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("bfs.txt");
@@ -129,14 +137,20 @@ fn track_runs_botfacesort_as_the_official_code_with_shot_changes_from_the_media(
     // a file naming frame 20 as a cut makes that frame appearance-only.
     footing::setup::ensure_ffmpeg(false).unwrap();
     let video = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4");
+    let bfs = |extra: &[&str], out: &std::path::Path| {
+        let mut args = vec!["track", e, "--emb-file", e, "--tracker", "botfacesort", "--no-gating"];
+        args.extend_from_slice(extra);
+        args.extend(["-o", out.to_str().unwrap()]);
+        footing(&args)
+    };
     let auto = dir.path().join("auto.txt");
-    let (code, _, err) = footing(&["track", e, "--emb-file", e, "--tracker", "botfacesort", "--no-gating", "--shot-changes", "auto", "--media", video.to_str().unwrap(), "-o", auto.to_str().unwrap()]);
+    let (code, _, err) = bfs(&["--shot-changes", "auto", "--media", video.to_str().unwrap()], &auto);
     assert_eq!(code, 0, "{err}");
     assert_eq!(std::fs::read(&auto).unwrap(), std::fs::read(&out).unwrap());
     let cuts = dir.path().join("cuts.txt");
     std::fs::write(&cuts, "# a cut\n20\n").unwrap();
     let cut = dir.path().join("cut.txt");
-    let (code, _, err) = footing(&["track", e, "--emb-file", e, "--tracker", "botfacesort", "--no-gating", "--shot-changes", cuts.to_str().unwrap(), "-o", cut.to_str().unwrap()]);
+    let (code, _, err) = bfs(&["--shot-changes", cuts.to_str().unwrap()], &cut);
     assert_eq!(code, 0, "{err}");
     assert_ne!(std::fs::read(&cut).unwrap(), std::fs::read(&out).unwrap(), "frame 20 restarts the filters of its matched tracks");
     let (code, _, err) = footing(&["track", e, "--tracker", "bytetrack", "--shot-changes", "auto", "-o", cut.to_str().unwrap()]);

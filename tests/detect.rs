@@ -273,7 +273,9 @@ fn a_users_face_embedding_model_embeds_faces_aligned_by_their_landmarks() {
     let path = dir.path().join("tiny_face.onnx");
     std::fs::write(&path, mean_pool_model(112, 112)).unwrap();
     // A face: a warm colour where the ArcFace template's face is, after alignment.
-    let img = image::RgbImage::from_fn(200, 200, |x, y| if (50..150).contains(&x) && (40..160).contains(&y) { image::Rgb([200, 120, 40]) } else { image::Rgb([10, 10, 10]) });
+    let img = image::RgbImage::from_fn(200, 200, |x, y| {
+        if (50..150).contains(&x) && (40..160).contains(&y) { image::Rgb([200, 120, 40]) } else { image::Rgb([10, 10, 10]) }
+    });
     let lms = [[80.0, 90.0], [120.0, 90.0], [100.0, 110.0], [84.0, 130.0], [116.0, 130.0]];
     let det = footing::detect::RawDet { bbox: [60.0, 60.0, 140.0, 150.0], score: 0.9, landmarks: Some(lms) };
     let (_, hwc) = Preprocessor::aligned_face(&img, &lms);

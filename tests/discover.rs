@@ -3,8 +3,8 @@
 
 use std::path::Path;
 
-use footing::formats::discover::folder_of_sequences;
 use footing::model::MediaRef;
+use footing::open::discover::folder_of_sequences;
 
 fn frames(dir: &Path, n: u32) {
     std::fs::create_dir_all(dir).unwrap();
@@ -52,13 +52,13 @@ fn footing_import_takes_a_folder_of_sequences() {
     let d = root.path().join("robot");
     frames(&d.join("s1"), 2);
     frames(&d.join("s2/img1"), 4);
-    let imp = footing::formats::import(&d, footing::model::Target::Body).unwrap();
+    let imp = footing::open::import(&d, &footing::formats::ImportOptions::new(footing::model::Target::Body)).unwrap();
     assert_eq!(imp.kind, footing::formats::InputKind::SequenceFolder);
     let counts: Vec<(&str, u32)> = imp.dataset.sequences.iter().map(|s| (s.name.as_str(), s.frame_count)).collect();
     assert_eq!(counts, [("s1", 2), ("s2", 4)]);
 
     let bad = root.path().join("nothing");
     std::fs::create_dir_all(&bad).unwrap();
-    let err = footing::formats::import(&bad, footing::model::Target::Body).unwrap_err().to_string();
+    let err = footing::open::import(&bad, &footing::formats::ImportOptions::new(footing::model::Target::Body)).unwrap_err().to_string();
     assert!(err.contains("nothing") && err.contains("folder of sequences"), "{err}");
 }

@@ -149,7 +149,15 @@ fn random_command(ds: &Dataset, rng: &mut Rng) -> Command {
         10 => Command::AddPerson { seq: 0, person: Person::new(rng.below(1, 14)) },
         11 => {
             let first = rng.below(0, n);
-            let tag = Tag { id: rng.below(1, 6), category: TagCategory::UTurn, first_frame: first, last_frame: (first + 5).min(n - 1), persons: vec![pick(rng)], target: TagTarget::Both, note: String::new() };
+            let tag = Tag {
+                id: rng.below(1, 6),
+                category: TagCategory::UTurn,
+                first_frame: first,
+                last_frame: (first + 5).min(n - 1),
+                persons: vec![pick(rng)],
+                target: TagTarget::Both,
+                note: String::new(),
+            };
             if rng.chance(0.5) { Command::AddTag { seq: 0, tag } } else { Command::RemoveTag { seq: 0, id: tag.id } }
         }
         _ => Command::RemovePerson { seq: 0, id: pick(rng) },

@@ -59,11 +59,7 @@ fn gap_frames(back: u32) -> Vec<FrameDetections> {
     (1..=back + 5)
         .map(|frame| FrameDetections {
             frame,
-            detections: if frame <= 10 || frame >= back {
-                vec![Detection { tlwh: [100.0, 100.0, 50.0, 100.0], score: 0.9, feature: None }]
-            } else {
-                vec![]
-            },
+            detections: if frame <= 10 || frame >= back { vec![Detection { tlwh: [100.0, 100.0, 50.0, 100.0], score: 0.9, feature: None }] } else { vec![] },
             shot_change: false,
         })
         .collect()
@@ -111,7 +107,13 @@ fn the_grid_names_its_cells_as_the_study_does() {
     let rows = footing::grid::gt_rows(seq, footing::model::Target::Body);
     seq.proposals = rows
         .iter()
-        .map(|r| footing::model::Proposal { target: footing::model::Target::Body, frame: r.frame - 1, bbox: r.bbox, score: 0.9, feature: Some(vec![r.id as f32, 1.0]) })
+        .map(|r| footing::model::Proposal {
+            target: footing::model::Target::Body,
+            frame: r.frame - 1,
+            bbox: r.bbox,
+            score: 0.9,
+            feature: Some(vec![r.id as f32, 1.0]),
+        })
         .collect();
     let names: Vec<String> = footing::grid::cells(&ds).iter().map(|c| c.name()).collect();
     assert_eq!(names.len(), 18);

@@ -52,7 +52,8 @@ fn click(h: &mut Harness<'_, App>, at: Pos2) {
 
 fn screen(h: &Harness<'_, App>, x: f64, y: f64) -> Pos2 {
     let app = h.state();
-    footing::gui::canvas::transform(app, app.canvas_rect).to_screen(x, y)
+    let s = &app.doc.dataset.sequences[app.nav.seq];
+    footing::gui::canvas::transform(&app.panels.canvas.view, (s.width, s.height), app.panels.canvas.rect).to_screen(x, y)
 }
 
 fn body(h: &Harness<'_, App>, id: u32, frame: u32) -> Option<BBox> {
@@ -73,7 +74,7 @@ fn draw_move_resize_then_undo_and_redo() {
     drag(&mut h, a, b);
     let b = body(&h, 1, 0).expect("a new person with a body box");
     assert!(close(b.x, 100.0) && close(b.y, 100.0) && close(b.w, 100.0) && close(b.h, 200.0), "{b:?}");
-    assert_eq!(h.state().selection, Some((1, Target::Body)));
+    assert_eq!(h.state().nav.selection, Some((1, Target::Body)));
 
     h.key_press(egui::Key::Escape);
     h.run();
@@ -105,12 +106,12 @@ fn outside_hides_the_target_from_this_frame_on() {
     h.run();
     let at = screen(&h, 90.0, 200.0);
     click(&mut h, at);
-    assert_eq!(h.state().selection, Some((1, Target::Body)));
+    assert_eq!(h.state().nav.selection, Some((1, Target::Body)));
     for _ in 0..5 {
         h.key_press(egui::Key::ArrowRight);
     }
     h.run();
-    assert_eq!(h.state().frame, 5);
+    assert_eq!(h.state().nav.frame, 5);
     h.key_press(egui::Key::X);
     h.run();
     assert!(body(&h, 1, 5).is_none());
@@ -123,8 +124,8 @@ fn outside_hides_the_target_from_this_frame_on() {
 fn split_reassign_and_swap_from_the_current_frame() {
     let mut h = harness(App::new(crossing_doc()));
     h.run();
-    h.state_mut().frame = 60;
-    h.state_mut().selection = Some((1, Target::Body));
+    h.state_mut().nav.frame = 60;
+    h.state_mut().nav.selection = Some((1, Target::Body));
     h.run();
     let (p1_59, p2_61) = (body(&h, 1, 59).unwrap(), body(&h, 2, 61).unwrap());
     h.get_by_label("Swap with P2").click();
@@ -147,14 +148,14 @@ fn split_reassign_and_swap_from_the_current_frame() {
 fn clicking_the_timeline_seeks_and_dragging_tags_a_range() {
     let mut h = harness(App::new(crossing_doc()));
     h.run();
-    let r = h.state().timeline_rect;
+    let r = h.state().panels.timeline.rect;
     let x_of = |f: f32| r.left() + 78.0 + (f + 0.5) / 120.0 * (r.width() - 78.0);
     click(&mut h, Pos2::new(x_of(30.0), r.top() + 10.0));
-    assert!((h.state().frame as i64 - 30).abs() <= 1, "seeked to {}", h.state().frame);
+    assert!((h.state().nav.frame as i64 - 30).abs() <= 1, "seeked to {}", h.state().nav.frame);
     drag(&mut h, Pos2::new(x_of(40.0), r.top() + 10.0), Pos2::new(x_of(80.0), r.top() + 10.0));
-    let (a, b) = h.state().range.expect("a range");
+    let (a, b) = h.state().nav.range.expect("a range");
     assert!((a as i64 - 40).abs() <= 1 && (b as i64 - 80).abs() <= 1, "{a}..{b}");
-    h.state_mut().selection = Some((2, Target::Body));
+    h.state_mut().nav.selection = Some((2, Target::Body));
     h.run();
     h.get_by_label_contains("Tag frames").click();
     h.run();
@@ -170,11 +171,11 @@ fn the_tracker_preview_lists_id_switches_and_seeks_to_them() {
     let seq = footing::synth::ground_truth(&footing::synth::sample_script(1, 250), &footing::synth::Sprite::load_default().unwrap());
     let mut h = harness(App::new(doc(seq)));
     h.run();
-    h.state_mut().preview_settings.target = Target::Face;
+    h.state_mut().panels.preview.settings.target = Target::Face;
     h.run();
     h.get_by_label("Run F-GT-BT-30").click_accesskit();
-    wait_until(&mut h, |app| app.preview.is_some());
-    let out = h.state().preview.as_ref().expect("the preview finished");
+    wait_until(&mut h, |app| app.results.preview.is_some());
+    let out = h.state().results.preview.as_ref().expect("the preview finished");
     let n = out.result.clear.idsw;
     assert!(n > 0, "the sample produces ID switches");
     let first = out.events()[0].clone();
@@ -187,7 +188,7 @@ fn the_tracker_preview_lists_id_switches_and_seeks_to_them() {
     h.get_by_label_contains("in tagged events:");
     h.get_by_label_contains(&label).click_accesskit();
     h.run();
-    assert_eq!(h.state().frame, first.frame - 1);
+    assert_eq!(h.state().nav.frame, first.frame - 1);
 }
 
 #[test]
@@ -240,7 +241,7 @@ fn closing_with_unsaved_changes_asks_first() {
 #[test]
 fn renaming_a_person_is_one_undoable_edit() {
     let mut h = harness(App::new(crossing_doc()));
-    h.state_mut().selection = Some((2, Target::Body));
+    h.state_mut().nav.selection = Some((2, Target::Body));
     h.run();
     h.get_by_label("name").click();
     h.run();
@@ -272,16 +273,16 @@ fn prefill_runs_in_the_background_then_its_persons_are_checked_and_accepted() {
     h.run();
     {
         let app = h.state_mut();
-        app.range = Some((0, 99));
-        app.prefill_settings.every = 10;
-        app.prefill_settings.selection_only = true;
+        app.nav.range = Some((0, 99));
+        app.panels.prefill.settings.every = 10;
+        app.panels.prefill.settings.selection_only = true;
     }
     h.run();
     h.get_by_label("Run pre-fill").click_accesskit();
     h.run_steps(3); // the status bar's spinner keeps repainting while the job runs
-    assert!(h.state().prefill_job.is_some(), "the job runs in the background");
+    assert!(h.state().jobs.prefill.is_some(), "the job runs in the background");
     wait_for_prefill(&mut h);
-    let report = h.state().prefill_report.clone().unwrap_or_default();
+    let report = h.state().results.prefill_report.clone().unwrap_or_default();
     assert!(report.contains("10 frames") && report.contains("new persons"), "{report}");
     let persons = h.state().doc.dataset.sequences[0].persons.len();
     assert!(persons >= 2, "{report}");
@@ -290,9 +291,9 @@ fn prefill_runs_in_the_background_then_its_persons_are_checked_and_accepted() {
     // U: the next person to check is selected and shown at one of its detector boxes.
     h.key_press(egui::Key::U);
     h.run();
-    let (id, target) = h.state().selection.expect("a person to check");
+    let (id, target) = h.state().nav.selection.expect("a person to check");
     assert!(unchecked(&h, id) > 0);
-    assert!(h.state().doc.dataset.sequences[0].person(id).unwrap().box_at(target, h.state().frame).is_some());
+    assert!(h.state().doc.dataset.sequences[0].person(id).unwrap().box_at(target, h.state().nav.frame).is_some());
     // A: accepted; undo brings the detector boxes back, and pre-fill itself was one step.
     h.key_press(egui::Key::A);
     h.run();
@@ -323,7 +324,7 @@ fn opening_a_video_file_gives_an_empty_sequence_over_it() {
 }
 
 #[test]
-fn a_running_prefill_can_be_cancelled_and_changes_nothing() {
+fn a_cancelled_prefill_changes_nothing_and_resumes_from_its_checkpoint() {
     footing::setup::ensure_ffmpeg(false).unwrap();
     footing::detect::runtime::ensure_runtime(false).expect("ONNX Runtime (footing setup)");
     let Some(models) = models_or_skip("prefill in the app") else {
@@ -333,23 +334,55 @@ fn a_running_prefill_can_be_cancelled_and_changes_nothing() {
     let video = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4");
     let mut seq = Sequence::new("sample", 640, 480, 500, 25.0);
     seq.media = footing::model::MediaRef::Video { path: video.to_string_lossy().into_owned() };
-    let mut h = harness(App::new(doc(seq)));
+    // A project in a temporary folder: the checkpoint is kept beside it.
+    let dir = tempfile::tempdir().unwrap();
+    let project = dir.path().join("p.footing.json");
+    let doc = Document::new(Dataset { name: "t".into(), sequences: vec![seq] }, Some(project.clone()), dir.path().to_path_buf());
+    let mut h = harness(App::new(doc));
+    h.run();
+    {
+        let app = h.state_mut();
+        app.nav.range = Some((0, 79));
+        app.panels.prefill.settings.selection_only = true;
+        app.panels.prefill.settings.face = false;
+    }
     h.run();
     h.get_by_label("Run pre-fill").click_accesskit();
     h.run_steps(3);
-    assert!(h.state().prefill_job.is_some());
+    assert!(h.state().jobs.prefill.is_some());
+    // Some frames detected, then cancel: they are kept.
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    while h.state().jobs.prefill.as_ref().is_some_and(|j| j.progress().0 < 3) && std::time::Instant::now() < deadline {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
     h.get_by_label("Cancel").click_accesskit();
     h.run_steps(2);
     wait_for_prefill(&mut h);
-    let report = h.state().prefill_report.clone().unwrap_or_default();
-    assert!(report.contains("cancelled after") && report.contains("of 500 frames"), "{report}");
+    let report = h.state().results.prefill_report.clone().unwrap_or_default();
+    assert!(report.contains("cancelled after") && report.contains("of 80 frames"), "{report}");
+    assert!(report.contains("run it again to resume"), "{report}");
     assert!(h.state().doc.dataset.sequences[0].persons.is_empty());
     assert!(!h.state().doc.history.can_undo(), "nothing landed");
+    let checkpoint = footing::detect::resumable::checkpoint_path(&project);
+    let kept = footing::detect::resumable::checkpoint_frames(&checkpoint);
+    assert!(kept > 0 && kept < 80, "{kept} frames kept in {}", checkpoint.display());
+
+    // The panel offers to resume; the run picks up where the first stopped.
+    h.step();
+    h.run();
+    h.get_by_label("Resume pre-fill").click_accesskit();
+    h.run_steps(3);
+    wait_for_prefill(&mut h);
+    let report = h.state().results.prefill_report.clone().unwrap_or_default();
+    assert!(report.contains(&format!("{kept} resumed from the checkpoint")) && report.contains("new persons"), "{report}");
+    assert!(!h.state().doc.dataset.sequences[0].persons.is_empty(), "{report}");
+    assert!(!checkpoint.exists(), "the checkpoint is spent once the detections landed");
 }
 
 /// Step the app (the spinner keeps it repainting) until the pre-fill job has landed or failed.
 fn wait_for_prefill(h: &mut Harness<'_, App>) {
-    wait_until(h, |app| app.prefill_job.is_none());
+    wait_until(h, |app| app.jobs.prefill.is_none());
 }
 
 /// Step the app until `done` (a background job landed) or 180 s have passed.
@@ -370,16 +403,16 @@ fn suggested_tags_are_added_one_by_one_or_all_at_once_and_undone_as_one_step() {
     assert!(expected.len() >= 3, "{expected:?}");
     let mut h = harness(App::new(doc(seq)));
     h.run();
-    let lane_height = h.state().timeline_rect.height();
+    let lane_height = h.state().panels.timeline.rect.height();
     h.get_by_label("Suggest tags").click();
     h.run();
-    assert!(h.state().timeline_rect.height() > lane_height, "suggestions are drawn on the timeline's tag lane too");
+    assert!(h.state().panels.timeline.rect.height() > lane_height, "suggestions are drawn on the timeline's tag lane too");
     let first = &expected[0];
     let row = format!("{} {}-{}", first.category, first.first_frame + 1, first.last_frame + 1);
     h.get_by_label_contains(&row).click();
     h.run();
-    assert_eq!(h.state().frame, first.first_frame, "clicking a suggestion seeks to it");
-    assert_eq!(h.state().range, Some((first.first_frame, first.last_frame)));
+    assert_eq!(h.state().nav.frame, first.first_frame, "clicking a suggestion seeks to it");
+    assert_eq!(h.state().nav.range, Some((first.first_frame, first.last_frame)));
     h.get_all_by_label("add").next().unwrap().click();
     h.run();
     let tags = h.state().doc.dataset.sequences[0].tags.clone();
@@ -409,8 +442,8 @@ fn the_experiment_grid_runs_in_the_background_and_loads_a_configuration_into_the
     h.get_by_label(&run).scroll_to_me();
     h.run();
     h.get_by_label(&run).click_accesskit();
-    wait_until(&mut h, |app| app.grid.is_some());
-    let got = &h.state().grid.as_ref().expect("the grid finished").results;
+    wait_until(&mut h, |app| app.results.grid.is_some());
+    let got = &h.state().results.grid.as_ref().expect("the grid finished").results;
     assert_eq!(got.len(), expected.len());
     for (g, e) in got.iter().zip(&expected) {
         assert_eq!((g.cell.name(), g.combined.clear.idsw, &g.failures), (e.cell.name(), e.combined.clear.idsw, &e.failures));
@@ -419,8 +452,8 @@ fn the_experiment_grid_runs_in_the_background_and_loads_a_configuration_into_the
     h.get_by_label("F-GT-BS-120").scroll_to_me();
     h.run();
     h.get_by_label("F-GT-BS-120").click_accesskit();
-    wait_until(&mut h, |app| app.preview.is_some());
-    let preview = h.state().preview.as_ref().expect("the preview ran");
+    wait_until(&mut h, |app| app.results.preview.is_some());
+    let preview = h.state().results.preview.as_ref().expect("the preview ran");
     assert_eq!(preview.name, "F-GT-BS-120");
     let cell = expected.iter().find(|g| g.cell.name() == "F-GT-BS-120").unwrap();
     assert_eq!(preview.result.clear.idsw, cell.combined.clear.idsw);
@@ -500,7 +533,14 @@ fn a_second_window_on_a_project_is_read_only_until_it_takes_over() {
     let second = App::open_path(&path).unwrap();
     assert!(second.doc.read_only.is_none(), "the same process holds it: that is ours");
     drop(second);
-    let holder = footing::project::LockInfo { pid: 1, host: footing::project::lock::host_name(), what: "footing app".into(), owner: "ann".into(), since: 1, refreshed: u64::MAX / 2 };
+    let holder = footing::project::LockInfo {
+        pid: 1,
+        host: footing::project::lock::host_name(),
+        what: "footing app".into(),
+        owner: "ann".into(),
+        since: 1,
+        refreshed: u64::MAX / 2,
+    };
     drop(first);
     assert!(!footing::project::lock::lock_path(&path).exists(), "closing releases the lock");
     std::fs::write(footing::project::lock::lock_path(&path), serde_json::to_vec(&holder).unwrap()).unwrap();

@@ -31,11 +31,19 @@ fn annotator_with_boxes_tags_and_selection() {
         p.face = Some(Track::new(vec![Keyframe::new(0, BBox::new(x0 + 30.0, 110.0, 40.0, 45.0)), Keyframe::new(119, BBox::new(x1 + 30.0, 110.0, 40.0, 45.0))]));
         seq.persons.push(p);
     }
-    seq.tags.push(Tag { id: 1, category: TagCategory::ProlongedOcclusion, first_frame: 50, last_frame: 85, persons: vec![2], target: TagTarget::Body, note: String::new() });
+    seq.tags.push(Tag {
+        id: 1,
+        category: TagCategory::ProlongedOcclusion,
+        first_frame: 50,
+        last_frame: 85,
+        persons: vec![2],
+        target: TagTarget::Body,
+        note: String::new(),
+    });
     let doc = Document::new(Dataset { name: "t".into(), sequences: vec![seq] }, None, std::env::temp_dir());
     let mut app = App::new(doc);
-    app.frame = 30;
-    app.selection = Some((1, Target::Body));
+    app.nav.frame = 30;
+    app.nav.selection = Some((1, Target::Body));
     let mut h = harness(app);
     h.run();
     h.snapshot_options("annotator_boxes", &options());
@@ -46,7 +54,7 @@ fn the_sample_video_frame_with_its_ground_truth() {
     footing::setup::ensure_ffmpeg(false).unwrap();
     let sample = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data");
     let mut app = App::open_path(&sample).unwrap();
-    app.frame = 182;
+    app.nav.frame = 182;
     let mut h = harness(app);
     let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
     while !h.state().texture_is_current() && std::time::Instant::now() < deadline {

@@ -20,10 +20,12 @@ fn index_frame(i: u32) -> image::RgbImage {
 }
 
 fn read_index(img: &image::RgbImage) -> u32 {
-    (0..12).map(|bit| {
-        let (cx, cy) = ((bit % 4) * 80 + 40, (bit / 4) * 80 + 40);
-        u32::from(img.get_pixel(cx, cy).0[1] > 128) << bit
-    }).sum()
+    (0..12)
+        .map(|bit| {
+            let (cx, cy) = ((bit % 4) * 80 + 40, (bit / 4) * 80 + 40);
+            u32::from(img.get_pixel(cx, cy).0[1] > 128) << bit
+        })
+        .sum()
 }
 
 /// ffmpeg for the video tests: the one found, or the pinned one `footing setup` fetches.
@@ -96,7 +98,26 @@ fn variable_frame_rate_is_frame_accurate() {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("vfr.mp4");
     // Every third frame lasts twice as long.
-    encode(&p, 45, &["-vf", "setpts=(N+floor(N/3))/25/TB", "-fps_mode", "passthrough", "-c:v", "libx264", "-g", "10", "-bf", "2", "-pix_fmt", "yuv420p", "-video_track_timescale", "1000"]);
+    encode(
+        &p,
+        45,
+        &[
+            "-vf",
+            "setpts=(N+floor(N/3))/25/TB",
+            "-fps_mode",
+            "passthrough",
+            "-c:v",
+            "libx264",
+            "-g",
+            "10",
+            "-bf",
+            "2",
+            "-pix_fmt",
+            "yuv420p",
+            "-video_track_timescale",
+            "1000",
+        ],
+    );
     check_accuracy(&p, 45);
 }
 

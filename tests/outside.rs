@@ -66,7 +66,8 @@ fn every_real_cvat_file_imports_with_a_mapping_and_holds_the_independently_count
                     eprintln!("skipped the independent count of {file}: no python3");
                     continue;
                 }
-                let out = Command::new("python3").arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("scripts/cvat_count.py")).arg(&path).args(&args).output().unwrap();
+                let out =
+                    Command::new("python3").arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("scripts/cvat_count.py")).arg(&path).args(&args).output().unwrap();
                 let theirs: Value = serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("{file}: {e}: {}", String::from_utf8_lossy(&out.stderr)));
                 assert_eq!(boxes(Target::Body), theirs["body"].as_u64().unwrap(), "{file}: body boxes");
                 assert_eq!(boxes(Target::Face), theirs["face"].as_u64().unwrap(), "{file}: face boxes");
@@ -107,7 +108,18 @@ fn eval_equals_trackeval_on_real_mot17_in_its_own_folder_layout() {
     let Some(dir) = outside("mot/MOT17-MPNTrack", "eval_equals_trackeval_on_real_mot17_in_its_own_folder_layout") else { return };
     let gt = dir.join("gt/mot_challenge");
     let tr = dir.join("trackers/mot_challenge");
-    let (code, out, err) = footing(&["eval", "--gt-folder", gt.to_str().unwrap(), "--trackers-folder", tr.to_str().unwrap(), "--benchmark", "MOT17", "--split", "train", "--json"]);
+    let (code, out, err) = footing(&[
+        "eval",
+        "--gt-folder",
+        gt.to_str().unwrap(),
+        "--trackers-folder",
+        tr.to_str().unwrap(),
+        "--benchmark",
+        "MOT17",
+        "--split",
+        "train",
+        "--json",
+    ]);
     assert_eq!(code, 0, "{err}");
     let ours: Value = serde_json::from_str(&out).unwrap();
     let theirs: Value = serde_json::from_slice(&std::fs::read(dir.join("trackeval_1.3.0_MPNTrack.json")).unwrap()).unwrap();
@@ -126,14 +138,16 @@ fn eval_equals_trackeval_on_real_mot17_in_its_own_folder_layout() {
     }
     assert!(fields > 900, "{fields}");
     // The printed tables are TrackEval's: its header and COMBINED row shape.
-    let (code, out, _) = footing(&["eval", "--gt-folder", gt.to_str().unwrap(), "--trackers-folder", tr.to_str().unwrap(), "--benchmark", "MOT17", "--split", "train"]);
+    let (code, out, _) =
+        footing(&["eval", "--gt-folder", gt.to_str().unwrap(), "--trackers-folder", tr.to_str().unwrap(), "--benchmark", "MOT17", "--split", "train"]);
     assert_eq!(code, 0);
     assert!(out.contains("HOTA: MPNTrack-pedestrian") && out.contains("Count: MPNTrack-pedestrian") && out.contains("\nCOMBINED "), "{out}");
     // A tracker folder without a sequence's file fails as TrackEval does, naming it.
     let tmp = tempfile::tempdir().unwrap();
     let broken = tmp.path().join("MOT17-train/X/data");
     std::fs::create_dir_all(&broken).unwrap();
-    let (code, _, err) = footing(&["eval", "--gt-folder", gt.to_str().unwrap(), "--trackers-folder", tmp.path().to_str().unwrap(), "--benchmark", "MOT17", "--split", "train"]);
+    let (code, _, err) =
+        footing(&["eval", "--gt-folder", gt.to_str().unwrap(), "--trackers-folder", tmp.path().to_str().unwrap(), "--benchmark", "MOT17", "--split", "train"]);
     assert_eq!(code, 2);
     assert!(err.contains("Tracker file not found: X/data/MOT17-02-DPM.txt"), "{err}");
 }
@@ -154,7 +168,8 @@ fn the_folder_mode_reads_footings_own_exports() {
         std::fs::create_dir_all(&data).unwrap();
         std::fs::copy(dir.path().join(format!("out/footing-body/{s}/gt/gt.txt")), data.join(format!("{s}.txt"))).unwrap();
     }
-    let (code, out, err) = footing(&["eval", "--gt-folder", &d("out"), "--trackers-folder", &d("trackers"), "--benchmark", "footing", "--split", "body", "--json"]);
+    let (code, out, err) =
+        footing(&["eval", "--gt-folder", &d("out"), "--trackers-folder", &d("trackers"), "--benchmark", "footing", "--split", "body", "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["self"]["COMBINED"]["summary"]["HOTA"].as_f64(), Some(1.0));

@@ -62,21 +62,20 @@ fn prefill_the_sample_and_score_the_proposals_against_its_ground_truth() {
     assert!(seq.persons.iter().all(|p| footing::detect::prefill::unchecked(p) > 0));
     assert!(!seq.proposals.is_empty());
     // The media path is stored relative to the project (here: absolute, it lies elsewhere) and opens.
-    assert!(footing::media::open(&dir.path().join(match &seq.media {
-        footing::model::MediaRef::Video { path } => path.clone(),
-        other => panic!("{other:?}"),
-    }))
-    .is_ok());
+    assert!(
+        footing::media::open(&dir.path().join(match &seq.media {
+            footing::model::MediaRef::Video { path } => path.clone(),
+            other => panic!("{other:?}"),
+        }))
+        .is_ok()
+    );
 
     let mot = dir.path().join("mot");
     let (code, _, err) = footing(&["export", project.to_str().unwrap(), "--format", "mot", "-o", mot.to_str().unwrap()], &[]);
     assert_eq!(code, 0, "{err}");
     let gt = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/mot");
     for (target, min_hota, min_recall) in [("body", 0.3, 0.5), ("face", 0.4, 0.6)] {
-        let s = summary(
-            &gt.join(format!("sample-{target}/sample/gt/gt.txt")),
-            &mot.join(format!("footing-{target}/sample/gt/gt.txt")),
-        );
+        let s = summary(&gt.join(format!("sample-{target}/sample/gt/gt.txt")), &mot.join(format!("footing-{target}/sample/gt/gt.txt")));
         let (hota, re, pr) = (s["HOTA"].as_f64().unwrap(), s["CLR_Re"].as_f64().unwrap(), s["CLR_Pr"].as_f64().unwrap());
         eprintln!("{target}: HOTA {hota:.3} recall {re:.3} precision {pr:.3} IDSW {}", s["IDSW"]);
         assert!(hota > min_hota && re > min_recall && pr > 0.8, "{target}: HOTA {hota} recall {re} precision {pr}");
@@ -140,11 +139,7 @@ fn missing_runtime_model_or_wrong_hash_are_clear_errors() {
     footing::setup::ensure_ffmpeg(false).unwrap();
     let ffmpeg = footing::media::find_ffmpeg().expect("ffmpeg");
     let run = |env: &[(&str, &Path)]| {
-        let mut e = vec![
-            ("FOOTING_CACHE", empty.as_path()),
-            ("FOOTING_CONFIG", Path::new("/nonexistent/config.json")),
-            ("FOOTING_FFMPEG", ffmpeg.as_path()),
-        ];
+        let mut e = vec![("FOOTING_CACHE", empty.as_path()), ("FOOTING_CONFIG", Path::new("/nonexistent/config.json")), ("FOOTING_FFMPEG", ffmpeg.as_path())];
         e.extend_from_slice(env);
         footing(&["prefill", video.to_str().unwrap(), "--frames", "1..2", "-o", out.to_str().unwrap()], &e)
     };
@@ -186,7 +181,8 @@ fn a_folder_of_one_image_prefills_into_persons() {
     assert!(!seq.persons.is_empty(), "a single image keeps its detections as persons: {out}");
     assert!(seq.persons.iter().any(|p| p.body.is_some() && p.face.is_some()), "the astronaut's body and face are one person");
     // Asking for tracks of two detections drops them again.
-    let (code, out, err) = footing(&["prefill", photos.to_str().unwrap(), "-o", dir.path().join("two.footing.json").to_str().unwrap(), "--min-track-len", "2"], &[]);
+    let (code, out, err) =
+        footing(&["prefill", photos.to_str().unwrap(), "-o", dir.path().join("two.footing.json").to_str().unwrap(), "--min-track-len", "2"], &[]);
     assert_eq!(code, 0, "{out}{err}");
     assert!(footing::project::load(&dir.path().join("two.footing.json")).unwrap().sequences[0].persons.is_empty());
 }

@@ -19,7 +19,14 @@ fn sample_data_regenerates_byte_identically() {
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    for rel in ["sample.footing.json", "sample.mp4", "mot/sample-body/sample/gt/gt.txt", "mot/sample-face/sample/gt/gt.txt", "cvat/sample.xml", "cvat/sample.footing-extras.json"] {
+    for rel in [
+        "sample.footing.json",
+        "sample.mp4",
+        "mot/sample-body/sample/gt/gt.txt",
+        "mot/sample-face/sample/gt/gt.txt",
+        "cvat/sample.xml",
+        "cvat/sample.footing-extras.json",
+    ] {
         same_bytes(&committed.join(rel), &dir.path().join(rel));
     }
 }

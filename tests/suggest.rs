@@ -29,12 +29,8 @@ fn the_scripted_events_of_the_sample_are_suggested() {
         );
     }
     // The body occlusions the scene generator measured from its silhouettes, exactly.
-    let measured: Vec<(u32, u32, Vec<u32>)> = full
-        .tags
-        .iter()
-        .filter(|t| t.category == TagCategory::ProlongedOcclusion)
-        .map(|t| (t.first_frame, t.last_frame, t.persons.clone()))
-        .collect();
+    let measured: Vec<(u32, u32, Vec<u32>)> =
+        full.tags.iter().filter(|t| t.category == TagCategory::ProlongedOcclusion).map(|t| (t.first_frame, t.last_frame, t.persons.clone())).collect();
     let mut suggested: Vec<(u32, u32, Vec<u32>)> = found
         .iter()
         .filter(|t| t.category == TagCategory::ProlongedOcclusion && t.target == footing::model::TagTarget::Body)
@@ -50,7 +46,10 @@ fn the_scripted_events_of_the_sample_are_suggested() {
     assert!(again.len() < found.len());
     for s in &again {
         assert!(
-            !full.tags.iter().any(|t| t.category == s.category && overlaps(t, s) && s.persons.iter().any(|p| t.persons.contains(p)) && t.target.name() == s.target.name()),
+            !full
+                .tags
+                .iter()
+                .any(|t| t.category == s.category && overlaps(t, s) && s.persons.iter().any(|p| t.persons.contains(p)) && t.target.name() == s.target.name()),
             "suggested again: {s:?}"
         );
     }
@@ -63,7 +62,9 @@ fn walker(id: u32, xs: &[Option<f64>], occluded: impl Fn(u32) -> bool) -> Person
         let f = f as u32;
         match x {
             Some(x) => kfs.push(Keyframe::new(f, BBox::new(x - 50.0, 200.0, 100.0, 200.0)).occluded(occluded(f))),
-            None if kfs.last().is_some_and(|k: &Keyframe| !k.outside) => kfs.push(Keyframe { outside: true, ..Keyframe::new(f, BBox::new(0.0, 0.0, 1.0, 1.0)) }),
+            None if kfs.last().is_some_and(|k: &Keyframe| !k.outside) => {
+                kfs.push(Keyframe { outside: true, ..Keyframe::new(f, BBox::new(0.0, 0.0, 1.0, 1.0)) })
+            }
             None => {}
         }
     }
@@ -162,7 +163,6 @@ fn boxes_the_detector_drops_for_a_frame_or_two_are_fragmentation() {
         .filter(|b| !dropped(b.frame))
         .map(|b| Proposal { target: Target::Body, frame: b.frame, bbox: b.bbox, score: 0.9, feature: None })
         .collect();
-    let frag: Vec<(u32, u32)> =
-        suggest(&s).into_iter().filter(|t| t.category == TagCategory::Fragmentation).map(|t| (t.first_frame, t.last_frame)).collect();
+    let frag: Vec<(u32, u32)> = suggest(&s).into_iter().filter(|t| t.category == TagCategory::Fragmentation).map(|t| (t.first_frame, t.last_frame)).collect();
     assert_eq!(frag, [(50, 60), (200, 200)]);
 }

@@ -32,10 +32,12 @@ pub struct Args {
     /// Pre-fill bench: frames to run (from the first).
     #[arg(long, default_value_t = 200)]
     pub prefill_frames: u32,
-    /// Time UI frames of the app (layout, painting, tessellation) playing this 640x480 video with
-    /// 30 boxes on screen (needs the `gui` feature).
-    #[arg(long)]
-    pub ui: Option<PathBuf>,
+    /// Time UI frames of the app (layout, painting, tessellation; needs the `gui` feature). With a
+    /// 640x480 video: playing it with 30 boxes on screen. Without: the generated 45,000-frame
+    /// dataset (20 sequences of 2,250 frames, 10 persons, a keyframe on every frame) with every
+    /// panel open and a tracker preview shown, stepping one frame per UI frame.
+    #[arg(long, num_args = 0..=1, value_name = "VIDEO")]
+    pub ui: Option<Option<PathBuf>>,
     /// Pre-fill bench: ONNX Runtime intra-op threads per model.
     #[arg(long, default_value_t = 2)]
     pub threads: usize,
@@ -68,7 +70,10 @@ fn prefill_bench(a: &Args, path: &std::path::Path) -> super::CliResult {
     let fps = s.frames as f64 / s.wall.as_secs_f64();
     let share = s.in_run.as_secs_f64() / s.wall.as_secs_f64();
     if a.json {
-        println!("{}", serde_json::json!({"media": path, "width": w, "height": h, "frames": s.frames, "threads": a.threads, "wall_s": s.wall.as_secs_f64(), "fps": fps, "in_run_share": share, "boxes": boxes}));
+        println!(
+            "{}",
+            serde_json::json!({"media": path, "width": w, "height": h, "frames": s.frames, "threads": a.threads, "wall_s": s.wall.as_secs_f64(), "fps": fps, "in_run_share": share, "boxes": boxes})
+        );
     } else {
         println!("pre-fill {} ({w}x{h}), {} frames, yolox-nano + retinaface-mnet025, {} intra-op threads per model", path.display(), s.frames, a.threads);
         println!("  {fps:.2} frames/s ({:.1} ms/frame), {:.1}% of wall time inside Session::run, {boxes} boxes", 1e3 / fps, 100.0 * share);
@@ -152,7 +157,7 @@ pub fn run(a: Args) -> super::CliResult {
         return prefill_bench(&a, p);
     }
     if let Some(p) = &a.ui {
-        return ui_bench(p, a.json);
+        return ui_bench(p.as_deref(), a.json);
     }
     let tmp = tempfile::tempdir()?;
     let dir = a.dir.clone().unwrap_or_else(|| tmp.path().to_path_buf());
@@ -188,19 +193,25 @@ pub fn run(a: Args) -> super::CliResult {
 }
 
 #[cfg(feature = "gui")]
-fn ui_bench(video: &std::path::Path, json: bool) -> super::CliResult {
-    let t = crate::gui::bench::run(video, 300)?;
+fn ui_bench(video: Option<&std::path::Path>, json: bool) -> super::CliResult {
+    let (t, what) = match video {
+        Some(v) => (crate::gui::bench::run(v, 300)?, format!("{} with 30 boxes", v.display())),
+        None => (crate::gui::bench::run_dataset(300)?, "the 45,000-frame generated dataset (20 sequences), every panel open".to_string()),
+    };
     let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
     if json {
-        println!("{}", serde_json::json!({"frames": t.frames, "mean_ms": ms(t.mean), "p95_ms": ms(t.p95), "max_ms": ms(t.max), "texture_updates": t.texture_updates}));
+        println!(
+            "{}",
+            serde_json::json!({"frames": t.frames, "mean_ms": ms(t.mean), "p95_ms": ms(t.p95), "max_ms": ms(t.max), "texture_updates": t.texture_updates})
+        );
     } else {
-        println!("UI frame (layout + paint + tessellate), {} frames of {} with 30 boxes, new video frame in {} of them:", t.frames, video.display(), t.texture_updates);
+        println!("UI frame (layout + paint + tessellate), {} frames of {what}, new video frame in {} of them:", t.frames, t.texture_updates);
         println!("  mean {:.2} ms, p95 {:.2} ms, max {:.2} ms", ms(t.mean), ms(t.p95), ms(t.max));
     }
     Ok(ExitCode::SUCCESS)
 }
 
 #[cfg(not(feature = "gui"))]
-fn ui_bench(_video: &std::path::Path, _json: bool) -> super::CliResult {
+fn ui_bench(_video: Option<&std::path::Path>, _json: bool) -> super::CliResult {
     anyhow::bail!("--ui needs the desktop app (feature `gui`)")
 }

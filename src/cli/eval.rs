@@ -47,7 +47,7 @@ pub fn run(a: Args) -> super::CliResult {
     if let Some(gt) = &a.gt_folder {
         return run_folders(&a, gt, a.trackers_folder.as_deref().expect("clap requires it"));
     }
-    if a.files.len() % 2 != 0 {
+    if !a.files.len().is_multiple_of(2) {
         anyhow::bail!("eval takes pairs GT RESULTS; got {} paths", a.files.len());
     }
     let mut results = Vec::new();
@@ -70,7 +70,16 @@ pub fn run(a: Args) -> super::CliResult {
         for r in results.iter().chain(std::iter::once(&combined)) {
             let s = r.summary();
             let pct = |k: &str| 100.0 * s[k].as_f64().unwrap_or(0.0);
-            println!("{:<24} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>6}", r.name, pct("HOTA"), pct("DetA"), pct("AssA"), pct("IDF1"), pct("MOTA"), s["IDSW"]);
+            println!(
+                "{:<24} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>6}",
+                r.name,
+                pct("HOTA"),
+                pct("DetA"),
+                pct("AssA"),
+                pct("IDF1"),
+                pct("MOTA"),
+                s["IDSW"]
+            );
         }
         for r in &results {
             for e in &r.idsw_events {
@@ -225,7 +234,13 @@ fn trackeval_tables(tracker: &str, results: &[SequenceResult], combined: &Sequen
 /// outside 1e-4 ≤ |x| < 1e5.
 fn g5(x: f64) -> String {
     if x == 0.0 || !x.is_finite() {
-        return if x.is_nan() { "nan".into() } else if x == 0.0 { "0".into() } else { format!("{x}") };
+        return if x.is_nan() {
+            "nan".into()
+        } else if x == 0.0 {
+            "0".into()
+        } else {
+            format!("{x}")
+        };
     }
     let exp = x.abs().log10().floor() as i32;
     let rounded: f64 = format!("{x:.4e}").parse().unwrap_or(x);
@@ -248,7 +263,16 @@ mod tests {
 
     #[test]
     fn five_significant_digits_as_python_prints_them() {
-        for (x, want) in [(49.9146, "49.915"), (100.0, "100"), (0.5, "0.5"), (62.51234, "62.512"), (99.999999, "100"), (0.00012345, "0.00012345"), (123456.0, "1.2346e+05"), (-3.14159, "-3.1416")] {
+        for (x, want) in [
+            (49.9146, "49.915"),
+            (100.0, "100"),
+            (0.5, "0.5"),
+            (62.51234, "62.512"),
+            (99.999999, "100"),
+            (0.00012345, "0.00012345"),
+            (123456.0, "1.2346e+05"),
+            (-1.23456, "-1.2346"),
+        ] {
             assert_eq!(g5(x), want, "{x}");
         }
     }

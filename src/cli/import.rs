@@ -1,7 +1,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use crate::formats::{self, ImportOptions, LabelMap, MotBenchmark};
+use crate::formats::{ImportOptions, LabelMap, MotBenchmark};
 use crate::model::Target;
 use crate::project;
 
@@ -38,9 +38,12 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     let labels = LabelMap::from_args(&a.labels).map_err(anyhow::Error::msg)?;
     let opts = ImportOptions { target, labels, mot_benchmark: a.mot_benchmark, allow_empty: a.allow_empty };
     let bar = super::spinner(quiet, format!("reading {}", a.input.display()));
-    let imported = formats::import_with(&a.input, &opts);
+    let imported = crate::open::import(&a.input, &opts);
     bar.finish_and_clear();
-    let imported = imported?;
+    let mut imported = imported?;
+    // Media found beside the annotations is stored the way the app stores it.
+    let out_dir = a.output.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
+    crate::open::relative_media(&mut imported.dataset, std::path::Path::new(""), out_dir);
     let _lock = super::lock_project(&a.output, "footing import")?;
     let bar = super::spinner(quiet, format!("writing {}", a.output.display()));
     project::save(&imported.dataset, &a.output)?;
@@ -51,11 +54,6 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     let ds = &imported.dataset;
     let persons: usize = ds.sequences.iter().map(|s| s.persons.len()).sum();
     let boxes: u64 = ds.sequences.iter().map(|s| s.box_count()).sum();
-    println!(
-        "imported {:?}: {} sequence(s), {persons} persons, {boxes} boxes → {}",
-        imported.kind,
-        ds.sequences.len(),
-        a.output.display()
-    );
+    println!("imported {:?}: {} sequence(s), {persons} persons, {boxes} boxes → {}", imported.kind, ds.sequences.len(), a.output.display());
     Ok(ExitCode::SUCCESS)
 }

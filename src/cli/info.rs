@@ -49,13 +49,12 @@ pub fn run(a: Args) -> super::CliResult {
 
 /// `footing info MEDIA`: frames, fps, size and codec of a video or image folder.
 fn media_info(a: &Args) -> super::CliResult {
-    let src = crate::media::open(&a.project)?;
-    let (w, h) = src.size();
+    let m = crate::open::probe(&a.project).map_err(anyhow::Error::msg)?;
     if a.json {
-        let v = serde_json::json!({"path": a.project, "frames": src.len(), "fps": src.fps(), "width": w, "height": h, "describe": src.describe()});
+        let v = serde_json::json!({"path": a.project, "frames": m.frames, "fps": m.fps, "width": m.width, "height": m.height, "describe": m.describe});
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
-        println!("{}", src.describe());
+        println!("{}", m.describe);
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -147,7 +147,7 @@ pub(crate) fn save_project(ds: &footing_model::Dataset, path: &std::path::Path, 
     Ok(())
 }
 
-pub(crate) fn load_project(path: &PathBuf) -> anyhow::Result<footing_model::Dataset> {
+pub(crate) fn load_project(path: &std::path::Path) -> anyhow::Result<footing_model::Dataset> {
     Ok(crate::project::load(path)?)
 }
 

@@ -6,13 +6,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::AtomicBool;
 
-use anyhow::Context;
-use serde::{Deserialize, Serialize};
-
-
-use crate::detect::model::{self, ModelFile, ModelKind};
-use crate::detect::prefill::{self, FrameDets, Landing, ModelChoice, Models};
-use crate::model::{Dataset, MediaRef, Sequence};
+use crate::detect::model::{self, ModelKind};
+use crate::detect::prefill;
+use crate::detect::resumable::{self, ModelNames, Request, checkpoint_path};
+use crate::model::{Dataset, MediaRef};
 use crate::project;
 
 #[derive(clap::Args, Debug)]
@@ -84,9 +81,8 @@ pub struct Args {
 }
 
 fn kind_parser(s: &str) -> Result<ModelKind, String> {
-    ModelKind::parse(s).ok_or_else(|| {
-        format!("unknown model format `{s}`; one of: {}", ModelKind::NAMES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "))
-    })
+    ModelKind::parse(s)
+        .ok_or_else(|| format!("unknown model format `{s}`; one of: {}", ModelKind::NAMES.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")))
 }
 
 /// `A..B` (1-based, inclusive) → 0-based `(first, last)` clamped to the sequence.
@@ -105,25 +101,6 @@ pub fn parse_frames(spec: Option<&str>, frame_count: u32) -> anyhow::Result<(u32
     let (first, last) = (num(a, 0)?, num(b, last_frame)?.min(last_frame));
     anyhow::ensure!(first <= last, "--frames {spec}: the range holds no frame of this {frame_count}-frame sequence");
     Ok((first, last))
-}
-
-/// Detections of an interrupted run, with what they were computed with.
-#[derive(Deserialize)]
-struct Checkpoint {
-    key: String,
-    frames: Vec<FrameDets>,
-}
-
-#[derive(Serialize)]
-struct CheckpointRef<'a> {
-    key: &'a str,
-    frames: &'a [FrameDets],
-}
-
-fn checkpoint_path(output: &Path) -> PathBuf {
-    let mut s = output.as_os_str().to_owned();
-    s.push(".prefill-checkpoint.json");
-    PathBuf::from(s)
 }
 
 struct Input {
@@ -159,17 +136,13 @@ fn open_input(a: &Args) -> anyhow::Result<Input> {
         let loaded = (output == a.input).then_some(fingerprint);
         return Ok(Input { ds, base: base_of(&a.input), output, loaded });
     }
-    let source = crate::media::open(&a.input)?;
-    let name = a.input.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "sequence".into());
+    // Media alone: a new sequence over it, its path stored the way the app stores it.
+    let seq = crate::open::sequence_over(&a.input).map_err(anyhow::Error::msg)?;
+    let mut ds = Dataset { name: seq.name.clone(), sequences: vec![seq] };
     let output = output_of(a);
-    let (w, h) = source.size();
-    let mut seq = Sequence::new(name.clone(), w, h, source.len(), source.fps());
-    // Media is stored relative to the project file, as the app does.
     let out_dir = std::path::absolute(base_of(&output))?;
-    let media_abs = std::path::absolute(&a.input)?;
-    let rel = media_abs.strip_prefix(&out_dir).map(Path::to_path_buf).unwrap_or(media_abs.clone()).to_string_lossy().into_owned();
-    seq.media = if a.input.is_dir() { MediaRef::ImageFolder { path: rel } } else { MediaRef::Video { path: rel } };
-    Ok(Input { ds: Dataset { name, sequences: vec![seq] }, base: out_dir, output, loaded: None })
+    crate::open::relative_media(&mut ds, Path::new(""), &out_dir);
+    Ok(Input { ds, base: out_dir, output, loaded: None })
 }
 
 fn pick_sequence(ds: &Dataset, which: Option<&str>) -> anyhow::Result<usize> {
@@ -199,79 +172,51 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
         MediaRef::None => anyhow::bail!("sequence `{}` has no media to detect in", seq.name),
     };
     let (first, last) = parse_frames(a.frames.as_deref(), seq.frame_count)?;
-    let frames = prefill::frame_list(first, last, a.every);
-
-    let choice = ModelChoice {
-        body: (!a.no_body).then(|| model::resolve(&a.body_model, a.body_format)).transpose()?,
-        face: (!a.no_face).then(|| model::resolve(&a.face_model, a.face_format)).transpose()?,
-        face_embedder: match (&a.face_embedding_model, a.face_embeddings && !a.no_face) {
-            (Some(p), _) if !a.no_face => {
+    let names = ModelNames {
+        body: (!a.no_body).then(|| (a.body_model.clone(), a.body_format)),
+        face: (!a.no_face).then(|| (a.face_model.clone(), a.face_format)),
+        face_embedder: match (&a.face_embedding_model, a.face_embeddings) {
+            _ if a.no_face => None,
+            (Some(p), _) => {
                 let norm = model::FaceNorm::parse(&a.face_embedding_norm).expect("clap checked the value");
-                Some(model::resolve(&p.to_string_lossy(), Some(ModelKind::FaceEmbedding(norm)))?)
+                Some((p.to_string_lossy().into_owned(), Some(ModelKind::FaceEmbedding(norm))))
             }
-            (_, true) => Some(model::resolve(model::DEFAULT_FACE_EMBEDDER, None)?),
-            _ => None,
+            (None, true) => Some((model::DEFAULT_FACE_EMBEDDER.to_string(), None)),
+            (None, false) => None,
         },
-        reid: a.reid_model.as_ref().map(|p| model::resolve(&p.to_string_lossy(), Some(ModelKind::Reid))).transpose()?,
+        reid: a.reid_model.as_ref().map(|p| p.to_string_lossy().into_owned()),
     };
-    let mut models = Models::load(&choice, a.threads)?;
-    if let (Some(m), Some(s)) = (models.body.as_mut(), a.body_min_score) {
-        m.min_score = s;
-    }
-    if let (Some(m), Some(s)) = (models.face.as_mut(), a.face_min_score) {
-        m.min_score = s;
-    }
-    let source = crate::media::open(&media).with_context(|| format!("sequence `{}`", seq.name))?;
-
-    // Resume: detections of an interrupted run with the same settings are reused.
-    let key = checkpoint_key(seq, &choice, &models, &frames);
-    let ckpt_path = checkpoint_path(&input.output);
-    let mut done: Vec<FrameDets> = Vec::new();
-    if !a.restart {
-        if let Ok(bytes) = std::fs::read(&ckpt_path) {
-            match serde_json::from_slice::<Checkpoint>(&bytes) {
-                Ok(c) if c.key == key => done = c.frames,
-                _ => eprintln!("note: {} is from other settings; starting again", ckpt_path.display()),
-            }
-        }
-    }
-    let todo: Vec<u32> = frames.iter().copied().filter(|f| !done.iter().any(|d| d.frame == *f)).collect();
-    if !done.is_empty() {
-        eprintln!("resuming: {} of {} frames already detected ({})", done.len(), frames.len(), ckpt_path.display());
-    }
-
-    let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(frames.len() as u64) };
+    let req = Request {
+        seq: seq.clone(),
+        seq_index,
+        media,
+        first,
+        last,
+        every: a.every,
+        choice: names.resolve()?,
+        threads: a.threads,
+        body_min_score: a.body_min_score,
+        face_min_score: a.face_min_score,
+        min_track_len: a.min_track_len,
+        checkpoint: Some(checkpoint_path(&input.output)),
+        checkpoint_every: a.checkpoint_every,
+        restart: a.restart,
+    };
+    let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(0) };
     bar.set_style(indicatif::ProgressStyle::with_template("{msg} {bar:40} {pos}/{len} frames  {per_sec}  eta {eta}").expect("valid template"));
     bar.set_message("pre-fill");
-    bar.set_position(done.len() as u64);
     let cancel = AtomicBool::new(false);
-    let save_checkpoint = |frames: &[FrameDets]| -> bool {
-        let c = CheckpointRef { key: &key, frames };
-        serde_json::to_vec(&c).is_ok_and(|b| project::write_atomic(&ckpt_path, &b).is_ok())
-    };
-    let mut all = done;
-    let result = prefill::detect(source.as_ref(), &todo, &mut models, &cancel, |fd, n, _| {
-        bar.inc(1);
-        all.push(fd.clone());
-        if n % a.checkpoint_every.max(1) == 0 {
-            save_checkpoint(&all);
-        }
+    let result = resumable::run(&req, &cancel, |done, total| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
     });
     bar.finish_and_clear();
-    let stats = match result {
-        Ok((_, stats)) => stats,
-        Err(e) => {
-            if !all.is_empty() && save_checkpoint(&all) {
-                eprintln!("{} frames kept in {}; run the same command again to resume", all.len(), ckpt_path.display());
-            }
-            return Err(e.into());
-        }
-    };
-    all.sort_by_key(|d| d.frame);
-
-    let mut landing = Landing::new(seq_index, first, last, a.every, &models);
-    landing.min_track_len = a.min_track_len.unwrap_or_else(|| prefill::default_min_track_len(frames.len()));
-    let (cmds, summary) = prefill::land(&input.ds.sequences[seq_index], &all, &landing);
+    let fin = result?;
+    for n in &fin.notes {
+        eprintln!("note: {n}");
+    }
+    let stats = &fin.stats;
+    let (cmds, summary) = prefill::land(&input.ds.sequences[seq_index], &fin.frames, &fin.landing);
     for c in cmds {
         crate::edit::apply(&mut input.ds, c).map_err(|e| anyhow::anyhow!("pre-fill could not land: {e}"))?;
     }
@@ -280,7 +225,7 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     } else {
         project::save(&input.ds, &input.output)?;
     }
-    let _ = std::fs::remove_file(&ckpt_path);
+    fin.landed();
 
     let secs = stats.wall.as_secs_f64();
     println!(
@@ -295,28 +240,10 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
         summary.proposals
     );
     if summary.replaced > 0 || summary.kept_manual > 0 {
-        println!("  replaced {} earlier detector keyframes; left {} detections out where an annotator's box already was", summary.replaced, summary.kept_manual);
+        println!(
+            "  replaced {} earlier detector keyframes; left {} detections out where an annotator's box already was",
+            summary.replaced, summary.kept_manual
+        );
     }
     Ok(ExitCode::SUCCESS)
-}
-
-fn checkpoint_key(seq: &Sequence, choice: &ModelChoice, models: &Models, frames: &[u32]) -> String {
-    let sha = |f: &Option<ModelFile>| f.as_ref().map_or("-".to_string(), |f| f.sha256[..16].to_string());
-    let score = |m: &Option<crate::detect::Model>| m.as_ref().map_or("-".to_string(), |m| m.min_score.to_string());
-    format!(
-        "{}|{}x{}x{}|{}|{}|{}|{}|{}|{}|{}..{}/{}",
-        seq.name,
-        seq.width,
-        seq.height,
-        seq.frame_count,
-        sha(&choice.body),
-        sha(&choice.face),
-        sha(&choice.face_embedder),
-        sha(&choice.reid),
-        score(&models.body),
-        score(&models.face),
-        frames.first().unwrap_or(&0),
-        frames.last().unwrap_or(&0),
-        frames.len()
-    )
 }

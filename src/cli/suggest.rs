@@ -22,8 +22,7 @@ pub fn run(a: Args) -> super::CliResult {
     let out = a.output.clone().unwrap_or_else(|| a.project.clone());
     let _lock = if a.apply { Some(super::lock_project(&out, "footing suggest --apply")?) } else { None };
     let (mut ds, loaded) = crate::project::load_with_fingerprint(&a.project)?;
-    let found: Vec<(usize, Vec<crate::model::Tag>)> =
-        ds.sequences.iter().enumerate().map(|(i, s)| (i, crate::suggest::suggest(s))).collect();
+    let found: Vec<(usize, Vec<crate::model::Tag>)> = ds.sequences.iter().enumerate().map(|(i, s)| (i, crate::suggest::suggest(s))).collect();
     if a.json {
         let rows: Vec<serde_json::Value> = found
             .iter()

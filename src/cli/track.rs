@@ -94,11 +94,21 @@ pub fn run(a: Args) -> super::CliResult {
     if a.emb_file.is_some() {
         let dets = mot::read(&a.dets)?;
         if dets.len() != rows.len() {
-            anyhow::bail!("{}: {} lines, but {} has {}: an embedding file needs one line per detection", source.display(), rows.len(), a.dets.display(), dets.len());
+            anyhow::bail!(
+                "{}: {} lines, but {} has {}: an embedding file needs one line per detection",
+                source.display(),
+                rows.len(),
+                a.dets.display(),
+                dets.len()
+            );
         }
     }
     if cfg.reid && !rows.iter().any(|r| r.tail.len() > 3) {
-        anyhow::bail!("{}: {} has no embedding columns (frame,-1,x,y,w,h,score,e0,…); pass --emb-file", if cfg.kind == TrackerKind::BotFaceSort { "botfacesort" } else { "--reid" }, source.display());
+        anyhow::bail!(
+            "{}: {} has no embedding columns (frame,-1,x,y,w,h,score,e0,…); pass --emb-file",
+            if cfg.kind == TrackerKind::BotFaceSort { "botfacesort" } else { "--reid" },
+            source.display()
+        );
     }
     let mut frames = track::group_by_frame(&rows, cfg.reid);
     for f in shot_change_frames(&a, frames.len())? {

@@ -18,11 +18,8 @@ pub fn run(a: Args) -> super::CliResult {
         println!("{}", serde_json::to_string_pretty(&findings)?);
     } else {
         for f in &findings {
-            let frames = if f.first_frame == f.last_frame {
-                format!("frame {}", f.first_frame)
-            } else {
-                format!("frames {}..={}", f.first_frame, f.last_frame)
-            };
+            let frames =
+                if f.first_frame == f.last_frame { format!("frame {}", f.first_frame) } else { format!("frames {}..={}", f.first_frame, f.last_frame) };
             println!("{}: {frames}: {}", f.sequence, f.message);
         }
         eprintln!("{} finding(s)", findings.len());

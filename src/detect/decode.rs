@@ -101,9 +101,7 @@ pub fn retinaface(loc: &[f32], conf: &[f32], lms: &[f32], priors: &[[f64; 4]], w
         let bh = p[3] * (f64::from(l[3]) * V1).exp();
         let bbox = [(cx - bw / 2.0) * wf, (cy - bh / 2.0) * hf, (cx + bw / 2.0) * wf, (cy + bh / 2.0) * hf];
         let m = &lms[10 * k..10 * k + 10];
-        let landmarks = std::array::from_fn(|i| {
-            [(p[0] + f64::from(m[2 * i]) * V0 * p[2]) * wf, (p[1] + f64::from(m[2 * i + 1]) * V0 * p[3]) * hf]
-        });
+        let landmarks = std::array::from_fn(|i| [(p[0] + f64::from(m[2 * i]) * V0 * p[2]) * wf, (p[1] + f64::from(m[2 * i + 1]) * V0 * p[3]) * hf]);
         out.push(RawDet { bbox, score, landmarks: Some(landmarks) });
     }
     out

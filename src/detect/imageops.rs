@@ -110,8 +110,7 @@ mod tests {
     fn similarity_fit_recovers_a_known_map() {
         let m: Affine = [[0.8, -0.3, 12.0], [0.3, 0.8, -7.0]];
         let src = [[1.0, 2.0], [30.0, 4.0], [15.0, 20.0], [5.0, 33.0], [28.0, 31.0]];
-        let dst: Vec<[f64; 2]> =
-            src.iter().map(|p| [m[0][0] * p[0] + m[0][1] * p[1] + m[0][2], m[1][0] * p[0] + m[1][1] * p[1] + m[1][2]]).collect();
+        let dst: Vec<[f64; 2]> = src.iter().map(|p| [m[0][0] * p[0] + m[0][1] * p[1] + m[0][2], m[1][0] * p[0] + m[1][1] * p[1] + m[1][2]]).collect();
         let fit = similarity_fit(&src, &dst);
         for r in 0..2 {
             for c in 0..3 {

@@ -10,6 +10,7 @@ pub mod decode;
 pub mod imageops;
 pub mod model;
 pub mod prefill;
+pub mod resumable;
 pub mod runtime;
 
 use std::path::PathBuf;
@@ -26,9 +27,7 @@ pub enum DetectError {
     RuntimeMissing { searched: String },
     #[error("ONNX Runtime at {path} could not be loaded: {cause}")]
     RuntimeLoad { path: PathBuf, cause: String },
-    #[error(
-        "model `{name}` ({file}) not found; looked in: {searched}.\n  Set FOOTING_MODELS to the folder that holds it, or pass the path of an .onnx file."
-    )]
+    #[error("model `{name}` ({file}) not found; looked in: {searched}.\n  Set FOOTING_MODELS to the folder that holds it, or pass the path of an .onnx file.")]
     ModelMissing { name: String, file: String, searched: String },
     #[error("`{arg}` is neither a known model ({names}) nor an .onnx file")]
     ModelNotAFile { arg: String, names: String },

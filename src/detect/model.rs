@@ -8,9 +8,12 @@ use ort::session::Session;
 use ort::value::Tensor;
 use sha2::Digest;
 
+use super::DetectError;
 use super::decode::{self, RawDet};
 use super::imageops;
-use super::DetectError;
+
+/// A session's outputs: each tensor's shape and values.
+type Outputs = Vec<(Vec<i64>, Vec<f32>)>;
 
 /// How a YOLOX export wants its input.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -159,14 +162,14 @@ pub fn model_dirs() -> Vec<PathBuf> {
     if let Some(p) = super::runtime::config_entry("models") {
         dirs.push(p);
     }
-    dirs.push(crate::setup::cache_dir().join("models"));
+    dirs.push(crate::paths::cache_dir().join("models"));
     dirs
 }
 
 /// Copy the known models found in `from` into the cache (checked against their hashes), so
 /// pre-fill finds them without `FOOTING_MODELS`. Returns one line per model.
 pub fn install_models(from: &Path) -> Vec<String> {
-    let dest_dir = crate::setup::cache_dir().join("models");
+    let dest_dir = crate::paths::cache_dir().join("models");
     KNOWN_MODELS
         .iter()
         .map(|m| {
@@ -249,8 +252,7 @@ pub struct Preprocessor {
 const IMAGENET_MEAN: [f64; 3] = [0.485, 0.456, 0.406];
 const IMAGENET_STD: [f64; 3] = [0.229, 0.224, 0.225];
 const RETINA_MEAN_BGR: [f32; 3] = [104.0, 117.0, 123.0];
-pub const SFACE_TEMPLATE: [[f64; 2]; 5] =
-    [[38.2946, 51.6963], [73.5318, 51.5014], [56.0252, 71.7366], [41.5493, 92.3655], [70.7299, 92.2041]];
+pub const SFACE_TEMPLATE: [[f64; 2]; 5] = [[38.2946, 51.6963], [73.5318, 51.5014], [56.0252, 71.7366], [41.5493, 92.3655], [70.7299, 92.2041]];
 
 impl Preprocessor {
     pub fn kind(&self) -> ModelKind {
@@ -341,11 +343,8 @@ fn hwc_to_chw(hwc: &[f32], plane: usize, bgr: bool) -> Vec<f32> {
 fn letterbox(img: &RgbImage, in_w: usize, in_h: usize, style: YoloxStyle) -> Input {
     let (w, h) = (img.width() as usize, img.height() as usize);
     // Integer arithmetic for the resized size: floor(w·r) without float error.
-    let (new_w, new_h, ratio) = if in_h * w <= in_w * h {
-        ((w * in_h) / h, in_h, in_h as f64 / h as f64)
-    } else {
-        (in_w, (h * in_w) / w, in_w as f64 / w as f64)
-    };
+    let (new_w, new_h, ratio) =
+        if in_h * w <= in_w * h { ((w * in_h) / h, in_h, in_h as f64 / h as f64) } else { (in_w, (h * in_w) / w, in_w as f64 / w as f64) };
     let plane = in_w * in_h;
     let norm = |c: usize, v: f32| -> f32 {
         match style {
@@ -408,8 +407,7 @@ impl Model {
         }
         let input_wh = (in_shape[2] > 0 && in_shape[3] > 0).then(|| (in_shape[3] as usize, in_shape[2] as usize));
         let outputs: Vec<String> = session.outputs().iter().map(|o| o.name().to_string()).collect();
-        let out_shapes: Vec<Vec<i64>> =
-            session.outputs().iter().map(|o| o.dtype().tensor_shape().map(|s| s.to_vec()).unwrap_or_default()).collect();
+        let out_shapes: Vec<Vec<i64>> = session.outputs().iter().map(|o| o.dtype().tensor_shape().map(|s| s.to_vec()).unwrap_or_default()).collect();
         let last = |i: usize| out_shapes[i].last().copied().unwrap_or(0);
         match file.kind {
             ModelKind::Yolox(_) => {
@@ -468,7 +466,7 @@ impl Model {
     }
 
     /// Run the session on one tensor and copy out the named outputs as (shape, values).
-    fn infer(&mut self, data: Vec<f32>, shape: [usize; 4]) -> Result<Vec<(Vec<i64>, Vec<f32>)>, DetectError> {
+    fn infer(&mut self, data: Vec<f32>, shape: [usize; 4]) -> Result<Outputs, DetectError> {
         let context = format!("{}: running the model", self.file.path.display());
         let tensor = Tensor::from_array((shape, data)).map_err(ort_err(context.clone()))?;
         let started = std::time::Instant::now();
@@ -484,10 +482,11 @@ impl Model {
     }
 
     fn output(&self, outs: &[(Vec<i64>, Vec<f32>)], name: &str) -> Result<usize, DetectError> {
-        self.outputs.iter().position(|o| o == name).filter(|&i| i < outs.len()).ok_or_else(|| DetectError::Ort {
-            context: self.file.path.display().to_string(),
-            cause: format!("no output {name}"),
-        })
+        self.outputs
+            .iter()
+            .position(|o| o == name)
+            .filter(|&i| i < outs.len())
+            .ok_or_else(|| DetectError::Ort { context: self.file.path.display().to_string(), cause: format!("no output {name}") })
     }
 
     /// Detect in a prepared frame: candidates above `min_score`, after NMS.
@@ -592,7 +591,7 @@ mod tests {
         assert_eq!([at(0, 1, 3), at(1, 1, 3), at(2, 1, 3)], [norm(0, 255.0), norm(1, 128.0), norm(2, 0.0)]);
         assert_eq!([at(0, 6, 3), at(1, 6, 3), at(2, 6, 3)], [norm(0, 114.0), norm(1, 114.0), norm(2, 114.0)]);
         let raw = letterbox(&img, 8, 8, YoloxStyle::Raw);
-        assert_eq!([raw.data[8 * 1 + 3], raw.data[64 + 8 + 3], raw.data[128 + 8 + 3]], [0.0, 128.0, 255.0]);
+        assert_eq!([raw.data[8 + 3], raw.data[64 + 8 + 3], raw.data[128 + 8 + 3]], [0.0, 128.0, 255.0]);
         assert_eq!(raw.data[6 * 8 + 3], 114.0);
     }
 }

@@ -10,9 +10,9 @@ use std::time::{Duration, Instant};
 use image::RgbImage;
 use serde::{Deserialize, Serialize};
 
+use super::DetectError;
 use super::decode::RawDet;
 use super::model::{Input, Model, ModelFile, Preprocessor};
-use super::DetectError;
 use crate::edit::Command;
 use crate::media::{FrameSource, MediaError};
 use crate::model::{BBox, Keyframe, Person, PersonId, Proposal, Sequence, Source, Target, Track};
@@ -54,10 +54,10 @@ impl Models {
         let open = |f: &Option<ModelFile>| f.as_ref().map(|f| Model::load(f, threads)).transpose();
         let models = Models { body: open(&choice.body)?, face: open(&choice.face)?, face_embedder: open(&choice.face_embedder)?, reid: open(&choice.reid)? };
         for (m, what) in [(&models.body, "body"), (&models.face, "face")] {
-            if let Some(m) = m {
-                if !m.kind().is_detector() {
-                    return Err(DetectError::ModelShape { path: m.file.path.clone(), kind: m.kind().name(), detail: format!("it cannot be the {what} detector") });
-                }
+            if let Some(m) = m
+                && !m.kind().is_detector()
+            {
+                return Err(DetectError::ModelShape { path: m.file.path.clone(), kind: m.kind().name(), detail: format!("it cannot be the {what} detector") });
             }
         }
         Ok(models)
@@ -389,9 +389,7 @@ pub fn land(seq: &Sequence, frames: &[FrameDets], how: &Landing) -> (Vec<Command
     }
 
     // 2. Link, pair, and drop detections where a person's own box already is.
-    let occupied = |t: Target, frame: u32, b: &BBox| {
-        remaining.iter().any(|p| p.box_at(t, frame).is_some_and(|fb| fb.bbox.iou(b) > 0.3))
-    };
+    let occupied = |t: Target, frame: u32, b: &BBox| remaining.iter().any(|p| p.box_at(t, frame).is_some_and(|fb| fb.bbox.iou(b) > 0.3));
     let mut linked: [Vec<Linked>; 2] = [Vec::new(), Vec::new()];
     for &t in &ran {
         let mut tracks = link(frames, t, seq.fps, how.every);
@@ -445,8 +443,7 @@ pub fn land(seq: &Sequence, frames: &[FrameDets], how: &Landing) -> (Vec<Command
     changed.extend(persons.into_iter().map(|p| (p.id, Some(p))));
 
     // 4. Raw proposals of the targets that ran are replaced in the range.
-    let mut proposals: Vec<Proposal> =
-        seq.proposals.iter().filter(|p| !(ran.contains(&p.target) && in_range(p.frame))).cloned().collect();
+    let mut proposals: Vec<Proposal> = seq.proposals.iter().filter(|p| !(ran.contains(&p.target) && in_range(p.frame))).cloned().collect();
     for fd in frames.iter().filter(|fd| fd.frame < seq.frame_count) {
         for &t in &ran {
             let dets = if t == Target::Body { &fd.body } else { &fd.face };
@@ -457,10 +454,7 @@ pub fn land(seq: &Sequence, frames: &[FrameDets], how: &Landing) -> (Vec<Command
         }
     }
     proposals.sort_by_key(|p| (p.frame, p.target as u8));
-    let cmds = vec![
-        Command::Restore { seq: how.seq, persons: changed, tags: None },
-        Command::SetProposals { seq: how.seq, proposals },
-    ];
+    let cmds = vec![Command::Restore { seq: how.seq, persons: changed, tags: None }, Command::SetProposals { seq: how.seq, proposals }];
     (cmds, summary)
 }
 
@@ -471,10 +465,10 @@ fn keyframes(tr: &Linked, model: &str, every: u32) -> Track {
     let mut kfs = Vec::with_capacity(tr.len() + 4);
     for (i, (frame, d)) in tr.iter().enumerate() {
         kfs.push(Keyframe::new(*frame, d.to_bbox()).with_source(source(d.score)));
-        if let Some((next, _)) = tr.get(i + 1) {
-            if next - frame > every {
-                kfs.push(Keyframe { source: source(0.0), ..Keyframe::outside(frame + every, d.to_bbox()) });
-            }
+        if let Some((next, _)) = tr.get(i + 1)
+            && next - frame > every
+        {
+            kfs.push(Keyframe { source: source(0.0), ..Keyframe::outside(frame + every, d.to_bbox()) });
         }
     }
     Track::new(kfs)

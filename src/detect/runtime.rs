@@ -17,7 +17,7 @@ pub const ORT_WHEEL: &str = "onnxruntime==1.32.0";
 
 /// Where `footing setup` puts the library.
 pub fn cache_lib_dir() -> PathBuf {
-    crate::setup::cache_dir().join("onnxruntime")
+    crate::paths::cache_dir().join("onnxruntime")
 }
 
 /// Footing's config file: `$FOOTING_CONFIG`, else `$XDG_CONFIG_HOME/footing/config.json`, else
@@ -96,8 +96,7 @@ pub fn environment() -> Result<Environment, DetectError> {
     }
     let path = find_library()?;
     let path = path.canonicalize().unwrap_or(path);
-    let builder =
-        ort::init_from(&path).map_err(|e| DetectError::RuntimeLoad { path: path.clone(), cause: e.to_string() })?;
+    let builder = ort::init_from(&path).map_err(|e| DetectError::RuntimeLoad { path: path.clone(), cause: e.to_string() })?;
     let env = builder.with_name("footing").build().map_err(|e| DetectError::RuntimeLoad { path: path.clone(), cause: e.to_string() })?;
     *slot = Some(env.clone());
     Ok(env)
@@ -109,11 +108,9 @@ pub fn ensure_runtime(force: bool) -> anyhow::Result<String> {
     // temporary name carries only the process id.
     static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
     let _guard = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
-    if !force {
-        if let Ok(p) = find_library() {
-            let version = probe(&p).map_or_else(|| "unknown version".to_string(), |v| format!("version {v}"));
-            return Ok(format!("onnxruntime: using {} ({version})", p.display()));
-        }
+    if !force && let Ok(p) = find_library() {
+        let version = probe(&p).map_or_else(|| "unknown version".to_string(), |v| format!("version {v}"));
+        return Ok(format!("onnxruntime: using {} ({version})", p.display()));
     }
     let dir = cache_lib_dir();
     std::fs::create_dir_all(&dir)?;

@@ -7,31 +7,98 @@ use super::invariants;
 #[derive(Clone, Debug, PartialEq)]
 pub enum Command {
     /// Add or replace the keyframe at `keyframe.frame` (draw, move, resize, flag toggles, make keyframe).
-    SetKeyframe { seq: usize, person: PersonId, target: Target, keyframe: Keyframe },
+    SetKeyframe {
+        seq: usize,
+        person: PersonId,
+        target: Target,
+        keyframe: Keyframe,
+    },
     /// Remove one keyframe; the boxes around it re-interpolate.
-    RemoveKeyframe { seq: usize, person: PersonId, target: Target, frame: u32 },
+    RemoveKeyframe {
+        seq: usize,
+        person: PersonId,
+        target: Target,
+        frame: u32,
+    },
     /// Make the target absent on `first..=last`, leaving boxes outside that range unchanged.
-    DeleteTrackRange { seq: usize, person: PersonId, target: Target, first: u32, last: u32 },
-    AddPerson { seq: usize, person: Person },
-    RemovePerson { seq: usize, id: PersonId },
-    SetPersonInfo { seq: usize, id: PersonId, role: Role, name: Option<String> },
+    DeleteTrackRange {
+        seq: usize,
+        person: PersonId,
+        target: Target,
+        first: u32,
+        last: u32,
+    },
+    AddPerson {
+        seq: usize,
+        person: Person,
+    },
+    RemovePerson {
+        seq: usize,
+        id: PersonId,
+    },
+    SetPersonInfo {
+        seq: usize,
+        id: PersonId,
+        role: Role,
+        name: Option<String>,
+    },
     /// From `frame` on, the boxes of `from` belong to `to` (created when new). `target: None` moves both.
-    ReassignFrom { seq: usize, from: PersonId, to: PersonId, frame: u32, target: Option<Target> },
+    ReassignFrom {
+        seq: usize,
+        from: PersonId,
+        to: PersonId,
+        frame: u32,
+        target: Option<Target>,
+    },
     /// From `frame` on, `a` and `b` exchange their boxes.
-    SwapFrom { seq: usize, a: PersonId, b: PersonId, frame: u32, target: Option<Target> },
+    SwapFrom {
+        seq: usize,
+        a: PersonId,
+        b: PersonId,
+        frame: u32,
+        target: Option<Target>,
+    },
     /// `absorb`'s boxes and tags go to `keep`; `absorb` disappears.
-    Merge { seq: usize, keep: PersonId, absorb: PersonId },
+    Merge {
+        seq: usize,
+        keep: PersonId,
+        absorb: PersonId,
+    },
     /// Body and face of `person` from `frame` on become the new person `new_id`.
-    Split { seq: usize, person: PersonId, frame: u32, new_id: PersonId },
-    AddTag { seq: usize, tag: Tag },
-    EditTag { seq: usize, tag: Tag },
-    RemoveTag { seq: usize, id: u32 },
-    SetSequenceMeta { seq: usize, meta: SequenceMeta },
+    Split {
+        seq: usize,
+        person: PersonId,
+        frame: u32,
+        new_id: PersonId,
+    },
+    AddTag {
+        seq: usize,
+        tag: Tag,
+    },
+    EditTag {
+        seq: usize,
+        tag: Tag,
+    },
+    RemoveTag {
+        seq: usize,
+        id: u32,
+    },
+    SetSequenceMeta {
+        seq: usize,
+        meta: SequenceMeta,
+    },
     /// Put persons (and optionally all tags) back as given: `None` removes the person.
     /// The inverse of identity tools, and how bulk jobs (import, pre-fill) land in one step.
-    Restore { seq: usize, persons: Vec<(PersonId, Option<Person>)>, tags: Option<Vec<Tag>> },
+    Restore {
+        seq: usize,
+        persons: Vec<(PersonId, Option<Person>)>,
+        tags: Option<Vec<Tag>>,
+    },
     /// Replace the sequence's raw detector proposals (what pre-fill stores beside the persons).
-    SetProposals { seq: usize, proposals: Vec<Proposal> },
+    SetProposals {
+        seq: usize,
+        proposals: Vec<Proposal>,
+    },
 }
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -91,10 +158,7 @@ pub fn apply(ds: &mut Dataset, cmd: Command) -> Result<Command, EditError> {
     let label = cmd.label();
     let refuse = |reason: String| EditError { label, reason };
     let seq_index = cmd.sequence();
-    let seq = ds
-        .sequences
-        .get_mut(seq_index)
-        .ok_or_else(|| refuse(format!("no sequence #{seq_index}")))?;
+    let seq = ds.sequences.get_mut(seq_index).ok_or_else(|| refuse(format!("no sequence #{seq_index}")))?;
     let plan = plan(seq, cmd).map_err(refuse)?;
     commit(seq, seq_index, plan).map_err(refuse)
 }
@@ -195,8 +259,7 @@ fn plan(seq: &Sequence, cmd: Command) -> Result<Plan, String> {
             for t in Target::ALL {
                 let Some(other) = pa.track(t) else { continue };
                 let merged = match pk.track(t) {
-                    Some(mine) => merge_tracks(mine, other)
-                        .map_err(|f| format!("P{keep} and P{absorb} both have a {t} box at frame {f}"))?,
+                    Some(mine) => merge_tracks(mine, other).map_err(|f| format!("P{keep} and P{absorb} both have a {t} box at frame {f}"))?,
                     None => other.clone(),
                 };
                 *pk.track_slot(t) = Some(merged);
@@ -278,10 +341,7 @@ fn commit(seq: &mut Sequence, seq_index: usize, plan: Plan) -> Result<Command, S
             }
             // Tags are checked against the persons as they will be.
             let removed: Vec<PersonId> = persons.iter().filter(|(_, p)| p.is_none()).map(|(id, _)| *id).collect();
-            let exists = |id: PersonId| {
-                persons.iter().any(|(pid, p)| *pid == id && p.is_some())
-                    || (!removed.contains(&id) && seq.person(id).is_some())
-            };
+            let exists = |id: PersonId| persons.iter().any(|(pid, p)| *pid == id && p.is_some()) || (!removed.contains(&id) && seq.person(id).is_some());
             let check_tags = |tags: &[Tag]| -> Result<(), String> {
                 for pair in tags.windows(2) {
                     if pair[0].id >= pair[1].id {
@@ -327,10 +387,10 @@ fn delete_range(track: &mut Track, first: u32, last: u32) {
     track.keyframes.retain(|k| k.frame < first || k.frame > last);
     let before = track.search(first).unwrap_err().checked_sub(1).map(|i| track.keyframes[i].clone());
     let has_after = track.keyframes.iter().any(|k| k.frame > last);
-    if let Some(prev) = before.filter(|p| !p.outside) {
-        if has_after {
-            track.set_keyframe(Keyframe::outside(first, prev.bbox));
-        }
+    if let Some(prev) = before.filter(|p| !p.outside)
+        && has_after
+    {
+        track.set_keyframe(Keyframe::outside(first, prev.bbox));
     }
     while track.keyframes.last().is_some_and(|k| k.outside) {
         track.keyframes.pop();

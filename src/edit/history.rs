@@ -19,6 +19,8 @@ pub struct History {
     open: Option<Group>,
     /// Bumped on every change (apply, undo, redo), so autosave and views know something moved.
     revision: u64,
+    /// Per sequence: the revision at which it last changed (views cache per sequence on it).
+    changed_at: std::collections::HashMap<usize, u64>,
 }
 
 impl History {
@@ -30,11 +32,23 @@ impl History {
         self.revision
     }
 
+    /// The revision at which sequence `seq` last changed (0: never since the history began).
+    /// A view of one sequence is current while this is unchanged, whatever other sequences do.
+    pub fn sequence_revision(&self, seq: usize) -> u64 {
+        self.changed_at.get(&seq).copied().unwrap_or(0)
+    }
+
+    fn bump(&mut self, seq: usize) {
+        self.revision += 1;
+        self.changed_at.insert(seq, self.revision);
+    }
+
     /// Apply one command; on refusal nothing changes and the reason comes back.
     pub fn apply(&mut self, ds: &mut Dataset, cmd: Command) -> Result<(), EditError> {
         let label = cmd.label().to_string();
+        let seq = cmd.sequence();
         let inverse = apply(ds, cmd)?;
-        self.revision += 1;
+        self.bump(seq);
         self.redo.clear();
         match &mut self.open {
             Some(g) => g.inverses.push(inverse),
@@ -77,7 +91,7 @@ impl History {
         let Some(group) = self.undo.pop() else { return Ok(None) };
         let redo = replay(ds, &group)?;
         self.redo.push(redo);
-        self.revision += 1;
+        self.bump_group(&group);
         Ok(Some(group.label))
     }
 
@@ -87,8 +101,17 @@ impl History {
         let Some(group) = self.redo.pop() else { return Ok(None) };
         let undo = replay(ds, &group)?;
         self.undo.push(undo);
-        self.revision += 1;
+        self.bump_group(&group);
         Ok(Some(group.label))
+    }
+}
+
+impl History {
+    fn bump_group(&mut self, group: &Group) {
+        self.revision += 1;
+        for c in &group.inverses {
+            self.changed_at.insert(c.sequence(), self.revision);
+        }
     }
 }
 

@@ -16,18 +16,10 @@ pub fn check_person(seq: &Sequence, p: &Person) -> Result<(), String> {
         }
         for k in &track.keyframes {
             if k.frame >= seq.frame_count {
-                return Err(format!(
-                    "P{} {target}: frame {} is past the sequence's last frame {}",
-                    p.id,
-                    k.frame,
-                    seq.frame_count.saturating_sub(1)
-                ));
+                return Err(format!("P{} {target}: frame {} is past the sequence's last frame {}", p.id, k.frame, seq.frame_count.saturating_sub(1)));
             }
             if !k.bbox.is_valid() {
-                return Err(format!(
-                    "P{} {target} frame {}: box {:?} needs finite coordinates and a positive size",
-                    p.id, k.frame, k.bbox
-                ));
+                return Err(format!("P{} {target} frame {}: box {:?} needs finite coordinates and a positive size", p.id, k.frame, k.bbox));
             }
         }
     }

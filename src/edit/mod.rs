@@ -1,6 +1,7 @@
 //! The edit layer: the only way annotations change. Commands carry their inverse (undo/redo),
 //! and the invariants are checked before a change lands.
 
+pub mod actions;
 mod commands;
 mod history;
 pub mod invariants;

@@ -132,11 +132,7 @@ pub fn prepare_with(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usi
     }
     let (gt_ids, gt_original) = relabel(&gt_frames);
     let (tracker_ids, tracker_original) = relabel(&tr_frames);
-    let similarity = gt_frames
-        .iter()
-        .zip(&tr_frames)
-        .map(|(g, k)| g.iter().flat_map(|(_, a)| k.iter().map(move |(_, b)| box_iou(a, b))).collect())
-        .collect();
+    let similarity = gt_frames.iter().zip(&tr_frames).map(|(g, k)| g.iter().flat_map(|(_, a)| k.iter().map(move |(_, b)| box_iou(a, b))).collect()).collect();
     Ok(SequenceData {
         num_timesteps: t,
         num_gt_dets: gt_ids.iter().map(Vec::len).sum(),

@@ -68,12 +68,7 @@ impl Identity {
         let pairs = lsa(&cost, n, n);
         let idfn: f64 = pairs.iter().map(|(r, c)| fn_m[r * n + c]).sum();
         let idfp: f64 = pairs.iter().map(|(r, c)| fp_m[r * n + c]).sum();
-        let mut out = Identity {
-            idfn: idfn as i64,
-            idfp: idfp as i64,
-            idtp: (gt_count.iter().sum::<f64>() - idfn) as i64,
-            ..Default::default()
-        };
+        let mut out = Identity { idfn: idfn as i64, idfp: idfp as i64, idtp: (gt_count.iter().sum::<f64>() - idfn) as i64, ..Default::default() };
         out.final_fields();
         out
     }

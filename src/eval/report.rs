@@ -99,7 +99,16 @@ impl SequenceResult {
             m.insert(k.into(), json!(v));
         }
         m.insert("Frag".into(), json!(c.frag));
-        for (k, v) in [("MT", c.mt), ("PT", c.pt), ("ML", c.ml), ("CLR_Frames", c.clr_frames), ("Dets", n.dets), ("GT_Dets", n.gt_dets), ("IDs", n.ids), ("GT_IDs", n.gt_ids)] {
+        for (k, v) in [
+            ("MT", c.mt),
+            ("PT", c.pt),
+            ("ML", c.ml),
+            ("CLR_Frames", c.clr_frames),
+            ("Dets", n.dets),
+            ("GT_Dets", n.gt_dets),
+            ("IDs", n.ids),
+            ("GT_IDs", n.gt_ids),
+        ] {
             m.insert(k.into(), json!(v));
         }
         m

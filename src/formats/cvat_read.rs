@@ -137,7 +137,9 @@ impl Parser<'_> {
                 return Err(self.err(offset, format!("attribute '{key}' appears twice")));
             }
             let value = match a.value {
-                Cow::Borrowed(b) if !b.contains(&b'&') => Cow::Borrowed(std::str::from_utf8(b).map_err(|_| self.err(offset, format!("value of '{key}' is not UTF-8")))?),
+                Cow::Borrowed(b) if !b.contains(&b'&') => {
+                    Cow::Borrowed(std::str::from_utf8(b).map_err(|_| self.err(offset, format!("value of '{key}' is not UTF-8")))?)
+                }
                 _ => Cow::Owned(a.unescape_value().map_err(|x| self.err(offset, format!("bad value of '{key}': {x}")))?.into_owned()),
             };
             out.push((key, value));
@@ -361,8 +363,7 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                         let task = track.task;
                         let abs = req_u32(p, &a, "frame", offset)?;
                         let frame = relative(&st.meta.task(task), p, abs, offset)?;
-                        let keyframe = flag(p, &a, "keyframe", offset)?
-                            .ok_or_else(|| p.err(offset, "<box> in a track needs keyframe=\"0|1\""))?;
+                        let keyframe = flag(p, &a, "keyframe", offset)?.ok_or_else(|| p.err(offset, "<box> in a track needs keyframe=\"0|1\""))?;
                         st.current_box = Some(RawBox {
                             frame,
                             keyframe,
@@ -424,10 +425,10 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                 }
                 if is_empty {
                     close(p, &name, st, offset)?;
-                    if name == "attribute" {
-                        if let Some((which, at)) = st.current_attr.take().filter(|(w, _)| *w != BoxAttr::Other) {
-                            return Err(p.err(at, format!("attribute '{}' has no value", attr_name(which))));
-                        }
+                    if name == "attribute"
+                        && let Some((which, at)) = st.current_attr.take().filter(|(w, _)| *w != BoxAttr::Other)
+                    {
+                        return Err(p.err(at, format!("attribute '{}' has no value", attr_name(which))));
                     }
                 } else {
                     st.stack.push(name);
@@ -491,10 +492,10 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                     st.skip_at = None;
                     continue;
                 }
-                if name == "attribute" {
-                    if let Some((which, at)) = st.current_attr.take().filter(|(w, _)| *w != BoxAttr::Other) {
-                        return Err(p.err(at, format!("attribute '{}' has no value", attr_name(which))));
-                    }
+                if name == "attribute"
+                    && let Some((which, at)) = st.current_attr.take().filter(|(w, _)| *w != BoxAttr::Other)
+                {
+                    return Err(p.err(at, format!("attribute '{}' has no value", attr_name(which))));
                 }
                 if name == "meta" {
                     st.meta.number_tasks();
@@ -541,7 +542,9 @@ fn finish(p: &Parser, st: Scan, labels: &LabelMap) -> Result<Parsed, FormatError
     if let Some((v, at)) = &st.meta.version {
         match v.as_str() {
             "1.1" => {}
-            "1.0" => notes.push(format!("{}: CVAT XML 1.0 (the 2018 format): boxes and tracks read as in 1.1; its attribute syntax is not read", p.path.display())),
+            "1.0" => {
+                notes.push(format!("{}: CVAT XML 1.0 (the 2018 format): boxes and tracks read as in 1.1; its attribute syntax is not read", p.path.display()))
+            }
             _ => return Err(p.err(*at, format!("CVAT XML version {v} is not known (Footing reads 1.1 and 1.0)"))),
         }
     }
@@ -622,9 +625,11 @@ fn finish(p: &Parser, st: Scan, labels: &LabelMap) -> Result<Parsed, FormatError
                 (w, h)
             }
         };
-        let mut name = task.name.clone().filter(|n| !n.trim().is_empty()).unwrap_or_else(|| {
-            p.path.file_stem().map_or_else(|| "sequence".into(), |s| s.to_string_lossy().into_owned())
-        });
+        let mut name = task
+            .name
+            .clone()
+            .filter(|n| !n.trim().is_empty())
+            .unwrap_or_else(|| p.path.file_stem().map_or_else(|| "sequence".into(), |s| s.to_string_lossy().into_owned()));
         if !names_seen.insert(name.clone()) {
             name = format!("{name} (task {})", task.id.map_or_else(|| (i + 1).to_string(), |id| id.to_string()));
             names_seen.insert(name.clone());
@@ -669,7 +674,16 @@ fn close(p: &Parser, name: &str, st: &mut Scan, offset: usize) -> Result<(), For
 /// CVAT's rel_frame_id: absolute frame number to 0-based index in the task.
 fn relative(task: &TaskMeta, p: &Parser, abs: u32, offset: usize) -> Result<u32, FormatError> {
     let unknown = || {
-        p.err(offset, format!("unknown frame {abs} (task frames are {}start_frame {} + i·{}, i < {})", if task.offset > 0 { format!("{} + ", task.offset) } else { String::new() }, task.start_frame, task.step, task.size.map_or("?".into(), |s| s.to_string())))
+        p.err(
+            offset,
+            format!(
+                "unknown frame {abs} (task frames are {}start_frame {} + i·{}, i < {})",
+                if task.offset > 0 { format!("{} + ", task.offset) } else { String::new() },
+                task.start_frame,
+                task.step,
+                task.size.map_or("?".into(), |s| s.to_string())
+            ),
+        )
     };
     let d = abs.checked_sub(task.offset).and_then(|a| a.checked_sub(task.start_frame)).ok_or_else(unknown)?;
     if d % task.step != 0 {
@@ -688,9 +702,7 @@ fn parse_step(p: &Parser, value: &str, offset: usize) -> Result<u32, FormatError
         return Ok(1);
     }
     let rest = v.strip_prefix("step").map(str::trim_start).and_then(|r| r.strip_prefix('='));
-    rest.and_then(|r| r.trim().parse::<u32>().ok())
-        .filter(|s| *s >= 1)
-        .ok_or_else(|| p.err(offset, format!("frame_filter '{v}' is not 'step=N' with N ≥ 1")))
+    rest.and_then(|r| r.trim().parse::<u32>().ok()).filter(|s| *s >= 1).ok_or_else(|| p.err(offset, format!("frame_filter '{v}' is not 'step=N' with N ≥ 1")))
 }
 
 fn num<T: std::str::FromStr>(p: &Parser, what: &str, value: &str, offset: usize) -> Result<T, FormatError> {
@@ -856,7 +868,10 @@ fn assemble_tracks(
         let mut kept = 0;
         for b in t.boxes.iter().filter(|b| !b.keyframe && !b.outside) {
             let differs = interpolated.box_at(b.frame).is_none_or(|fb| {
-                fb.occluded != b.occluded || [(fb.bbox.x, b.bbox.x), (fb.bbox.y, b.bbox.y), (fb.bbox.w, b.bbox.w), (fb.bbox.h, b.bbox.h)].iter().any(|(u, v)| (u - v).abs() > KEEP_INTERPOLATED_PX)
+                fb.occluded != b.occluded
+                    || [(fb.bbox.x, b.bbox.x), (fb.bbox.y, b.bbox.y), (fb.bbox.w, b.bbox.w), (fb.bbox.h, b.bbox.h)]
+                        .iter()
+                        .any(|(u, v)| (u - v).abs() > KEEP_INTERPOLATED_PX)
             });
             if differs {
                 kept += 1;
@@ -872,10 +887,12 @@ fn assemble_tracks(
         // Consecutive outside keyframes say the same as the first of them.
         keyframes.dedup_by(|b, a| a.outside && b.outside);
         // An outside keyframe right after the last visible one only closes the track: drop it.
-        if let [.., a, b] = keyframes.as_slice() {
-            if b.outside && !a.outside && b.frame == a.frame + 1 {
-                keyframes.pop();
-            }
+        if let [.., a, b] = keyframes.as_slice()
+            && b.outside
+            && !a.outside
+            && b.frame == a.frame + 1
+        {
+            keyframes.pop();
         }
         // Leading outside keyframes carry nothing.
         while keyframes.first().is_some_and(|k| k.outside) {

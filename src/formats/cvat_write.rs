@@ -41,11 +41,7 @@ fn header(out: &mut String, seq: &Sequence, images: bool) {
     );
     labels_xml(out, images);
     if !images {
-        let _ = write!(
-            out,
-            "      <original_size>\n        <width>{}</width>\n        <height>{}</height>\n      </original_size>\n",
-            seq.width, seq.height
-        );
+        let _ = write!(out, "      <original_size>\n        <width>{}</width>\n        <height>{}</height>\n      </original_size>\n", seq.width, seq.height);
     }
     let _ = write!(out, "    </task>\n    <dumped>{stamp}</dumped>\n  </meta>\n");
 }
@@ -120,13 +116,7 @@ pub fn video_to(seq: &Sequence, sink: &mut dyn FnMut(&str) -> std::io::Result<()
 }
 
 fn write_box(out: &mut String, person: PersonId, frame: u32, key: bool, outside: bool, occluded: bool, b: &crate::model::BBox) {
-    let _ = write!(
-        out,
-        "    <box frame=\"{frame}\" keyframe=\"{}\" outside=\"{}\" occluded=\"{}\" ",
-        u8::from(key),
-        u8::from(outside),
-        u8::from(occluded)
-    );
+    let _ = write!(out, "    <box frame=\"{frame}\" keyframe=\"{}\" outside=\"{}\" occluded=\"{}\" ", u8::from(key), u8::from(outside), u8::from(occluded));
     corners(out, b);
     let _ = write!(out, " z_order=\"0\">\n      <attribute name=\"person_id\">{person}</attribute>\n    </box>\n");
 }
@@ -152,13 +142,8 @@ pub fn images(seq: &Sequence, image_name: impl Fn(u32) -> String) -> (String, Du
     let mut out = String::with_capacity(1024 + counts.boxes * 260);
     header(&mut out, seq, true);
     for (frame, boxes) in per_frame.iter().enumerate() {
-        let _ = writeln!(
-            out,
-            "  <image id=\"{frame}\" name=\"{}\" width=\"{}\" height=\"{}\">",
-            escape(image_name(frame as u32).as_str()),
-            seq.width,
-            seq.height
-        );
+        let _ =
+            writeln!(out, "  <image id=\"{frame}\" name=\"{}\" width=\"{}\" height=\"{}\">", escape(image_name(frame as u32).as_str()), seq.width, seq.height);
         for (person, track, target, b) in boxes {
             let _ = write!(out, "    <box label=\"{target}\" source=\"manual\" occluded=\"{}\" ", u8::from(b.occluded));
             corners(&mut out, &b.bbox);

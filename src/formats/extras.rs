@@ -79,8 +79,7 @@ impl Extras {
 
     /// Parse sidecar JSON; `path` names it in errors.
     pub fn from_bytes(bytes: &[u8], path: &Path) -> Result<Self, FormatError> {
-        let ex: Extras = serde_json::from_slice(bytes)
-            .map_err(|e| FormatError::at(path, e.line(), Some(e.column()), e.to_string()))?;
+        let ex: Extras = serde_json::from_slice(bytes).map_err(|e| FormatError::at(path, e.line(), Some(e.column()), e.to_string()))?;
         if ex.format != FORMAT {
             return Err(FormatError::file(path, format!("not a Footing sidecar (format '{}')", ex.format)));
         }

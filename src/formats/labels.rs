@@ -55,7 +55,23 @@ impl LabelChoice {
         let has = |list: &[&str]| words.iter().any(|w| list.contains(&w.as_str()));
         if has(&["face", "faces", "head", "heads"]) {
             LabelChoice::Face
-        } else if has(&["person", "persons", "pedestrian", "pedestrians", "people", "human", "humans", "body", "bodies", "man", "men", "woman", "women", "child", "children"]) {
+        } else if has(&[
+            "person",
+            "persons",
+            "pedestrian",
+            "pedestrians",
+            "people",
+            "human",
+            "humans",
+            "body",
+            "bodies",
+            "man",
+            "men",
+            "woman",
+            "women",
+            "child",
+            "children",
+        ]) {
             LabelChoice::Body
         } else {
             LabelChoice::Skip
@@ -83,10 +99,10 @@ impl LabelMap {
         let mut map = BTreeMap::new();
         for a in args {
             let (name, choice) = parse_label_arg(a)?;
-            if let Some(before) = map.insert(name.clone(), choice) {
-                if before != choice {
-                    return Err(format!("label '{name}' is mapped twice ({} and {})", before.name(), choice.name()));
-                }
+            if let Some(before) = map.insert(name.clone(), choice)
+                && before != choice
+            {
+                return Err(format!("label '{name}' is mapped twice ({} and {})", before.name(), choice.name()));
             }
         }
         Ok(LabelMap(map))

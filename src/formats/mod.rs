@@ -4,7 +4,6 @@
 mod cvat_read;
 mod cvat_write;
 mod error;
-pub mod discover;
 mod extras;
 pub mod labels;
 pub mod mot;
@@ -189,11 +188,11 @@ fn import_file(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatErr
         let parsed = parsed?;
         let mut sequences = parsed.sequences;
         let mut notes = parsed.notes;
-        if let Some(ex) = sidecar? {
-            if sequences.len() == 1 {
-                ex.apply(&mut sequences[0], &extras)?;
-                notes.push(format!("read {}", extras.display()));
-            }
+        if let Some(ex) = sidecar?
+            && sequences.len() == 1
+        {
+            ex.apply(&mut sequences[0], &extras)?;
+            notes.push(format!("read {}", extras.display()));
         }
         let boxes: u64 = sequences.iter().map(Sequence::box_count).sum();
         if boxes == 0 && !opts.allow_empty {
@@ -217,7 +216,8 @@ fn import_file(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatErr
 
 /// Why a CVAT import read no box.
 fn empty_cvat_reason(counts: &labels::LabelCounts, skipped_boxes: usize) -> String {
-    let mut what: Vec<String> = counts.0.iter().map(|(l, kinds)| format!("{l}: {}", kinds.iter().map(|(k, n)| format!("{n} {}", k.name())).collect::<Vec<_>>().join(", "))).collect();
+    let mut what: Vec<String> =
+        counts.0.iter().map(|(l, kinds)| format!("{l}: {}", kinds.iter().map(|(k, n)| format!("{n} {}", k.name())).collect::<Vec<_>>().join(", "))).collect();
     if what.is_empty() {
         what.push("no annotations at all".into());
     }
@@ -240,23 +240,23 @@ fn import_mot(
             if ini.exists() {
                 notes.extend(i.defaults_note(&ini));
             }
-            if i.width == 0 || i.height == 0 {
-                if let Some((w, h)) = seq_dir.and_then(|d| first_image_size(&d.join(&i.im_dir))) {
-                    (i.width, i.height) = (w, h);
-                }
+            if (i.width == 0 || i.height == 0)
+                && let Some((w, h)) = seq_dir.and_then(|d| first_image_size(&d.join(&i.im_dir)))
+            {
+                (i.width, i.height) = (w, h);
             }
             Some(i)
         }
         None => None,
     };
     let imp = mot::import_rows(rows, opts.target, name, info.as_ref(), path, opts.mot_benchmark)?;
-    if let (Some(b), true) = (imp.benchmark, imp.detected) {
-        if b == MotBenchmark::Mot15 {
-            notes.push(format!(
+    if let (Some(b), true) = (imp.benchmark, imp.detected)
+        && b == MotBenchmark::Mot15
+    {
+        notes.push(format!(
                 "{}: columns 8–10 are not class/visibility: read as MOT15 ground truth (TrackEval's rule: rows with column 7 ≠ 0); force a rule with --mot-benchmark",
                 path.display()
             ));
-        }
     }
     if imp.skipped.total() > 0 {
         notes.push(format!(
@@ -268,7 +268,11 @@ fn import_mot(
         ));
     }
     if imp.sequence.box_count() == 0 && !rows.is_empty() && !opts.allow_empty {
-        let hint = if imp.benchmark.is_some_and(MotBenchmark::has_classes) { "; if columns 8–10 are not class and visibility, pass --mot-benchmark MOT15" } else { "" };
+        let hint = if imp.benchmark.is_some_and(MotBenchmark::has_classes) {
+            "; if columns 8–10 are not class and visibility, pass --mot-benchmark MOT15"
+        } else {
+            ""
+        };
         return Err(FormatError::file(
             path,
             format!("0 boxes imported from {} rows: {}{hint} (pass --allow-empty to import the empty sequence anyway)", rows.len(), imp.skipped.describe()),
@@ -286,6 +290,19 @@ fn first_image_size(dir: &Path) -> Option<(u32, u32)> {
 
 fn stem(p: &Path) -> String {
     p.file_stem().map_or_else(|| "sequence".into(), |s| s.to_string_lossy().into_owned())
+}
+
+/// Whether `dir` holds annotations this module reads: a MOT sequence folder (`gt/gt.txt`) or the
+/// TrackEval GT layout (`<bench>-body/`, `<bench>-face/`).
+pub fn is_annotation_folder(dir: &Path) -> bool {
+    if dir.join("gt").join("gt.txt").is_file() {
+        return true;
+    }
+    let Ok(entries) = std::fs::read_dir(dir) else { return false };
+    entries.flatten().any(|e| {
+        let name = e.file_name().to_string_lossy().into_owned();
+        e.path().is_dir() && Target::ALL.iter().any(|t| name.ends_with(&format!("-{t}")))
+    })
 }
 
 fn import_folder(dir: &Path, opts: &ImportOptions) -> Result<Imported, FormatError> {
@@ -320,22 +337,17 @@ fn import_folder(dir: &Path, opts: &ImportOptions) -> Result<Imported, FormatErr
     for e in entries.flatten() {
         let name = e.file_name().to_string_lossy().into_owned();
         for t in Target::ALL {
-            if let Some(bench) = name.strip_suffix(&format!("-{t}")) {
-                if e.path().is_dir() {
-                    dataset.name = bench.to_string();
-                    splits.push((t, e.path()));
-                }
+            if let Some(bench) = name.strip_suffix(&format!("-{t}"))
+                && e.path().is_dir()
+            {
+                dataset.name = bench.to_string();
+                splits.push((t, e.path()));
             }
         }
     }
     if splits.is_empty() {
-        if let Some(dataset) = discover::folder_of_sequences(dir, opts)? {
-            return Ok(Imported { dataset, kind: InputKind::SequenceFolder, notes });
-        }
-        return Err(FormatError::file(
-            dir,
-            "neither a MOT sequence folder (gt/gt.txt + seqinfo.ini), a TrackEval GT folder (<bench>-body/, <bench>-face/) nor a folder of sequences (MOT sequence folders, frame folders, videos)",
-        ));
+        // A folder of sequences needs the media probed: `crate::open::import` handles it.
+        return Err(FormatError::file(dir, "neither a MOT sequence folder (gt/gt.txt + seqinfo.ini) nor a TrackEval GT folder (<bench>-body/, <bench>-face/)"));
     }
     splits.sort();
     for (t, split) in splits {

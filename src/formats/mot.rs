@@ -88,12 +88,7 @@ fn parse_lines(text: &str, lines_before: usize, path: &Path) -> Result<Vec<MotRo
             col += field.len() + 1;
         }
         if values.len() < 6 {
-            return Err(FormatError::at(
-                path,
-                line,
-                None,
-                format!("{} columns; a MOT row needs at least frame,id,left,top,width,height", values.len()),
-            ));
+            return Err(FormatError::at(path, line, None, format!("{} columns; a MOT row needs at least frame,id,left,top,width,height", values.len())));
         }
         let frame = values[0];
         if frame < 1.0 || frame.fract() != 0.0 || frame > f64::from(u32::MAX) {
@@ -260,10 +255,15 @@ pub fn import_rows(
 ) -> Result<MotImport, FormatError> {
     let detected = benchmark.is_none();
     let benchmark = benchmark.or_else(|| MotBenchmark::detect(rows));
-    if let Some(b) = benchmark.filter(|b| b.has_classes()) {
-        if let Some(r) = rows.iter().find(|r| r.class.is_none()) {
-            return Err(FormatError::at(path, r.line, None, format!("{} ground truth needs a class in column 8 (use --mot-benchmark MOT15 for files without one)", b.name())));
-        }
+    if let Some(b) = benchmark.filter(|b| b.has_classes())
+        && let Some(r) = rows.iter().find(|r| r.class.is_none())
+    {
+        return Err(FormatError::at(
+            path,
+            r.line,
+            None,
+            format!("{} ground truth needs a class in column 8 (use --mot-benchmark MOT15 for files without one)", b.name()),
+        ));
     }
     let is_gt = benchmark.is_some();
     let mut skipped = Skipped::default();
@@ -284,12 +284,7 @@ pub fn import_rows(
             }
         }
         if r.id < 0 {
-            return Err(FormatError::at(
-                path,
-                r.line,
-                Some(1),
-                "row without identity (id -1): link detections into tracks first with `footing track`",
-            ));
+            return Err(FormatError::at(path, r.line, Some(1), "row without identity (id -1): link detections into tracks first with `footing track`"));
         }
         if r.id > i64::from(u32::MAX) {
             return Err(FormatError::at(path, r.line, None, format!("id {} is too large", r.id)));
@@ -326,7 +321,12 @@ pub fn import_rows(
         let n = per_frame.entry(r.frame).or_default();
         *n += 1;
         if *n > max_boxes {
-            return Err(FormatError::at(path, r.line, None, format!("frame {} holds more than {max_boxes} boxes, Footing's limit (raise it with FOOTING_MAX_BOXES_PER_FRAME)", r.frame)));
+            return Err(FormatError::at(
+                path,
+                r.line,
+                None,
+                format!("frame {} holds more than {max_boxes} boxes, Footing's limit (raise it with FOOTING_MAX_BOXES_PER_FRAME)", r.frame),
+            ));
         }
     }
     let mut seq = Sequence::new(name, width, height, frame_count, fps);
@@ -338,12 +338,7 @@ pub fn import_rows(
     for (id, mut list) in by_id {
         list.sort_by_key(|r| r.frame);
         if let Some(w) = list.windows(2).find(|w| w[0].frame == w[1].frame) {
-            return Err(FormatError::at(
-                path,
-                w[1].line,
-                None,
-                format!("id {id} has two boxes in frame {} (the other on line {})", w[1].frame, w[0].line),
-            ));
+            return Err(FormatError::at(path, w[1].line, None, format!("id {id} has two boxes in frame {} (the other on line {})", w[1].frame, w[0].line)));
         }
         let mut keyframes = Vec::with_capacity(list.len() + 1);
         for (i, r) in list.iter().enumerate() {

@@ -23,9 +23,7 @@ pub struct SeqInfo {
 impl SeqInfo {
     pub fn of(seq: &Sequence) -> Self {
         let im_dir = match &seq.media {
-            MediaRef::ImageFolder { path } => Path::new(path)
-                .file_name()
-                .map_or_else(|| "img1".to_string(), |n| n.to_string_lossy().into_owned()),
+            MediaRef::ImageFolder { path } => Path::new(path).file_name().map_or_else(|| "img1".to_string(), |n| n.to_string_lossy().into_owned()),
             _ => "img1".to_string(),
         };
         Self {
@@ -69,14 +67,11 @@ impl SeqInfo {
             if l.is_empty() || l.starts_with('[') || l.starts_with(';') || l.starts_with('#') {
                 continue;
             }
-            let (k, v) = l
-                .split_once('=')
-                .ok_or_else(|| FormatError::at(path, line_no, None, format!("'{l}' is not key=value")))?;
+            let (k, v) = l.split_once('=').ok_or_else(|| FormatError::at(path, line_no, None, format!("'{l}' is not key=value")))?;
             get.insert(k.trim().to_string(), (v.trim().to_string(), line_no));
         }
-        let text_of = |k: &str| -> Result<(String, usize), FormatError> {
-            get.get(k).cloned().ok_or_else(|| FormatError::file(path, format!("missing key '{k}'")))
-        };
+        let text_of =
+            |k: &str| -> Result<(String, usize), FormatError> { get.get(k).cloned().ok_or_else(|| FormatError::file(path, format!("missing key '{k}'"))) };
         let mut missing = Vec::new();
         // Only `name` is needed; TrackEval itself reads just seqLength (and mmtracking's and
         // others' files hold no more than name and seqLength).

@@ -35,14 +35,31 @@ fn doc(video: &Path, frames: u32) -> Document {
     Document::new(Dataset { name: "bench".into(), sequences: vec![seq] }, None, std::path::PathBuf::new())
 }
 
-pub fn run(video: &Path, frames: usize) -> anyhow::Result<UiFrameTimes> {
-    let n = crate::media::open(video)?.len();
-    let mut app = App::new(doc(video, n));
+/// The generated 45,000-frame dataset: 20 sequences of 2,250 frames, 10 persons with a body and
+/// a face, a keyframe on every frame (as imported MOT ground truth has).
+fn generated() -> Document {
+    let spec = crate::generate::Spec { sequences: 20, frames: 2_250, persons: 10, key_every: 1, ..Default::default() };
+    Document::new(crate::generate::dataset(&spec), None, std::path::PathBuf::new())
+}
+
+/// UI frames over [`generated`] with every panel and window open and a tracker preview shown,
+/// one frame further on each UI frame (what playback or holding → does).
+pub fn run_dataset(frames: usize) -> anyhow::Result<UiFrameTimes> {
+    let mut app = App::new(generated());
+    app.open_all_panels();
+    let outcome = super::preview::start(app.doc.dataset.sequences[0].clone(), std::path::PathBuf::new(), &Default::default(), 0, None)?
+        .wait()
+        .map_err(|e| anyhow::anyhow!("the tracker preview: {e}"))?;
+    app.results.preview = Some(outcome);
+    // The suggested-tags list open too (it is drawn on the timeline as well).
+    app.push(super::UiCommand::ShowSuggestions(true));
+    let n = app.sequence_len();
+    time_frames(&mut app, frames, |app, k| app.nav.frame = (k as u32 + 1) % n, false)
+}
+
+fn time_frames(app: &mut App, frames: usize, mut step: impl FnMut(&mut App, usize), paced: bool) -> anyhow::Result<UiFrameTimes> {
     let ctx = egui::Context::default();
-    let input = || egui::RawInput {
-        screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1400.0, 900.0))),
-        ..Default::default()
-    };
+    let input = || egui::RawInput { screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1400.0, 900.0))), ..Default::default() };
     let frame_once = |app: &mut App| {
         let out = ctx.run_ui(input(), |ui| app.ui(ui));
         let prims = ctx.tessellate(out.shapes, out.pixels_per_point);
@@ -50,31 +67,33 @@ pub fn run(video: &Path, frames: usize) -> anyhow::Result<UiFrameTimes> {
     };
     // Warm up: fonts, the first decoded frame.
     for _ in 0..10 {
-        frame_once(&mut app);
+        frame_once(app);
     }
     let deadline = Instant::now() + Duration::from_secs(30);
-    while !app.texture_is_current() && Instant::now() < deadline {
+    while app.frames.media.is_some() && !app.texture_is_current() && Instant::now() < deadline {
         std::thread::sleep(Duration::from_millis(5));
-        frame_once(&mut app);
+        frame_once(app);
     }
     let mut times = Vec::with_capacity(frames);
     let mut texture_updates = 0;
     for k in 0..frames {
-        // Playback pace: 25 fps, so the decoder (another thread) keeps ahead as in the app.
-        std::thread::sleep(Duration::from_millis(40));
-        app.frame = (k as u32 + 1) % n;
+        if paced {
+            // Playback pace: 25 fps, so the decoder (another thread) keeps ahead as in the app.
+            std::thread::sleep(Duration::from_millis(40));
+        }
+        step(app, k);
         let t = Instant::now();
-        frame_once(&mut app);
+        frame_once(app);
         times.push(t.elapsed());
-        texture_updates += usize::from(app.texture_is_current());
+        texture_updates += usize::from(app.frames.media.is_some() && app.texture_is_current());
     }
     times.sort();
     let mean = times.iter().sum::<Duration>() / times.len().max(1) as u32;
-    Ok(UiFrameTimes {
-        frames,
-        mean,
-        p95: times[(times.len() * 95 / 100).min(times.len() - 1)],
-        max: *times.last().unwrap_or(&Duration::ZERO),
-        texture_updates,
-    })
+    Ok(UiFrameTimes { frames, mean, p95: times[(times.len() * 95 / 100).min(times.len() - 1)], max: *times.last().unwrap_or(&Duration::ZERO), texture_updates })
+}
+
+pub fn run(video: &Path, frames: usize) -> anyhow::Result<UiFrameTimes> {
+    let n = crate::media::open(video)?.len();
+    let mut app = App::new(doc(video, n));
+    time_frames(&mut app, frames, |app, k| app.nav.frame = (k as u32 + 1) % n, true)
 }

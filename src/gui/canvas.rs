@@ -7,16 +7,55 @@ use egui::{Align2, Color32, CursorIcon, FontId, PointerButton, Pos2, Rect, Sense
 use crate::edit::Command;
 use crate::model::{BBox, Keyframe, PersonId, Source, Target};
 
-use super::app::{App, Tool, UiCommand};
+use super::command::UiCommand;
+use super::nav::Tool;
 use super::palette;
+use super::panels::PanelCtx;
+
+pub struct View {
+    pub zoom: f32,
+    pub pan: Vec2,
+    /// Fit the frame to the canvas until the user zooms or pans.
+    pub fit: bool,
+}
+
+/// The canvas's own state: the view, a drag in progress, and where it was last drawn.
+pub struct Canvas {
+    pub view: View,
+    pub drag: Option<Drag>,
+    /// The rectangle of the last frame, for hit tests (and tests).
+    pub rect: Rect,
+    pub cursor_image_pos: Option<Pos2>,
+}
+
+impl Default for Canvas {
+    fn default() -> Self {
+        Self { view: View { zoom: 1.0, pan: Vec2::ZERO, fit: true }, drag: None, rect: Rect::NOTHING, cursor_image_pos: None }
+    }
+}
 
 /// What a primary-button drag is doing.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Drag {
-    Draw { target: Target, start: Pos2 },
-    Move { person: PersonId, target: Target, grab: Pos2, original: BBox, occluded: bool },
+    Draw {
+        target: Target,
+        start: Pos2,
+    },
+    Move {
+        person: PersonId,
+        target: Target,
+        grab: Pos2,
+        original: BBox,
+        occluded: bool,
+    },
     /// `handle` = (sx, sy) in {-1, 0, 1}: which edges move.
-    Resize { person: PersonId, target: Target, handle: (i8, i8), original: BBox, occluded: bool },
+    Resize {
+        person: PersonId,
+        target: Target,
+        handle: (i8, i8),
+        original: BBox,
+        occluded: bool,
+    },
 }
 
 pub struct Transform {
@@ -44,16 +83,20 @@ fn bbox_from(a: Pos2, b: Pos2) -> BBox {
     BBox::new(f64::from(x0), f64::from(y0), f64::from(x1 - x0), f64::from(y1 - y0))
 }
 
-/// The view transform of the frame inside `rect`.
-pub fn transform(app: &App, rect: Rect) -> Transform {
-    let (w, h) = app.doc.sequence(app.seq).map_or((640.0, 480.0), |s| (s.width as f32, s.height as f32));
-    if app.view.fit {
+/// The view transform of a `size` frame inside `rect`.
+pub fn transform(view: &View, size: (u32, u32), rect: Rect) -> Transform {
+    let (w, h) = (size.0 as f32, size.1 as f32);
+    if view.fit {
         let scale = (rect.width() / w).min(rect.height() / h).max(0.01) * 0.96;
         let origin = rect.center() - vec2(w, h) * scale / 2.0;
         Transform { origin, scale }
     } else {
-        Transform { origin: rect.min + app.view.pan, scale: app.view.zoom }
+        Transform { origin: rect.min + view.pan, scale: view.zoom }
     }
+}
+
+fn frame_size(cx: &PanelCtx) -> (u32, u32) {
+    cx.seq().map_or((640, 480), |s| (s.width, s.height))
 }
 
 const HANDLES: [(i8, i8); 8] = [(-1, -1), (0, -1), (1, -1), (1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0)];
@@ -73,12 +116,12 @@ fn handle_pos(r: Rect, (sx, sy): (i8, i8)) -> Pos2 {
 }
 
 /// The topmost (smallest) present box under `p` (image coordinates).
-fn hit(app: &App, p: Pos2) -> Option<(PersonId, Target)> {
-    let seq = app.doc.sequence(app.seq)?;
+fn hit(cx: &PanelCtx, p: Pos2) -> Option<(PersonId, Target)> {
+    let seq = cx.seq()?;
     let mut best: Option<(f64, PersonId, Target)> = None;
-    for person in seq.persons.iter().filter(|x| !app.hidden.contains(&x.id)) {
+    for person in seq.persons.iter().filter(|x| !cx.nav.hidden.contains(&x.id)) {
         for t in Target::ALL {
-            if let Some(b) = person.box_at(t, app.frame) {
+            if let Some(b) = person.box_at(t, cx.nav.frame) {
                 let bb = b.bbox;
                 let (x, y) = (f64::from(p.x), f64::from(p.y));
                 if x >= bb.x && x <= bb.right() && y >= bb.y && y <= bb.bottom() && best.is_none_or(|(a, ..)| bb.area() < a) {
@@ -90,91 +133,171 @@ fn hit(app: &App, p: Pos2) -> Option<(PersonId, Target)> {
     best.map(|(_, id, t)| (id, t))
 }
 
-pub fn show(app: &mut App, ui: &mut egui::Ui) {
-    let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
-    response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "Frame canvas"));
-    let rect = response.rect;
-    app.canvas_rect = rect;
-    painter.rect_filled(rect, 0.0, Color32::from_gray(24));
-
-    // Zoom around the cursor, pan with the wheel, middle-drag or space-drag.
-    if let Some(hover) = response.hover_pos() {
-        let (zoom, scroll) = ui.input(|i| (i.zoom_delta(), i.smooth_scroll_delta));
-        if zoom != 1.0 || scroll != Vec2::ZERO {
-            let t = transform(app, rect);
-            let anchor = t.to_image(hover);
-            let scale = if zoom != 1.0 { (t.scale * zoom).clamp(0.05, 40.0) } else { t.scale };
-            app.view.zoom = scale;
-            app.view.pan = hover - rect.min - anchor.to_vec2() * scale + if zoom == 1.0 { scroll } else { Vec2::ZERO };
-            app.view.fit = false;
-        }
-    }
-    let space = ui.input(|i| i.key_down(egui::Key::Space));
-    if response.dragged_by(PointerButton::Middle) || (space && response.dragged_by(PointerButton::Primary)) {
-        let t = transform(app, rect);
-        app.view.zoom = t.scale;
-        app.view.pan = t.origin - rect.min + response.drag_delta();
-        app.view.fit = false;
-        ui.ctx().set_cursor_icon(CursorIcon::Grabbing);
-    }
-    if response.double_clicked_by(PointerButton::Middle) {
-        app.view.fit = true;
+impl Canvas {
+    pub fn fit(&mut self) {
+        self.view.fit = true;
     }
 
-    let t = transform(app, rect);
-    let (w, h) = app.doc.sequence(app.seq).map_or((640, 480), |s| (s.width, s.height));
-    let image_rect = t.rect(&BBox::new(0.0, 0.0, f64::from(w), f64::from(h)));
-    let painter = painter.with_clip_rect(rect);
-    match app.texture(ui.ctx()) {
-        Some((id, _)) => {
-            painter.image(id, image_rect, Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0)), Color32::WHITE);
-            if !app.texture_is_current() {
-                painter.text(image_rect.right_top() + vec2(-8.0, 8.0), Align2::RIGHT_TOP, "decoding...", FontId::proportional(13.0), Color32::YELLOW);
-                ui.ctx().request_repaint();
+    /// The current zoom (for the status bar).
+    pub fn zoom(&self, cx: &PanelCtx) -> f32 {
+        transform(&self.view, frame_size(cx), self.rect).scale
+    }
+
+    pub fn transform(&self, cx: &PanelCtx) -> Transform {
+        transform(&self.view, frame_size(cx), self.rect)
+    }
+
+    pub fn show(&mut self, ui: &mut egui::Ui, cx: &mut PanelCtx) {
+        let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
+        response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "Frame canvas"));
+        let rect = response.rect;
+        self.rect = rect;
+        painter.rect_filled(rect, 0.0, Color32::from_gray(24));
+        let size = frame_size(cx);
+
+        // Zoom around the cursor, pan with the wheel, middle-drag or space-drag.
+        if let Some(hover) = response.hover_pos() {
+            let (zoom, scroll) = ui.input(|i| (i.zoom_delta(), i.smooth_scroll_delta));
+            if zoom != 1.0 || scroll != Vec2::ZERO {
+                let t = transform(&self.view, size, rect);
+                let anchor = t.to_image(hover);
+                let scale = if zoom != 1.0 { (t.scale * zoom).clamp(0.05, 40.0) } else { t.scale };
+                self.view.zoom = scale;
+                self.view.pan = hover - rect.min - anchor.to_vec2() * scale + if zoom == 1.0 { scroll } else { Vec2::ZERO };
+                self.view.fit = false;
             }
         }
-        None => {
-            painter.rect_filled(image_rect, 0.0, Color32::from_gray(60));
-            let msg = app.media_error.clone().unwrap_or_else(|| "decoding...".into());
-            painter.text(image_rect.center(), Align2::CENTER_CENTER, msg, FontId::proportional(14.0), Color32::LIGHT_GRAY);
+        let space = ui.input(|i| i.key_down(egui::Key::Space));
+        if response.dragged_by(PointerButton::Middle) || (space && response.dragged_by(PointerButton::Primary)) {
+            let t = transform(&self.view, size, rect);
+            self.view.zoom = t.scale;
+            self.view.pan = t.origin - rect.min + response.drag_delta();
+            self.view.fit = false;
+            ui.ctx().set_cursor_icon(CursorIcon::Grabbing);
+        }
+        if response.double_clicked_by(PointerButton::Middle) {
+            self.view.fit = true;
+        }
+
+        let t = transform(&self.view, size, rect);
+        let image_rect = t.rect(&BBox::new(0.0, 0.0, f64::from(size.0), f64::from(size.1)));
+        let painter = painter.with_clip_rect(rect);
+        match cx.frames.texture() {
+            Some(id) => {
+                painter.image(id, image_rect, Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0)), Color32::WHITE);
+                if !cx.frames.is_current((cx.nav.seq, cx.nav.frame)) {
+                    painter.text(image_rect.right_top() + vec2(-8.0, 8.0), Align2::RIGHT_TOP, "decoding...", FontId::proportional(13.0), Color32::YELLOW);
+                    ui.ctx().request_repaint();
+                }
+            }
+            None => {
+                painter.rect_filled(image_rect, 0.0, Color32::from_gray(60));
+                let msg = cx.frames.error.clone().unwrap_or_else(|| "decoding...".into());
+                painter.text(image_rect.center(), Align2::CENTER_CENTER, msg, FontId::proportional(14.0), Color32::LIGHT_GRAY);
+            }
+        }
+        painter.rect_stroke(image_rect, 0.0, Stroke::new(1.0, Color32::from_gray(90)), StrokeKind::Outside);
+        self.cursor_image_pos = response.hover_pos().map(|p| t.to_image(p));
+
+        draw_boxes(cx, &painter, &t);
+        self.interact(ui, cx, &response, &t, space);
+
+        // Live preview of a box being drawn.
+        if let (Some(Drag::Draw { start, target }), Some(cur)) = (&self.drag, response.interact_pointer_pos()) {
+            let r = Rect::from_two_pos(t.to_screen(f64::from(start.x), f64::from(start.y)), cur);
+            let c = if *target == Target::Body { Color32::WHITE } else { Color32::LIGHT_BLUE };
+            painter.rect_stroke(r, 0.0, Stroke::new(1.5, c), StrokeKind::Middle);
+        }
+        if matches!(cx.nav.tool, Tool::Draw(_)) && response.hovered() {
+            ui.ctx().set_cursor_icon(CursorIcon::Crosshair);
         }
     }
-    painter.rect_stroke(image_rect, 0.0, Stroke::new(1.0, Color32::from_gray(90)), StrokeKind::Outside);
-    app.cursor_image_pos = response.hover_pos().map(|p| t.to_image(p));
 
-    draw_boxes(app, &painter, &t);
-    interact(app, ui, &response, &t, space);
-
-    // Live preview of a box being drawn.
-    if let (Some(Drag::Draw { start, target }), Some(cur)) = (&app.drag, response.interact_pointer_pos()) {
-        let r = Rect::from_two_pos(t.to_screen(f64::from(start.x), f64::from(start.y)), cur);
-        let c = if *target == Target::Body { Color32::WHITE } else { Color32::LIGHT_BLUE };
-        painter.rect_stroke(r, 0.0, Stroke::new(1.5, c), StrokeKind::Middle);
-    }
-    if matches!(app.tool, Tool::Draw(_)) && response.hovered() {
-        ui.ctx().set_cursor_icon(CursorIcon::Crosshair);
+    fn interact(&mut self, ui: &egui::Ui, cx: &mut PanelCtx, response: &egui::Response, t: &Transform, space: bool) {
+        let seq = cx.nav.seq;
+        if space {
+            return;
+        }
+        if response.drag_started_by(PointerButton::Primary) {
+            // The press position, not the current one: a drag starts after the pointer moved.
+            let press = ui.input(|i| i.pointer.press_origin()).unwrap_or_default();
+            let p = t.to_image(press);
+            self.drag = match cx.nav.tool {
+                Tool::Draw(target) => Some(Drag::Draw { target, start: p }),
+                Tool::Select => start_edit_drag(cx, press, p, t),
+            };
+            if matches!(self.drag, Some(Drag::Move { .. } | Drag::Resize { .. })) {
+                cx.push(UiCommand::BeginGroup("Move box"));
+            }
+        }
+        if let (Some(drag), Some(cur)) = (self.drag.clone(), response.interact_pointer_pos()) {
+            let p = t.to_image(cur);
+            match drag {
+                Drag::Move { person, target, grab, original, occluded } => {
+                    let d = p - grab;
+                    let bbox = BBox::new(original.x + f64::from(d.x), original.y + f64::from(d.y), original.w, original.h);
+                    set_box(cx, seq, person, target, bbox, occluded);
+                }
+                Drag::Resize { person, target, handle, original, occluded } => {
+                    let (mut x0, mut y0, mut x1, mut y1) = (original.x, original.y, original.right(), original.bottom());
+                    let (px, py) = (f64::from(p.x), f64::from(p.y));
+                    match handle.0 {
+                        -1 => x0 = px.min(x1 - 1.0),
+                        1 => x1 = px.max(x0 + 1.0),
+                        _ => {}
+                    }
+                    match handle.1 {
+                        -1 => y0 = py.min(y1 - 1.0),
+                        1 => y1 = py.max(y0 + 1.0),
+                        _ => {}
+                    }
+                    set_box(cx, seq, person, target, BBox::new(x0, y0, x1 - x0, y1 - y0), occluded);
+                }
+                _ => {}
+            }
+        }
+        if response.drag_stopped_by(PointerButton::Primary)
+            && let Some(drag) = self.drag.take()
+        {
+            match drag {
+                Drag::Draw { target, start } => {
+                    let end = response.interact_pointer_pos().map_or(start, |c| t.to_image(c));
+                    let b = bbox_from(start, end);
+                    if b.w >= 3.0 && b.h >= 3.0 {
+                        cx.push(UiCommand::DrawBox(target, b));
+                    }
+                }
+                Drag::Move { .. } | Drag::Resize { .. } => cx.push(UiCommand::EndGroup),
+            }
+        }
+        if response.clicked_by(PointerButton::Primary) && cx.nav.tool == Tool::Select {
+            let p = t.to_image(response.interact_pointer_pos().unwrap_or_default());
+            let h = hit(cx, p);
+            cx.push(UiCommand::Select(h));
+        }
     }
 }
 
-fn draw_boxes(app: &App, painter: &egui::Painter, t: &Transform) {
-    let Some(seq) = app.doc.sequence(app.seq) else { return };
+fn draw_boxes(cx: &PanelCtx, painter: &egui::Painter, t: &Transform) {
+    let Some(seq) = cx.seq() else { return };
+    let (nav, frame) = (cx.nav, cx.nav.frame);
     for person in &seq.persons {
-        if app.hidden.contains(&person.id) {
+        if nav.hidden.contains(&person.id) {
             continue;
         }
         let color = palette::person(person.id);
         for target in Target::ALL {
-            let selected = app.selection == Some((person.id, target));
-            let (b, ghost) = match person.box_at(target, app.frame) {
+            let selected = nav.selection == Some((person.id, target));
+            let (b, ghost) = match person.box_at(target, frame) {
                 Some(b) => (b, false),
-                None if app.show_outside_ghosts => {
+                None if nav.show_outside_ghosts => {
                     let Some(k) = person.track(target).and_then(|tr| {
-                        let i = tr.search(app.frame).unwrap_or_else(|i| i);
-                        tr.keyframes.get(i.saturating_sub(1)).filter(|k| k.frame <= app.frame && k.outside)
+                        let i = tr.search(frame).unwrap_or_else(|i| i);
+                        tr.keyframes.get(i.saturating_sub(1)).filter(|k| k.frame <= frame && k.outside)
                     }) else {
                         continue;
                     };
-                    (crate::model::FrameBox { frame: app.frame, bbox: k.bbox, occluded: false, keyframe: false }, true)
+                    (crate::model::FrameBox { frame, bbox: k.bbox, occluded: false, keyframe: false }, true)
                 }
                 None => continue,
             };
@@ -186,7 +309,13 @@ fn draw_boxes(app: &App, painter: &egui::Painter, t: &Transform) {
             } else {
                 color.gamma_multiply(0.6)
             };
-            let width = if selected { 3.0 } else if target == Target::Body { 2.0 } else { 1.5 };
+            let width = if selected {
+                3.0
+            } else if target == Target::Body {
+                2.0
+            } else {
+                1.5
+            };
             let stroke = Stroke::new(width, c);
             if b.occluded || ghost {
                 let pts = [r.left_top(), r.right_top(), r.right_bottom(), r.left_bottom(), r.left_top()];
@@ -194,14 +323,8 @@ fn draw_boxes(app: &App, painter: &egui::Painter, t: &Transform) {
             } else {
                 painter.rect_stroke(r, 0.0, stroke, StrokeKind::Middle);
             }
-            let det = person.track(target).and_then(|tr| detector_score(tr, app.frame));
-            let label = format!(
-                "P{} {}{}{}",
-                person.id,
-                target,
-                if b.keyframe { "" } else { " *" },
-                det.map_or(String::new(), |s| format!("  det {s:.2}"))
-            );
+            let det = person.track(target).and_then(|tr| detector_score(tr, frame));
+            let label = format!("P{} {}{}{}", person.id, target, if b.keyframe { "" } else { " *" }, det.map_or(String::new(), |s| format!("  det {s:.2}")));
             let galley_pos = if target == Target::Body { r.left_top() } else { r.left_bottom() + vec2(0.0, 14.0) };
             painter.text(galley_pos + vec2(1.0, -1.0), Align2::LEFT_BOTTOM, label, FontId::proportional(12.0), c);
             if selected {
@@ -212,8 +335,8 @@ fn draw_boxes(app: &App, painter: &egui::Painter, t: &Transform) {
         }
     }
     // Tracker preview: the tracker's ids beside the ground truth's.
-    if let Some(out) = &app.preview {
-        for (id, b) in out.boxes.get(&app.frame).into_iter().flatten() {
+    if let Some(out) = &cx.results.preview {
+        for (id, b) in out.boxes.get(&frame).into_iter().flatten() {
             let r = t.rect(b);
             let pts = [r.left_top(), r.right_top(), r.right_bottom(), r.left_bottom(), r.left_top()];
             painter.extend(Shape::dashed_line(&pts, Stroke::new(1.0, Color32::WHITE), 3.0, 3.0));
@@ -222,85 +345,24 @@ fn draw_boxes(app: &App, painter: &egui::Painter, t: &Transform) {
     }
 }
 
-fn interact(app: &mut App, ui: &egui::Ui, response: &egui::Response, t: &Transform, space: bool) {
-    let seq = app.seq;
-    if space {
-        return;
-    }
-    if response.drag_started_by(PointerButton::Primary) {
-        // The press position, not the current one: a drag starts after the pointer moved.
-        let press = ui.input(|i| i.pointer.press_origin()).unwrap_or_default();
-        let p = t.to_image(press);
-        app.drag = match app.tool {
-            Tool::Draw(target) => Some(Drag::Draw { target, start: p }),
-            Tool::Select => start_edit_drag(app, press, p, t),
-        };
-        if matches!(app.drag, Some(Drag::Move { .. } | Drag::Resize { .. })) {
-            app.push(UiCommand::BeginGroup("Move box"));
-        }
-    }
-    if let (Some(drag), Some(cur)) = (app.drag.clone(), response.interact_pointer_pos()) {
-        let p = t.to_image(cur);
-        match drag {
-            Drag::Move { person, target, grab, original, occluded } => {
-                let d = p - grab;
-                let bbox = BBox::new(original.x + f64::from(d.x), original.y + f64::from(d.y), original.w, original.h);
-                set_box(app, seq, person, target, bbox, occluded);
-            }
-            Drag::Resize { person, target, handle, original, occluded } => {
-                let (mut x0, mut y0, mut x1, mut y1) = (original.x, original.y, original.right(), original.bottom());
-                let (px, py) = (f64::from(p.x), f64::from(p.y));
-                match handle.0 {
-                    -1 => x0 = px.min(x1 - 1.0),
-                    1 => x1 = px.max(x0 + 1.0),
-                    _ => {}
-                }
-                match handle.1 {
-                    -1 => y0 = py.min(y1 - 1.0),
-                    1 => y1 = py.max(y0 + 1.0),
-                    _ => {}
-                }
-                set_box(app, seq, person, target, BBox::new(x0, y0, x1 - x0, y1 - y0), occluded);
-            }
-            _ => {}
-        }
-    }
-    if response.drag_stopped_by(PointerButton::Primary) {
-        if let Some(drag) = app.drag.take() {
-            match drag {
-                Drag::Draw { target, start } => {
-                    let end = response.interact_pointer_pos().map_or(start, |c| t.to_image(c));
-                    let b = bbox_from(start, end);
-                    if b.w >= 3.0 && b.h >= 3.0 {
-                        app.draw_box(target, b);
-                    }
-                }
-                Drag::Move { .. } | Drag::Resize { .. } => app.push(UiCommand::EndGroup),
-            }
-        }
-    }
-    if response.clicked_by(PointerButton::Primary) && app.tool == Tool::Select {
-        let p = t.to_image(response.interact_pointer_pos().unwrap_or_default());
-        app.push(UiCommand::Select(hit(app, p)));
-    }
+fn set_box(cx: &mut PanelCtx, seq: usize, person: PersonId, target: Target, bbox: BBox, occluded: bool) {
+    let keyframe = Keyframe { frame: cx.nav.frame, bbox, occluded, outside: false, source: Source::Manual };
+    cx.push(UiCommand::Edit(Command::SetKeyframe { seq, person, target, keyframe }));
 }
 
-fn set_box(app: &mut App, seq: usize, person: PersonId, target: Target, bbox: BBox, occluded: bool) {
-    let keyframe = Keyframe { frame: app.frame, bbox, occluded, outside: false, source: Source::Manual };
-    app.push(UiCommand::Edit(Command::SetKeyframe { seq, person, target, keyframe }));
-}
-
-fn start_edit_drag(app: &mut App, press: Pos2, p: Pos2, t: &Transform) -> Option<Drag> {
-    // A handle of the selected box first, then its body, then any other box.
-    if let Some((person, target, b)) = app.selected_box() {
+/// A handle of the selected box first, then its body, then any other box (which becomes selected).
+fn start_edit_drag(cx: &mut PanelCtx, press: Pos2, p: Pos2, t: &Transform) -> Option<Drag> {
+    let frame = cx.nav.frame;
+    let selected = cx.nav.selection.and_then(|(id, tg)| Some((id, tg, cx.seq()?.person(id)?.box_at(tg, frame)?)));
+    if let Some((person, target, b)) = selected {
         let r = t.rect(&b.bbox);
         if let Some(h) = HANDLES.into_iter().find(|h| handle_pos(r, *h).distance(press) <= 7.0) {
             return Some(Drag::Resize { person, target, handle: h, original: b.bbox, occluded: b.occluded });
         }
     }
-    let (person, target) = hit(app, p)?;
-    app.selection = Some((person, target));
-    let (_, _, b) = app.selected_box()?;
+    let (person, target) = hit(cx, p)?;
+    let b = cx.seq()?.person(person)?.box_at(target, frame)?;
+    cx.push(UiCommand::Select(Some((person, target))));
     Some(Drag::Move { person, target, grab: p, original: b.bbox, occluded: b.occluded })
 }
 

@@ -53,15 +53,27 @@ impl Document {
     pub fn open_project(path: &Path) -> Result<Self, String> {
         let (ds, disk) = project::load_with_fingerprint(path).map_err(|e| e.to_string())?;
         let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new(".")).to_path_buf();
-        let mut doc = Document::new(ds, Some(path.to_path_buf()), dir);
+        Ok(Self::from_opened(crate::open::Opened {
+            dataset: ds,
+            base_dir: dir,
+            kind: crate::open::OpenedKind::Project { path: path.to_path_buf(), disk },
+            notes: Vec::new(),
+        }))
+    }
+
+    /// A document over what `crate::open::open` opened; a project is locked for writing, or
+    /// read-only when another writer holds it.
+    pub fn from_opened(o: crate::open::Opened) -> Self {
+        let crate::open::OpenedKind::Project { path, disk } = o.kind else { return Document::new(o.dataset, None, o.base_dir) };
+        let mut doc = Document::new(o.dataset, Some(path.clone()), o.base_dir);
         doc.disk = Some(disk);
-        match ProjectLock::acquire(path, "footing app", false) {
+        match ProjectLock::acquire(&path, "footing app", false) {
             Ok(l) => doc.lock = Some(l),
             Err(project::lock::LockError::Held { holder, .. }) => doc.read_only = Some(holder),
             // A folder one cannot write to: read-only in effect; saving will say why.
             Err(e) => doc.read_only = Some(LockInfo { owner: String::new(), host: String::new(), pid: 0, what: e.to_string(), since: 0, refreshed: 0 }),
         }
-        Ok(doc)
+        doc
     }
 
     /// Take the lock from its holder (the user was warned that its unsaved work is at risk).
@@ -175,25 +187,15 @@ impl Document {
         if new_dir == self.base_dir {
             return;
         }
-        for s in &mut self.dataset.sequences {
-            if let MediaRef::ImageFolder { path } | MediaRef::Video { path } = &mut s.media {
-                let abs = self.base_dir.join(&*path);
-                *path = relative_to(&abs, new_dir).to_string_lossy().into_owned();
-            }
-        }
+        crate::open::relative_media(&mut self.dataset, &self.base_dir, new_dir);
         self.base_dir = new_dir.to_path_buf();
     }
 
+    /// Where sequence `seq`'s media is on disk (its path resolved against the project's folder).
     pub fn media_path(&self, seq: &Sequence) -> Option<PathBuf> {
         match &seq.media {
             MediaRef::ImageFolder { path } | MediaRef::Video { path } => Some(self.base_dir.join(path)),
             MediaRef::None => None,
         }
     }
-}
-
-/// `target` relative to `dir` when it lies below it, else absolute.
-fn relative_to(target: &Path, dir: &Path) -> PathBuf {
-    let (t, d) = (std::path::absolute(target).unwrap_or(target.to_path_buf()), std::path::absolute(dir).unwrap_or(dir.to_path_buf()));
-    t.strip_prefix(&d).map(Path::to_path_buf).unwrap_or(t)
 }

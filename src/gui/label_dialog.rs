@@ -46,7 +46,10 @@ impl LabelDialog {
         let mut decision = None;
         let modal = egui::Modal::new(egui::Id::unique("cvat_labels")).show(ctx, |ui| {
             ui.heading("Map the labels");
-            ui.label(format!("{} has labels that are neither body nor face:", self.path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned())));
+            ui.label(format!(
+                "{} has labels that are neither body nor face:",
+                self.path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned())
+            ));
             egui::Grid::new("label_rows").striped(true).show(ui, |ui| {
                 ui.strong("label");
                 ui.strong("holds");

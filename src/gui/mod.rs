@@ -1,23 +1,32 @@
 //! The desktop app (feature `gui`): eframe with the wgpu renderer over the GUI-free library.
+//! `app` holds the state and runs the frame, `command` is the one place it changes, `panels`
+//! draw through a narrow context, `canvas` and `timeline` are the two big views.
 
 mod app;
 pub mod bench;
 pub mod canvas;
+mod command;
+mod derived;
+mod dialogs;
 mod document;
-pub mod label_dialog;
+mod frame_view;
 pub mod grid_job;
+pub mod keymap;
+pub mod label_dialog;
+mod nav;
 mod open;
 mod palette;
-mod panels;
-pub mod project_dialogs;
+pub mod panels;
 pub mod prefill_job;
 pub mod preview;
-mod timeline;
+pub mod project_dialogs;
+pub mod timeline;
 
-pub use app::{App, AUTOSAVE_SECS, Tool, UiCommand};
+pub use app::{AUTOSAVE_SECS, App, Jobs, Results};
+pub use command::UiCommand;
 pub use document::Document;
+pub use nav::{Nav, Tool};
 pub use open::{default_path, open};
-pub use panels::SHORTCUTS;
 
 /// Open `path` (or the bundled sample) in a window.
 pub fn run(path: Option<std::path::PathBuf>) -> anyhow::Result<()> {
@@ -53,6 +62,5 @@ pub fn run(path: Option<std::path::PathBuf>) -> anyhow::Result<()> {
             .with_drag_and_drop(true),
         ..Default::default()
     };
-    eframe::run_native("footing", options, Box::new(move |_cc| Ok(Box::new(app))))
-        .map_err(|e| anyhow::anyhow!("could not open a window: {e}"))
+    eframe::run_native("footing", options, Box::new(move |_cc| Ok(Box::new(app)))).map_err(|e| anyhow::anyhow!("could not open a window: {e}"))
 }

@@ -1,14 +1,16 @@
-//! Pre-fill from the app: the detectors run on a background thread (progress, cancel); their
-//! detections land through the edit layer on the UI thread when they arrive, against the
-//! annotations as they are then, so edits made meanwhile are respected.
+//! Pre-fill from the app: `detect::resumable` runs as a background job (progress, cancel, a
+//! checkpoint it resumes from); its detections land through the edit layer on the UI thread
+//! when they arrive, against the annotations as they are then, so edits made meanwhile are
+//! respected.
 
-use std::path::PathBuf;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc::{Receiver, channel};
+use std::path::{Path, PathBuf};
 
-use crate::detect::model::{self, ModelKind};
-use crate::detect::prefill::{self, FrameDets, Landing, ModelChoice, Models, RunStats};
+use crate::detect::model;
+use crate::detect::prefill;
+pub use crate::detect::resumable::Finished;
+use crate::detect::resumable::{self, ModelNames, Request};
+use crate::jobs::{Job, Waker};
+use crate::model::Sequence;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Settings {
@@ -21,6 +23,8 @@ pub struct Settings {
     /// Only the timeline selection (else the whole sequence).
     pub selection_only: bool,
     pub threads: usize,
+    /// Ignore the detections an interrupted run left in the checkpoint.
+    pub restart: bool,
 }
 
 impl Default for Settings {
@@ -33,84 +37,67 @@ impl Default for Settings {
             every: 1,
             selection_only: false,
             threads: 2,
+            restart: false,
         }
     }
 }
 
-/// What the thread hands back.
-pub struct Finished {
-    pub frames: Vec<FrameDets>,
-    pub stats: RunStats,
-    /// How to land them (model names, range, step).
-    pub landing: Landing,
+impl Settings {
+    /// The models these settings name (the CLI's flags name them the same way).
+    pub fn models(&self) -> ModelNames {
+        ModelNames {
+            body: self.body.then(|| (model::DEFAULT_BODY_MODEL.to_string(), None)),
+            face: self.face.then(|| (self.face_model.clone(), None)),
+            face_embedder: (self.face && self.face_embeddings).then(|| (model::DEFAULT_FACE_EMBEDDER.to_string(), None)),
+            reid: None,
+        }
+    }
 }
 
-pub struct Job {
-    rx: Receiver<Result<Finished, String>>,
-    cancel: Arc<AtomicBool>,
-    done: Arc<AtomicUsize>,
-    pub total: usize,
-    pub seq: usize,
+/// Where the app's pre-fill keeps its checkpoint: beside the project (where `footing prefill`
+/// keeps it too), else — an untitled document — in the cache folder under a name made from the
+/// media's absolute path, so nothing is written beside media the user may not own.
+pub fn checkpoint_for(project: Option<&Path>, media: &Path) -> PathBuf {
+    if let Some(p) = project {
+        return resumable::checkpoint_path(p);
+    }
+    use sha2::Digest as _;
+    let abs = std::path::absolute(media).unwrap_or_else(|_| media.to_path_buf());
+    let digest = sha2::Sha256::digest(abs.to_string_lossy().as_bytes());
+    let name: String = digest[..8].iter().map(|b| format!("{b:02x}")).collect();
+    crate::paths::cache_dir().join("prefill").join(format!("{name}.prefill-checkpoint.json"))
 }
 
-impl Job {
-    /// Start detecting on `media` frames `first..=last` of sequence `seq`.
-    pub fn start(media: PathBuf, seq: usize, first: u32, last: u32, s: &Settings, ctx: Option<egui::Context>) -> Job {
-        let (tx, rx) = channel();
-        let cancel = Arc::new(AtomicBool::new(false));
-        let done = Arc::new(AtomicUsize::new(0));
-        let frames = prefill::frame_list(first, last, s.every);
-        let total = frames.len();
-        let s = s.clone();
-        let (cancel2, done2) = (cancel.clone(), done.clone());
-        let wake = move || {
-            if let Some(c) = &ctx {
-                c.request_repaint();
-            }
+/// Start detecting on `media` frames `first..=last` of sequence `seq_index`, resuming from the
+/// checkpoint when it holds detections of the same settings (unless `restart`).
+pub fn start(
+    seq: (&Sequence, usize),
+    media: PathBuf,
+    (first, last): (u32, u32),
+    s: &Settings,
+    checkpoint: PathBuf,
+    wake: Option<Waker>,
+) -> std::io::Result<Job<Result<Finished, String>>> {
+    let frames = prefill::frame_list(first, last, s.every).len();
+    let (seq, seq_index) = (seq.0.clone(), seq.1);
+    let s = s.clone();
+    Job::spawn("prefill", frames, wake, move |progress| {
+        let req = Request {
+            seq,
+            seq_index,
+            media,
+            first,
+            last,
+            every: s.every,
+            choice: s.models().resolve().map_err(|e| format!("{e:#}"))?,
+            threads: s.threads,
+            body_min_score: None,
+            face_min_score: None,
+            min_track_len: None,
+            checkpoint: Some(checkpoint),
+            checkpoint_every: 50,
+            restart: s.restart,
         };
-        std::thread::Builder::new()
-            .name("footing-prefill".into())
-            .spawn(move || {
-                let run = || -> Result<Finished, String> {
-                    let resolve = |name: &str| model::resolve(name, None).map_err(|e| e.to_string());
-                    let choice = ModelChoice {
-                        body: s.body.then(|| resolve(model::DEFAULT_BODY_MODEL)).transpose()?,
-                        face: s.face.then(|| resolve(&s.face_model)).transpose()?,
-                        face_embedder: (s.face && s.face_embeddings).then(|| resolve(model::DEFAULT_FACE_EMBEDDER)).transpose()?,
-                        reid: None,
-                    };
-                    if let Some(f) = &choice.face {
-                        if f.kind == ModelKind::SFace {
-                            return Err("the face model must be a detector".into());
-                        }
-                    }
-                    let mut models = Models::load(&choice, s.threads).map_err(|e| e.to_string())?;
-                    let source = crate::media::open(&media).map_err(|e| e.to_string())?;
-                    let (dets, stats) = prefill::detect(source.as_ref(), &frames, &mut models, &cancel2, |_, n, _| {
-                        done2.store(n, Ordering::Relaxed);
-                        wake();
-                    })
-                    .map_err(|e| e.to_string())?;
-                    let mut landing = Landing::new(seq, first, last, s.every, &models);
-                    landing.min_track_len = crate::detect::prefill::default_min_track_len(frames.len());
-                    Ok(Finished { frames: dets, stats, landing })
-                };
-                let _ = tx.send(run());
-                wake();
-            })
-            .expect("spawning a thread");
-        Job { rx, cancel, done, total, seq }
-    }
-
-    pub fn progress(&self) -> (usize, usize) {
-        (self.done.load(Ordering::Relaxed), self.total)
-    }
-
-    pub fn cancel(&self) {
-        self.cancel.store(true, Ordering::Relaxed);
-    }
-
-    pub fn poll(&self) -> Option<Result<Finished, String>> {
-        self.rx.try_recv().ok()
-    }
+        resumable::run(&req, progress.cancel_flag(), |done, total| progress.set(done, total)).map_err(|e| format!("{e:#}"))
+    })
 }

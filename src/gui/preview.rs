@@ -2,10 +2,10 @@
 //! the tracker's boxes per frame (drawn beside the ground truth) and every ID switch.
 
 use std::collections::HashMap;
-use std::sync::mpsc::{Receiver, channel};
 
 use crate::eval::{IdSwitch, SequenceResult};
 use crate::grid::{self, Cell, DetectorSource};
+use crate::jobs::{Job, Waker};
 use crate::model::{BBox, Sequence, Target};
 use crate::track::{TrackerConfig, TrackerKind};
 
@@ -78,46 +78,23 @@ impl Outcome {
     }
 }
 
-pub struct Job {
-    rx: Receiver<Outcome>,
-}
-
-impl Job {
-    /// Run `settings` on `seq` in the background; `base` is the project's folder (BoT-FaceSORT
-    /// reads shot changes from the media there).
-    pub fn start(seq: Sequence, base: std::path::PathBuf, settings: &Settings, revision: u64, ctx: Option<egui::Context>) -> Job {
-        let (tx, rx) = channel();
-        let mut cell = settings.cell();
-        if cell.source == DetectorSource::Proposals {
-            cell = cell.with_detector_of(&[&seq]);
+/// Run `settings` on `seq` as a background job; `base` is the project's folder (BoT-FaceSORT
+/// reads shot changes from the media there).
+pub fn start(seq: Sequence, base: std::path::PathBuf, settings: &Settings, revision: u64, wake: Option<Waker>) -> std::io::Result<Job<Outcome>> {
+    let mut cell = settings.cell();
+    if cell.source == DetectorSource::Proposals {
+        cell = cell.with_detector_of(&[&seq]);
+    }
+    Job::spawn("preview", 1, wake, move |_| {
+        let shots = if cell.tracker.kind == TrackerKind::BotFaceSort { grid::shot_changes(&seq, &base) } else { Vec::new() };
+        let rows = grid::track_rows_with(&seq, &cell, &shots);
+        let result = grid::score(&seq, cell.target, &rows);
+        let mut boxes: HashMap<u32, Vec<(i64, BBox)>> = HashMap::new();
+        for r in rows {
+            boxes.entry(r.frame - 1).or_default().push((r.id, r.bbox));
         }
-        std::thread::Builder::new()
-            .name("footing-preview".into())
-            .spawn(move || {
-                let shots = if cell.tracker.kind == TrackerKind::BotFaceSort { grid::shot_changes(&seq, &base) } else { Vec::new() };
-                let rows = grid::track_rows_with(&seq, &cell, &shots);
-                let result = grid::score(&seq, cell.target, &rows);
-                let mut boxes: HashMap<u32, Vec<(i64, BBox)>> = HashMap::new();
-                for r in rows {
-                    boxes.entry(r.frame - 1).or_default().push((r.id, r.bbox));
-                }
-                let _ = tx.send(Outcome { name: cell.name(), target: cell.target, result, boxes, revision });
-                if let Some(ctx) = ctx {
-                    ctx.request_repaint();
-                }
-            })
-            .expect("spawn preview thread");
-        Job { rx }
-    }
-
-    pub fn poll(&self) -> Option<Outcome> {
-        self.rx.try_recv().ok()
-    }
-
-    /// Wait for the result (tests and the CLI path).
-    pub fn wait(self) -> Option<Outcome> {
-        self.rx.recv().ok()
-    }
+        Outcome { name: cell.name(), target: cell.target, result, boxes, revision }
+    })
 }
 
 #[cfg(test)]

@@ -3,7 +3,8 @@
 
 use std::path::PathBuf;
 
-use super::app::{App, UiCommand};
+use super::app::App;
+use super::command::UiCommand;
 use super::document::SaveError;
 
 /// Which question is open.
@@ -88,10 +89,8 @@ impl App {
                 });
             }
         });
-        if close || modal.should_close() {
-            if self.question == Some(q) {
-                self.question = None;
-            }
+        if (close || modal.should_close()) && self.question == Some(q) {
+            self.question = None;
         }
     }
 }

@@ -5,44 +5,75 @@
 
 use egui::{Align2, Color32, FontId, PointerButton, Rect, Sense, Stroke, StrokeKind, pos2, vec2};
 
-use super::app::{App, UiCommand};
+use super::command::UiCommand;
 use super::palette;
+use super::panels::PanelCtx;
 use crate::model::Tag;
 
 const LANE: f32 = 16.0;
 const LABEL_W: f32 = 78.0;
 const HEADER: f32 = 18.0;
 
-pub fn show(app: &mut App, ui: &mut egui::Ui) {
-    let lanes = app.doc.sequence(app.seq).map_or(0, |s| s.persons.iter().map(|p| p.tracks().count()).sum::<usize>());
-    let tag_row_count = tag_rows(&lane_tags(app)).into_iter().max().map_or(1, |m| m + 1);
-    let height = HEADER + LANE * (lanes as f32 + 1.0 + tag_row_count as f32 * 0.8) + 8.0;
-    egui::Panel::bottom("timeline").resizable(true).default_size(height.min(320.0)).show(ui, |ui| {
-        egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| draw(app, ui, lanes));
-    });
+/// The timeline's own state: the visible frame window and where it was last drawn.
+pub struct Timeline {
+    /// Visible window: (first frame, frames shown); 0 frames = the whole sequence.
+    pub view: (f64, f64),
+    /// The rectangle of the last frame, for hit tests (and tests).
+    pub rect: Rect,
 }
 
-fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
-    let n = app.sequence_len().max(1);
+impl Default for Timeline {
+    fn default() -> Self {
+        Self { view: (0.0, 0.0), rect: Rect::NOTHING }
+    }
+}
+
+impl Timeline {
+    /// Show the whole sequence again (a new sequence is on screen).
+    pub fn reset(&mut self) {
+        self.view = (0.0, 0.0);
+    }
+
+    pub fn show(&mut self, ui: &mut egui::Ui, cx: &mut PanelCtx) {
+        let lanes = cx.seq().map_or(0, |s| s.persons.iter().map(|p| p.tracks().count()).sum::<usize>());
+        let tag_row_count = tag_rows(&lane_tags(cx)).into_iter().max().map_or(1, |m| m + 1);
+        let height = HEADER + LANE * (lanes as f32 + 1.0 + tag_row_count as f32 * 0.8) + 8.0;
+        egui::Panel::bottom("timeline").resizable(true).default_size(height.min(320.0)).show(ui, |ui| {
+            egui::ScrollArea::vertical().auto_shrink([false, false]).show(ui, |ui| self.draw(ui, cx, lanes, tag_row_count));
+        });
+    }
+
+    fn draw(&mut self, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, tag_row_count: usize) {
+        draw(self, ui, cx, lanes, tag_row_count);
+    }
+}
+
+fn draw(tl: &mut Timeline, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, tag_row_count: usize) {
+    let n = cx.seq().map_or(0, |s| s.frame_count).max(1);
     let width = ui.available_width();
-    let tag_row_count = tag_rows(&lane_tags(app)).into_iter().max().map_or(1, |m| m + 1);
     let height = HEADER + LANE * (lanes as f32 + 1.0 + tag_row_count as f32 * 0.8);
     let (response, painter) = ui.allocate_painter(vec2(width, height), Sense::click_and_drag());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Canvas, true, "Timeline"));
     let rect = response.rect;
-    app.timeline_rect = rect;
+    tl.rect = rect;
     let track_rect = Rect::from_min_max(pos2(rect.left() + LABEL_W, rect.top()), rect.max);
     painter.rect_filled(rect, 0.0, Color32::from_gray(30));
 
     // Visible window: (first frame, frames shown).
-    let (mut first, mut span) = app.timeline_view;
+    let (mut first, mut span) = tl.view;
     if span <= 0.0 {
         span = f64::from(n);
     }
     if let Some(hover) = response.hover_pos() {
         let (scroll, shift, zoom) = ui.input(|i| (i.smooth_scroll_delta, i.modifiers.shift, i.zoom_delta()));
         let at = first + span * f64::from((hover.x - track_rect.left()) / track_rect.width());
-        let factor = if zoom != 1.0 { 1.0 / f64::from(zoom) } else if scroll.y != 0.0 && !shift { (1.0 - f64::from(scroll.y) * 0.002).clamp(0.5, 2.0) } else { 1.0 };
+        let factor = if zoom != 1.0 {
+            1.0 / f64::from(zoom)
+        } else if scroll.y != 0.0 && !shift {
+            (1.0 - f64::from(scroll.y) * 0.002).clamp(0.5, 2.0)
+        } else {
+            1.0
+        };
         if factor != 1.0 {
             let new_span = (span * factor).clamp(20.0, f64::from(n));
             first = at - (at - first) * new_span / span;
@@ -57,7 +88,7 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
         first -= f64::from(response.drag_delta().x) / f64::from(track_rect.width()) * span;
     }
     first = first.clamp(0.0, (f64::from(n) - span).max(0.0));
-    app.timeline_view = (first, span);
+    tl.view = (first, span);
     let x_of = |f: f64| track_rect.left() + ((f - first) / span) as f32 * track_rect.width();
     let frame_at = |x: f32| (first + f64::from((x - track_rect.left()) / track_rect.width()) * span).floor().clamp(0.0, f64::from(n - 1)) as u32;
     let (f0, f1) = (first.floor().max(0.0) as u32, ((first + span).ceil() as u32).min(n));
@@ -72,11 +103,11 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
         tick += step;
     }
 
-    let findings = app.qa_findings();
-    let Some(seq) = app.doc.sequence(app.seq) else { return };
+    let findings = cx.derived.qa();
+    let Some(seq) = cx.seq() else { return };
     let mut y = rect.top() + HEADER;
     // Tags, packed into as many rows as overlaps need; open suggestions drawn as outlines.
-    let tags = lane_tags(app);
+    let tags = lane_tags(cx);
     let rows = tag_rows(&tags);
     let row_h = LANE * 0.8;
     painter.text(pos2(rect.left() + 4.0, y + row_h / 2.0), Align2::LEFT_CENTER, "tags", FontId::proportional(11.0), Color32::LIGHT_GRAY);
@@ -103,7 +134,10 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
     // QA lane.
     painter.text(pos2(rect.left() + 4.0, y + LANE / 2.0), Align2::LEFT_CENTER, "QA", FontId::proportional(11.0), Color32::LIGHT_GRAY);
     for f in findings.iter().filter(|f| f.last_frame >= f0 && f.first_frame < f1) {
-        let r = Rect::from_min_max(pos2(x_of(f64::from(f.first_frame)), y + 5.0), pos2(x_of(f64::from(f.last_frame) + 1.0).max(x_of(f64::from(f.first_frame)) + 2.0), y + LANE - 5.0));
+        let r = Rect::from_min_max(
+            pos2(x_of(f64::from(f.first_frame)), y + 5.0),
+            pos2(x_of(f64::from(f.last_frame) + 1.0).max(x_of(f64::from(f.first_frame)) + 2.0), y + LANE - 5.0),
+        );
         painter.rect_filled(r, 0.0, Color32::from_rgb(255, 150, 0));
     }
     y += LANE;
@@ -111,12 +145,13 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
     for p in &seq.persons {
         for (target, track) in p.tracks() {
             let color = palette::person(p.id);
-            let selected = app.selection == Some((p.id, target));
+            let selected = cx.nav.selection == Some((p.id, target));
             if selected {
                 painter.rect_filled(Rect::from_min_size(pos2(rect.left(), y), vec2(rect.width(), LANE)), 0.0, Color32::from_gray(50));
             }
             painter.text(pos2(rect.left() + 4.0, y + LANE / 2.0), Align2::LEFT_CENTER, format!("P{} {}", p.id, target), FontId::proportional(11.0), color);
-            for (a, b) in track.present_runs().into_iter().filter(|(a, b)| *b >= f0 && *a < f1) {
+            // Runs are cached per edit; only the visible ones are drawn.
+            for &(a, b) in cx.derived.runs(p.id, target).iter().filter(|(a, b)| *b >= f0 && *a < f1) {
                 let r = Rect::from_min_max(pos2(x_of(f64::from(a)), y + 4.0), pos2(x_of(f64::from(b) + 1.0), y + LANE - 4.0));
                 painter.rect_filled(r, 1.0, color.gamma_multiply(0.45));
             }
@@ -128,7 +163,13 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
                     continue; // one mark per pixel is enough
                 }
                 last_x = x;
-                let c = if k.outside { Color32::from_gray(140) } else if k.occluded { Color32::from_gray(200) } else { color };
+                let c = if k.outside {
+                    Color32::from_gray(140)
+                } else if k.occluded {
+                    Color32::from_gray(200)
+                } else {
+                    color
+                };
                 if matches!(k.source, crate::model::Source::Detector { .. }) {
                     // Detector keyframes still to check: a short, dim tick.
                     painter.line_segment([pos2(x, y + LANE / 2.0), pos2(x, y + LANE - 2.0)], Stroke::new(1.0, c.gamma_multiply(0.7)));
@@ -137,7 +178,7 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
                 }
             }
             // ID switches of the tracker preview on this person's lane.
-            if let Some(out) = app.preview.as_ref().filter(|o| o.target == target) {
+            if let Some(out) = cx.results.preview.as_ref().filter(|o| o.target == target) {
                 for e in out.events().iter().filter(|e| e.person == i64::from(p.id)) {
                     let f = e.frame - 1;
                     if (f0..f1).contains(&f) {
@@ -153,35 +194,35 @@ fn draw(app: &mut App, ui: &mut egui::Ui, lanes: usize) {
     }
 
     // Selected range and playhead.
-    if let Some((a, b)) = app.range {
+    if let Some((a, b)) = cx.nav.range {
         let r = Rect::from_min_max(pos2(x_of(f64::from(a)), rect.top()), pos2(x_of(f64::from(b) + 1.0), rect.bottom()));
         painter.rect_filled(r, 0.0, Color32::from_rgba_unmultiplied(120, 160, 255, 40));
         painter.rect_stroke(r, 0.0, Stroke::new(1.0, Color32::from_rgb(120, 160, 255)), StrokeKind::Inside);
     }
-    let x = x_of(f64::from(app.frame) + 0.5);
+    let x = x_of(f64::from(cx.nav.frame) + 0.5);
     painter.line_segment([pos2(x, rect.top()), pos2(x, rect.bottom())], Stroke::new(1.5, Color32::WHITE));
 
     // Click seeks, drag selects a range.
-    if response.clicked_by(PointerButton::Primary) {
-        if let Some(p) = response.interact_pointer_pos().filter(|p| p.x >= track_rect.left()) {
-            app.range = None;
-            app.push(UiCommand::Seek(frame_at(p.x)));
-        }
+    if response.clicked_by(PointerButton::Primary)
+        && let Some(p) = response.interact_pointer_pos().filter(|p| p.x >= track_rect.left())
+    {
+        cx.push(UiCommand::SetRange(None));
+        cx.push(UiCommand::Seek(frame_at(p.x)));
     }
-    if response.dragged_by(PointerButton::Primary) {
-        if let (Some(start), Some(cur)) = (ui.input(|i| i.pointer.press_origin()), response.interact_pointer_pos()) {
-            let (a, b) = (frame_at(start.x), frame_at(cur.x));
-            app.range = Some((a.min(b), a.max(b)));
-            app.push(UiCommand::Seek(frame_at(cur.x)));
-        }
+    if response.dragged_by(PointerButton::Primary)
+        && let (Some(start), Some(cur)) = (ui.input(|i| i.pointer.press_origin()), response.interact_pointer_pos())
+    {
+        let (a, b) = (frame_at(start.x), frame_at(cur.x));
+        cx.push(UiCommand::SetRange(Some((a.min(b), a.max(b)))));
+        cx.push(UiCommand::Seek(frame_at(cur.x)));
     }
 }
 
 /// The tags of the timeline's lane: the sequence's, then the suggestions while their list is open
 /// (`true`: suggested).
-fn lane_tags(app: &App) -> Vec<(&Tag, bool)> {
-    let Some(seq) = app.doc.sequence(app.seq) else { return Vec::new() };
-    let suggested = app.suggestions.iter().filter(|((s, _), _)| *s == app.seq).flat_map(|(_, list)| list);
+fn lane_tags<'a>(cx: &PanelCtx<'a>) -> Vec<(&'a Tag, bool)> {
+    let Some(seq) = cx.doc.sequence(cx.nav.seq) else { return Vec::new() };
+    let suggested = cx.derived.suggestions(cx.nav.seq).into_iter().flatten();
     seq.tags.iter().map(|t| (t, false)).chain(suggested.map(|t| (t, true))).collect()
 }
 

@@ -88,17 +88,10 @@ pub struct Prefetcher {
 
 impl Prefetcher {
     pub fn new(source: Arc<dyn FrameSource>, budget_bytes: usize, ahead: u32) -> Self {
-        let shared = Arc::new(Shared {
-            cache: Mutex::new(FrameCache::new(budget_bytes)),
-            want: Mutex::new((0, 1)),
-            wake: Condvar::new(),
-            stop: AtomicBool::new(false),
-        });
+        let shared =
+            Arc::new(Shared { cache: Mutex::new(FrameCache::new(budget_bytes)), want: Mutex::new((0, 1)), wake: Condvar::new(), stop: AtomicBool::new(false) });
         let (s, src) = (shared.clone(), source.clone());
-        let thread = std::thread::Builder::new()
-            .name("footing-prefetch".into())
-            .spawn(move || worker(&s, src.as_ref(), ahead))
-            .expect("spawn prefetch thread");
+        let thread = std::thread::Builder::new().name("footing-prefetch".into()).spawn(move || worker(&s, src.as_ref(), ahead)).expect("spawn prefetch thread");
         Self { shared, source, thread: Some(thread), ahead }
     }
 
@@ -164,9 +157,7 @@ fn worker(shared: &Shared, source: &dyn FrameSource, ahead: u32) {
     }
     while !shared.stop.load(Ordering::Relaxed) {
         let (index, direction) = *shared.want.lock().expect("want lock");
-        let next = wanted(index.min(len - 1), direction, ahead, len)
-            .into_iter()
-            .find(|i| !shared.cache.lock().expect("cache lock").contains(*i));
+        let next = wanted(index.min(len - 1), direction, ahead, len).into_iter().find(|i| !shared.cache.lock().expect("cache lock").contains(*i));
         match next {
             Some(i) => {
                 let f = source.frame(i).map(Arc::new);

@@ -24,9 +24,7 @@ impl ImageFolder {
         let mut files: Vec<(Option<u64>, String, PathBuf)> = entries
             .flatten()
             .map(|e| e.path())
-            .filter(|p| {
-                p.extension().and_then(|e| e.to_str()).is_some_and(|e| matches!(e.to_ascii_lowercase().as_str(), "jpg" | "jpeg" | "png"))
-            })
+            .filter(|p| p.extension().and_then(|e| e.to_str()).is_some_and(|e| matches!(e.to_ascii_lowercase().as_str(), "jpg" | "jpeg" | "png")))
             .map(|p| {
                 let stem = p.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
                 (number_in(&stem), stem, p)
@@ -64,14 +62,7 @@ impl FrameSource for ImageFolder {
         let path = self.files.get(index as usize).ok_or_else(|| ferr(format!("past the last frame ({})", self.files.len())))?;
         let img = image::open(path).map_err(|e| ferr(format!("{}: {e}", path.display())))?.into_rgb8();
         if img.dimensions() != self.size {
-            return Err(ferr(format!(
-                "{} is {}x{}, the sequence is {}x{}",
-                path.display(),
-                img.width(),
-                img.height(),
-                self.size.0,
-                self.size.1
-            )));
+            return Err(ferr(format!("{} is {}x{}, the sequence is {}x{}", path.display(), img.width(), img.height(), self.size.0, self.size.1)));
         }
         Ok(img)
     }

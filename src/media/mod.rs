@@ -37,12 +37,13 @@ pub trait FrameSource: Send + Sync {
 }
 
 /// Open a video file, or a folder of images (a MOT sequence folder with `img1/`, or frames).
+/// Frames carry no rate: a folder reports 25 fps (`crate::open::probe` reads a MOT folder's
+/// `seqinfo.ini`; the sequence's own rate is what playback and exports use).
 pub fn open(path: &Path) -> Result<Box<dyn FrameSource>, MediaError> {
     if path.is_dir() {
         let img1 = path.join("img1");
         let dir = if img1.is_dir() { img1 } else { path.to_path_buf() };
-        let fps = crate::formats::seqinfo::SeqInfo::read(&path.join("seqinfo.ini")).map_or(25.0, |i| i.frame_rate);
-        return Ok(Box::new(ImageFolder::open(&dir, fps)?));
+        return Ok(Box::new(ImageFolder::open(&dir, 25.0)?));
     }
     Ok(Box::new(Video::open(path)?))
 }

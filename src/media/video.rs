@@ -20,7 +20,7 @@ pub fn find_ffmpeg() -> Option<PathBuf> {
     if let Some(p) = std::env::var_os("FOOTING_FFMPEG").map(PathBuf::from).filter(|p| p.is_file()) {
         return Some(p);
     }
-    let cached = crate::setup::cache_dir().join("bin").join("ffmpeg");
+    let cached = crate::paths::cache_dir().join("bin").join("ffmpeg");
     if cached.is_file() {
         return Some(cached);
     }
@@ -65,7 +65,13 @@ fn cause(stderr: &str) -> String {
     let lines: Vec<&str> = stderr.lines().map(str::trim).filter(|l| !l.is_empty()).collect();
     let pick = lines
         .iter()
-        .find(|l| l.contains("No such file") || l.contains("moov atom not found") || l.contains("no decoder found") || l.contains("Invalid data") || l.contains("matches no streams"))
+        .find(|l| {
+            l.contains("No such file")
+                || l.contains("moov atom not found")
+                || l.contains("no decoder found")
+                || l.contains("Invalid data")
+                || l.contains("matches no streams")
+        })
         .or(lines.last())
         .copied()
         .unwrap_or("ffmpeg failed without a message");
@@ -120,7 +126,27 @@ impl Video {
             // AVI packets carry no presentation times: take them from a decode without pixels.
             // The demuxer's time base is `demux` since ffmpeg 6 and `-1` before (Debian 12 ships 5.1).
             let decode = |tb: &str| {
-                run(&ffmpeg, &["-v", "error", "-nostdin", "-i", &p, "-map", "0:v:0", "-fps_mode", "passthrough", "-enc_time_base", tb, "-c:v", "wrapped_avframe", "-f", "framecrc", "-"])
+                run(
+                    &ffmpeg,
+                    &[
+                        "-v",
+                        "error",
+                        "-nostdin",
+                        "-i",
+                        &p,
+                        "-map",
+                        "0:v:0",
+                        "-fps_mode",
+                        "passthrough",
+                        "-enc_time_base",
+                        tb,
+                        "-c:v",
+                        "wrapped_avframe",
+                        "-f",
+                        "framecrc",
+                        "-",
+                    ],
+                )
             };
             let mut out = decode("demux").map_err(|e| err(e.to_string()))?;
             if !out.status.success() {

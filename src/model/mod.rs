@@ -146,15 +146,8 @@ impl MediaRef {
 }
 
 /// The sequence categories of the study's dataset (1 = one main actor, 2 = two).
-pub const CATEGORY_PRESETS: [&str; 7] = [
-    "1-Basic",
-    "1-Face Occlusions",
-    "1-Not Engaged",
-    "1-Dynamic Background",
-    "2-Basic",
-    "2-Dynamic Background",
-    "2-Crowded",
-];
+pub const CATEGORY_PRESETS: [&str; 7] =
+    ["1-Basic", "1-Face Occlusions", "1-Not Engaged", "1-Dynamic Background", "2-Basic", "2-Dynamic Background", "2-Crowded"];
 
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct SequenceMeta {

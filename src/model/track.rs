@@ -16,7 +16,10 @@ use super::BBox;
 pub enum Source {
     #[default]
     Manual,
-    Detector { model: String, score: f64 },
+    Detector {
+        model: String,
+        score: f64,
+    },
     Imported,
 }
 
@@ -121,7 +124,7 @@ impl Track {
         match self.search(frame) {
             Ok(i) => {
                 let k = &self.keyframes[i];
-                (!k.outside).then(|| FrameBox { frame, bbox: k.bbox, occluded: k.occluded, keyframe: true })
+                (!k.outside).then_some(FrameBox { frame, bbox: k.bbox, occluded: k.occluded, keyframe: true })
             }
             Err(0) => None,
             Err(i) if i == self.keyframes.len() => None,
@@ -185,13 +188,7 @@ impl Track {
         }
         if let Some(b) = self.box_at(frame) {
             let source = self.search(frame).err().and_then(|i| i.checked_sub(1)).map(|i| self.keyframes[i].source.clone());
-            self.set_keyframe(Keyframe {
-                frame,
-                bbox: b.bbox,
-                occluded: b.occluded,
-                outside: false,
-                source: source.unwrap_or_default(),
-            });
+            self.set_keyframe(Keyframe { frame, bbox: b.bbox, occluded: b.occluded, outside: false, source: source.unwrap_or_default() });
         }
     }
 

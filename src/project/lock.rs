@@ -31,7 +31,16 @@ pub struct LockInfo {
 
 impl std::fmt::Display for LockInfo {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} ({}@{}, pid {}, since {}, refreshed {} s ago)", self.what, self.owner, self.host, self.pid, self.since, now().saturating_sub(self.refreshed))
+        write!(
+            f,
+            "{} ({}@{}, pid {}, since {}, refreshed {} s ago)",
+            self.what,
+            self.owner,
+            self.host,
+            self.pid,
+            self.since,
+            now().saturating_sub(self.refreshed)
+        )
     }
 }
 
@@ -86,7 +95,14 @@ impl LockInfo {
 pub fn holder(project: &Path) -> Option<LockInfo> {
     let bytes = std::fs::read(lock_path(project)).ok()?;
     // An unreadable lock (half written, another version) is somebody's: say so.
-    Some(serde_json::from_slice(&bytes).unwrap_or(LockInfo { owner: "?".into(), host: "?".into(), pid: 0, what: "an unreadable lock file".into(), since: 0, refreshed: now() }))
+    Some(serde_json::from_slice(&bytes).unwrap_or(LockInfo {
+        owner: "?".into(),
+        host: "?".into(),
+        pid: 0,
+        what: "an unreadable lock file".into(),
+        since: 0,
+        refreshed: now(),
+    }))
 }
 
 #[derive(Debug, thiserror::Error)]

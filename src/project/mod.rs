@@ -66,11 +66,7 @@ pub fn to_json(ds: &Dataset) -> Vec<u8> {
 pub fn from_json(bytes: &[u8], path: &Path) -> Result<Dataset, ProjectError> {
     let ds = parse_unchecked(bytes, path)?;
     for seq in &ds.sequences {
-        invariants::check_sequence(seq).map_err(|message| ProjectError::Invalid {
-            path: path.to_path_buf(),
-            sequence: seq.name.clone(),
-            message,
-        })?;
+        invariants::check_sequence(seq).map_err(|message| ProjectError::Invalid { path: path.to_path_buf(), sequence: seq.name.clone(), message })?;
     }
     Ok(ds)
 }
@@ -92,10 +88,10 @@ fn parse_unchecked(bytes: &[u8], path: &Path) -> Result<Dataset, ProjectError> {
         Ok(env) => env,
         Err(e) => {
             // A newer or foreign file explains its own failure better than the parse error does.
-            if let Ok(h) = serde_json::from_slice::<Header>(bytes) {
-                if let Some(err) = header_error(h.format.as_deref(), h.version, path) {
-                    return Err(err);
-                }
+            if let Ok(h) = serde_json::from_slice::<Header>(bytes)
+                && let Some(err) = header_error(h.format.as_deref(), h.version, path)
+            {
+                return Err(err);
             }
             let message = e.to_string();
             let message = message.split(" at line ").next().unwrap_or_default().to_string();

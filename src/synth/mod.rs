@@ -240,11 +240,7 @@ pub fn write(script: &Script, dir: &Path, output: Output, mut progress: impl FnM
         anyhow::ensure!(out.status.success(), "ffmpeg could not encode {}: {}", video_path.display(), String::from_utf8_lossy(&out.stderr));
     }
     let mut seq = ground_truth(script, &sprite);
-    seq.media = if output.video {
-        MediaRef::Video { path: format!("{}.mp4", script.name) }
-    } else {
-        MediaRef::ImageFolder { path: "img1".into() }
-    };
+    seq.media = if output.video { MediaRef::Video { path: format!("{}.mp4", script.name) } } else { MediaRef::ImageFolder { path: "img1".into() } };
     if output.frames {
         let mut info = crate::formats::seqinfo::SeqInfo::of(&seq);
         info.im_dir = "img1".into();

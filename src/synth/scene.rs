@@ -176,8 +176,7 @@ pub fn sample_script(seed: u64, frames: u32) -> Script {
             category: "2-Crowded".into(),
             main_actors: 2,
             bystanders: 3,
-            notes: "Synthetic sample scene made by `footing synth`: one public-domain photo (NASA astronaut) composited as five people."
-                .into(),
+            notes: "Synthetic sample scene made by `footing synth`: one public-domain photo (NASA astronaut) composited as five people.".into(),
         },
     }
 }

@@ -119,7 +119,15 @@ impl Book {
 
     /// Merge the lists in the official order. Removed ids of this frame apply to the lost list
     /// only from the next frame on, as in the official code.
-    pub(super) fn merge(&mut self, layout: Layout, iou: fn(&[f64; 4], &[f64; 4]) -> f64, activated: &[usize], refind: &[usize], newly_lost: Vec<usize>, newly_removed: &[usize]) {
+    pub(super) fn merge(
+        &mut self,
+        layout: Layout,
+        iou: fn(&[f64; 4], &[f64; 4]) -> f64,
+        activated: &[usize],
+        refind: &[usize],
+        newly_lost: Vec<usize>,
+        newly_removed: &[usize],
+    ) {
         let mut tracked_now: Vec<usize> = self.tracked.iter().copied().filter(|&h| self.arena[h].state == State::Tracked).collect();
         tracked_now = joint(&self.arena, &tracked_now, activated);
         tracked_now = joint(&self.arena, &tracked_now, refind);
@@ -270,11 +278,7 @@ impl Classic {
             Det { tlwh, tlbr, score: d.score, feat }
         };
         let high: Vec<Det> = detections.iter().filter(|d| d.score > cfg.high_thresh).map(|d| make(d, reid)).collect();
-        let low: Vec<Det> = detections
-            .iter()
-            .filter(|d| d.score > cfg.low_thresh && d.score < cfg.high_thresh)
-            .map(|d| make(d, false))
-            .collect();
+        let low: Vec<Det> = detections.iter().filter(|d| d.score > cfg.low_thresh && d.score < cfg.high_thresh).map(|d| make(d, false)).collect();
 
         let mut activated: Vec<usize> = Vec::new();
         let mut refind: Vec<usize> = Vec::new();

@@ -211,6 +211,8 @@ impl Solver<'_> {
             let i = self.y[j] as usize;
             let mind = d[j];
             let h = self.c(i, j) - self.v[j] - mind;
+            // As in lapjv's C: the loop starts at `hi` once; moving `hi` inside does not change it.
+            #[allow(clippy::mut_range_bound)]
             for k in hi..n {
                 let j = cols[k];
                 let cred = self.c(i, j) - self.v[j] - h;

@@ -5,10 +5,10 @@
 mod assign;
 mod botfacesort;
 mod engine;
-pub mod shot;
 pub mod kalman;
 mod lapjv;
 mod run;
+pub mod shot;
 
 pub use assign::{Assignment, linear_assignment};
 pub use botfacesort::MEMORY_LEN;

@@ -7,9 +7,7 @@
 use std::path::PathBuf;
 
 fn candidate() -> PathBuf {
-    std::env::var_os("FOOTING_SHARED")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join("shared"))
+    std::env::var_os("FOOTING_SHARED").map(PathBuf::from).unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join("shared"))
 }
 
 fn required() -> bool {
@@ -34,10 +32,10 @@ pub fn shared_with(sub: &str, test: &str) -> Option<PathBuf> {
 /// The models folder: `$FOOTING_MODELS`, else `shared/models`; `None` (with a printed reason)
 /// when neither holds `file`.
 pub fn models_with(file: &str, test: &str) -> Option<PathBuf> {
-    if let Some(dir) = std::env::var_os("FOOTING_MODELS").map(PathBuf::from) {
-        if dir.join(file).is_file() {
-            return Some(dir);
-        }
+    if let Some(dir) = std::env::var_os("FOOTING_MODELS").map(PathBuf::from)
+        && dir.join(file).is_file()
+    {
+        return Some(dir);
     }
     shared_with(&format!("models/{file}"), test).map(|d| d.join("models"))
 }

@@ -4,44 +4,23 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{FormatError, ImportOptions};
+use super::{abs, has_images, is_video, probe};
+use crate::formats::{self, FormatError, ImportOptions};
 use crate::model::{Dataset, MediaRef, Sequence};
-
-/// Video containers ffmpeg reads, by extension.
-pub fn is_video(path: &Path) -> bool {
-    const EXT: [&str; 9] = ["mp4", "m4v", "mov", "avi", "mkv", "webm", "mpg", "mpeg", "wmv"];
-    path.extension().and_then(|e| e.to_str()).is_some_and(|e| EXT.contains(&e.to_ascii_lowercase().as_str()))
-}
-
-fn abs(p: &Path) -> String {
-    std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()).to_string_lossy().into_owned()
-}
-
-fn has_images(dir: &Path) -> bool {
-    std::fs::read_dir(dir).is_ok_and(|mut it| {
-        it.any(|e| e.is_ok_and(|e| e.path().extension().and_then(|x| x.to_str()).is_some_and(|x| matches!(x.to_ascii_lowercase().as_str(), "jpg" | "jpeg" | "png"))))
-    })
-}
 
 /// One sequence for an entry of the folder, if it is one.
 fn sequence_of(entry: &Path, opts: &ImportOptions) -> Result<Option<Sequence>, FormatError> {
     let name = entry.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-    let open_err = |e: crate::media::MediaError| FormatError::file(entry, e.to_string());
     if entry.is_file() {
         if !is_video(entry) {
             return Ok(None);
         }
-        let src = crate::media::open(entry).map_err(open_err)?;
-        let (w, h) = src.size();
-        let stem = entry.file_stem().map_or(name, |s| s.to_string_lossy().into_owned());
-        let mut seq = Sequence::new(stem, w, h, src.len(), src.fps());
-        seq.media = MediaRef::Video { path: abs(entry) };
-        return Ok(Some(seq));
+        return probe::sequence_over(entry).map(Some).map_err(|e| FormatError::file(entry, e));
     }
     let gt = entry.join("gt").join("gt.txt");
     let frames = if entry.join("img1").is_dir() { entry.join("img1") } else { entry.to_path_buf() };
     if gt.is_file() {
-        let mut seq = super::import_folder(entry, opts)?.dataset.sequences.remove(0);
+        let mut seq = formats::import_with(entry, opts)?.dataset.sequences.remove(0);
         if has_images(&frames) {
             seq.media = MediaRef::ImageFolder { path: abs(&frames) };
         }
@@ -50,10 +29,8 @@ fn sequence_of(entry: &Path, opts: &ImportOptions) -> Result<Option<Sequence>, F
     if !has_images(&frames) {
         return Ok(None);
     }
-    let src = crate::media::open(entry).map_err(open_err)?;
-    let (w, h) = src.size();
-    let mut seq = Sequence::new(name, w, h, src.len(), src.fps());
-    seq.media = MediaRef::ImageFolder { path: abs(&frames) };
+    let mut seq = probe::sequence_over(entry).map_err(|e| FormatError::file(entry, e))?;
+    seq.name = name;
     Ok(Some(seq))
 }
 

@@ -1,0 +1,243 @@
+//! What the app's keys and buttons do, as functions from the annotations to the commands that do
+//! it: toggle occluded or outside, make a keyframe, copy the previous box, delete a box, draw a
+//! box as a new person, find the next detector box to check, bring another file's persons in,
+//! recover an autosave. Pure, so they are tested without a window (and the CLI can offer them).
+
+use crate::model::{BBox, Dataset, Keyframe, Person, PersonId, Sequence, Source, Target};
+
+use super::Command;
+
+/// One track at one frame of sequence `seq`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct At {
+    pub seq: usize,
+    pub person: PersonId,
+    pub target: Target,
+    pub frame: u32,
+}
+
+fn manual(frame: u32, bbox: BBox, occluded: bool) -> Keyframe {
+    Keyframe { frame, bbox, occluded, outside: false, source: Source::Manual }
+}
+
+fn set(at: At, keyframe: Keyframe) -> Command {
+    Command::SetKeyframe { seq: at.seq, person: at.person, target: at.target, keyframe }
+}
+
+/// O: flip the occluded flag of the box here (a keyframe of the annotator's).
+pub fn toggle_occluded(s: &Sequence, at: At) -> Option<Command> {
+    let b = s.person(at.person)?.box_at(at.target, at.frame)?;
+    Some(set(at, manual(at.frame, b.bbox, !b.occluded)))
+}
+
+/// K: the box here, interpolated or not, becomes the annotator's keyframe.
+pub fn make_keyframe(s: &Sequence, at: At) -> Option<Command> {
+    let b = s.person(at.person)?.box_at(at.target, at.frame)?;
+    Some(set(at, manual(at.frame, b.bbox, b.occluded)))
+}
+
+/// Del: remove the box on this frame only.
+pub fn delete_box(s: &Sequence, at: At) -> Option<Command> {
+    s.person(at.person)?.box_at(at.target, at.frame)?;
+    Some(Command::DeleteTrackRange { seq: at.seq, person: at.person, target: at.target, first: at.frame, last: at.frame })
+}
+
+/// X: hide the target from this frame on (an `outside` keyframe); on that keyframe, undo it;
+/// where the target is hidden, bring it back with the last box it had.
+pub fn toggle_outside(s: &Sequence, at: At) -> Option<Command> {
+    let person = s.person(at.person)?;
+    let here = person.track(at.target).and_then(|tr| tr.keyframe(at.frame).cloned());
+    match (person.box_at(at.target, at.frame), here) {
+        (Some(b), _) => Some(set(at, Keyframe::outside(at.frame, b.bbox))),
+        (None, Some(k)) if k.outside => Some(Command::RemoveKeyframe { seq: at.seq, person: at.person, target: at.target, frame: at.frame }),
+        (None, _) => {
+            let last = person.track(at.target)?.keyframes.iter().rev().find(|k| k.frame < at.frame)?.bbox;
+            Some(set(at, manual(at.frame, last, false)))
+        }
+    }
+}
+
+/// C: the previous frame's box, here.
+pub fn copy_previous(s: &Sequence, at: At) -> Result<Command, &'static str> {
+    let prev = at.frame.checked_sub(1).and_then(|f| s.person(at.person)?.box_at(at.target, f)).ok_or("no box on the previous frame to copy")?;
+    Ok(set(at, manual(at.frame, prev.bbox, prev.occluded)))
+}
+
+/// A freshly drawn box: it goes to the selected person when that person has no such box here,
+/// else to a new person. Returns the commands and whose box it is.
+pub fn draw_box(s: &Sequence, seq: usize, selected: Option<PersonId>, target: Target, frame: u32, bbox: BBox) -> (Vec<Command>, PersonId) {
+    let id = match selected {
+        Some(id) if s.person(id).is_some_and(|p| p.box_at(target, frame).is_none()) => id,
+        _ => s.next_person_id(),
+    };
+    let mut cmds = Vec::new();
+    if s.person(id).is_none() {
+        cmds.push(Command::AddPerson { seq, person: Person::new(id) });
+    }
+    cmds.push(set(At { seq, person: id, target, frame }, manual(frame, bbox, false)));
+    (cmds, id)
+}
+
+/// U: the next track (after `after`, wrapping) that still holds detector keyframes, the first
+/// frame of one, and how many tracks hold some.
+pub fn next_unchecked(s: &Sequence, after: Option<(PersonId, Target)>) -> Option<((PersonId, Target, u32), usize)> {
+    let is_det = |k: &Keyframe| !k.outside && matches!(k.source, Source::Detector { .. });
+    let order: Vec<(PersonId, Target, u32)> =
+        s.persons.iter().flat_map(|p| p.tracks().filter_map(move |(t, tr)| tr.keyframes.iter().find(|k| is_det(k)).map(|k| (p.id, t, k.frame)))).collect();
+    if order.is_empty() {
+        return None;
+    }
+    let at = after.and_then(|sel| order.iter().position(|(p, t, _)| (*p, *t) == sel)).map_or(0, |i| (i + 1) % order.len());
+    Some((order[at], order.len()))
+}
+
+/// Another file's persons for the sequence `here` (same length), added beside its own under new
+/// ids, as one command; `None` when the lengths differ or nothing comes in.
+pub fn import_persons(here: &Sequence, seq: usize, incoming: &Sequence) -> Option<Command> {
+    if incoming.frame_count != here.frame_count || incoming.persons.is_empty() {
+        return None;
+    }
+    let first = here.next_person_id();
+    let persons = incoming
+        .persons
+        .iter()
+        .zip(first..)
+        .map(|(p, id)| {
+            let mut q = p.clone();
+            q.id = id;
+            (id, Some(q))
+        })
+        .collect();
+    Some(Command::Restore { seq, persons, tags: None })
+}
+
+/// Commands that turn `now` into `target`, sequence by sequence (recovering an autosave as one
+/// undo step).
+pub fn restore_all(now: &Dataset, target: Dataset) -> Vec<Command> {
+    let mut out = Vec::new();
+    for (i, t) in target.sequences.into_iter().enumerate() {
+        let Some(cur) = now.sequences.get(i) else { continue };
+        let mut persons: Vec<(PersonId, Option<Person>)> = cur.persons.iter().filter(|p| t.person(p.id).is_none()).map(|p| (p.id, None)).collect();
+        persons.extend(t.persons.iter().map(|p| (p.id, Some(p.clone()))));
+        out.push(Command::Restore { seq: i, persons, tags: Some(t.tags.clone()) });
+        out.push(Command::SetSequenceMeta { seq: i, meta: t.meta.clone() });
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::edit::History;
+    use crate::model::Track;
+
+    fn one() -> Dataset {
+        let mut s = Sequence::new("s", 100, 100, 20, 25.0);
+        let mut p = Person::new(1);
+        p.body = Some(Track::new(vec![Keyframe::new(2, BBox::new(0.0, 0.0, 10.0, 10.0)), Keyframe::new(8, BBox::new(6.0, 0.0, 10.0, 10.0))]));
+        s.persons.push(p);
+        Dataset { name: "d".into(), sequences: vec![s] }
+    }
+
+    fn at(frame: u32) -> At {
+        At { seq: 0, person: 1, target: Target::Body, frame }
+    }
+
+    fn run(ds: &mut Dataset, h: &mut History, c: Command) {
+        h.apply(ds, c).unwrap();
+    }
+
+    #[test]
+    fn outside_hides_from_here_on_toggles_back_and_returns_with_the_last_box() {
+        let (mut ds, mut h) = (one(), History::new());
+        let c = toggle_outside(&ds.sequences[0], at(5)).unwrap();
+        run(&mut ds, &mut h, c);
+        let s = &ds.sequences[0];
+        assert!(s.person(1).unwrap().box_at(Target::Body, 5).is_none() && s.person(1).unwrap().box_at(Target::Body, 4).is_some());
+        // On the outside keyframe: undone.
+        let c = toggle_outside(&ds.sequences[0], at(5)).unwrap();
+        assert!(matches!(c, Command::RemoveKeyframe { frame: 5, .. }));
+        run(&mut ds, &mut h, c.clone());
+        assert_eq!(ds.sequences[0].person(1).unwrap().box_at(Target::Body, 5).unwrap().bbox.x, 3.0);
+        // Hidden after the track ends: back with the last box.
+        let c = toggle_outside(&ds.sequences[0], at(12)).unwrap();
+        run(&mut ds, &mut h, c);
+        assert_eq!(ds.sequences[0].person(1).unwrap().box_at(Target::Body, 12).unwrap().bbox.x, 6.0);
+    }
+
+    #[test]
+    fn occluded_keyframe_copy_and_delete_act_on_this_frame_only() {
+        let (mut ds, mut h) = (one(), History::new());
+        let c = toggle_occluded(&ds.sequences[0], at(5)).unwrap();
+        run(&mut ds, &mut h, c);
+        let p = ds.sequences[0].person(1).unwrap();
+        assert!(p.box_at(Target::Body, 5).unwrap().occluded && p.box_at(Target::Body, 5).unwrap().keyframe);
+        assert!(!p.box_at(Target::Body, 4).unwrap().occluded);
+        assert!(copy_previous(&ds.sequences[0], at(2)).is_err(), "nothing before the first box");
+        let c = copy_previous(&ds.sequences[0], at(7)).unwrap();
+        run(&mut ds, &mut h, c);
+        assert_eq!(ds.sequences[0].person(1).unwrap().box_at(Target::Body, 7).unwrap().bbox.x, 4.0);
+        let c = delete_box(&ds.sequences[0], at(7)).unwrap();
+        run(&mut ds, &mut h, c);
+        assert!(ds.sequences[0].person(1).unwrap().box_at(Target::Body, 7).is_none());
+        assert!(ds.sequences[0].person(1).unwrap().box_at(Target::Body, 6).is_some());
+        assert!(make_keyframe(&ds.sequences[0], at(15)).is_none(), "no box there");
+    }
+
+    #[test]
+    fn a_drawn_box_joins_the_selected_person_only_where_it_has_none() {
+        let ds = one();
+        let b = BBox::new(1.0, 1.0, 5.0, 5.0);
+        let (cmds, id) = draw_box(&ds.sequences[0], 0, Some(1), Target::Face, 5, b);
+        assert_eq!((cmds.len(), id), (1, 1));
+        let (cmds, id) = draw_box(&ds.sequences[0], 0, Some(1), Target::Body, 5, b);
+        assert_eq!((cmds.len(), id), (2, 2), "P1 has a body here: a new person");
+    }
+
+    #[test]
+    fn next_unchecked_walks_the_tracks_with_detector_boxes_and_wraps() {
+        let mut ds = one();
+        let s = &mut ds.sequences[0];
+        let mut p2 = Person::new(2);
+        let det = Source::Detector { model: "m".into(), score: 0.9 };
+        p2.face = Some(Track::new(vec![Keyframe { frame: 4, bbox: BBox::new(0.0, 0.0, 4.0, 4.0), occluded: false, outside: false, source: det.clone() }]));
+        let mut p3 = Person::new(3);
+        p3.body = Some(Track::new(vec![Keyframe { frame: 9, bbox: BBox::new(0.0, 0.0, 4.0, 4.0), occluded: false, outside: false, source: det }]));
+        s.persons.extend([p2, p3]);
+        assert_eq!(next_unchecked(s, None), Some(((2, Target::Face, 4), 2)));
+        assert_eq!(next_unchecked(s, Some((2, Target::Face))), Some(((3, Target::Body, 9), 2)));
+        assert_eq!(next_unchecked(s, Some((3, Target::Body))), Some(((2, Target::Face, 4), 2)));
+        assert_eq!(next_unchecked(&one().sequences[0], None), None);
+    }
+
+    #[test]
+    fn imported_persons_land_beside_the_others_and_restore_undoes_to_the_autosave() {
+        let (mut ds, mut h) = (one(), History::new());
+        let incoming = one().sequences.remove(0);
+        let c = import_persons(&ds.sequences[0], 0, &incoming).unwrap();
+        run(&mut ds, &mut h, c);
+        assert_eq!(ds.sequences[0].persons.iter().map(|p| p.id).collect::<Vec<_>>(), [1, 2]);
+        let mut short = incoming.clone();
+        short.frame_count = 5;
+        assert!(import_persons(&ds.sequences[0], 0, &short).is_none());
+        for c in restore_all(&ds.clone(), one()) {
+            run(&mut ds, &mut h, c);
+        }
+        assert_eq!(ds, one());
+    }
+
+    #[test]
+    fn the_sequence_revision_moves_only_with_that_sequence() {
+        let mut ds = one();
+        ds.sequences.push(Sequence::new("t", 10, 10, 5, 25.0));
+        let mut h = History::new();
+        let c = toggle_occluded(&ds.sequences[0], at(5)).unwrap();
+        run(&mut ds, &mut h, c);
+        let (r0, r1) = (h.sequence_revision(0), h.sequence_revision(1));
+        assert!(r0 > 0 && r1 == 0);
+        h.apply(&mut ds, Command::AddPerson { seq: 1, person: Person::new(1) }).unwrap();
+        assert_eq!(h.sequence_revision(0), r0);
+        h.undo(&mut ds).unwrap();
+        assert!(h.sequence_revision(1) > r0 && h.sequence_revision(0) == r0);
+    }
+}

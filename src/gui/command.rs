@@ -1,0 +1,250 @@
+//! Everything a panel, a key or a dialog may ask for, and the one place that carries it out.
+//! Panels push [`UiCommand`]s; [`App::drain`] runs them once per frame, after drawing, and every
+//! annotation change among them goes through the document's edit layer.
+
+use std::path::PathBuf;
+
+use crate::edit::{Command, actions};
+use crate::formats::{self, ExportFormat, LabelMap};
+use crate::model::{BBox, PersonId, Target};
+
+use super::app::App;
+use super::nav::Tool;
+
+#[derive(Clone, Debug)]
+pub enum UiCommand {
+    Edit(Command),
+    BeginGroup(&'static str),
+    EndGroup,
+    Undo,
+    Redo,
+    Seek(u32),
+    Step(i64),
+    TogglePlay(i32),
+    Select(Option<(PersonId, Target)>),
+    SetTool(Tool),
+    SetRange(Option<(u32, u32)>),
+    SetHidden(PersonId, bool),
+    SetGhosts(bool),
+    FitFrame,
+    ToggleHelp,
+    /// Show (or close) the suggested failure tags.
+    ShowSuggestions(bool),
+    SwitchSequence(usize),
+    Save,
+    SaveAs(PathBuf),
+    Open(PathBuf),
+    /// Open (or import into the current sequence) with CVAT labels mapped as given.
+    OpenWith(PathBuf, LabelMap),
+    Export(ExportFormat, PathBuf),
+    /// Run the tracker preview with these settings (they become the panel's).
+    RunPreview(super::preview::Settings),
+    /// Run every configuration of the experiment grid on the dataset.
+    RunGrid,
+    /// Run pre-fill; it resumes from an interrupted run's checkpoint unless the settings say restart.
+    RunPrefill(super::prefill_job::Settings),
+    CancelPrefill,
+    /// Make detector keyframes the annotator's own: one person (all targets when `None`), over a range or all frames.
+    AcceptProposals {
+        person: PersonId,
+        target: Option<Target>,
+        range: Option<(u32, u32)>,
+    },
+    /// Select the next person with detector keyframes still to check and seek to one.
+    NextUnchecked,
+    /// A box drawn on the canvas: the selected person's, or a new person's.
+    DrawBox(Target, BBox),
+    /// Box keys on the selected track at the current frame.
+    DeleteBox,
+    ToggleOccluded,
+    ToggleOutside,
+    MakeKeyframe,
+    CopyPrevious,
+    /// The project question "held by another Footing" again (the status bar's read-only button).
+    AskHeld,
+    Recover(bool),
+}
+
+impl App {
+    /// Run every queued command, in order.
+    pub fn drain(&mut self) {
+        let queue = std::mem::take(&mut self.commands);
+        for c in queue {
+            self.run_command(c);
+        }
+    }
+
+    pub(super) fn edit(&mut self, cmd: Command) {
+        if let Err(e) = self.doc.apply(cmd) {
+            self.status = e.to_string();
+        }
+    }
+
+    /// A box action on the selected track here: the command it makes, or nothing to do.
+    fn box_action(&mut self, f: impl FnOnce(&crate::model::Sequence, actions::At) -> Option<Command>) {
+        let Some(at) = self.nav.at() else { return };
+        if let Some(cmd) = self.doc.sequence(at.seq).and_then(|s| f(s, at)) {
+            self.edit(cmd);
+        }
+    }
+
+    fn run_command(&mut self, c: UiCommand) {
+        let seq = self.nav.seq;
+        let n = self.sequence_len();
+        match c {
+            UiCommand::Edit(cmd) => self.edit(cmd),
+            UiCommand::BeginGroup(label) => self.doc.history.begin_group(label),
+            UiCommand::EndGroup => self.doc.history.end_group(),
+            UiCommand::Undo => match self.doc.undo() {
+                Ok(Some(l)) => self.status = format!("undid {l}"),
+                Ok(None) => self.status = "nothing to undo".into(),
+                Err(e) => self.status = e.to_string(),
+            },
+            UiCommand::Redo => match self.doc.redo() {
+                Ok(Some(l)) => self.status = format!("redid {l}"),
+                Ok(None) => self.status = "nothing to redo".into(),
+                Err(e) => self.status = e.to_string(),
+            },
+            UiCommand::Seek(f) => self.nav.frame = f.min(n.saturating_sub(1)),
+            UiCommand::Step(d) => {
+                self.nav.playing = 0;
+                self.nav.frame = (i64::from(self.nav.frame) + d).clamp(0, i64::from(n.saturating_sub(1))) as u32;
+            }
+            UiCommand::TogglePlay(dir) => self.nav.playing = if self.nav.playing == dir { 0 } else { dir },
+            UiCommand::Select(s) => self.nav.selection = s,
+            UiCommand::SetTool(t) => self.nav.tool = t,
+            UiCommand::SetRange(r) => self.nav.range = r,
+            UiCommand::SetHidden(id, hidden) => {
+                if hidden {
+                    self.nav.hidden.insert(id);
+                } else {
+                    self.nav.hidden.remove(&id);
+                }
+            }
+            UiCommand::SetGhosts(on) => self.nav.show_outside_ghosts = on,
+            UiCommand::FitFrame => self.panels.canvas.fit(),
+            UiCommand::ToggleHelp => self.panels.help.toggle(),
+            UiCommand::ShowSuggestions(on) => {
+                self.derived.show_suggestions(on);
+                // Computed when the next frame starts: ask for it.
+                self.request_repaint();
+            }
+            UiCommand::SwitchSequence(i) => {
+                if i < self.doc.dataset.sequences.len() {
+                    self.nav = super::nav::Nav { seq: i, hidden: std::mem::take(&mut self.nav.hidden), ..Default::default() };
+                    self.results.preview = None;
+                    self.load_media();
+                    self.panels.timeline.reset();
+                }
+            }
+            UiCommand::Save => self.save_own(false),
+            UiCommand::SaveAs(p) => match self.doc.save(Some(p)) {
+                Ok(p) => self.status = format!("saved {}", p.display()),
+                Err(e) => self.status = e,
+            },
+            UiCommand::Open(p) => self.open_with(p, LabelMap::default()),
+            UiCommand::OpenWith(p, labels) => {
+                for (l, c) in &labels.0 {
+                    self.label_memory.insert(l.clone(), *c);
+                }
+                self.open_with(p, labels);
+            }
+            UiCommand::Export(fmt, p) => match formats::export(&self.doc.dataset, fmt, &p, "footing") {
+                Ok(s) => self.status = format!("exported {} tracks, {} boxes -> {}", s.tracks, s.boxes, p.display()),
+                Err(e) => self.status = e.to_string(),
+            },
+            UiCommand::RunPreview(settings) => {
+                if let Some(s) = self.doc.sequence(seq) {
+                    let rev = self.doc.history.revision();
+                    match super::preview::start(s.clone(), self.doc.base_dir.clone(), &settings, rev, self.waker()) {
+                        Ok(job) => {
+                            self.jobs.preview = Some(job);
+                            self.status = format!("running {}...", settings.cell().name());
+                        }
+                        Err(e) => self.status = format!("tracker preview: {e}"),
+                    }
+                    self.panels.preview.settings = settings;
+                }
+            }
+            UiCommand::RunGrid => {
+                let rev = self.doc.history.revision();
+                match super::grid_job::start(self.doc.dataset.clone(), self.doc.base_dir.clone(), rev, self.waker()) {
+                    Ok(job) => {
+                        self.jobs.grid = Some(job);
+                        self.status = "running the experiment grid...".into();
+                    }
+                    Err(e) => self.status = format!("experiment grid: {e}"),
+                }
+            }
+            UiCommand::RunPrefill(settings) => self.start_prefill(&settings),
+            UiCommand::CancelPrefill => {
+                if let Some(j) = &self.jobs.prefill {
+                    j.cancel();
+                }
+            }
+            UiCommand::AcceptProposals { person, target, range } => {
+                let (first, last) = range.unwrap_or((0, u32::MAX));
+                match self.doc.sequence(seq).and_then(|s| crate::detect::prefill::accept(s, seq, person, target, first, last)) {
+                    Some(cmd) => self.edit(cmd),
+                    None => self.status = format!("P{person} has no detector boxes there"),
+                }
+            }
+            UiCommand::NextUnchecked => match self.doc.sequence(seq).and_then(|s| actions::next_unchecked(s, self.nav.selection)) {
+                Some(((p, t, f), tracks)) => {
+                    self.nav.selection = Some((p, t));
+                    self.nav.frame = f;
+                    self.status = format!("P{p} {t}: detector boxes to check ({tracks} tracks hold some)");
+                }
+                None => self.status = "no detector boxes left to check".into(),
+            },
+            UiCommand::DrawBox(target, bbox) => self.draw_box(target, bbox),
+            UiCommand::DeleteBox => self.box_action(actions::delete_box),
+            UiCommand::ToggleOccluded => self.box_action(actions::toggle_occluded),
+            UiCommand::ToggleOutside => self.box_action(actions::toggle_outside),
+            UiCommand::MakeKeyframe => self.box_action(actions::make_keyframe),
+            UiCommand::CopyPrevious => {
+                let Some(at) = self.nav.at() else { return };
+                match self.doc.sequence(seq).map(|s| actions::copy_previous(s, at)) {
+                    Some(Ok(cmd)) => self.edit(cmd),
+                    Some(Err(why)) => self.status = why.into(),
+                    None => {}
+                }
+            }
+            UiCommand::AskHeld => self.question = Some(super::project_dialogs::ProjectQuestion::Held),
+            UiCommand::Recover(accept) => self.recover(accept),
+        }
+    }
+
+    /// A new person for a freshly drawn box, or the selected one; one undo step.
+    pub fn draw_box(&mut self, target: Target, bbox: BBox) {
+        let seq = self.nav.seq;
+        let Some(s) = self.doc.sequence(seq) else { return };
+        let (cmds, id) = actions::draw_box(s, seq, self.nav.selection.map(|s| s.0), target, self.nav.frame, bbox);
+        self.doc.history.begin_group("Draw box");
+        for c in cmds {
+            self.edit(c);
+        }
+        self.doc.history.end_group();
+        self.nav.selection = Some((id, target));
+    }
+
+    fn recover(&mut self, accept: bool) {
+        let Some(auto) = self.recover_offer.take() else { return };
+        if !accept {
+            let _ = std::fs::remove_file(&auto);
+            return;
+        }
+        match crate::project::load(&auto) {
+            Ok(ds) => {
+                let cmds = actions::restore_all(&self.doc.dataset, ds);
+                self.doc.history.begin_group("Recover autosave");
+                for c in cmds {
+                    self.edit(c);
+                }
+                self.doc.history.end_group();
+                self.status = format!("recovered {}", auto.display());
+            }
+            Err(e) => self.status = e.to_string(),
+        }
+    }
+}
