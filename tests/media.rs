@@ -196,3 +196,57 @@ fn the_prefetcher_fills_the_cache_ahead_of_the_playhead() {
         assert_eq!(read_index(&p.try_get(k).expect("decoded ahead").unwrap()), k);
     }
 }
+
+/// Build the proxy of `path` and check that frame n of the proxy is frame n of the video.
+fn check_proxy(path: &Path, frames: u32) {
+    let v = media::Video::open(path).unwrap();
+    let cfg = media::ProxyConfig::default();
+    let p = media::proxy::build(path, v.len(), v.fps(), &cfg, &std::sync::atomic::AtomicBool::new(false), |_, _| {}).unwrap();
+    assert_eq!(p.len(), frames, "{}: proxy frame count", path.display());
+    assert_eq!(p.size(), (W, H));
+    for k in (0..frames).rev() {
+        assert_eq!(read_index(&p.frame(k).unwrap()), k, "{}: proxy frame {k}", path.display());
+    }
+    // Found again by content, not rebuilt; a changed file is not its proxy any more.
+    let again = media::Proxy::find(path, &cfg, v.fps()).expect("the proxy is cached");
+    assert_eq!(again.path(), p.path());
+}
+
+#[test]
+fn the_proxy_holds_frame_n_of_the_video_at_n_for_every_container() {
+    ffmpeg();
+    let dir = tempfile::tempdir().unwrap();
+    let cases: [(&str, u32, &[&str]); 5] = [
+        ("h264_bframes.mp4", 60, &["-c:v", "libx264", "-g", "12", "-bf", "2", "-pix_fmt", "yuv420p"]),
+        ("h264.avi", 40, &["-c:v", "libx264", "-g", "10", "-bf", "0", "-pix_fmt", "yuv420p"]),
+        ("mpeg4_bframes.avi", 50, &["-c:v", "mpeg4", "-q:v", "3", "-g", "12", "-bf", "2"]),
+        ("mjpeg.avi", 30, &["-c:v", "mjpeg", "-q:v", "3"]),
+        ("h264.mkv", 45, &["-c:v", "libx264", "-g", "15", "-bf", "3", "-pix_fmt", "yuv420p"]),
+    ];
+    for (name, frames, args) in cases {
+        let p = dir.path().join(name);
+        encode(&p, frames, args);
+        check_proxy(&p, frames);
+    }
+    // The same bytes with one more frame: another key, another proxy.
+    let a = dir.path().join("a.mp4");
+    encode(&a, 20, &["-c:v", "libx264", "-g", "5", "-pix_fmt", "yuv420p"]);
+    let b = dir.path().join("b.mp4");
+    encode(&b, 21, &["-c:v", "libx264", "-g", "5", "-pix_fmt", "yuv420p"]);
+    assert_ne!(media::proxy::content_key(&a).unwrap(), media::proxy::content_key(&b).unwrap());
+}
+
+#[test]
+fn a_cancelled_proxy_build_leaves_nothing_behind() {
+    ffmpeg();
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("c.mp4");
+    encode(&p, 30, &["-c:v", "libx264", "-g", "10", "-pix_fmt", "yuv420p", "-metadata", "title=cancel-test"]);
+    let key = media::proxy::content_key(&p).unwrap();
+    let cancel = std::sync::atomic::AtomicBool::new(true);
+    let e = media::proxy::build(&p, 30, 25.0, &media::ProxyConfig::default(), &cancel, |_, _| {}).err().expect("cancelled");
+    assert!(e.to_string().contains("cancelled"), "{e}");
+    let left: Vec<_> =
+        std::fs::read_dir(media::proxy::cache_folder()).into_iter().flatten().flatten().filter(|e| e.file_name().to_string_lossy().starts_with(&key)).collect();
+    assert!(left.is_empty(), "{left:?}");
+}

@@ -175,3 +175,30 @@ fn the_folder_mode_reads_footings_own_exports() {
     assert_eq!(v["self"]["COMBINED"]["summary"]["HOTA"].as_f64(), Some(1.0));
     assert_eq!(v["self"].as_object().unwrap().len(), 3, "two sequences and COMBINED");
 }
+
+/// OpenCV's AVI (H.264, packets without pts) and a 1080p MP4 with an audio track: they open with
+/// the right frame counts, and their proxies hold frame n at n (each proxy frame is close to the
+/// decoded original, and closer to it than to its neighbours).
+#[test]
+fn real_videos_open_and_their_proxies_keep_frame_order() {
+    let Some(dir) = common::reference::shared_with("outside/video/vtest_480x360.avi", "real_videos_open_and_their_proxies_keep_frame_order") else { return };
+    footing::setup::ensure_ffmpeg(false).unwrap();
+    use footing::media::FrameSource;
+    for (name, frames, size) in [("vtest_480x360.avi", 795, (480, 360)), ("pedestrians_1080p.mp4", 96, (1920, 1080))] {
+        let path = dir.join("outside/video").join(name);
+        let v = footing::media::Video::open(&path).unwrap();
+        assert_eq!((v.len(), v.size()), (frames, size), "{name}");
+        let p = footing::media::proxy::build(&path, v.len(), v.fps(), &Default::default(), &std::sync::atomic::AtomicBool::new(false), |_, _| {}).unwrap();
+        assert_eq!(p.len(), frames, "{name}");
+        let diff = |a: &image::RgbImage, b: &image::RgbImage| -> f64 {
+            a.as_raw().iter().zip(b.as_raw()).map(|(x, y)| f64::from(x.abs_diff(*y))).sum::<f64>() / a.as_raw().len() as f64
+        };
+        for k in [1, frames / 3, frames / 2, frames - 2] {
+            let (here, prev, next) = (v.frame(k).unwrap(), v.frame(k - 1).unwrap(), v.frame(k + 1).unwrap());
+            let px = p.frame(k).unwrap();
+            let d = diff(&px, &here);
+            assert!(d < 6.0, "{name} frame {k}: proxy differs by {d:.2} levels");
+            assert!(d < diff(&px, &prev) && d < diff(&px, &next), "{name} frame {k}: the proxy frame is nearer a neighbour");
+        }
+    }
+}

@@ -105,16 +105,36 @@ fn media_bench(path: &std::path::Path, json: bool) -> super::CliResult {
         src.frame(k)?;
     }
     let seq_fps = f64::from(frames) / t.elapsed().as_secs_f64();
-    // Random seeks: a fixed pseudo-random order, each one far from the last.
-    let mut rng = crate::generate::Rng::new(42);
-    let mut seeks: Vec<f64> = (0..20)
-        .map(|_| {
-            let k = rng.below(0, n);
-            let t = Instant::now();
-            src.frame(k).map(|_| t.elapsed().as_secs_f64() * 1e3)
-        })
-        .collect::<Result<_, _>>()?;
-    seeks.sort_by(f64::total_cmp);
+    // Random seeks: a fixed pseudo-random order (the same for the original and the proxy).
+    let seek_times = |src: &dyn FrameSource| -> anyhow::Result<Vec<f64>> {
+        let mut rng = crate::generate::Rng::new(42);
+        let mut v: Vec<f64> = (0..40)
+            .map(|_| {
+                let k = rng.below(0, n);
+                let t = Instant::now();
+                src.frame(k).map(|_| t.elapsed().as_secs_f64() * 1e3)
+            })
+            .collect::<Result<_, _>>()?;
+        v.sort_by(f64::total_cmp);
+        Ok(v)
+    };
+    let seeks = seek_times(src.as_ref())?;
+    // The intra-frame proxy of a video: built from scratch (timed), then the same seeks.
+    let proxy = if path.is_dir() {
+        None
+    } else {
+        let cfg = media::ProxyConfig::default();
+        let key = media::proxy::content_key(path)?;
+        for e in std::fs::read_dir(media::proxy::cache_folder()).into_iter().flatten().flatten() {
+            if e.file_name().to_string_lossy().starts_with(&key) {
+                let _ = std::fs::remove_file(e.path());
+            }
+        }
+        let t = Instant::now();
+        let p = media::proxy::build(path, n, src.fps(), &cfg, &std::sync::atomic::AtomicBool::new(false), |_, _| {})?;
+        let build_s = t.elapsed().as_secs_f64();
+        Some((build_s, seek_times(&p)?))
+    };
     // Cached next frame: what the UI does while playing, once the prefetcher is ahead.
     let pre = media::Prefetcher::new(src.clone(), 512 << 20, 32);
     pre.request(0, 1);
@@ -133,17 +153,25 @@ fn media_bench(path: &std::path::Path, json: bool) -> super::CliResult {
         .collect();
     cached.sort_by(f64::total_cmp);
     let median = |v: &[f64]| v.get(v.len() / 2).copied().unwrap_or(f64::NAN);
+    let p95 = |v: &[f64]| v.get((v.len() * 95 / 100).min(v.len().saturating_sub(1))).copied().unwrap_or(f64::NAN);
     let max = |v: &[f64]| v.last().copied().unwrap_or(f64::NAN);
+    let stats = |v: &[f64]| serde_json::json!({"p50": median(v), "p95": p95(v), "max": max(v)});
     if json {
         println!(
             "{}",
-            serde_json::json!({"media": src.describe(), "sequential_fps": seq_fps, "seek_ms_median": median(&seeks), "seek_ms_max": max(&seeks),
-                "cached_next_ms_median": median(&cached), "cached_next_ms_max": max(&cached)})
+            serde_json::json!({"media": src.describe(), "sequential_fps": seq_fps, "seek_ms": stats(&seeks),
+                "seek_proxy_ms": proxy.as_ref().map(|p| stats(&p.1)), "proxy_build_s": proxy.as_ref().map(|p| p.0),
+                "cached_next_ms": stats(&cached)})
         );
     } else {
         println!("{} ({w}x{h})", src.describe());
         println!("sequential decode     {seq_fps:>8.0} fps  ({frames} frames)");
-        println!("random seek           {:>8.1} ms median, {:.1} ms max (20 seeks)", median(&seeks), max(&seeks));
+        let line = |v: &[f64]| format!("{:>8.1} ms p50, {:.1} ms p95, {:.1} ms max ({} seeks)", median(v), p95(v), max(v), v.len());
+        println!("random seek           {}", line(&seeks));
+        if let Some((build_s, ps)) = &proxy {
+            println!("proxy build           {build_s:>8.1} s   ({:.2}x real time)", f64::from(n) / src.fps().max(1e-9) / build_s);
+            println!("random seek (proxy)   {}", line(ps));
+        }
         println!("cached next frame     {:>8.4} ms median, {:.4} ms max", median(&cached), max(&cached));
     }
     Ok(ExitCode::SUCCESS)

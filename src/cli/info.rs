@@ -50,11 +50,18 @@ pub fn run(a: Args) -> super::CliResult {
 /// `footing info MEDIA`: frames, fps, size and codec of a video or image folder.
 fn media_info(a: &Args) -> super::CliResult {
     let m = crate::open::probe(&a.project).map_err(anyhow::Error::msg)?;
+    let proxy = (!a.project.is_dir()).then(|| crate::media::Proxy::find(&a.project, &Default::default(), m.fps)).flatten();
+    let proxy_path = proxy.as_ref().map(|p| p.path().display().to_string());
     if a.json {
-        let v = serde_json::json!({"path": a.project, "frames": m.frames, "fps": m.fps, "width": m.width, "height": m.height, "describe": m.describe});
+        let v = serde_json::json!({"path": a.project, "frames": m.frames, "fps": m.fps, "width": m.width, "height": m.height, "describe": m.describe, "proxy": proxy_path});
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         println!("{}", m.describe);
+        match proxy_path {
+            Some(p) => println!("proxy: {p}"),
+            None if !a.project.is_dir() => println!("proxy: none yet (`footing proxy {}` builds it; the app does when the video opens)", a.project.display()),
+            None => {}
+        }
     }
     Ok(ExitCode::SUCCESS)
 }

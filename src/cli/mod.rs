@@ -10,6 +10,7 @@ mod grid;
 mod import;
 mod info;
 mod prefill;
+mod proxy;
 mod setup;
 mod suggest;
 mod synth;
@@ -51,6 +52,8 @@ pub enum Command {
     Setup(setup::Args),
     /// Detector proposals (YOLOX bodies, RetinaFace faces) linked into persons, for the annotator to correct.
     Prefill(prefill::Args),
+    /// Build a video's intra-frame proxy in the cache (what the app shows, so any frame decodes alone).
+    Proxy(proxy::Args),
     /// Time the file formats on a generated 45,000-frame dataset (see docs/benchmarks.md).
     Bench(bench::Args),
     /// Open the desktop app on a project, CVAT XML, MOT file or folder, or a folder of frames.
@@ -72,16 +75,19 @@ pub enum Command {
 #[derive(clap::Args, Debug)]
 pub struct OpenArgs {
     pub path: PathBuf,
+    /// Show videos as they are, without building an intra-frame proxy in the background.
+    #[arg(long)]
+    pub no_proxy: bool,
 }
 
 #[cfg(feature = "gui")]
-fn open_app(path: Option<PathBuf>) -> CliResult {
-    crate::gui::run(path)?;
+fn open_app(path: Option<PathBuf>, proxies: bool) -> CliResult {
+    crate::gui::run(path, proxies)?;
     Ok(ExitCode::SUCCESS)
 }
 
 #[cfg(not(feature = "gui"))]
-fn open_app(_path: Option<PathBuf>) -> CliResult {
+fn open_app(_path: Option<PathBuf>, _proxies: bool) -> CliResult {
     anyhow::bail!("this footing was built without the desktop app (feature `gui`); `footing --help` lists the headless commands")
 }
 
@@ -108,12 +114,13 @@ pub fn main() -> ExitCode {
         Some(Command::Synth(a)) => synth::run(a, quiet),
         Some(Command::Grid(a)) => grid::run(a, quiet),
         Some(Command::Suggest(a)) => suggest::run(a),
-        Some(Command::Open(a)) => open_app(Some(a.path)),
+        Some(Command::Open(a)) => open_app(Some(a.path), !a.no_proxy),
         Some(Command::Frame(a)) => frame::run(a),
         Some(Command::Setup(a)) => setup::run(a),
         Some(Command::Prefill(a)) => prefill::run(a, quiet),
         Some(Command::Bench(a)) => bench::run(a),
-        None => open_app(None),
+        Some(Command::Proxy(a)) => proxy::run(a, quiet),
+        None => open_app(None, true),
     };
     result.unwrap_or_else(|e| {
         eprintln!("error: {e:#}");

@@ -63,6 +63,8 @@ pub struct App {
     title: String,
     last_autosave: f64,
     play_clock: f64,
+    /// Build intra-frame proxies of videos in the background (the window does; tests opt in).
+    proxies: bool,
 }
 
 impl App {
@@ -87,6 +89,7 @@ impl App {
             title: String::new(),
             last_autosave: 0.0,
             play_clock: 0.0,
+            proxies: false,
         };
         app.after_open();
         app
@@ -115,7 +118,7 @@ impl App {
             self.frames = FrameView::default();
             return;
         };
-        let (frames, note) = FrameView::load(self.doc.media_path(seq), seq.frame_count);
+        let (frames, note) = FrameView::load(self.doc.media_path(seq), seq.frame_count, self.proxies, self.waker());
         self.frames = frames;
         if let Some(n) = note {
             self.status = n;
@@ -140,6 +143,12 @@ impl App {
         if let Some(ctx) = &self.ctx {
             ctx.request_repaint();
         }
+    }
+
+    /// Show videos through their intra-frame proxy, building it in the background when missing.
+    pub fn enable_proxies(&mut self) {
+        self.proxies = true;
+        self.load_media();
     }
 
     /// Expand every side-panel section and open the shortcut help (the UI benchmark's worst case).
@@ -183,9 +192,12 @@ impl App {
         }
         let recent = std::mem::take(&mut self.recent);
         let memory = std::mem::take(&mut self.label_memory);
-        let ctx = self.ctx.clone();
+        let (ctx, proxies) = (self.ctx.clone(), self.proxies);
         *self = App::new(doc);
         self.ctx = ctx;
+        if proxies {
+            self.enable_proxies();
+        }
         self.label_memory = memory;
         let older: Vec<PathBuf> = recent.into_iter().filter(|r| !self.recent.contains(r)).collect();
         self.recent.extend(older);
@@ -326,11 +338,14 @@ impl App {
             self.ctx = Some(ui.ctx().clone());
         }
         self.poll_jobs();
+        if let Some(note) = self.frames.poll_proxy() {
+            self.status = note;
+        }
         let keys = super::keymap::commands(ui, &self.nav, self.sequence_len());
         self.commands.extend(keys);
         self.dropped_files(ui);
         let history = &self.doc.history;
-        self.derived.refresh(&self.doc.dataset, self.nav.seq, |i| history.sequence_revision(i));
+        self.derived.refresh(&self.doc.dataset, self.nav.seq, |i| history.sequence_revision(i), history.revision());
         self.frames.update(ui.ctx(), (self.nav.seq, self.nav.frame), self.nav.playing);
         let mut cx = PanelCtx {
             doc: &self.doc,

@@ -44,6 +44,8 @@ pub enum UiCommand {
     /// Run pre-fill; it resumes from an interrupted run's checkpoint unless the settings say restart.
     RunPrefill(super::prefill_job::Settings),
     CancelPrefill,
+    /// Stop building the video's proxy (the original keeps being shown).
+    CancelProxy,
     /// Make detector keyframes the annotator's own: one person (all targets when `None`), over a range or all frames.
     AcceptProposals {
         person: PersonId,
@@ -179,6 +181,11 @@ impl App {
             UiCommand::RunPrefill(settings) => self.start_prefill(&settings),
             UiCommand::CancelPrefill => {
                 if let Some(j) = &self.jobs.prefill {
+                    j.cancel();
+                }
+            }
+            UiCommand::CancelProxy => {
+                if let Some(j) = &self.frames.proxy_job {
                     j.cancel();
                 }
             }

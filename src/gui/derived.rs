@@ -51,12 +51,18 @@ pub struct Derived {
     dataset: Vec<Option<Cached<DatasetRow>>>,
     suggestions_open: bool,
     suggestions: Option<Cached<Vec<Tag>>>,
+    /// Configurations of the experiment grid (they depend on the proposals of every sequence),
+    /// with the dataset revision they were counted at.
+    grid_cells: Option<(u64, usize)>,
 }
 
 impl Derived {
     /// Bring everything up to date for sequence `seq` of `ds`; `revision(i)` is sequence i's
     /// revision. Cheap when nothing changed (a key compare per cache).
-    pub fn refresh(&mut self, ds: &Dataset, seq: usize, revision: impl Fn(usize) -> u64) {
+    pub fn refresh(&mut self, ds: &Dataset, seq: usize, revision: impl Fn(usize) -> u64, dataset_revision: u64) {
+        if self.grid_cells.is_none_or(|(r, _)| r != dataset_revision) {
+            self.grid_cells = Some((dataset_revision, crate::grid::cells(ds).len()));
+        }
         if let Some(s) = ds.sequences.get(seq) {
             let key = (seq, revision(seq));
             refresh(&mut self.qa, key, || Rc::new(crate::qa::check_sequence(s)));
@@ -106,6 +112,11 @@ impl Derived {
     /// The suggested tags while their list is open (for the sequence on screen).
     pub fn suggestions(&self, seq: usize) -> Option<&[Tag]> {
         self.suggestions.as_ref().filter(|c| c.key.0 == seq && self.suggestions_open).map(|c| c.value.as_slice())
+    }
+
+    /// How many configurations the experiment grid runs on this dataset.
+    pub fn grid_cells(&self) -> usize {
+        self.grid_cells.map_or(0, |c| c.1)
     }
 
     pub fn suggestions_open(&self) -> bool {

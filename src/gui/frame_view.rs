@@ -1,14 +1,24 @@
 //! The current frame on screen: the sequence's media behind a prefetcher, the texture the
-//! canvas draws, and playback that waits for the decoder rather than the UI waiting for it.
+//! canvas draws, and the video's intra-frame proxy (`media::proxy`) — found in the cache or
+//! built as a background job when a video opens, then used for display so seeks are one JPEG
+//! decode. The original stays the reference for pre-fill and exports.
 
 use std::sync::Arc;
 
-use crate::media::{self, Prefetcher};
+use crate::jobs::{Job, Waker};
+use crate::media::{self, FrameSource, Prefetcher, Proxy, ProxyConfig};
+
+/// Decoded frames kept around the cursor, in bytes.
+const FRAME_CACHE: usize = 512 << 20;
 
 #[derive(Default)]
 pub struct FrameView {
     pub media: Option<Prefetcher>,
     pub error: Option<String>,
+    /// Whether the frames come from the proxy.
+    pub from_proxy: bool,
+    /// The proxy being built.
+    pub proxy_job: Option<Job<Result<Proxy, media::MediaError>>>,
     texture: Option<egui::TextureHandle>,
     /// (sequence, frame) the texture shows.
     shown: Option<(usize, u32)>,
@@ -18,15 +28,51 @@ pub struct FrameView {
 
 impl FrameView {
     /// Open the media at `path` (None: the sequence has none) for a sequence of `frames` frames;
-    /// a length mismatch comes back as a note for the status line.
-    pub fn load(path: Option<std::path::PathBuf>, frames: u32) -> (Self, Option<String>) {
+    /// a length mismatch comes back as a note for the status line. A video shows its proxy when
+    /// one is cached, else the original while the proxy is built (when `proxies` is on).
+    pub fn load(path: Option<std::path::PathBuf>, frames: u32, proxies: bool, wake: Option<Waker>) -> (Self, Option<String>) {
         let Some(path) = path else { return (Self { error: Some("no media linked to this sequence".into()), ..Default::default() }, None) };
-        match media::open(&path) {
-            Ok(src) => {
-                let note = (src.len() != frames).then(|| format!("media has {} frames, the sequence {frames}", src.len()));
-                (Self { media: Some(Prefetcher::new(Arc::from(src), 512 << 20, 24)), ..Default::default() }, note)
+        let src = match media::open(&path) {
+            Ok(src) => src,
+            Err(e) => return (Self { error: Some(e.to_string()), ..Default::default() }, None),
+        };
+        let note = (src.len() != frames).then(|| format!("media has {} frames, the sequence {frames}", src.len()));
+        let (n, fps) = (src.len(), src.fps());
+        let is_video = !path.is_dir();
+        let cfg = ProxyConfig::default();
+        if let Some(p) = (proxies && is_video).then(|| Proxy::find(&path, &cfg, fps)).flatten().filter(|p| p.len() == n) {
+            return (Self { media: Some(Prefetcher::new(Arc::new(p), FRAME_CACHE, 24)), from_proxy: true, ..Default::default() }, note);
+        }
+        let proxy_job = (proxies && is_video)
+            .then(|| {
+                Job::spawn("proxy", n as usize, wake, move |progress| {
+                    // Every 10th frame: the UI repaints on each progress step.
+                    media::proxy::build(&path, n, fps, &cfg, progress.cancel_flag(), |d, t| {
+                        if d % 10 == 0 || d == t {
+                            progress.set(d as usize, t as usize)
+                        }
+                    })
+                })
+                .ok()
+            })
+            .flatten();
+        (Self { media: Some(Prefetcher::new(Arc::from(src), FRAME_CACHE, 24)), proxy_job, ..Default::default() }, note)
+    }
+
+    /// A finished proxy build: display from it from now on. Returns a note for the status line.
+    pub fn poll_proxy(&mut self) -> Option<String> {
+        let done = self.proxy_job.as_ref()?.poll()?;
+        self.proxy_job = None;
+        match done {
+            Ok(Ok(p)) => {
+                let note = format!("proxy ready ({} frames, {} MiB): seeks decode one JPEG", p.len(), p.bytes() >> 20);
+                self.media = Some(Prefetcher::new(Arc::new(p), FRAME_CACHE, 24));
+                self.from_proxy = true;
+                self.shown = None;
+                Some(note)
             }
-            Err(e) => (Self { error: Some(e.to_string()), ..Default::default() }, None),
+            Ok(Err(e)) => Some(format!("proxy not built: {e}")),
+            Err(e) => Some(format!("proxy not built: {e}")),
         }
     }
 

@@ -28,8 +28,9 @@ pub use document::Document;
 pub use nav::{Nav, Tool};
 pub use open::{default_path, open};
 
-/// Open `path` (or the bundled sample) in a window.
-pub fn run(path: Option<std::path::PathBuf>) -> anyhow::Result<()> {
+/// Open `path` (or the bundled sample) in a window; `proxies`: build intra-frame proxies of
+/// videos in the background (`footing open --no-proxy` turns it off).
+pub fn run(path: Option<std::path::PathBuf>, proxies: bool) -> anyhow::Result<()> {
     let path = path.unwrap_or_else(default_path);
     let mut app = match open::open_with(&path, &crate::formats::LabelMap::default()) {
         Ok(doc) => App::new(doc),
@@ -41,6 +42,9 @@ pub fn run(path: Option<std::path::PathBuf>) -> anyhow::Result<()> {
         }
         Err(e) => anyhow::bail!("{e}"),
     };
+    if proxies {
+        app.enable_proxies();
+    }
     // A video needs ffmpeg; fetch the pinned one once rather than show blank frames.
     let wants_video = app.doc.dataset.sequences.iter().any(|s| matches!(s.media, crate::model::MediaRef::Video { .. }));
     if wants_video && crate::media::find_ffmpeg().is_none() {

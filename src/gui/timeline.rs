@@ -155,14 +155,19 @@ fn draw(tl: &mut Timeline, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, t
                 let r = Rect::from_min_max(pos2(x_of(f64::from(a)), y + 4.0), pos2(x_of(f64::from(b) + 1.0), y + LANE - 4.0));
                 painter.rect_filled(r, 1.0, color.gamma_multiply(0.45));
             }
+            // Keyframe marks; marks closer than 3 px merge into one band (in the colour of its most
+            // telling mark: outside, then occluded), so a track with a keyframe on every frame is
+            // a few shapes, not one per pixel.
             let start = track.search(f0).unwrap_or_else(|i| i);
-            let mut last_x = f32::NEG_INFINITY;
+            let rank = |k: &crate::model::Keyframe| if k.outside { 2 } else { u8::from(k.occluded) };
+            let mut band: Option<(f32, f32, Color32, bool, u8)> = None;
+            let draw = |(x0, x1, c, det, _): (f32, f32, Color32, bool, u8)| {
+                let (top, w) = if det { (y + LANE / 2.0, 1.0) } else { (y + 2.0, 1.5) };
+                let r = Rect::from_min_max(pos2(x0 - w / 2.0, top), pos2(x1 + w / 2.0, y + LANE - 2.0));
+                painter.rect_filled(r, 0.0, c);
+            };
             for k in track.keyframes[start..].iter().take_while(|k| k.frame < f1) {
                 let x = x_of(f64::from(k.frame) + 0.5);
-                if x - last_x < 2.0 {
-                    continue; // one mark per pixel is enough
-                }
-                last_x = x;
                 let c = if k.outside {
                     Color32::from_gray(140)
                 } else if k.occluded {
@@ -170,12 +175,24 @@ fn draw(tl: &mut Timeline, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, t
                 } else {
                     color
                 };
-                if matches!(k.source, crate::model::Source::Detector { .. }) {
-                    // Detector keyframes still to check: a short, dim tick.
-                    painter.line_segment([pos2(x, y + LANE / 2.0), pos2(x, y + LANE - 2.0)], Stroke::new(1.0, c.gamma_multiply(0.7)));
-                } else {
-                    painter.line_segment([pos2(x, y + 2.0), pos2(x, y + LANE - 2.0)], Stroke::new(1.5, c));
-                }
+                // Detector keyframes still to check: a short, dim mark.
+                let det = matches!(k.source, crate::model::Source::Detector { .. });
+                let c = if det { c.gamma_multiply(0.7) } else { c };
+                let r = rank(k);
+                band = match band {
+                    Some((x0, x1, bc, bd, br)) if x - x1 < 3.0 => {
+                        let (c, r) = if r > br { (c, r) } else { (bc, br) };
+                        Some((x0, x, c, bd && det, r))
+                    }
+                    Some(b) => {
+                        draw(b);
+                        Some((x, x, c, det, r))
+                    }
+                    None => Some((x, x, c, det, r)),
+                };
+            }
+            if let Some(b) = band {
+                draw(b);
             }
             // ID switches of the tracker preview on this person's lane.
             if let Some(out) = cx.results.preview.as_ref().filter(|o| o.target == target) {

@@ -3,10 +3,12 @@
 
 mod cache;
 mod folder;
+pub mod proxy;
 mod video;
 
 pub use cache::{FrameCache, Prefetcher};
 pub use folder::ImageFolder;
+pub use proxy::{Proxy, ProxyConfig};
 pub use video::{NO_FFMPEG, Video, find_ffmpeg};
 
 use std::path::{Path, PathBuf};

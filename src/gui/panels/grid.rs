@@ -14,7 +14,7 @@ pub struct GridPanel;
 impl GridPanel {
     pub fn show(&mut self, ui: &mut egui::Ui, cx: &mut PanelCtx) {
         ui.horizontal(|ui| {
-            let n = crate::grid::cells(&cx.doc.dataset).len();
+            let n = cx.derived.grid_cells();
             if ui.add_enabled(cx.jobs.grid.is_none(), egui::Button::new(format!("Run all {n} configurations"))).clicked() {
                 cx.push(UiCommand::RunGrid);
             }

@@ -54,6 +54,18 @@ impl<'a> PanelCtx<'a> {
     }
 }
 
+/// A list of `n` one-line rows in a scroll area of its own (at most `max_rows` tall) that lays
+/// out only the rows in view: a list of a thousand ID switches costs what ten do.
+pub fn rows(ui: &mut egui::Ui, id: &str, n: usize, max_rows: usize, mut row: impl FnMut(&mut egui::Ui, usize)) {
+    let h = ui.spacing().interact_size.y;
+    let height = (h + ui.spacing().item_spacing.y) * n.min(max_rows) as f32;
+    egui::ScrollArea::vertical().id_salt(id).max_height(height).auto_shrink([false, true]).show_rows(ui, h, n, |ui, range| {
+        for i in range {
+            row(ui, i);
+        }
+    });
+}
+
 /// Every panel of the window, in the order they are laid out.
 #[derive(Default)]
 pub struct Panels {

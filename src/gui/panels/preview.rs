@@ -102,7 +102,9 @@ fn switches(ui: &mut egui::Ui, cx: &mut PanelCtx) {
         ui.label(format!("in tagged events: {}", parts.join(", ")));
     }
     let mut cmds = Vec::new();
-    for (i, e) in out.events().iter().enumerate() {
+    let events = out.events();
+    super::rows(ui, "switches", events.len(), 12, |ui, i| {
+        let e = &events[i];
         let inside: Vec<String> =
             sequence.map(|s| crate::failures::tags_for(s, out.target, e).iter().map(|t| t.category.to_string()).collect()).unwrap_or_default();
         ui.horizontal(|ui| {
@@ -129,6 +131,6 @@ fn switches(ui: &mut egui::Ui, cx: &mut PanelCtx) {
                 cmds.push(UiCommand::Edit(Command::AddTag { seq, tag }));
             }
         });
-    }
+    });
     cx.cmds.extend(cmds);
 }

@@ -50,6 +50,18 @@ impl StatusBar {
                     ui.spinner();
                     ui.label(format!("pre-fill {done}/{total}"));
                 }
+                if let Some(job) = &cx.frames.proxy_job {
+                    let (done, total) = job.progress();
+                    ui.separator();
+                    ui.label(format!("building proxy {done}/{total}"))
+                        .on_hover_text("Every frame re-encoded so that any one decodes alone: seeks become instant once it is ready");
+                    if ui.small_button("cancel").on_hover_text("Stop building the proxy").clicked() {
+                        cx.push(UiCommand::CancelProxy);
+                    }
+                } else if cx.frames.from_proxy {
+                    ui.separator();
+                    ui.label("proxy").on_hover_text("Frames shown from the intra-frame proxy; pre-fill and exports read the original");
+                }
                 if let Some((frames, bytes)) = cx.frames.cached() {
                     ui.separator();
                     ui.label(format!("cache {frames} frames, {} MiB", bytes >> 20));

@@ -50,7 +50,8 @@ impl TagsPanel {
             let tag = Tag { id: s.next_tag_id(), category, first_frame: first, last_frame: last, persons, target, note: String::new() };
             cmds.push(UiCommand::Edit(Command::AddTag { seq, tag }));
         }
-        for t in &s.tags {
+        super::rows(ui, "tags", s.tags.len(), 12, |ui, i| {
+            let t = &s.tags[i];
             ui.horizontal(|ui| {
                 let (r, _) = ui.allocate_exact_size(egui::vec2(10.0, 10.0), egui::Sense::hover());
                 ui.painter().rect_filled(r, 2.0, palette::tag(&t.category));
@@ -63,7 +64,7 @@ impl TagsPanel {
                     cmds.push(UiCommand::Edit(Command::RemoveTag { seq, id: t.id }));
                 }
             });
-        }
+        });
         suggested(ui, cx, s, &mut cmds);
         cx.cmds.extend(cmds);
     }
@@ -95,7 +96,8 @@ fn suggested(ui: &mut egui::Ui, cx: &PanelCtx, s: &crate::model::Sequence, cmds:
     if list.is_empty() {
         ui.label("nothing to suggest: the tags cover what the boxes show");
     }
-    for t in list {
+    super::rows(ui, "suggestions", list.len(), 12, |ui, i| {
+        let t = &list[i];
         ui.horizontal(|ui| {
             let who: Vec<String> = t.persons.iter().map(|p| format!("P{p}")).collect();
             let text = format!("{} {}-{} {} ({})", t.category, t.first_frame + 1, t.last_frame + 1, who.join(","), t.target.name());
@@ -107,5 +109,5 @@ fn suggested(ui: &mut egui::Ui, cx: &PanelCtx, s: &crate::model::Sequence, cmds:
                 cmds.push(UiCommand::Edit(Command::AddTag { seq, tag: Tag { id: s.next_tag_id(), ..t.clone() } }));
             }
         });
-    }
+    });
 }
