@@ -588,3 +588,37 @@ fn a_file_changed_on_disk_is_never_overwritten_without_asking() {
     h.run();
     assert_eq!(h.state().doc.dataset.sequences[0].meta.notes, "their work");
 }
+
+#[test]
+fn a_video_is_shown_through_its_proxy_once_it_is_built_in_the_background() {
+    footing::setup::ensure_ffmpeg(false).unwrap();
+    let video = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4");
+    // Built here, not found from an earlier run.
+    let key = footing::media::proxy::content_key(&video).unwrap();
+    for e in std::fs::read_dir(footing::media::proxy::cache_folder()).into_iter().flatten().flatten() {
+        if e.file_name().to_string_lossy().starts_with(&key) {
+            std::fs::remove_file(e.path()).unwrap();
+        }
+    }
+    let mut app = App::open_path(&video).unwrap();
+    assert!(!app.frames.from_proxy && app.frames.proxy_job.is_none(), "tests opt in to proxies");
+    app.enable_proxies();
+    assert!(app.frames.proxy_job.is_some(), "no proxy yet: it is being built");
+    let mut h = harness(app);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    while !h.state().frames.from_proxy && std::time::Instant::now() < deadline {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let app = h.state();
+    assert!(app.frames.from_proxy && app.status.contains("proxy ready"), "{}", app.status);
+    let source = app.frames.media.as_ref().expect("frames").source().describe();
+    assert!(source.contains("MJPEG proxy") && source.contains("500 frames"), "{source}");
+    h.state_mut().nav.frame = 321;
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(30);
+    while !h.state().texture_is_current() && std::time::Instant::now() < deadline {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert!(h.state().texture_is_current(), "frame 321 shown from the proxy");
+}
