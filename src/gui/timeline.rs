@@ -155,20 +155,18 @@ fn draw(tl: &mut Timeline, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, t
                 let r = Rect::from_min_max(pos2(x_of(f64::from(a)), y + 4.0), pos2(x_of(f64::from(b) + 1.0), y + LANE - 4.0));
                 painter.rect_filled(r, 1.0, color.gamma_multiply(0.45));
             }
-            // Keyframe marks; marks closer than 3 px merge into one band (in the colour of its most
-            // telling mark: outside, then occluded), so a track with a keyframe on every frame is
-            // a few shapes, not one per pixel.
+            // Keyframe marks, one per 3-px cell (the cell's most telling mark: outside, then
+            // occluded, then plain); neighbouring cells that look alike merge into one band, so a
+            // track with a keyframe on every frame is a few shapes, not one per pixel.
             let start = track.search(f0).unwrap_or_else(|i| i);
-            let rank = |k: &crate::model::Keyframe| if k.outside { 2 } else { u8::from(k.occluded) };
-            let mut band: Option<(f32, f32, Color32, bool, u8)> = None;
-            let draw = |(x0, x1, c, det, _): (f32, f32, Color32, bool, u8)| {
-                let (top, w) = if det { (y + LANE / 2.0, 1.0) } else { (y + 2.0, 1.5) };
-                let r = Rect::from_min_max(pos2(x0 - w / 2.0, top), pos2(x1 + w / 2.0, y + LANE - 2.0));
-                painter.rect_filled(r, 0.0, c);
+            let draw = |m: &Mark| {
+                let (top, w) = if m.det { (y + LANE / 2.0, 1.0) } else { (y + 2.0, 1.5) };
+                painter.rect_filled(Rect::from_min_max(pos2(m.x0 - w / 2.0, top), pos2(m.x1 + w / 2.0, y + LANE - 2.0)), 0.0, m.colour);
             };
+            let (mut band, mut cell): (Option<Mark>, Option<Mark>) = (None, None);
             for k in track.keyframes[start..].iter().take_while(|k| k.frame < f1) {
                 let x = x_of(f64::from(k.frame) + 0.5);
-                let c = if k.outside {
+                let colour = if k.outside {
                     Color32::from_gray(140)
                 } else if k.occluded {
                     Color32::from_gray(200)
@@ -177,22 +175,33 @@ fn draw(tl: &mut Timeline, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, t
                 };
                 // Detector keyframes still to check: a short, dim mark.
                 let det = matches!(k.source, crate::model::Source::Detector { .. });
-                let c = if det { c.gamma_multiply(0.7) } else { c };
-                let r = rank(k);
-                band = match band {
-                    Some((x0, x1, bc, bd, br)) if x - x1 < 3.0 => {
-                        let (c, r) = if r > br { (c, r) } else { (bc, br) };
-                        Some((x0, x, c, bd && det, r))
-                    }
-                    Some(b) => {
-                        draw(b);
-                        Some((x, x, c, det, r))
-                    }
-                    None => Some((x, x, c, det, r)),
+                let mark = Mark {
+                    x0: x,
+                    x1: x,
+                    colour: if det { colour.gamma_multiply(0.7) } else { colour },
+                    det,
+                    rank: if k.outside { 2 } else { u8::from(k.occluded) },
+                    cell: ((x - track_rect.left()) / 3.0).floor() as i64,
                 };
+                match cell.as_mut() {
+                    Some(c) if c.cell == mark.cell => {
+                        c.x1 = x;
+                        if mark.rank > c.rank {
+                            (c.colour, c.det, c.rank) = (mark.colour, mark.det, mark.rank);
+                        }
+                    }
+                    _ => {
+                        if let Some(done) = cell.replace(mark) {
+                            band = merge(band, done, &draw);
+                        }
+                    }
+                }
+            }
+            if let Some(done) = cell {
+                band = merge(band, done, &draw);
             }
             if let Some(b) = band {
-                draw(b);
+                draw(&b);
             }
             // ID switches of the tracker preview on this person's lane.
             if let Some(out) = cx.results.preview.as_ref().filter(|o| o.target == target) {
@@ -232,6 +241,32 @@ fn draw(tl: &mut Timeline, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, t
         let (a, b) = (frame_at(start.x), frame_at(cur.x));
         cx.push(UiCommand::SetRange(Some((a.min(b), a.max(b)))));
         cx.push(UiCommand::Seek(frame_at(cur.x)));
+    }
+}
+
+/// A keyframe mark on a lane: one 3-px cell, or a band of cells that look alike.
+struct Mark {
+    x0: f32,
+    x1: f32,
+    colour: Color32,
+    det: bool,
+    rank: u8,
+    cell: i64,
+}
+
+/// Grow `band` by the finished `cell` when it is the next cell and looks alike; else draw the
+/// band and start a new one.
+fn merge(band: Option<Mark>, cell: Mark, draw: &impl Fn(&Mark)) -> Option<Mark> {
+    match band {
+        Some(mut b) if b.cell + 1 == cell.cell && b.colour == cell.colour && b.det == cell.det => {
+            (b.x1, b.cell) = (cell.x1, cell.cell);
+            Some(b)
+        }
+        Some(b) => {
+            draw(&b);
+            Some(cell)
+        }
+        None => Some(cell),
     }
 }
 
