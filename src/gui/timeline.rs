@@ -159,10 +159,7 @@ fn draw(tl: &mut Timeline, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, t
             // occluded, then plain); neighbouring cells that look alike merge into one band, so a
             // track with a keyframe on every frame is a few shapes, not one per pixel.
             let start = track.search(f0).unwrap_or_else(|i| i);
-            let draw = |m: &Mark| {
-                let (top, w) = if m.det { (y + LANE / 2.0, 1.0) } else { (y + 2.0, 1.5) };
-                painter.rect_filled(Rect::from_min_max(pos2(m.x0 - w / 2.0, top), pos2(m.x1 + w / 2.0, y + LANE - 2.0)), 0.0, m.colour);
-            };
+            let mut done: Vec<Mark> = Vec::new();
             let (mut band, mut cell): (Option<Mark>, Option<Mark>) = (None, None);
             for k in track.keyframes[start..].iter().take_while(|k| k.frame < f1) {
                 let x = x_of(f64::from(k.frame) + 0.5);
@@ -191,18 +188,23 @@ fn draw(tl: &mut Timeline, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, t
                         }
                     }
                     _ => {
-                        if let Some(done) = cell.replace(mark) {
-                            band = merge(band, done, &draw);
+                        if let Some(c) = cell.replace(mark) {
+                            band = merge(band, c, &mut done);
                         }
                     }
                 }
             }
-            if let Some(done) = cell {
-                band = merge(band, done, &draw);
+            if let Some(c) = cell {
+                band = merge(band, c, &mut done);
             }
-            if let Some(b) = band {
-                draw(&b);
+            done.extend(band);
+            // One mesh of plain rectangles: thousands of marks without path tessellation.
+            let mut mesh = egui::Mesh::default();
+            for m in &done {
+                let (top, w) = if m.det { (y + LANE / 2.0, 1.0) } else { (y + 2.0, 1.5) };
+                mesh.add_colored_rect(Rect::from_min_max(pos2(m.x0 - w / 2.0, top), pos2(m.x1 + w / 2.0, y + LANE - 2.0)), m.colour);
             }
+            painter.add(egui::Shape::mesh(mesh));
             // ID switches of the tracker preview on this person's lane.
             if let Some(out) = cx.results.preview.as_ref().filter(|o| o.target == target) {
                 for e in out.events().iter().filter(|e| e.person == i64::from(p.id)) {
@@ -254,16 +256,16 @@ struct Mark {
     cell: i64,
 }
 
-/// Grow `band` by the finished `cell` when it is the next cell and looks alike; else draw the
-/// band and start a new one.
-fn merge(band: Option<Mark>, cell: Mark, draw: &impl Fn(&Mark)) -> Option<Mark> {
+/// Grow `band` by the finished `cell` when it is the next cell and looks alike; else the band
+/// is done and the cell starts a new one.
+fn merge(band: Option<Mark>, cell: Mark, done: &mut Vec<Mark>) -> Option<Mark> {
     match band {
         Some(mut b) if b.cell + 1 == cell.cell && b.colour == cell.colour && b.det == cell.det => {
             (b.x1, b.cell) = (cell.x1, cell.cell);
             Some(b)
         }
         Some(b) => {
-            draw(&b);
+            done.push(b);
             Some(cell)
         }
         None => Some(cell),
