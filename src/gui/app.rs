@@ -346,7 +346,9 @@ impl App {
         self.dropped_files(ui);
         let history = &self.doc.history;
         self.derived.refresh(&self.doc.dataset, self.nav.seq, |i| history.sequence_revision(i), history.revision());
-        self.frames.update(ui.ctx(), (self.nav.seq, self.nav.frame), self.nav.playing);
+        if let Some(e) = self.frames.update(ui.ctx(), (self.nav.seq, self.nav.frame), self.nav.playing) {
+            self.status = e;
+        }
         let mut cx = PanelCtx {
             doc: &self.doc,
             nav: &self.nav,

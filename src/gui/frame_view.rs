@@ -22,8 +22,6 @@ pub struct FrameView {
     texture: Option<egui::TextureHandle>,
     /// (sequence, frame) the texture shows.
     shown: Option<(usize, u32)>,
-    /// Set when the decoder reported an error for the shown frame.
-    pub decode_error: Option<String>,
 }
 
 impl FrameView {
@@ -77,25 +75,22 @@ impl FrameView {
     }
 
     /// Upload frame `(seq, frame)` when it has been decoded; until then the last texture stays.
-    pub fn update(&mut self, ctx: &egui::Context, key: (usize, u32), playing: i32) {
-        let Some(m) = &self.media else { return };
+    /// A frame that does not decode shows a placeholder; its error comes back for the status line.
+    pub fn update(&mut self, ctx: &egui::Context, key: (usize, u32), playing: i32) -> Option<String> {
+        let m = self.media.as_ref()?;
         m.request(key.1, playing);
         if self.shown == Some(key) {
-            return;
+            return None;
         }
         let Some(f) = m.try_get(key.1) else {
             ctx.request_repaint_after(std::time::Duration::from_millis(5));
-            return;
+            return None;
         };
-        let img = match f {
-            Ok(img) => {
-                self.decode_error = None;
-                img
-            }
+        let (img, error) = match f {
+            Ok(img) => (img, None),
             Err(e) => {
-                self.decode_error = Some(e.to_string());
                 let (w, h) = m.source().size();
-                Arc::new(media::placeholder(w, h))
+                (Arc::new(media::placeholder(w, h)), Some(e.to_string()))
             }
         };
         let ci = egui::ColorImage::from_rgb([img.width() as usize, img.height() as usize], img.as_raw());
@@ -104,6 +99,7 @@ impl FrameView {
             None => self.texture = Some(ctx.load_texture("frame", ci, egui::TextureOptions::LINEAR)),
         }
         self.shown = Some(key);
+        error
     }
 
     pub fn texture(&self) -> Option<egui::TextureId> {

@@ -12,26 +12,35 @@ use crate::model::MediaRef;
 
 use super::PanelCtx;
 
+/// A file's modification time and length: changed when either moved.
+type Stamp = (std::time::SystemTime, u64);
+
 #[derive(Default)]
 pub struct PrefillPanel {
     pub settings: Settings,
-    /// The checkpoint an interrupted run left, its frame count, and when that was last looked at.
-    checkpoint: Option<(PathBuf, usize, f64)>,
+    /// The checkpoint an interrupted run left: its path and file stamp (modified, length), its
+    /// frame count, and when that was last looked at.
+    checkpoint: Option<(PathBuf, Option<Stamp>, usize, f64)>,
 }
 
 impl PrefillPanel {
-    /// Frames an interrupted pre-fill of this sequence left to resume from (read once a second).
+    /// Frames an interrupted pre-fill of this sequence left to resume from: looked at once a
+    /// second, and the checkpoint (megabytes of JSON) parsed again only when the file changed.
     fn resumable(&mut self, cx: &PanelCtx, now: f64) -> usize {
+        if let Some((_, _, n, at)) = &self.checkpoint
+            && now - at < 1.0
+        {
+            return *n;
+        }
         let Some(media) = cx.seq().and_then(|s| cx.doc.media_path(s)) else { return 0 };
         let path = checkpoint_for(cx.doc.path.as_deref(), &media);
-        match &self.checkpoint {
-            Some((p, n, at)) if *p == path && now - at < 1.0 => *n,
-            _ => {
-                let n = crate::detect::resumable::checkpoint_frames(&path);
-                self.checkpoint = Some((path, n, now));
-                n
-            }
-        }
+        let stamp = std::fs::metadata(&path).ok().and_then(|m| Some((m.modified().ok()?, m.len())));
+        let n = match &self.checkpoint {
+            Some((p, st, n, _)) if *p == path && *st == stamp => *n,
+            _ => stamp.map_or(0, |_| crate::detect::resumable::checkpoint_frames(&path)),
+        };
+        self.checkpoint = Some((path, stamp, n, now));
+        n
     }
 
     pub fn show(&mut self, ui: &mut egui::Ui, cx: &mut PanelCtx) {
