@@ -62,6 +62,17 @@ fn the_sample_video_frame_with_its_ground_truth() {
         std::thread::sleep(std::time::Duration::from_millis(10));
     }
     assert!(h.state().texture_is_current(), "frame 183 decoded");
+    // The status bar counts cached frames: wait until the prefetcher has filled its window
+    // (the count stays put for half a second) so the picture does not depend on timing.
+    let mut last = (h.state().frames.cached(), std::time::Instant::now());
+    while last.1.elapsed() < std::time::Duration::from_millis(500) && std::time::Instant::now() < deadline {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        let now = h.state().frames.cached();
+        if now != last.0 {
+            last = (now, std::time::Instant::now());
+        }
+    }
+    eprintln!("cached after settling: {:?} in {:?}", h.state().frames.cached(), last.1.elapsed());
     h.run();
     h.snapshot_options("sample_frame_183", &options());
 }

@@ -250,3 +250,141 @@ fn a_cancelled_proxy_build_leaves_nothing_behind() {
         std::fs::read_dir(media::proxy::cache_folder()).into_iter().flatten().flatten().filter(|e| e.file_name().to_string_lossy().starts_with(&key)).collect();
     assert!(left.is_empty(), "{left:?}");
 }
+
+/// The frame numbers a plain sequential decode of `path` shows, in order: the reference for
+/// what frame k of a file is (ffmpeg's own decode, no seeking, nothing from Footing).
+fn plain_decode(path: &Path) -> Vec<u32> {
+    let out = Command::new(ffmpeg())
+        .args([
+            "-v",
+            "error",
+            "-nostdin",
+            "-i",
+            path.to_str().unwrap(),
+            "-map",
+            "0:v:0",
+            "-fps_mode",
+            "passthrough",
+            "-f",
+            "rawvideo",
+            "-pix_fmt",
+            "rgb24",
+            "-",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}: {}", path.display(), String::from_utf8_lossy(&out.stderr));
+    out.stdout.chunks_exact((W * H * 3) as usize).map(|c| read_index(&image::RgbImage::from_raw(W, H, c.to_vec()).unwrap())).collect()
+}
+
+/// Frame k through Footing, stepped and sought in shuffled order, is frame k of a plain decode.
+fn check_against_plain_decode(path: &Path) -> Vec<u32> {
+    let reference = plain_decode(path);
+    let name = path.display();
+    let v = media::Video::open(path).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(v.len() as usize, reference.len(), "{name}: frames in the index vs a plain decode");
+    let stepped: Vec<u32> = (0..v.len()).map(|k| read_index(&v.frame(k).unwrap())).collect();
+    assert_eq!(stepped, reference, "{name}: stepping");
+    let v = media::Video::open(path).unwrap();
+    let mut order: Vec<u32> = (0..v.len()).collect();
+    let mut rng = footing::generate::Rng::new(5);
+    for i in (1..order.len()).rev() {
+        order.swap(i, rng.below(0, i as u32 + 1) as usize);
+    }
+    for &k in order.iter().take(30).chain([0, v.len() - 1].iter()) {
+        assert_eq!(read_index(&v.frame(k).unwrap()), reference[k as usize], "{name}: seek to {k}");
+    }
+    reference
+}
+
+/// Encode with extra inputs before the raw frames (which become the last input).
+fn encode_with_inputs(path: &Path, frames: u32, inputs: &[&str], args: &[&str]) {
+    let size = format!("{W}x{H}");
+    let mut child = Command::new(ffmpeg())
+        .args(["-v", "error", "-nostdin", "-y"])
+        .args(inputs)
+        .args(["-f", "rawvideo", "-pix_fmt", "rgb24", "-s", &size, "-r", "25", "-i", "-"])
+        .args(args)
+        .arg(path)
+        .stdin(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let stdin = child.stdin.as_mut().unwrap();
+    for i in 0..frames {
+        stdin.write_all(index_frame(i).as_raw()).unwrap();
+    }
+    drop(child.stdin.take());
+    assert!(child.wait().unwrap().success(), "encoding {}", path.display());
+}
+
+#[test]
+fn real_world_containers_match_a_plain_decode() {
+    ffmpeg();
+    let dir = tempfile::tempdir().unwrap();
+    let x264 = |g: &'static str, bf: &'static str| ["-c:v", "libx264", "-g", g, "-bf", bf, "-pix_fmt", "yuv420p"];
+    // H.264 with B-frames in AVI: packets carry dts only (OpenCV's VideoWriter writes AVI).
+    let avi = dir.path().join("h264_bframes.avi");
+    encode(&avi, 50, &x264("12", "2"));
+    assert_eq!(check_against_plain_decode(&avi), (0..50).collect::<Vec<_>>());
+    // QuickTime, as phones and cameras write it.
+    let mov = dir.path().join("h264.mov");
+    encode(&mov, 40, &x264("10", "2"));
+    assert_eq!(check_against_plain_decode(&mov), (0..40).collect::<Vec<_>>());
+    // An MP4 whose first stream is audio: the video is stream 1.
+    let audio_first = dir.path().join("audio_first.mp4");
+    encode_with_inputs(
+        &audio_first,
+        30,
+        &["-f", "lavfi", "-i", "sine=frequency=440:sample_rate=8000:duration=1.2"],
+        &["-map", "0:a", "-map", "1:v", "-c:a", "aac", "-c:v", "libx264", "-g", "10", "-bf", "2", "-pix_fmt", "yuv420p"],
+    );
+    assert_eq!(check_against_plain_decode(&audio_first), (0..30).collect::<Vec<_>>());
+    // A cut without re-encoding that starts between keyframes: MP4 keeps the GOP's earlier
+    // frames behind an edit list, the decoder shows from the cut on.
+    let whole = dir.path().join("whole.mp4");
+    encode(&whole, 60, &x264("12", "2"));
+    let cut = dir.path().join("edit_list.mp4");
+    let st = Command::new(ffmpeg()).args(["-v", "error", "-y", "-ss", "0.62", "-i"]).arg(&whole).args(["-c", "copy"]).arg(&cut).status().unwrap();
+    assert!(st.success());
+    let shown = check_against_plain_decode(&cut);
+    assert!(shown.len() < 60 && shown[0] > 0, "the cut starts after frame 0: {shown:?}");
+    // A transport stream that begins mid-GOP (a recording joined late): nothing before the
+    // first keyframe can be decoded.
+    let ts = dir.path().join("whole.ts");
+    encode(&ts, 60, &["-c:v", "libx264", "-g", "12", "-bf", "0", "-pix_fmt", "yuv420p", "-f", "mpegts"]);
+    let bytes = std::fs::read(&ts).unwrap();
+    let late = dir.path().join("late.ts");
+    std::fs::write(&late, &bytes[188 * (bytes.len() / 188 / 5)..]).unwrap();
+    let shown = check_against_plain_decode(&late);
+    assert!(!shown.is_empty() && shown[0] > 0, "{shown:?}");
+}
+
+#[test]
+fn stepping_backwards_decodes_runs_not_a_gop_per_frame() {
+    ffmpeg();
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("gop60.mp4");
+    encode(&p, 60, &["-c:v", "libx264", "-g", "60", "-bf", "2", "-pix_fmt", "yuv420p"]);
+    let video = std::sync::Arc::new(media::Video::open(&p).unwrap());
+    let src: std::sync::Arc<dyn FrameSource> = video.clone();
+    let pre = media::Prefetcher::new(src, 256 << 20, 4);
+    let wait = |k: u32| {
+        let start = std::time::Instant::now();
+        loop {
+            if let Some(f) = pre.try_get(k) {
+                return read_index(&f.unwrap());
+            }
+            assert!(start.elapsed() < std::time::Duration::from_secs(30), "frame {k} never decoded");
+            std::thread::sleep(std::time::Duration::from_millis(2));
+        }
+    };
+    pre.request(55, 0);
+    assert_eq!(wait(55), 55);
+    for k in (10..55).rev() {
+        pre.request(k, -1);
+        assert_eq!(wait(k), k, "stepping back to {k}");
+    }
+    // 45 steps back through one 60-frame GOP: a decoder start per run of frames, not per step.
+    let starts = video.decoder_starts();
+    assert!(starts <= 6, "{starts} decoder starts for 45 backward steps");
+}

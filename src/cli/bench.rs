@@ -152,6 +152,29 @@ fn media_bench(path: &std::path::Path, json: bool) -> super::CliResult {
         .map(|(_, ms)| ms)
         .collect();
     cached.sort_by(f64::total_cmp);
+    // Stepping backwards frame by frame from the middle, as an annotator does with the left
+    // arrow key: each step waits until the prefetcher has the frame (no proxy).
+    let back = {
+        let pre = media::Prefetcher::new(src.clone(), 512 << 20, 8);
+        let from = n / 2 + n.min(60) / 2;
+        let wait = |k: u32| {
+            let t = Instant::now();
+            while pre.try_get(k).is_none() && t.elapsed().as_secs() < 30 {
+                std::thread::sleep(std::time::Duration::from_micros(200));
+            }
+            t.elapsed().as_secs_f64() * 1e3
+        };
+        pre.request(from, 0);
+        wait(from);
+        let mut v: Vec<f64> = (1..=from.min(30))
+            .map(|i| {
+                pre.request(from - i, -1);
+                wait(from - i)
+            })
+            .collect();
+        v.sort_by(f64::total_cmp);
+        v
+    };
     let median = |v: &[f64]| v.get(v.len() / 2).copied().unwrap_or(f64::NAN);
     let p95 = |v: &[f64]| v.get((v.len() * 95 / 100).min(v.len().saturating_sub(1))).copied().unwrap_or(f64::NAN);
     let max = |v: &[f64]| v.last().copied().unwrap_or(f64::NAN);
@@ -161,7 +184,7 @@ fn media_bench(path: &std::path::Path, json: bool) -> super::CliResult {
             "{}",
             serde_json::json!({"media": src.describe(), "sequential_fps": seq_fps, "seek_ms": stats(&seeks),
                 "seek_proxy_ms": proxy.as_ref().map(|p| stats(&p.1)), "proxy_build_s": proxy.as_ref().map(|p| p.0),
-                "cached_next_ms": stats(&cached)})
+                "cached_next_ms": stats(&cached), "step_back_ms": stats(&back)})
         );
     } else {
         println!("{} ({w}x{h})", src.describe());
@@ -173,6 +196,7 @@ fn media_bench(path: &std::path::Path, json: bool) -> super::CliResult {
             println!("random seek (proxy)   {}", line(ps));
         }
         println!("cached next frame     {:>8.4} ms median, {:.4} ms max", median(&cached), max(&cached));
+        println!("step back (no proxy)  {:>8.1} ms p50, {:.1} ms p95, {:.1} ms max ({} steps)", median(&back), p95(&back), max(&back), back.len());
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -186,7 +186,12 @@ impl Canvas {
             Some(id) => {
                 painter.image(id, image_rect, Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0)), Color32::WHITE);
                 if !cx.frames.is_current((cx.nav.seq, cx.nav.frame)) {
-                    painter.text(image_rect.right_top() + vec2(-8.0, 8.0), Align2::RIGHT_TOP, "decoding...", FontId::proportional(13.0), Color32::YELLOW);
+                    // Scrubbing: the nearest decoded frame stands in, and says which it is.
+                    let msg = match cx.frames.shown_frame(cx.nav.seq) {
+                        Some(n) => format!("showing frame {} - decoding {}...", n + 1, cx.nav.frame + 1),
+                        None => "decoding...".into(),
+                    };
+                    painter.text(image_rect.right_top() + vec2(-8.0, 8.0), Align2::RIGHT_TOP, msg, FontId::proportional(13.0), Color32::YELLOW);
                     ui.ctx().request_repaint();
                 }
             }

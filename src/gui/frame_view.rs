@@ -74,7 +74,8 @@ impl FrameView {
         }
     }
 
-    /// Upload frame `(seq, frame)` when it has been decoded; until then the last texture stays.
+    /// Upload frame `(seq, frame)` when it has been decoded. Until then the nearest decoded frame
+    /// stands in (scrubbing shows pictures continuously; the canvas marks it as not exact).
     /// A frame that does not decode shows a placeholder; its error comes back for the status line.
     pub fn update(&mut self, ctx: &egui::Context, key: (usize, u32), playing: i32) -> Option<String> {
         let m = self.media.as_ref()?;
@@ -84,6 +85,11 @@ impl FrameView {
         }
         let Some(f) = m.try_get(key.1) else {
             ctx.request_repaint_after(std::time::Duration::from_millis(5));
+            let closer = |k: u32| self.shown.is_none_or(|(s, n)| s != key.0 || k.abs_diff(key.1) < n.abs_diff(key.1));
+            if let Some((k, img)) = m.nearest(key.1).filter(|(k, _)| closer(*k)) {
+                self.upload(ctx, &img);
+                self.shown = Some((key.0, k));
+            }
             return None;
         };
         let (img, error) = match f {
@@ -93,13 +99,22 @@ impl FrameView {
                 (Arc::new(media::placeholder(w, h)), Some(e.to_string()))
             }
         };
+        self.upload(ctx, &img);
+        self.shown = Some(key);
+        error
+    }
+
+    fn upload(&mut self, ctx: &egui::Context, img: &image::RgbImage) {
         let ci = egui::ColorImage::from_rgb([img.width() as usize, img.height() as usize], img.as_raw());
         match &mut self.texture {
             Some(t) => t.set(ci, egui::TextureOptions::LINEAR),
             None => self.texture = Some(ctx.load_texture("frame", ci, egui::TextureOptions::LINEAR)),
         }
-        self.shown = Some(key);
-        error
+    }
+
+    /// The frame number the texture shows, when it is of sequence `seq`.
+    pub fn shown_frame(&self, seq: usize) -> Option<u32> {
+        self.shown.filter(|s| s.0 == seq).map(|s| s.1)
     }
 
     pub fn texture(&self) -> Option<egui::TextureId> {

@@ -12,6 +12,7 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicU32, Ordering};
 
 use super::{FrameSource, MediaError};
 
@@ -51,9 +52,11 @@ pub struct Video {
     codec: String,
     /// Presentation times in seconds, ascending: frame k is the k-th.
     pts: Vec<f64>,
-    /// Whether frame k is a keyframe.
-    key: Vec<bool>,
+    /// The keyframes' frame numbers, ascending.
+    keys: Vec<u32>,
     stream: Mutex<Option<Streamer>>,
+    /// ffmpeg processes started to decode frames (seeks), for benchmarks and tests.
+    starts: AtomicU32,
 }
 
 fn run(ffmpeg: &Path, args: &[&str]) -> std::io::Result<std::process::Output> {
@@ -98,8 +101,9 @@ impl Video {
         }
         let table = String::from_utf8_lossy(&out.stdout);
         let (mut width, mut height, mut tb, mut codec) = (0, 0, (1i64, 1i64), String::new());
+        // (pts, keyframe) in demuxer order.
         let mut packets: Vec<(i64, bool)> = Vec::new();
-        let mut nopts = false;
+        let (mut nopts, mut seen_key) = (false, false);
         for line in table.lines() {
             if let Some(rest) = line.strip_prefix("#dimensions 0: ") {
                 let (w, h) = rest.trim().split_once('x').unwrap_or(("0", "0"));
@@ -113,9 +117,22 @@ impl Video {
             } else if !line.starts_with('#') {
                 let cols: Vec<&str> = line.split(',').map(str::trim).collect();
                 if cols.len() >= 6 {
+                    // framecrc prints `F=0x…` when the flags are not exactly "keyframe".
+                    let flags = cols.iter().skip(6).find_map(|c| c.strip_prefix("F=0x")).map_or(PKT_KEY, |f| u32::from_str_radix(f, 16).unwrap_or(0));
+                    let key_seen = seen_key;
+                    seen_key |= flags & PKT_KEY != 0;
+                    if flags & PKT_DISCARD != 0 {
+                        // Outside the container's edit list: decoded for reference, never shown.
+                        continue;
+                    }
+                    if !key_seen && flags & PKT_KEY == 0 {
+                        // A stream that starts mid-GOP (a cut recording): the decoder shows
+                        // nothing before the first keyframe, so neither does the index.
+                        continue;
+                    }
                     let pts: i64 = cols[2].parse().unwrap_or(i64::MIN);
                     nopts |= pts == i64::MIN;
-                    packets.push((pts, !cols.iter().skip(6).any(|c| c.starts_with("F="))));
+                    packets.push((pts, flags & PKT_KEY != 0));
                 }
             }
         }
@@ -175,17 +192,31 @@ impl Video {
         }
         let secs = |t: i64| t as f64 * tb.0 as f64 / tb.1 as f64;
         let pts: Vec<f64> = packets.iter().map(|p| secs(p.0)).collect();
-        let key: Vec<bool> = packets.iter().map(|p| p.1).collect();
+        let keys: Vec<u32> = packets.iter().enumerate().filter(|p| p.1.1).map(|p| p.0 as u32).collect();
         let fps = stderr
             .lines()
             .find(|l| l.contains("Video:"))
             .and_then(|l| l.split(',').find_map(|c| c.trim().strip_suffix(" fps").and_then(|v| v.trim().parse::<f64>().ok())))
             .unwrap_or_else(|| if pts.len() > 1 { (pts.len() - 1) as f64 / (pts[pts.len() - 1] - pts[0]).max(1e-9) } else { 25.0 });
-        Ok(Video { path: path.to_path_buf(), ffmpeg, width, height, fps, codec, pts, key, stream: Mutex::new(None) })
+        Ok(Video { path: path.to_path_buf(), ffmpeg, width, height, fps, codec, pts, keys, stream: Mutex::new(None), starts: AtomicU32::new(0) })
     }
 
     pub fn codec(&self) -> &str {
         &self.codec
+    }
+
+    /// How many decoder processes frame requests have started so far (each one is a seek).
+    pub fn decoder_starts(&self) -> u32 {
+        self.starts.load(Ordering::Relaxed)
+    }
+
+    /// The last keyframe at or before frame k (0 when the index holds none before it).
+    fn keyframe_before(&self, k: u32) -> u32 {
+        match self.keys.binary_search(&k) {
+            Ok(i) => self.keys[i],
+            Err(0) => 0,
+            Err(i) => self.keys[i - 1],
+        }
     }
 
     /// The seek time for frame k: midway between frames k−1 and k (0 for the first).
@@ -195,7 +226,8 @@ impl Video {
 
     /// Start a decoder that streams frames from `k` on.
     fn spawn(&self, k: u32) -> Result<Streamer, MediaError> {
-        let kf = (0..=k).rev().find(|&i| self.key[i as usize]).unwrap_or(0);
+        let kf = self.keyframe_before(k);
+        self.starts.fetch_add(1, Ordering::Relaxed);
         let (t0, t) = (self.seek_time(kf), self.seek_time(k));
         let mut args: Vec<String> = vec!["-v".into(), "error".into(), "-nostdin".into(), "-noautorotate".into()];
         if kf > 0 {
@@ -217,8 +249,13 @@ impl Video {
     }
 }
 
-/// Frames worth decoding and dropping rather than restarting the decoder with a seek.
+/// Frames worth decoding and dropping rather than restarting the decoder with a seek, even
+/// past a keyframe (a new process costs about this many small frames).
 const SKIP_AHEAD: u32 = 48;
+
+/// `AVPacket` flags as framecrc prints them.
+const PKT_KEY: u32 = 0x1;
+const PKT_DISCARD: u32 = 0x4;
 
 impl FrameSource for Video {
     fn len(&self) -> u32 {
@@ -239,7 +276,10 @@ impl FrameSource for Video {
             return Err(ferr(format!("past the last frame ({})", self.len())));
         }
         let mut guard = self.stream.lock().map_err(|_| ferr("decoder lock poisoned".into()))?;
-        let reuse = guard.as_ref().is_some_and(|s| s.next <= index && index - s.next <= SKIP_AHEAD);
+        // The running decoder goes on forward when that is no more work than a new one: the
+        // target is near, or no keyframe lies between it and the decoder (a seek would start
+        // decoding at or before where the running one is anyway).
+        let reuse = guard.as_ref().is_some_and(|s| s.next <= index && (index - s.next <= SKIP_AHEAD || self.keyframe_before(index) <= s.next));
         if !reuse {
             *guard = Some(self.spawn(index)?);
         }
