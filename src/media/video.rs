@@ -36,6 +36,29 @@ struct Streamer {
     next: u32,
 }
 
+/// Running estimates (exponential averages, milliseconds) of what the decoder costs on this
+/// file: a frame streamed through the pipe, and a new decoder's start before its first frame
+/// (process, open, the GOP's frames decoded inside ffmpeg, which cost about `INSIDE` of a
+/// streamed frame because they skip the RGB conversion and the pipe).
+#[derive(Clone, Copy, Debug)]
+struct Costs {
+    frame_ms: f64,
+    start_ms: f64,
+}
+
+const INSIDE: f64 = 0.6;
+
+impl Costs {
+    /// Whether decoding on from `next` to `index` is cheaper than a new decoder from keyframe `kf`.
+    fn decode_on(&self, next: u32, index: u32, kf: u32) -> bool {
+        f64::from(index - next) * self.frame_ms <= self.start_ms + f64::from(index - kf) * INSIDE * self.frame_ms
+    }
+
+    fn observe(value: &mut f64, sample: f64) {
+        *value = 0.7 * *value + 0.3 * sample;
+    }
+}
+
 impl Drop for Streamer {
     fn drop(&mut self) {
         let _ = self.child.kill();
@@ -54,7 +77,12 @@ pub struct Video {
     pts: Vec<f64>,
     /// The keyframes' frame numbers, ascending.
     keys: Vec<u32>,
+    /// The demuxer seeks through a per-frame index (MP4/MOV, Matroska/WebM): a seek lands on
+    /// exactly the keyframe asked for, so one stage is enough (see `spawn`).
+    indexed: bool,
     stream: Mutex<Option<Streamer>>,
+    /// What decoding has cost so far, to choose between decoding on and a new seek.
+    costs: Mutex<Costs>,
     /// ffmpeg processes started to decode frames (seeks), for benchmarks and tests.
     starts: AtomicU32,
 }
@@ -193,12 +221,28 @@ impl Video {
         let secs = |t: i64| t as f64 * tb.0 as f64 / tb.1 as f64;
         let pts: Vec<f64> = packets.iter().map(|p| secs(p.0)).collect();
         let keys: Vec<u32> = packets.iter().enumerate().filter(|p| p.1.1).map(|p| p.0 as u32).collect();
+        // "Input #0, mov,mp4,m4a,3gp,3g2,mj2, from '…'": the demuxer's names.
+        let demuxer = stderr.lines().find_map(|l| l.trim().strip_prefix("Input #0, ")).and_then(|l| l.split(" from ").next()).unwrap_or("");
+        let indexed = demuxer.starts_with("mov,") || demuxer.starts_with("matroska");
         let fps = stderr
             .lines()
             .find(|l| l.contains("Video:"))
             .and_then(|l| l.split(',').find_map(|c| c.trim().strip_suffix(" fps").and_then(|v| v.trim().parse::<f64>().ok())))
             .unwrap_or_else(|| if pts.len() > 1 { (pts.len() - 1) as f64 / (pts[pts.len() - 1] - pts[0]).max(1e-9) } else { 25.0 });
-        Ok(Video { path: path.to_path_buf(), ffmpeg, width, height, fps, codec, pts, keys, stream: Mutex::new(None), starts: AtomicU32::new(0) })
+        Ok(Video {
+            path: path.to_path_buf(),
+            ffmpeg,
+            width,
+            height,
+            fps,
+            codec,
+            pts,
+            keys,
+            indexed,
+            stream: Mutex::new(None),
+            costs: Mutex::new(Costs { frame_ms: 2.0, start_ms: 60.0 }),
+            starts: AtomicU32::new(0),
+        })
     }
 
     pub fn codec(&self) -> &str {
@@ -225,17 +269,36 @@ impl Video {
     }
 
     /// Start a decoder that streams frames from `k` on.
+    ///
+    /// Indexed containers (MP4/MOV, Matroska) seek in one stage: to frame `k`'s seek time,
+    /// which lands on its GOP's keyframe, frames before `k` decoded and dropped inside ffmpeg;
+    /// a keyframe itself is reached by seeking just past it without dropping. Other containers
+    /// (MPEG-TS, AVI, …) seek in two stages — the input to before the GOP's keyframe, then the
+    /// output to the frame — because their seeks land only near a time (docs/media.md); that
+    /// decodes up to one GOP more.
     fn spawn(&self, k: u32) -> Result<Streamer, MediaError> {
         let kf = self.keyframe_before(k);
         self.starts.fetch_add(1, Ordering::Relaxed);
         let (t0, t) = (self.seek_time(kf), self.seek_time(k));
         let mut args: Vec<String> = vec!["-v".into(), "error".into(), "-nostdin".into(), "-noautorotate".into()];
-        if kf > 0 {
-            args.extend(["-ss".into(), format!("{t0:.6}")]);
-        }
-        args.extend(["-i".into(), self.path.to_string_lossy().into_owned(), "-map".into(), "0:v:0".into()]);
-        if k > 0 {
-            args.extend(["-ss".into(), format!("{:.6}", t - t0)]);
+        let input = ["-i".into(), self.path.to_string_lossy().into_owned(), "-map".into(), "0:v:0".into()];
+        if self.indexed && k > 0 && self.pts[kf as usize] >= 0.0 {
+            if k == kf {
+                let at = self.pts[k as usize];
+                let next = self.pts.get(k as usize + 1).copied().unwrap_or(at + 0.002);
+                args.extend(["-noaccurate_seek".into(), "-ss".into(), format!("{:.6}", (at + next) / 2.0)]);
+            } else {
+                args.extend(["-ss".into(), format!("{t:.6}")]);
+            }
+            args.extend(input);
+        } else {
+            if kf > 0 {
+                args.extend(["-ss".into(), format!("{t0:.6}")]);
+            }
+            args.extend(input);
+            if k > 0 {
+                args.extend(["-ss".into(), format!("{:.6}", t - t0)]);
+            }
         }
         args.extend(["-fps_mode", "passthrough", "-enc_time_base", "1/1000000", "-f", "rawvideo", "-pix_fmt", "rgb24", "-"].map(String::from));
         let child = Command::new(&self.ffmpeg)
@@ -248,10 +311,6 @@ impl Video {
         Ok(Streamer { child, next: k })
     }
 }
-
-/// Frames worth decoding and dropping rather than restarting the decoder with a seek, even
-/// past a keyframe (a new process costs about this many small frames).
-const SKIP_AHEAD: u32 = 48;
 
 /// `AVPacket` flags as framecrc prints them.
 const PKT_KEY: u32 = 0x1;
@@ -276,10 +335,11 @@ impl FrameSource for Video {
             return Err(ferr(format!("past the last frame ({})", self.len())));
         }
         let mut guard = self.stream.lock().map_err(|_| ferr("decoder lock poisoned".into()))?;
-        // The running decoder goes on forward when that is no more work than a new one: the
-        // target is near, or no keyframe lies between it and the decoder (a seek would start
-        // decoding at or before where the running one is anyway).
-        let reuse = guard.as_ref().is_some_and(|s| s.next <= index && (index - s.next <= SKIP_AHEAD || self.keyframe_before(index) <= s.next));
+        let mut costs = *self.costs.lock().map_err(|_| ferr("cost lock poisoned".into()))?;
+        let kf = self.keyframe_before(index);
+        // The running decoder goes on forward when that measures cheaper than a new one.
+        let reuse = guard.as_ref().is_some_and(|s| s.next <= index && costs.decode_on(s.next, index, kf));
+        let started = std::time::Instant::now();
         if !reuse {
             *guard = Some(self.spawn(index)?);
         }
@@ -287,12 +347,22 @@ impl FrameSource for Video {
         let size = (self.width * self.height * 3) as usize;
         let mut buf = vec![0u8; size];
         let stdout = s.child.stdout.as_mut().expect("piped");
+        let from = s.next;
         while s.next <= index {
             if let Err(e) = stdout.read_exact(&mut buf) {
                 *guard = None;
                 return Err(ferr(format!("the decoder stopped before this frame ({e}): truncated or damaged file?")));
             }
             s.next += 1;
+        }
+        let ms = started.elapsed().as_secs_f64() * 1e3;
+        if reuse {
+            Costs::observe(&mut costs.frame_ms, ms / f64::from(index - from + 1));
+        } else {
+            Costs::observe(&mut costs.start_ms, (ms - f64::from(index - kf) * INSIDE * costs.frame_ms).max(0.0));
+        }
+        if let Ok(mut c) = self.costs.lock() {
+            *c = costs;
         }
         image::RgbImage::from_raw(self.width, self.height, buf).ok_or_else(|| ferr("short frame".into()))
     }
