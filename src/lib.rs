@@ -6,8 +6,10 @@
 pub mod cli;
 pub mod detect;
 pub mod edit;
+pub mod effort;
 pub mod eval;
 pub mod failures;
+pub mod fill;
 pub mod formats;
 pub mod generate;
 pub mod grid;

@@ -2,8 +2,10 @@
 //! Exit codes: 0 ok, 1 findings (validate), 2 error.
 
 mod bench;
+mod effort;
 mod eval;
 mod export;
+mod fill;
 mod frame;
 mod generate;
 mod grid;
@@ -64,6 +66,10 @@ pub enum Command {
     Eval(eval::Args),
     /// The study's experiment grid on a project: Target × Detector × Tracker × Buffer, as Tables II and III.
     Grid(grid::Args),
+    /// Fill tracks between their keyframes from the stored proposals (a path through them, not a straight line).
+    Fill(fill::Args),
+    /// Keyframes a simulated annotator needs with linear interpolation vs the proposal fill, per 100 boxes.
+    Effort(effort::Args),
     /// Suggest failure-event tags (the study's taxonomy) from the ground truth, to confirm in the app or add with --apply.
     Suggest(suggest::Args),
     /// Render the synthetic sample scene (frames, exact GT, tags, project, MOT and CVAT exports).
@@ -114,6 +120,8 @@ pub fn main() -> ExitCode {
         Some(Command::Synth(a)) => synth::run(a, quiet),
         Some(Command::Grid(a)) => grid::run(a, quiet),
         Some(Command::Suggest(a)) => suggest::run(a),
+        Some(Command::Fill(a)) => fill::run(a),
+        Some(Command::Effort(a)) => effort::run(a),
         Some(Command::Open(a)) => open_app(Some(a.path), !a.no_proxy),
         Some(Command::Frame(a)) => frame::run(a),
         Some(Command::Setup(a)) => setup::run(a),

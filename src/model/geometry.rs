@@ -43,7 +43,7 @@ impl BBox {
         BBox::new(mix(self.x, other.x), mix(self.y, other.y), mix(self.w, other.w), mix(self.h, other.h))
     }
 
-    fn intersection(&self, other: &BBox) -> f64 {
+    pub fn intersection(&self, other: &BBox) -> f64 {
         let iw = self.right().min(other.right()) - self.x.max(other.x);
         let ih = self.bottom().min(other.bottom()) - self.y.max(other.y);
         iw.max(0.0) * ih.max(0.0)

@@ -21,11 +21,21 @@ pub enum Source {
         score: f64,
     },
     Imported,
+    /// Set by the proposal fill (`crate::fill`) between two keyframes an annotator or detector
+    /// set; `confidence` 0 where no proposal supports the frame. Touching the box makes it a
+    /// manual keyframe; filling again replaces these.
+    Filled {
+        confidence: f64,
+    },
 }
 
 impl Source {
     pub fn is_manual(&self) -> bool {
         matches!(self, Source::Manual)
+    }
+
+    pub fn is_filled(&self) -> bool {
+        matches!(self, Source::Filled { .. })
     }
 }
 

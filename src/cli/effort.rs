@@ -1,0 +1,67 @@
+//! `footing effort`: keyframes a simulated annotator needs with linear interpolation and with
+//! the proposal fill (`crate::effort`).
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use crate::fill::{FillParams, ProposalIndex};
+use crate::model::{Dataset, Proposal, Target};
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// A project (its ground truth and stored proposals), or a MOT GT file / sequence folder with --proposals.
+    pub input: PathBuf,
+    /// Proposals from a MOT detection or tracker-results file (ids ignored) instead of the project's stored ones.
+    #[arg(long)]
+    pub proposals: Option<PathBuf>,
+    #[arg(long, default_value = "body", value_parser = ["body", "face"])]
+    pub target: String,
+    /// Every filled box must reach this IoU with the ground truth.
+    #[arg(long, default_value_t = 0.7)]
+    pub iou: f64,
+    /// Print `{"linear": {"keyframes", "per_100"}, "proposals": {…}, "ratio", …}`.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn load(a: &Args, target: Target) -> anyhow::Result<Dataset> {
+    let name = a.input.to_string_lossy();
+    if name.ends_with(".footing.json") {
+        return super::load_project(&a.input);
+    }
+    Ok(crate::open::import(&a.input, &crate::formats::ImportOptions::new(target))?.dataset)
+}
+
+pub fn run(a: Args) -> super::CliResult {
+    anyhow::ensure!(a.iou > 0.0 && a.iou <= 1.0, "--iou {}: a threshold in (0, 1]", a.iou);
+    let target = Target::parse(&a.target).expect("clap checked the value");
+    let mut ds = load(&a, target)?;
+    if let Some(path) = &a.proposals {
+        anyhow::ensure!(ds.sequences.len() == 1, "{}: {} sequences; --proposals gives one sequence's proposals", a.input.display(), ds.sequences.len());
+        let rows = crate::formats::mot::read(path)?;
+        // MOT frames are 1-based; confidences of some detectors exceed 1 (DPM): clamped.
+        ds.sequences[0].proposals = rows
+            .iter()
+            .filter(|r| r.frame >= 1 && r.bbox.w > 0.0 && r.bbox.h > 0.0)
+            .map(|r| Proposal { target, frame: r.frame - 1, bbox: r.bbox, score: r.conf.clamp(0.0, 1.0), feature: None })
+            .collect();
+    }
+    let params = FillParams::default();
+    let indexed: Vec<_> = ds.sequences.iter().map(|s| (s, ProposalIndex::new(&s.proposals, target, params.per_frame))).collect();
+    if indexed.iter().all(|(_, i)| i.is_empty()) {
+        anyhow::bail!("{}: no {} proposals to fill from (pre-fill the project, or give --proposals FILE)", a.input.display(), target.name());
+    }
+    let e = crate::effort::measure(&indexed, target, a.iou, &params);
+    anyhow::ensure!(e.boxes > 0, "{}: no {} ground-truth boxes", a.input.display(), target.name());
+    if a.json {
+        let mut v = serde_json::to_value(&e)?;
+        v["target"] = target.name().into();
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        println!("effort at IoU {:.2} ({}): {} ground-truth boxes in {} visible runs", e.iou, target.name(), e.boxes, e.tracks);
+        println!("  linear interpolation  {:>8} keyframes  {:>7.2} per 100 boxes", e.linear.keyframes, e.linear.per_100);
+        println!("  proposal fill         {:>8} keyframes  {:>7.2} per 100 boxes", e.proposals.keyframes, e.proposals.per_100);
+        println!("  {:.2}x fewer keyframes with the proposals", e.ratio);
+    }
+    Ok(ExitCode::SUCCESS)
+}

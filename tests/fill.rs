@@ -1,0 +1,79 @@
+//! Proposal fill and annotation effort end to end: `footing fill` lands through the edit layer
+//! into the project (anchors untouched, filled frames marked, a second fill replaces the first),
+//! and `footing effort` measures keyframes with and without the proposals.
+
+use std::process::Command;
+
+use footing::model::{BBox, Dataset, Keyframe, Person, Proposal, Sequence, Source, Target, Track};
+
+fn footing(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_footing")).args(args).arg("--quiet").output().unwrap();
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
+/// A walk that sways around a straight line, as the truth; proposals on it with misses.
+fn sway(f: u32) -> BBox {
+    BBox::new(100.0 + 2.0 * f64::from(f) + 6.0 * (f64::from(f) * std::f64::consts::PI / 8.0).sin(), 80.0, 40.0, 100.0)
+}
+
+#[test]
+fn fill_lands_in_the_project_and_fills_again_in_place() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut seq = Sequence::new("walk", 640, 480, 120, 25.0);
+    let mut p = Person::new(1);
+    p.body = Some(Track::new(vec![Keyframe::new(0, sway(0)), Keyframe::new(60, sway(60)), Keyframe::new(119, sway(119))]));
+    seq.persons.push(p);
+    seq.proposals =
+        (0..120).filter(|f| f % 9 != 4).map(|frame| Proposal { target: Target::Body, frame, bbox: sway(frame), score: 0.9, feature: None }).collect();
+    let path = dir.path().join("p.footing.json");
+    footing::project::save(&Dataset { name: "d".into(), sequences: vec![seq] }, &path).unwrap();
+    let p = path.to_str().unwrap();
+
+    let (code, _, err) = footing(&["fill", p]);
+    assert_eq!(code, 0, "{err}");
+    let ds = footing::project::load(&path).unwrap();
+    let track = ds.sequences[0].persons[0].body.clone().unwrap();
+    for f in [0, 60, 119] {
+        assert_eq!(track.keyframe(f).unwrap().source, Source::Manual, "anchor {f}");
+    }
+    assert_eq!(track.keyframes.len(), 120, "every frame between the anchors filled");
+    // Against the truth the fill is closer than the straight lines between the anchors were.
+    let line = Track::new(vec![Keyframe::new(0, sway(0)), Keyframe::new(60, sway(60)), Keyframe::new(119, sway(119))]);
+    let mean = |t: &Track| (0..120).map(|f| t.box_at(f).unwrap().bbox.iou(&sway(f))).sum::<f64>() / 120.0;
+    let supported = track.keyframes.iter().filter(|k| matches!(k.source, Source::Filled { confidence } if confidence > 0.0)).count();
+    assert!(mean(&track) > 0.95 && mean(&line) < 0.9, "mean IoU: fill {} line {}", mean(&track), mean(&line));
+    assert!(supported >= 75, "{supported} filled frames on a proposal");
+    assert!(matches!(track.keyframe(13).unwrap().source, Source::Filled { confidence } if confidence == 0.0), "frame 13 has no proposal");
+    assert!(track.keyframes.iter().all(|k| !matches!(k.source, Source::Filled { confidence } if !(0.0..=1.0).contains(&confidence))));
+
+    // Filling again (one gap) replaces that gap's fill, never stacks; unknown persons are refused.
+    let (code, _, err) = footing(&["fill", p, "--person", "1", "--target", "body", "--frames", "70..80"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(footing::project::load(&path).unwrap().sequences[0].persons[0].body.as_ref().unwrap(), &track);
+    let (code, _, err) = footing(&["fill", p, "--person", "7"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("no person P7"), "{err}");
+}
+
+#[test]
+fn effort_counts_fewer_keyframes_with_proposals_on_a_swaying_walk() {
+    let dir = tempfile::tempdir().unwrap();
+    let row = |f: u32, id: i32, b: BBox, conf: f64| format!("{},{id},{:.2},{:.2},{:.2},{:.2},{conf},1,1\n", f + 1, b.x, b.y, b.w, b.h);
+    let gt: String = (0..200).map(|f| row(f, 1, sway(f), 1.0)).collect();
+    let dets: String = (0..200).filter(|f| f % 9 != 4).map(|f| row(f, -1, sway(f), 0.9)).collect();
+    std::fs::write(dir.path().join("gt.txt"), gt).unwrap();
+    std::fs::write(dir.path().join("det.txt"), dets).unwrap();
+    let (gt, det) = (dir.path().join("gt.txt"), dir.path().join("det.txt"));
+    let (code, out, err) = footing(&["effort", gt.to_str().unwrap(), "--proposals", det.to_str().unwrap(), "--iou", "0.9", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["boxes"], 200);
+    let (linear, filled) = (v["linear"]["keyframes"].as_u64().unwrap(), v["proposals"]["keyframes"].as_u64().unwrap());
+    assert!(filled * 2 <= linear, "{filled} vs {linear}");
+    assert!((v["ratio"].as_f64().unwrap() - linear as f64 / filled as f64).abs() < 1e-12);
+    assert!((v["linear"]["per_100"].as_f64().unwrap() - linear as f64 / 2.0).abs() < 1e-12);
+    // Without proposals there is nothing to compare: a clear error.
+    let (code, _, err) = footing(&["effort", gt.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("no body proposals"), "{err}");
+}
