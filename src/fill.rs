@@ -21,7 +21,8 @@
 //! The line term is what real crowds asked for: on the MOT17 training sequences (MPNTrack's
 //! boxes as proposals, `footing effort`) a fill free to follow any consistent chain of boxes
 //! followed other people through occlusions and needed 3–4× *more* keyframes than linear
-//! interpolation; held near the line it needs 6–25 % fewer at IoU 0.5–0.7 (docs/benchmarks.md).
+//! interpolation; held near the line it needs 4–26 % fewer per sequence at IoU 0.5–0.7 (8–11 %
+//! overall; docs/benchmarks.md) and more at 0.9, where the proposals are less exact than the GT.
 //! It therefore refines the line where proposals agree with it — sway, gait, a hand-held camera —
 //! and does not follow a U-turn between two keyframes at one place: that still takes a keyframe.
 //! Appearance features (pre-fill with a ReID model) are the way to let it follow further.

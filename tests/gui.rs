@@ -622,3 +622,34 @@ fn a_video_is_shown_through_its_proxy_once_it_is_built_in_the_background() {
     }
     assert!(h.state().texture_is_current(), "frame 321 shown from the proxy");
 }
+
+#[test]
+fn filling_a_track_from_proposals_is_one_undoable_step_and_g_finds_its_weakest_frame() {
+    let sway = |f: u32| BBox::new(100.0 + 2.0 * f64::from(f) + 6.0 * (f64::from(f) * std::f64::consts::PI / 8.0).sin(), 80.0, 40.0, 100.0);
+    let mut seq = Sequence::new("walk", 640, 480, 120, 25.0);
+    let mut p = Person::new(1);
+    p.body = Some(Track::new(vec![Keyframe::new(0, sway(0)), Keyframe::new(119, sway(119))]));
+    seq.persons.push(p);
+    // Proposals on the person with a stretch the detector missed (frames 50–57).
+    seq.proposals = (0..120)
+        .filter(|f| !(50..58).contains(f))
+        .map(|frame| footing::model::Proposal { target: Target::Body, frame, bbox: sway(frame), score: 0.9, feature: None })
+        .collect();
+    let mut h = harness(App::new(doc(seq)));
+    h.state_mut().nav.selection = Some((1, Target::Body));
+    h.run();
+    let before = h.state().doc.dataset.sequences[0].persons[0].clone();
+    h.get_by_label("Fill P1 body").click_accesskit();
+    h.run();
+    let track = h.state().doc.dataset.sequences[0].persons[0].body.clone().unwrap();
+    assert_eq!(track.keyframes.len(), 120, "every frame filled");
+    assert!(h.state().status.contains("filled 118 frames"), "{}", h.state().status);
+    // G: the least confident filled frame is inside the stretch no proposal supports.
+    h.key_press(egui::Key::G);
+    h.run();
+    assert!((50..58).contains(&h.state().nav.frame), "frame {}", h.state().nav.frame);
+    // One undo step takes the whole fill back.
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    assert_eq!(h.state().doc.dataset.sequences[0].persons[0], before);
+}

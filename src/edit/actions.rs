@@ -125,6 +125,24 @@ pub fn restore_all(now: &Dataset, target: Dataset) -> Vec<Command> {
     out
 }
 
+/// Fill the gaps of a person's track from the sequence's proposals: one `Restore`, so one undo
+/// step; `None` when there is nothing to fill.
+pub fn fill_from_proposals(
+    seq: &Sequence,
+    index: usize,
+    person: PersonId,
+    target: Target,
+    range: Option<(u32, u32)>,
+) -> Option<(Command, crate::fill::FillStats)> {
+    let params = crate::fill::FillParams::default();
+    let idx = crate::fill::ProposalIndex::new(&seq.proposals, target, params.per_frame);
+    let p = seq.person(person)?;
+    let (track, stats) = crate::fill::fill_track(p.track(target)?, &idx, range, &params)?;
+    let mut p = p.clone();
+    *p.track_mut(target) = track;
+    Some((Command::Restore { seq: index, persons: vec![(person, Some(p))], tags: None }, stats))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -328,8 +328,8 @@ fn draw_boxes(cx: &PanelCtx, painter: &egui::Painter, t: &Transform) {
             } else {
                 painter.rect_stroke(r, 0.0, stroke, StrokeKind::Middle);
             }
-            let det = person.track(target).and_then(|tr| detector_score(tr, frame));
-            let label = format!("P{} {}{}{}", person.id, target, if b.keyframe { "" } else { " *" }, det.map_or(String::new(), |s| format!("  det {s:.2}")));
+            let det = person.track(target).and_then(|tr| provenance(tr, frame));
+            let label = format!("P{} {}{}{}", person.id, target, if b.keyframe { "" } else { " *" }, det.unwrap_or_default());
             let galley_pos = if target == Target::Body { r.left_top() } else { r.left_bottom() + vec2(0.0, 14.0) };
             painter.text(galley_pos + vec2(1.0, -1.0), Align2::LEFT_BOTTOM, label, FontId::proportional(12.0), c);
             if selected {
@@ -372,14 +372,16 @@ fn start_edit_drag(cx: &mut PanelCtx, press: Pos2, p: Pos2, t: &Transform) -> Op
 }
 
 /// The detector score when the box at `frame` comes from pre-fill (its keyframe, or the one
-/// it is interpolated from), so the annotator sees what is still to be checked.
-fn detector_score(tr: &crate::model::Track, frame: u32) -> Option<f64> {
+/// it is interpolated from), or the fill's confidence, so the annotator sees what is still to
+/// be checked.
+fn provenance(tr: &crate::model::Track, frame: u32) -> Option<String> {
     let i = match tr.search(frame) {
         Ok(i) => i,
         Err(i) => i.checked_sub(1)?,
     };
     match &tr.keyframes[i].source {
-        Source::Detector { score, .. } => Some(*score),
+        Source::Detector { score, .. } => Some(format!("  det {score:.2}")),
+        Source::Filled { confidence } => Some(format!("  filled {confidence:.2}")),
         _ => None,
     }
 }

@@ -52,6 +52,14 @@ pub enum UiCommand {
         target: Option<Target>,
         range: Option<(u32, u32)>,
     },
+    /// Fill the selected track's gaps between keyframes from the proposals (`crate::fill`).
+    FillFromProposals {
+        person: PersonId,
+        target: Target,
+        range: Option<(u32, u32)>,
+    },
+    /// Seek to the selected track's least confident filled frame (where a keyframe pays most).
+    LeastConfident,
     /// Select the next person with detector keyframes still to check and seek to one.
     NextUnchecked,
     /// A box drawn on the canvas: the selected person's, or a new person's.
@@ -194,6 +202,28 @@ impl App {
                 match self.doc.sequence(seq).and_then(|s| crate::detect::prefill::accept(s, seq, person, target, first, last)) {
                     Some(cmd) => self.edit(cmd),
                     None => self.status = format!("P{person} has no detector boxes there"),
+                }
+            }
+            UiCommand::FillFromProposals { person, target, range } => {
+                let Some(s) = self.doc.sequence(seq) else { return };
+                match actions::fill_from_proposals(s, seq, person, target, range) {
+                    Some((cmd, st)) => {
+                        self.edit(cmd);
+                        self.status =
+                            format!("P{person} {target}: filled {} frames in {} gaps, {} on a proposal (G: least confident)", st.frames, st.gaps, st.supported);
+                    }
+                    None => self.status = format!("P{person} {target}: no gap between keyframes to fill, or no proposals (run pre-fill)"),
+                }
+            }
+            UiCommand::LeastConfident => {
+                let Some((person, target)) = self.nav.selection else { return };
+                let track = self.doc.sequence(seq).and_then(|s| s.person(person)).and_then(|p| p.track(target));
+                match track.and_then(crate::fill::least_confident) {
+                    Some(f) => {
+                        self.nav.frame = f;
+                        self.status = format!("P{person} {target}: least confident filled frame {}", f + 1);
+                    }
+                    None => self.status = format!("P{person} {target}: no filled frames"),
                 }
             }
             UiCommand::NextUnchecked => match self.doc.sequence(seq).and_then(|s| actions::next_unchecked(s, self.nav.selection)) {

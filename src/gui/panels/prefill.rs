@@ -109,6 +109,29 @@ impl PrefillPanel {
             ui.label(RichText::new(r).small());
         }
         self.to_check(ui, cx);
+        self.fill(ui, cx);
+    }
+
+    /// The proposal fill for the selected track: its gaps between keyframes, or the range's.
+    fn fill(&self, ui: &mut egui::Ui, cx: &mut PanelCtx) {
+        let Some((id, target)) = cx.nav.selection else { return };
+        let has = cx.doc.sequence(cx.nav.seq).is_some_and(|s| s.proposals.iter().any(|p| p.target == target));
+        if !has {
+            return;
+        }
+        let range = cx.nav.range.map(|(a, b)| (a.min(b), a.max(b)));
+        ui.horizontal(|ui| {
+            let hint = "Fill the frames between keyframes from the proposals (a path through them that joins both keyframes), not a straight line";
+            if ui.button(format!("Fill P{id} {target}")).on_hover_text(hint).clicked() {
+                cx.push(UiCommand::FillFromProposals { person: id, target, range: None });
+            }
+            if range.is_some() && ui.button("Fill range").on_hover_text("Only the gaps that meet the selected frames").clicked() {
+                cx.push(UiCommand::FillFromProposals { person: id, target, range });
+            }
+            if ui.button("Least confident").on_hover_text("Go to the filled frame to check first (G)").clicked() {
+                cx.push(UiCommand::LeastConfident);
+            }
+        });
     }
 
     /// Proposals to check: persons holding detector keyframes.
