@@ -8,9 +8,6 @@ use std::sync::Arc;
 use crate::jobs::{Job, Waker};
 use crate::media::{self, FrameSource, Prefetcher, Proxy, ProxyConfig};
 
-/// Decoded frames kept around the cursor, in bytes.
-const FRAME_CACHE: usize = 512 << 20;
-
 #[derive(Default)]
 pub struct FrameView {
     pub media: Option<Prefetcher>,
@@ -39,7 +36,7 @@ impl FrameView {
         let is_video = !path.is_dir();
         let cfg = ProxyConfig::default();
         if let Some(p) = (proxies && is_video).then(|| Proxy::find(&path, &cfg, fps)).flatten().filter(|p| p.len() == n) {
-            return (Self { media: Some(Prefetcher::new(Arc::new(p), FRAME_CACHE, 24)), from_proxy: true, ..Default::default() }, note);
+            return (Self { media: Some(Prefetcher::new(Arc::new(p), media::frame_cache_bytes(), 24)), from_proxy: true, ..Default::default() }, note);
         }
         let proxy_job = (proxies && is_video)
             .then(|| {
@@ -54,7 +51,7 @@ impl FrameView {
                 .ok()
             })
             .flatten();
-        (Self { media: Some(Prefetcher::new(Arc::from(src), FRAME_CACHE, 24)), proxy_job, ..Default::default() }, note)
+        (Self { media: Some(Prefetcher::new(Arc::from(src), media::frame_cache_bytes(), 24)), proxy_job, ..Default::default() }, note)
     }
 
     /// A finished proxy build: display from it from now on. Returns a note for the status line.
@@ -64,7 +61,7 @@ impl FrameView {
         match done {
             Ok(Ok(p)) => {
                 let note = format!("proxy ready ({} frames, {} MiB): seeks decode one JPEG", p.len(), p.bytes() >> 20);
-                self.media = Some(Prefetcher::new(Arc::new(p), FRAME_CACHE, 24));
+                self.media = Some(Prefetcher::new(Arc::new(p), media::frame_cache_bytes(), 24));
                 self.from_proxy = true;
                 self.shown = None;
                 Some(note)

@@ -8,6 +8,12 @@ use std::thread::JoinHandle;
 
 use super::{Frame, FrameSource, MediaError};
 
+/// The decoded-frame cache's budget: `FOOTING_FRAME_CACHE_MB` (at least 16), default 512 MiB —
+/// 85 frames of 1080p RGB, 580 of 640×480.
+pub fn frame_cache_bytes() -> usize {
+    std::env::var("FOOTING_FRAME_CACHE_MB").ok().and_then(|v| v.trim().parse::<usize>().ok()).map_or(512, |mb| mb.max(16)) << 20
+}
+
 pub struct FrameCache {
     budget: usize,
     used: usize,

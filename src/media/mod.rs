@@ -6,7 +6,7 @@ mod folder;
 pub mod proxy;
 mod video;
 
-pub use cache::{FrameCache, Prefetcher};
+pub use cache::{FrameCache, Prefetcher, frame_cache_bytes};
 pub use folder::ImageFolder;
 pub use proxy::{Proxy, ProxyConfig};
 pub use video::{NO_FFMPEG, Video, find_ffmpeg};
