@@ -37,20 +37,7 @@ fn ffmpeg() -> std::path::PathBuf {
 }
 
 fn encode(path: &Path, frames: u32, codec_args: &[&str]) {
-    let size = format!("{W}x{H}");
-    let mut child = Command::new(ffmpeg())
-        .args(["-v", "error", "-nostdin", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", &size, "-r", "25", "-i", "-"])
-        .args(codec_args)
-        .arg(path)
-        .stdin(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let stdin = child.stdin.as_mut().unwrap();
-    for i in 0..frames {
-        stdin.write_all(index_frame(i).as_raw()).unwrap();
-    }
-    drop(child.stdin.take());
-    assert!(child.wait().unwrap().success(), "encoding {}", path.display());
+    encode_with_inputs(path, frames, &[], codec_args);
 }
 
 fn check_accuracy(path: &Path, frames: u32) {

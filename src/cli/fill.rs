@@ -55,36 +55,22 @@ pub fn run(a: Args) -> super::CliResult {
         if let Some(id) = a.person {
             anyhow::ensure!(seq.person(id).is_some(), "{}: sequence {} has no person P{id}", a.project.display(), seq.name);
         }
-        let mut changed = Vec::new();
-        for &target in &targets {
-            let idx = ProposalIndex::new(&seq.proposals, target, params.per_frame);
-            if idx.is_empty() {
-                without_proposals += 1;
-                continue;
+        let indexes: Vec<(Target, ProposalIndex)> = targets.iter().map(|&t| (t, ProposalIndex::new(&seq.proposals, t, params.per_frame))).collect();
+        without_proposals += indexes.iter().filter(|(_, idx)| idx.is_empty()).count();
+        // Each changed person once, with all its filled tracks: one step per sequence.
+        let mut persons = Vec::new();
+        for p in seq.persons.iter().filter(|p| a.person.is_none_or(|id| p.id == id)) {
+            let mut filled = p.clone();
+            for (target, idx) in indexes.iter().filter(|(_, idx)| !idx.is_empty()) {
+                let Some((t, s)) = p.track(*target).and_then(|track| fill_track(track, idx, range, &params)) else { continue };
+                (gaps, frames, supported) = (gaps + s.gaps, frames + s.frames, supported + s.supported);
+                *filled.track_mut(*target) = t;
             }
-            for p in seq.persons.iter().filter(|p| a.person.is_none_or(|id| p.id == id)) {
-                let Some(track) = p.track(target) else { continue };
-                if let Some((t, s)) = fill_track(track, &idx, range, &params) {
-                    (gaps, frames, supported) = (gaps + s.gaps, frames + s.frames, supported + s.supported);
-                    changed.push((p.id, target, t));
-                }
+            if &filled != p {
+                persons.push((p.id, Some(filled)));
             }
         }
-        if !changed.is_empty() {
-            let mut persons: Vec<(u32, Option<crate::model::Person>)> = Vec::new();
-            for (id, target, t) in changed {
-                let idx = match persons.iter().position(|p| p.0 == id) {
-                    Some(i) => i,
-                    None => {
-                        persons.push((id, seq.person(id).cloned()));
-                        persons.len() - 1
-                    }
-                };
-                if let Some(p) = persons[idx].1.as_mut() {
-                    *p.track_mut(target) = t;
-                }
-            }
-            // One step per sequence: undoable in the app as "fill" like any other edit.
+        if !persons.is_empty() {
             edit::apply(&mut ds, Command::Restore { seq: si, persons, tags: None })?;
         }
     }
