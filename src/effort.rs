@@ -36,6 +36,10 @@ pub fn runs(seq: &Sequence, target: Target) -> Vec<Vec<(u32, BBox)>> {
     let mut out = Vec::new();
     for p in &seq.persons {
         let Some(track) = p.track(target) else { continue };
+        // Tracks pre-fill made and nobody checked are proposals, not ground truth.
+        if track.keyframes.iter().all(|k| matches!(k.source, crate::model::Source::Detector { .. })) {
+            continue;
+        }
         let mut run: Vec<(u32, BBox)> = Vec::new();
         for b in track.boxes() {
             if run.last().is_some_and(|l| l.0 + 1 != b.frame) {

@@ -21,11 +21,15 @@
 //! The line term is what real crowds asked for: on the MOT17 training sequences (MPNTrack's
 //! boxes as proposals, `footing effort`) a fill free to follow any consistent chain of boxes
 //! followed other people through occlusions and needed 3–4× *more* keyframes than linear
-//! interpolation; held near the line it needs 4–26 % fewer per sequence at IoU 0.5–0.7 (8–11 %
-//! overall; docs/benchmarks.md) and more at 0.9, where the proposals are less exact than the GT.
-//! It therefore refines the line where proposals agree with it — sway, gait, a hand-held camera —
-//! and does not follow a U-turn between two keyframes at one place: that still takes a keyframe.
-//! Appearance features (pre-fill with a ReID model) are the way to let it follow further.
+//! interpolation. Held near the line it refines the line where proposals agree with it — sway,
+//! gait, a hand-held camera — and does not follow a U-turn between two keyframes at one place:
+//! that still takes a keyframe. Appearance features (pre-fill with a ReID model) let it follow
+//! further.
+//!
+//! Three corrections make the detector's boxes the annotator's (docs/benchmarks.md has what each
+//! was worth): proposals are moved into the keyframes' box convention (`Convention`); a gap
+//! whose keyframes the detector does not find at both ends stays linear; the chosen path's
+//! offsets from the line are smoothed with a width chosen per gap (`refine`).
 //!
 //! Frames jumped over are interpolated linearly between the two nodes. Between proposals an
 //! edge jumps at most `max_skip` frames; from the start keyframe and into the end keyframe any
@@ -51,11 +55,28 @@ pub struct FillParams {
     pub trust_line_below: u32,
     /// Proposals considered per frame, the highest-scoring first.
     pub per_frame: usize,
+    /// The largest σ, in frames, of the smoothing of the path's offsets from the line (0: off).
+    pub smooth: f64,
+    /// Weight of each keyframe (offset 0) in that smoothing, against 1 per proposal.
+    pub anchor_weight: f64,
 }
 
 impl Default for FillParams {
     fn default() -> Self {
-        Self { motion: 0.5, sigma: 0.25, size: 0.5, appearance: 0.5, score: 0.3, line: 3.0, skip: 1.0, max_skip: 25, trust_line_below: 25, per_frame: 32 }
+        Self {
+            motion: 0.5,
+            sigma: 0.25,
+            size: 0.5,
+            appearance: 0.5,
+            score: 0.3,
+            line: 3.0,
+            skip: 1.0,
+            max_skip: 25,
+            trust_line_below: 25,
+            per_frame: 32,
+            smooth: 8.0,
+            anchor_weight: 2.0,
+        }
     }
 }
 
@@ -154,14 +175,21 @@ pub fn fill_gap(a: u32, start: BBox, b: u32, end: BBox, proposals: &ProposalInde
         return Vec::new();
     }
     // Nodes in frame order: 0 = start, then each frame's candidates, last = end.
-    let mut nodes: Vec<(u32, Candidate)> = vec![(a, Candidate { bbox: start, score: 1.0, feature: None })];
+    // A keyframe looks like the proposal on its person, where there is one.
+    let looks = |f: u32, k: &BBox| on_keyframe(proposals, f, k).and_then(|c| c.feature);
+    let mut nodes: Vec<(u32, Candidate)> = vec![(a, Candidate { bbox: start, score: 1.0, feature: looks(a, &start) })];
+    // Where the detector does not find the keyframe's person at both ends (hidden, cut by the
+    // image border, an amodal box around a half-visible body), its boxes between them are no
+    // evidence of that person: the line.
+    let Some(convention) = Convention::between(a, &start, b, &end, proposals) else { return linear_gap(a, start, b, end) };
     for f in a + 1..b {
         // A proposal that does not overlap the line's box costs `line` (3) on its own, more
         // than the frame's `skip` (1): not a candidate, which keeps crowded frames small.
         let lin = start.lerp(&end, f64::from(f - a) / f64::from(b - a));
-        nodes.extend(proposals.at(f).iter().filter(|c| p.line <= p.skip || c.bbox.iou(&lin) > 0.0).map(|c| (f, *c)));
+        let annotated = proposals.at(f).iter().map(|c| Candidate { bbox: convention.apply(f, &c.bbox), ..*c });
+        nodes.extend(annotated.filter(|c| p.line <= p.skip || c.bbox.iou(&lin) > 0.0).map(|c| (f, c)));
     }
-    nodes.push((b, Candidate { bbox: end, score: 1.0, feature: None }));
+    nodes.push((b, Candidate { bbox: end, score: 1.0, feature: looks(b, &end) }));
     // Between close keyframes the line itself is good evidence: skipping the proposals there
     // costs less, so they replace the line only where they agree with it well.
     let p = &FillParams { skip: p.skip * (f64::from(b - a) / f64::from(p.trust_line_below.max(1))).min(1.0), ..p.clone() };
@@ -214,7 +242,146 @@ pub fn fill_gap(a: u32, start: BBox, b: u32, end: BBox, proposals: &ProposalInde
             out.push(Filled { frame: fv, bbox: cv.bbox, confidence: cv.score.clamp(0.0, 1.0) * fit });
         }
     }
+    refine(a, start, b, end, &mut out, p);
     out
+}
+
+/// The proposal on a keyframe's person: the best overlap at that frame, if it is at least 0.5.
+fn on_keyframe<'a>(proposals: &ProposalIndex<'a>, frame: u32, k: &BBox) -> Option<Candidate<'a>> {
+    proposals.at(frame).iter().map(|c| (c.bbox.iou(k), c)).filter(|(iou, _)| *iou >= 0.5).max_by(|x, y| x.0.total_cmp(&y.0)).map(|(_, c)| *c)
+}
+
+/// Box edges as offsets from a reference box, in units of its width and height.
+fn offsets(bbox: &BBox, from: &BBox) -> [f64; 4] {
+    let (w, h) = (from.w.max(1.0), from.h.max(1.0));
+    [(bbox.x - from.x) / w, (bbox.y - from.y) / h, (bbox.x + bbox.w - from.x - from.w) / w, (bbox.y + bbox.h - from.y - from.h) / h]
+}
+
+fn apply(from: &BBox, o: [f64; 4]) -> BBox {
+    if o == [0.0; 4] {
+        return *from;
+    }
+    let (w, h) = (from.w.max(1.0), from.h.max(1.0));
+    let (x1, y1) = (from.x + o[0] * w, from.y + o[1] * h);
+    let (x2, y2) = (from.x + from.w + o[2] * w, from.y + from.h + o[3] * h);
+    BBox::new(x1, y1, (x2 - x1).max(1.0), (y2 - y1).max(1.0))
+}
+
+/// The detector's box convention is not the annotator's (a looser or tighter box, the feet cut):
+/// the keyframes say by how much — the offset of the proposal on the keyframe's person at each
+/// end, interpolated across the gap, turns every proposal into the annotator's convention before
+/// the path is chosen.
+struct Convention {
+    a: u32,
+    b: u32,
+    at_a: [f64; 4],
+    at_b: [f64; 4],
+}
+
+impl Convention {
+    fn between(a: u32, start: &BBox, b: u32, end: &BBox, proposals: &ProposalIndex) -> Option<Self> {
+        let bias = |f: u32, k: &BBox| on_keyframe(proposals, f, k).map(|c| offsets(k, &c.bbox));
+        Some(Self { a, b, at_a: bias(a, start)?, at_b: bias(b, end)? })
+    }
+
+    fn apply(&self, frame: u32, bbox: &BBox) -> BBox {
+        let t = f64::from(frame.saturating_sub(self.a)) / f64::from((self.b - self.a).max(1));
+        apply(bbox, std::array::from_fn(|i| self.at_a[i] + (self.at_b[i] - self.at_a[i]) * t))
+    }
+}
+
+/// Detector boxes jitter from frame to frame while people move smoothly: the path's offsets
+/// from the straight line are smoothed by a local quadratic fit (Savitzky–Golay with Gaussian
+/// weights; the keyframes count as offset 0 with `anchor_weight`, frames no proposal supports
+/// barely at all). How much to smooth depends on the detector: exact boxes on a gait sway
+/// want none, a jittery detector a lot. So each gap picks its σ from 1/8, 1/4, 1/2 and all of
+/// `smooth` by leave-one-out: how well the fit from the *other* frames predicts each proposal
+/// (the classic bandwidth choice, here on the gap's own proposals; see `TOLERANCE`).
+/// The largest σ whose leave-one-out error is within this factor of the smallest wins: real
+/// detector errors are correlated over frames, which makes leave-one-out undersmooth (on the
+/// MOT17 and TUD-Campus effort runs the smallest-error σ needed 3–8 % more keyframes).
+const TOLERANCE: f64 = 1.5;
+
+fn refine(a: u32, start: BBox, b: u32, end: BBox, out: &mut [Filled], p: &FillParams) {
+    let line = |f: u32| start.lerp(&end, f64::from(f - a) / f64::from(b - a));
+    // Offsets from the line, with each frame's weight in the smoothing.
+    let obs: Vec<([f64; 4], f64)> = out.iter().map(|f| (offsets(&f.bbox, &line(f.frame)), if f.confidence > 0.0 { 1.0 } else { 0.05 })).collect();
+    let fit_at = |i: usize, sigma: f64, leave_out: bool| {
+        let reach = (3.0 * sigma).ceil() as i64;
+        let kernel = |d: i64| (-0.5 * (d as f64 / sigma).powi(2)).exp();
+        let mut fit = LocalQuadratic::default();
+        for j in (i as i64 - reach).max(0)..=(i as i64 + reach).min(obs.len() as i64 - 1) {
+            if leave_out && j == i as i64 {
+                continue;
+            }
+            let (o, w) = obs[j as usize];
+            fit.add((j - i as i64) as f64, kernel(j - i as i64) * w, o);
+        }
+        // The keyframes at both ends (obs[i] is frame a + 1 + i): offset 0.
+        for d in [-(i as i64) - 1, obs.len() as i64 - i as i64] {
+            if d.abs() <= reach {
+                fit.add(d as f64, kernel(d) * p.anchor_weight, [0.0; 4]);
+            }
+        }
+        fit.value_at_zero()
+    };
+    let supported: Vec<usize> = (0..obs.len()).filter(|&i| obs[i].1 >= 1.0).collect();
+    let sigma = if p.smooth <= 0.0 || supported.len() < 5 {
+        None
+    } else {
+        let loo = |sigma: f64| supported.iter().map(|&i| fit_at(i, sigma, true).iter().zip(&obs[i].0).map(|(x, y)| (x - y).powi(2)).sum::<f64>()).sum::<f64>();
+        let errors: Vec<(f64, f64)> = [p.smooth / 8.0, p.smooth / 4.0, p.smooth / 2.0, p.smooth].into_iter().map(|s| (loo(s), s)).collect();
+        let best = errors.iter().map(|e| e.0).fold(f64::INFINITY, f64::min);
+        errors.iter().rev().find(|e| e.0 <= TOLERANCE * best).copied()
+    };
+    let Some((_, sigma)) = sigma else { return };
+    for (i, f) in out.iter_mut().enumerate() {
+        f.bbox = apply(&line(f.frame), fit_at(i, sigma, false));
+    }
+}
+
+/// Weighted least squares of `o(d) ≈ c0 + c1·d + c2·d²` for four coordinates at once.
+#[derive(Default)]
+struct LocalQuadratic {
+    /// Σ w·dⁿ for n = 0..4.
+    s: [f64; 5],
+    /// Σ w·dⁿ·o for n = 0..2, per coordinate.
+    t: [[f64; 4]; 3],
+}
+
+impl LocalQuadratic {
+    fn add(&mut self, d: f64, w: f64, o: [f64; 4]) {
+        let mut dn = 1.0;
+        for n in 0..5 {
+            self.s[n] += w * dn;
+            if n < 3 {
+                for c in 0..4 {
+                    self.t[n][c] += w * dn * o[c];
+                }
+            }
+            dn *= d;
+        }
+    }
+
+    /// `c0`, the fitted value at d = 0; the weighted mean where the points cannot hold a
+    /// parabola (all on one or two frames).
+    fn value_at_zero(&self) -> [f64; 4] {
+        let s = &self.s;
+        let det = |m: [[f64; 3]; 3]| {
+            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+        };
+        let a = [[s[0], s[1], s[2]], [s[1], s[2], s[3]], [s[2], s[3], s[4]]];
+        let d = det(a);
+        if s[0] <= 0.0 {
+            return [0.0; 4];
+        }
+        if d.abs() <= 1e-9 * s[0].powi(3) {
+            return std::array::from_fn(|c| self.t[0][c] / s[0]);
+        }
+        // Cramer's rule for c0: the first column replaced by the right-hand side.
+        std::array::from_fn(|c| det([[self.t[0][c], s[1], s[2]], [self.t[1][c], s[2], s[3]], [self.t[2][c], s[3], s[4]]]) / d)
+    }
 }
 
 /// Linear interpolation between the same two keyframes, in the same shape (confidence 0).
@@ -299,7 +466,7 @@ mod tests {
     fn the_fill_follows_the_proposals_where_the_line_drifts() {
         let truth = |f: u32| 100.0 + 2.0 * f64::from(f) + 10.0 * (std::f64::consts::PI * f64::from(f) / 60.0).sin();
         let mut props = Vec::new();
-        for f in 1..60 {
+        for f in 0..=60 {
             if f % 7 != 3 {
                 props.push(prop(f, truth(f) + 1.5, 0.9));
             }
@@ -322,6 +489,35 @@ mod tests {
         assert!(filled.iter().filter(|f| f.frame % 7 != 3).all(|f| f.confidence > 0.8));
     }
 
+    /// A detector that draws its boxes 10 % taller than the annotator and jitters them by a few
+    /// pixels: the keyframes tell the convention apart, the smoothing takes out the jitter.
+    #[test]
+    fn jittered_proposals_of_another_box_convention_are_corrected_and_smoothed() {
+        let truth = |f: u32| BBox::new(100.0 + 3.0 * f64::from(f) + 6.0 * (f64::from(f) / 9.0).sin(), 100.0, 60.0, 150.0);
+        // Deterministic white noise of up to ±4 px on each edge (a hash of frame and edge).
+        let jitter = |f: u32, k: u32| {
+            let h = (f64::from(f) * 12.9898 + f64::from(k) * 78.233).sin() * 43758.5453;
+            4.0 * (2.0 * (h - h.floor()) - 1.0)
+        };
+        let props: Vec<Proposal> = (0..=60)
+            .map(|f| {
+                let t = truth(f);
+                let bbox = BBox::new(t.x + jitter(f, 0), t.y - 15.0 + jitter(f, 1), t.w + jitter(f, 2), t.h + 15.0 + jitter(f, 3));
+                Proposal { target: Target::Body, frame: f, bbox, score: 0.9, feature: None }
+            })
+            .collect();
+        let idx = ProposalIndex::new(&props, Target::Body, 32);
+        let worst = |p: &FillParams| fill_gap(0, truth(0), 60, truth(60), &idx, p).iter().map(|f| f.bbox.iou(&truth(f.frame))).fold(f64::INFINITY, f64::min);
+        let raw = props[1..60].iter().map(|p| p.bbox.iou(&truth(p.frame))).fold(f64::INFINITY, f64::min);
+        let refined = worst(&FillParams::default());
+        let mean = |p: &FillParams| fill_gap(0, truth(0), 60, truth(60), &idx, p).iter().map(|f| f.bbox.iou(&truth(f.frame))).sum::<f64>() / 59.0;
+        assert!(raw < 0.85, "the raw proposals are off: {raw}");
+        let unsmoothed = FillParams { smooth: 0.0, ..FillParams::default() };
+        assert!(refined > 0.8, "corrected and smoothed: {refined} (raw {raw})");
+        assert!(refined > worst(&unsmoothed) + 0.05, "smoothing lifts the worst frame: {refined} vs {}", worst(&unsmoothed));
+        assert!(mean(&FillParams::default()) > 0.88 && mean(&FillParams::default()) > mean(&unsmoothed));
+    }
+
     #[test]
     fn without_proposals_the_fill_is_the_straight_line() {
         let idx = ProposalIndex::new(&[], Target::Body, 32);
@@ -334,10 +530,24 @@ mod tests {
     /// taken: the path would have to jump to them and back.
     #[test]
     fn a_stranger_crossing_the_gap_is_not_followed() {
-        let props: Vec<Proposal> = (1..30).map(|f| prop(f, 600.0 - f64::from(f) * 5.0, 0.95)).collect();
+        let mut props: Vec<Proposal> = (1..30).map(|f| prop(f, 600.0 - f64::from(f) * 5.0, 0.95)).collect();
+        // The person is found on both keyframes, so the fill does look between them.
+        props.extend([prop(0, 100.0, 0.9), prop(30, 130.0, 0.9)]);
         let idx = ProposalIndex::new(&props, Target::Body, 32);
         let (s, e) = (BBox::new(100.0, 100.0, 60.0, 150.0), BBox::new(130.0, 100.0, 60.0, 150.0));
         assert_eq!(fill_gap(0, s, 30, e, &idx, &FillParams::default()), linear_gap(0, s, 30, e));
+    }
+
+    /// A keyframe the detector does not find (an amodal box around a hidden person): its gap
+    /// stays on the line whatever the proposals in between say.
+    #[test]
+    fn a_keyframe_the_detector_misses_keeps_its_gaps_linear() {
+        let x = |f: u32| 100.0 + 2.0 * f64::from(f) + 10.0 * (std::f64::consts::PI * f64::from(f) / 40.0).sin();
+        let props: Vec<Proposal> = (1..=40).map(|f| prop(f, x(f), 0.9)).collect();
+        let idx = ProposalIndex::new(&props, Target::Body, 32);
+        let b = |x: f64| BBox::new(x, 100.0, 60.0, 150.0);
+        assert_eq!(fill_gap(0, b(x(0)), 40, b(x(40)), &idx, &FillParams::default()), linear_gap(0, b(x(0)), 40, b(x(40))));
+        assert_ne!(fill_gap(1, b(x(1)), 40, b(x(40)), &idx, &FillParams::default()), linear_gap(1, b(x(1)), 40, b(x(40))));
     }
 
     /// Occlusions: a short one is bridged between the proposals on both sides; a long one in
@@ -346,7 +556,7 @@ mod tests {
     fn occlusions_are_bridged_or_left_unconfident() {
         let x = |f: u32| 100.0 + f64::from(f) * 4.0;
         for (hidden, bridged) in [(40..60, true), (30..90, false)] {
-            let props: Vec<Proposal> = (1..120).filter(|f| !hidden.contains(f)).map(|f| prop(f, x(f), 0.9)).collect();
+            let props: Vec<Proposal> = (0..=120).filter(|f| !hidden.contains(f)).map(|f| prop(f, x(f), 0.9)).collect();
             let idx = ProposalIndex::new(&props, Target::Body, 32);
             let (s, e) = (BBox::new(x(0), 100.0, 60.0, 150.0), BBox::new(x(120), 100.0, 60.0, 150.0));
             let filled = fill_gap(0, s, 120, e, &idx, &FillParams::default());

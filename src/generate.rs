@@ -111,7 +111,7 @@ fn sequence(spec: &Spec, name: &str, rng: &mut Rng) -> Sequence {
             f += step;
         }
         let role = if id <= seq.meta.main_actors { Role::MainActor } else { Role::Bystander };
-        let mut p = Person { id, role, name: None, body: Some(Track::new(body)), face: Some(Track::new(face)) };
+        let mut p = Person { id, role, body: Some(Track::new(body)), face: Some(Track::new(face)), ..Person::default() };
         for t in Target::ALL {
             // Drop outside keyframes that open a track or follow another outside keyframe.
             if let Some(track) = p.track_slot(t).as_mut() {

@@ -5,7 +5,7 @@ mod common;
 
 use footing::edit::{Command, History};
 use footing::generate::Rng;
-use footing::model::{BBox, Dataset, Keyframe, Person, Sequence, Tag, TagCategory, TagTarget, Target, Track};
+use footing::model::{BBox, Consent, Dataset, Keyframe, Person, Sequence, Tag, TagCategory, TagTarget, Target, Track};
 use proptest::prelude::*;
 
 fn kf(frame: u32, x: f64) -> Keyframe {
@@ -76,6 +76,30 @@ fn split_then_merge_restores_every_box() {
             assert!((a - b).abs() < 1e-9, "frame {f}");
         }
     }
+}
+
+/// Consent belongs to an identity: it is one undoable edit, a split-off identity starts without
+/// it, and a merge keeps it only when both halves had it (the absorbed boxes may be a stranger's).
+#[test]
+fn consent_is_an_edit_and_never_spreads_to_other_boxes() {
+    let mut ds = two_people();
+    let before = ds.clone();
+    let mut h = History::new();
+    let consent = |ds: &Dataset, id: u32| ds.sequences[0].person(id).map(|p| p.consent);
+    h.apply(&mut ds, Command::SetConsent { seq: 0, id: 1, consent: Consent::PublishFace }).unwrap();
+    assert_eq!(consent(&ds, 1), Some(Consent::PublishFace));
+    assert_eq!(consent(&ds, 2), Some(Consent::None));
+    h.undo(&mut ds).unwrap();
+    assert_eq!(ds, before);
+    h.redo(&mut ds).unwrap();
+    h.apply(&mut ds, Command::Split { seq: 0, person: 1, frame: 50, new_id: 3 }).unwrap();
+    assert_eq!(consent(&ds, 3), Some(Consent::None), "a split-off identity has not agreed to anything");
+    h.apply(&mut ds, Command::ReassignFrom { seq: 0, from: 1, to: 4, frame: 20, target: None }).unwrap();
+    assert_eq!(consent(&ds, 4), Some(Consent::None));
+    assert_eq!(consent(&ds, 1), Some(Consent::PublishFace));
+    h.apply(&mut ds, Command::Merge { seq: 0, keep: 1, absorb: 4 }).unwrap();
+    assert_eq!(consent(&ds, 1), Some(Consent::None), "merged with an identity without consent");
+    assert!(h.apply(&mut ds, Command::SetConsent { seq: 0, id: 99, consent: Consent::PublishFace }).is_err());
 }
 
 #[test]

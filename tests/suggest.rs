@@ -68,7 +68,7 @@ fn walker(id: u32, xs: &[Option<f64>], occluded: impl Fn(u32) -> bool) -> Person
             None => {}
         }
     }
-    Person { id, role: footing::model::Role::MainActor, name: None, body: Some(Track { keyframes: kfs }), face: None }
+    Person { id, role: footing::model::Role::MainActor, body: Some(Track { keyframes: kfs }), ..Person::default() }
 }
 
 fn scene(persons: Vec<Person>) -> Sequence {

@@ -43,7 +43,12 @@ pub fn run(a: Args) -> super::CliResult {
         ds.sequences[0].proposals = rows
             .iter()
             .filter(|r| r.frame >= 1 && r.bbox.w > 0.0 && r.bbox.h > 0.0)
-            .map(|r| Proposal { target, frame: r.frame - 1, bbox: r.bbox, score: r.conf.clamp(0.0, 1.0), feature: None })
+            .map(|r| {
+                // Columns past MOT's three after the confidence are an appearance vector
+                // (`frame,-1,x,y,w,h,score,e0,…`, what `footing track --emb-file` reads).
+                let feature = (r.tail.len() > 3).then(|| r.tail.iter().map(|&x| x as f32).collect());
+                Proposal { target, frame: r.frame - 1, bbox: r.bbox, score: r.conf.clamp(0.0, 1.0), feature }
+            })
             .collect();
     }
     let params = FillParams::default();

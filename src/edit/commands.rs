@@ -1,6 +1,6 @@
 //! Commands: every change to annotations is one of these. `apply` returns the command that undoes it.
 
-use crate::model::{Dataset, Keyframe, Person, PersonId, Proposal, Role, Sequence, SequenceMeta, Tag, Target, Track};
+use crate::model::{Consent, Dataset, Keyframe, Person, PersonId, Proposal, Role, Sequence, SequenceMeta, Tag, Target, Track};
 
 use super::invariants;
 
@@ -41,6 +41,12 @@ pub enum Command {
         id: PersonId,
         role: Role,
         name: Option<String>,
+    },
+    /// What the person agreed to be published with (the anonymised export reads it).
+    SetConsent {
+        seq: usize,
+        id: PersonId,
+        consent: Consent,
     },
     /// From `frame` on, the boxes of `from` belong to `to` (created when new). `target: None` moves both.
     ReassignFrom {
@@ -118,6 +124,7 @@ impl Command {
             Command::AddPerson { .. } => "Add person",
             Command::RemovePerson { .. } => "Remove person",
             Command::SetPersonInfo { .. } => "Edit person",
+            Command::SetConsent { .. } => "Set consent",
             Command::ReassignFrom { .. } => "Reassign identity",
             Command::SwapFrom { .. } => "Swap identities",
             Command::Merge { .. } => "Merge persons",
@@ -139,6 +146,7 @@ impl Command {
             | Command::AddPerson { seq, .. }
             | Command::RemovePerson { seq, .. }
             | Command::SetPersonInfo { seq, .. }
+            | Command::SetConsent { seq, .. }
             | Command::ReassignFrom { seq, .. }
             | Command::SwapFrom { seq, .. }
             | Command::Merge { seq, .. }
@@ -216,6 +224,11 @@ fn plan(seq: &Sequence, cmd: Command) -> Result<Plan, String> {
             p.name = name;
             one(p)
         }
+        Command::SetConsent { id, consent, .. } => {
+            let mut p = existing(id)?;
+            p.consent = consent;
+            one(p)
+        }
         Command::ReassignFrom { from, to, frame, target, .. } => {
             if from == to {
                 return Err("a person cannot be reassigned to itself".into());
@@ -266,6 +279,10 @@ fn plan(seq: &Sequence, cmd: Command) -> Result<Plan, String> {
             }
             if pk.name.is_none() {
                 pk.name = pa.name.clone();
+            }
+            // Consent stays only if both halves had it: the absorbed boxes may be a stranger's.
+            if pa.consent != pk.consent {
+                pk.consent = Consent::None;
             }
             let tags = retarget_tags(&seq.tags, absorb, keep);
             Plan::Persons { persons: vec![(keep, Some(pk)), (absorb, None)], tags: Some(tags) }

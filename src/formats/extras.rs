@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::model::{MediaRef, PersonId, Role, Sequence, SequenceMeta, Source, Tag, Target};
+use crate::model::{Consent, MediaRef, PersonId, Role, Sequence, SequenceMeta, Source, Tag, Target};
 
 use super::FormatError;
 
@@ -17,6 +17,8 @@ struct PersonInfo {
     role: Role,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     name: Option<String>,
+    #[serde(default, skip_serializing_if = "Consent::is_none")]
+    consent: Consent,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -62,7 +64,7 @@ impl Extras {
             fps: seq.fps,
             media: seq.media.clone(),
             meta: seq.meta.clone(),
-            persons: seq.persons.iter().map(|p| PersonInfo { id: p.id, role: p.role, name: p.name.clone() }).collect(),
+            persons: seq.persons.iter().map(|p| PersonInfo { id: p.id, role: p.role, name: p.name.clone(), consent: p.consent }).collect(),
             tags: seq.tags.clone(),
             sources,
         }
@@ -96,6 +98,7 @@ impl Extras {
             let p = seq.person_entry(info.id);
             p.role = info.role;
             p.name = info.name;
+            p.consent = info.consent;
         }
         for p in &mut seq.persons {
             for t in Target::ALL {

@@ -31,3 +31,10 @@ pub fn tag(category: &crate::model::TagCategory) -> Color32 {
         Custom(_) => Color32::from_rgb(100, 180, 220),
     }
 }
+
+/// A fill's per-frame confidence: red (0, nothing supports the frame) through amber to green.
+pub fn confidence(c: f64) -> Color32 {
+    let c = c.clamp(0.0, 1.0) as f32;
+    let (r, g) = if c < 0.5 { (1.0, 0.25 + 1.1 * c) } else { (1.0 - 1.4 * (c - 0.5), 0.8) };
+    Color32::from_rgb((r * 255.0) as u8, (g * 255.0) as u8, 60)
+}

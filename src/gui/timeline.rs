@@ -159,9 +159,11 @@ fn draw(tl: &mut Timeline, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, t
             // occluded, then plain); neighbouring cells that look alike merge into one band, so a
             // track with a keyframe on every frame is a few shapes, not one per pixel.
             let start = track.search(f0).unwrap_or_else(|i| i);
+            let visible = || track.keyframes[start..].iter().take_while(|k| k.frame < f1);
             let mut done: Vec<Mark> = Vec::new();
             let (mut band, mut cell): (Option<Mark>, Option<Mark>) = (None, None);
-            for k in track.keyframes[start..].iter().take_while(|k| k.frame < f1) {
+            // Filled frames are no marks of their own: the confidence strip shows them.
+            for k in visible().filter(|k| !k.source.is_filled()) {
                 let x = x_of(f64::from(k.frame) + 0.5);
                 let colour = if k.outside {
                     Color32::from_gray(140)
@@ -205,6 +207,18 @@ fn draw(tl: &mut Timeline, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, t
                 mesh.add_colored_rect(Rect::from_min_max(pos2(m.x0 - w / 2.0, top), pos2(m.x1 + w / 2.0, y + LANE - 2.0)), m.colour);
             }
             painter.add(egui::Shape::mesh(mesh));
+            // The fill's confidence, a strip along the lane's foot: the worst frame of each
+            // 3-px cell, so the frame where the next keyframe pays most never hides.
+            let cell_of = |f: u32| ((x_of(f64::from(f)) - track_rect.left()) / 3.0).floor() as i64;
+            let mut strip = egui::Mesh::default();
+            for c in confidence_strip(visible(), cell_of) {
+                let r = Rect::from_min_max(
+                    pos2(x_of(f64::from(c.first)), y + LANE - 4.0),
+                    pos2(x_of(f64::from(c.last) + 1.0).max(x_of(f64::from(c.first)) + 1.0), y + LANE - 1.0),
+                );
+                strip.add_colored_rect(r, palette::confidence(c.confidence));
+            }
+            painter.add(egui::Shape::mesh(strip));
             // ID switches of the tracker preview on this person's lane.
             if let Some(out) = cx.results.preview.as_ref().filter(|o| o.target == target) {
                 for e in out.events().iter().filter(|e| e.person == i64::from(p.id)) {
@@ -244,6 +258,37 @@ fn draw(tl: &mut Timeline, ui: &mut egui::Ui, cx: &mut PanelCtx, lanes: usize, t
         cx.push(UiCommand::SetRange(Some((a.min(b), a.max(b)))));
         cx.push(UiCommand::Seek(frame_at(cur.x)));
     }
+}
+
+/// A stretch of filled frames on the confidence strip.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StripCell {
+    pub first: u32,
+    pub last: u32,
+    /// The lowest confidence of its frames.
+    pub confidence: f64,
+}
+
+/// The confidence strip of a lane: consecutive filled frames that share a drawing cell
+/// (`cell_of`) become one stretch holding their lowest confidence; neighbouring stretches of
+/// one colour step (tenths) merge, so a filled 45,000-frame track is a few rectangles.
+pub fn confidence_strip<'a>(keyframes: impl Iterator<Item = &'a crate::model::Keyframe>, cell_of: impl Fn(u32) -> i64) -> Vec<StripCell> {
+    let step = |c: f64| (c * 10.0).floor();
+    let mut out: Vec<StripCell> = Vec::new();
+    let mut cell = i64::MIN;
+    for k in keyframes {
+        let crate::model::Source::Filled { confidence } = k.source else { continue };
+        let this = cell_of(k.frame);
+        match out.last_mut() {
+            Some(last) if last.last + 1 == k.frame && (this == cell || step(last.confidence) == step(confidence)) => {
+                last.last = k.frame;
+                last.confidence = last.confidence.min(confidence);
+            }
+            _ => out.push(StripCell { first: k.frame, last: k.frame, confidence }),
+        }
+        cell = this;
+    }
+    out
 }
 
 /// A keyframe mark on a lane: one 3-px cell, or a band of cells that look alike.
@@ -308,5 +353,39 @@ fn nice_step(raw: f64) -> f64 {
             }
         }
         step *= 10.0;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{BBox, Keyframe, Source};
+
+    fn filled(frame: u32, confidence: f64) -> Keyframe {
+        Keyframe { source: Source::Filled { confidence }, ..Keyframe::new(frame, BBox::new(0.0, 0.0, 10.0, 10.0)) }
+    }
+
+    #[test]
+    fn the_strip_keeps_the_worst_frame_of_a_cell_and_merges_alike_neighbours() {
+        let mut kfs = vec![Keyframe::new(0, BBox::new(0.0, 0.0, 10.0, 10.0))];
+        kfs.extend((1..10).map(|f| filled(f, if f == 5 { 0.1 } else { 0.93 })));
+        kfs.push(Keyframe::new(10, BBox::new(0.0, 0.0, 10.0, 10.0)));
+        kfs.extend((11..14).map(|f| filled(f, 0.95)));
+        // Zoomed in (a cell per frame): the weak frame stands alone, alike neighbours merge, and
+        // nothing merges across the anchor at 10.
+        let cells = confidence_strip(kfs.iter(), i64::from);
+        assert_eq!(
+            cells,
+            vec![
+                StripCell { first: 1, last: 4, confidence: 0.93 },
+                StripCell { first: 5, last: 5, confidence: 0.1 },
+                StripCell { first: 6, last: 9, confidence: 0.93 },
+                StripCell { first: 11, last: 13, confidence: 0.95 },
+            ]
+        );
+        // Zoomed out (ten frames a cell): the cell shows its worst frame.
+        let cells = confidence_strip(kfs.iter(), |f| i64::from(f / 10));
+        assert_eq!(cells[0], StripCell { first: 1, last: 9, confidence: 0.1 });
+        assert!(confidence_strip(kfs.iter().filter(|k| !k.source.is_filled()), i64::from).is_empty());
     }
 }

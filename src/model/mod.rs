@@ -69,6 +69,29 @@ impl Role {
     }
 }
 
+/// What a person agreed to: the anonymised export (`crate::anonymize`) covers every face but
+/// those of persons who agreed to publish theirs.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Consent {
+    #[default]
+    None,
+    PublishFace,
+}
+
+impl Consent {
+    pub fn name(self) -> &'static str {
+        match self {
+            Consent::None => "none",
+            Consent::PublishFace => "publish_face",
+        }
+    }
+
+    pub fn is_none(&self) -> bool {
+        *self == Consent::None
+    }
+}
+
 /// One identity. Body and face tracks carry the person's id, so identity edits move both.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Person {
@@ -77,6 +100,8 @@ pub struct Person {
     pub role: Role,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
+    #[serde(default, skip_serializing_if = "Consent::is_none")]
+    pub consent: Consent,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub body: Option<Track>,
     #[serde(default, skip_serializing_if = "Option::is_none")]

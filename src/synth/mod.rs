@@ -115,7 +115,7 @@ pub fn ground_truth(script: &Script, sprite: &Sprite) -> Sequence {
             push_state(&mut body, f, body_box.map(|h| (h.0, h.2)));
             push_state(&mut face, f, face_box.map(|h| (h.1, h.2 || h.3)));
         }
-        let mut person = Person { id: i as u32 + 1, role: actor.role, name: Some(actor.name.clone()), body: None, face: None };
+        let mut person = Person { id: i as u32 + 1, role: actor.role, name: Some(actor.name.clone()), ..Person::default() };
         for (t, kfs) in [(Target::Body, body), (Target::Face, face)] {
             let mut kfs = kfs;
             while kfs.last().is_some_and(|k| k.outside) {

@@ -21,7 +21,7 @@ pub fn assert_same_sequence(sa: &Sequence, sb: &Sequence, tol: f64) {
     let ids = |s: &Sequence| s.persons.iter().map(|p| p.id).collect::<Vec<_>>();
     assert_eq!(ids(sa), ids(sb), "person ids of {}", sa.name);
     for (pa, pb) in sa.persons.iter().zip(&sb.persons) {
-        assert_eq!((pa.role, &pa.name), (pb.role, &pb.name), "P{}", pa.id);
+        assert_eq!((pa.role, &pa.name, pa.consent), (pb.role, &pb.name, pb.consent), "P{}", pa.id);
         for t in Target::ALL {
             let (ka, kb) = (pa.track(t).map(|t| &t.keyframes), pb.track(t).map(|t| &t.keyframes));
             assert_eq!(ka.map(Vec::len), kb.map(Vec::len), "P{} {t} keyframe count", pa.id);
@@ -36,5 +36,10 @@ pub fn assert_same_sequence(sa: &Sequence, sb: &Sequence, tol: f64) {
 }
 
 pub fn generated(frames: u32, persons: u32, seed: u64) -> Dataset {
-    footing::generate::dataset(&footing::generate::Spec { frames, persons, seed, sequences: 2, ..Default::default() })
+    let mut ds = footing::generate::dataset(&footing::generate::Spec { frames, persons, seed, sequences: 2, ..Default::default() });
+    // Every other person agreed to publish their face: round trips must carry the field.
+    for p in ds.sequences.iter_mut().flat_map(|s| s.persons.iter_mut()).filter(|p| p.id % 2 == 1) {
+        p.consent = footing::model::Consent::PublishFace;
+    }
+    ds
 }

@@ -6,7 +6,7 @@ use egui::RichText;
 use crate::edit::Command;
 use crate::gui::command::UiCommand;
 use crate::gui::palette;
-use crate::model::{PersonId, Role, Target};
+use crate::model::{Consent, PersonId, Role, Target};
 
 use super::PanelCtx;
 
@@ -23,7 +23,7 @@ impl PersonsPanel {
         let seq = cx.nav.seq;
         let Some(s) = cx.doc.sequence(seq) else { return };
         let mut cmds = Vec::new();
-        egui::Grid::new("persons").num_columns(6).striped(true).show(ui, |ui| {
+        egui::Grid::new("persons").num_columns(7).striped(true).show(ui, |ui| {
             for p in &s.persons {
                 let color = palette::person(p.id);
                 let mut visible = !cx.nav.hidden.contains(&p.id);
@@ -50,6 +50,11 @@ impl PersonsPanel {
                     .widget_info(|| egui::WidgetInfo::labeled(egui::Role::ComboBox, true, format!("role of P{pid}")));
                 if role != p.role {
                     cmds.push(UiCommand::Edit(Command::SetPersonInfo { seq, id: p.id, role, name: p.name.clone() }));
+                }
+                let mut publish = p.consent == Consent::PublishFace;
+                if ui.checkbox(&mut publish, "face ok").on_hover_text("consent: publish this face (the anonymised export leaves it visible)").changed() {
+                    let consent = if publish { Consent::PublishFace } else { Consent::None };
+                    cmds.push(UiCommand::Edit(Command::SetConsent { seq, id: p.id, consent }));
                 }
                 let row = cx.derived.person(p.id);
                 ui.label(format!("{} / {}", row.map_or(0, |r| r.body_frames), row.map_or(0, |r| r.face_frames))).on_hover_text("frames with a body / face box");
