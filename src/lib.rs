@@ -3,6 +3,7 @@
 //! The library is GUI-free. `model` holds the data, `edit` is the only way to change it,
 //! `project` and `formats` read and write files, `track` and `eval` run and score trackers.
 
+pub mod anonymize;
 pub mod cli;
 pub mod detect;
 pub mod edit;

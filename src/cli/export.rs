@@ -7,7 +7,8 @@ use crate::formats::{self, ExportFormat};
 pub struct Args {
     /// The project file.
     pub project: PathBuf,
-    #[arg(long, value_parser = ["mot", "cvat-video", "cvat-images"])]
+    /// `video`: the anonymised media of every sequence with its ground truth (needs --anonymize).
+    #[arg(long, value_parser = ["mot", "cvat-video", "cvat-images", "video"])]
     pub format: String,
     /// Output: a folder (MOT: TrackEval's GT folder; CVAT: one XML per sequence) or, for CVAT and a
     /// single sequence, an `.xml` file.
@@ -16,9 +17,41 @@ pub struct Args {
     /// Benchmark name in the MOT layout (`<bench>-body`, `<bench>-face`).
     #[arg(long, default_value = "footing")]
     pub bench: String,
+    /// Cover every face but those of persons who agreed (consent) or are named by --keep.
+    #[arg(long)]
+    pub anonymize: bool,
+    #[arg(long, default_value = "pixelate", value_parser = ["pixelate", "blur", "fill"])]
+    pub method: String,
+    /// Person ids whose faces stay visible, besides those with consent in the project.
+    #[arg(long, value_delimiter = ',')]
+    pub keep: Vec<u32>,
+    /// Fraction of a face box's size added on each side.
+    #[arg(long, default_value_t = 0.2)]
+    pub margin: f64,
+    /// Frames before and after each face box that it covers too.
+    #[arg(long, default_value_t = 3)]
+    pub dilate_frames: u32,
+    /// Skip the leak check (independent face detectors on the written frames).
+    #[arg(long)]
+    pub no_leak_check: bool,
+    /// Face detectors of the leak check.
+    #[arg(long, value_delimiter = ',', default_values_t = crate::anonymize::leaks::DEFAULT_DETECTORS.map(String::from))]
+    pub leak_detectors: Vec<String>,
+    /// A detection at or above this score off every kept face is a leak (0.8: a usual operating
+    /// point of both detectors; lower finds more, and more false alarms on clothes and patterns).
+    #[arg(long, default_value_t = 0.8)]
+    pub leak_threshold: f64,
+    /// Check every N-th frame only (1: every frame).
+    #[arg(long, default_value_t = 1)]
+    pub leak_every: u32,
 }
 
 pub fn run(a: Args, quiet: bool) -> super::CliResult {
+    if a.format == "video" || a.anonymize {
+        anyhow::ensure!(a.format == "video", "--anonymize writes media: use it with --format video (its ground truth is written beside it)");
+        anyhow::ensure!(a.anonymize, "--format video writes anonymised media only: add --anonymize");
+        return anonymized(a, quiet);
+    }
     let format = match a.format.as_str() {
         "mot" => ExportFormat::Mot,
         "cvat-video" => ExportFormat::CvatVideo,
@@ -29,5 +62,78 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     let summary = formats::export(&ds, format, &a.output, &a.bench)?;
     bar.finish_and_clear();
     println!("exported {} tracks, {} boxes → {}", summary.tracks, summary.boxes, a.output.display());
+    Ok(ExitCode::SUCCESS)
+}
+
+fn anonymized(a: Args, quiet: bool) -> super::CliResult {
+    use crate::anonymize::{Method, Params, leaks, write};
+    anyhow::ensure!((0.0..=2.0).contains(&a.margin), "--margin {}: a fraction of the face box, 0 to 2", a.margin);
+    anyhow::ensure!(a.leak_threshold > 0.0 && a.leak_threshold <= 1.0, "--leak-threshold {}: a score in (0, 1]", a.leak_threshold);
+    let ds = super::load_project(&a.project)?;
+    let params =
+        Params { method: Method::parse(&a.method).expect("clap checked"), margin: a.margin, dilate: a.dilate_frames, keep: a.keep.iter().copied().collect() };
+    // The detectors load before anything is written: a missing model is an error up front.
+    let mut checker = if a.no_leak_check { None } else { Some(leaks::Checker::load(&a.leak_detectors, a.leak_threshold)?) };
+    let cancel = std::sync::atomic::AtomicBool::new(false);
+    let bar = super::spinner(quiet, "anonymising");
+    let (mut report, published) = write::export(&ds, &a.project, &a.output, &params, &cancel, |done, total| {
+        bar.set_message(format!("anonymising: frame {done} of {total}"));
+    })?;
+    bar.finish_and_clear();
+    let mut leaks_total = 0;
+    if let Some(checker) = checker.as_mut() {
+        for (seq, rep) in published.sequences.iter().zip(&mut report.sequences) {
+            let media = a.output.join(&rep.media);
+            let source = crate::media::open(&media)?;
+            let kept = crate::anonymize::kept(seq, &params);
+            let bar = super::spinner(quiet, format!("leak check: {}", seq.name));
+            let covered = crate::anonymize::plan(seq, &params);
+            let check = checker.check(seq, source.as_ref(), &kept, &covered, a.leak_every, &cancel)?;
+            bar.finish_and_clear();
+            leaks_total += check.leaks.len();
+            rep.leak_check = Some(check);
+        }
+    }
+    report.leaks = leaks_total;
+    write::write_report(&a.output, &report)?;
+    for s in &report.sequences {
+        println!(
+            "{}: {} frames → {} ({} regions on {} frames; covered P{:?}, kept P{:?})",
+            s.name,
+            s.frames,
+            a.output.join(&s.media).display(),
+            s.regions,
+            s.frames_covered,
+            s.covered,
+            s.kept
+        );
+        if let Some(c) = &s.leak_check {
+            println!(
+                "  leak check ({}, score >= {}): {} frames, {} detections, {} on kept faces, {} leaks; kept faces found on {} of {} visible",
+                c.detectors.join(" + "),
+                c.threshold,
+                c.frames_checked,
+                c.detections,
+                c.on_kept_faces,
+                c.leaks.len(),
+                c.kept_faces_found,
+                c.kept_faces_visible
+            );
+            for l in c.leaks.iter().take(20) {
+                println!(
+                    "  leak: frame {} box {:.0},{:.0},{:.0},{:.0} score {:.2} ({})",
+                    l.frame, l.bbox[0], l.bbox[1], l.bbox[2], l.bbox[3], l.score, l.detector
+                );
+            }
+            if c.leaks.len() > 20 {
+                println!("  … {} more in anonymize-report.json", c.leaks.len() - 20);
+            }
+        }
+    }
+    println!("report: {}", a.output.join("anonymize-report.json").display());
+    if leaks_total > 0 {
+        eprintln!("error: {leaks_total} leaks: faces the export left visible (see the report); fix the face tracks or widen --margin");
+        return Ok(ExitCode::from(1));
+    }
     Ok(ExitCode::SUCCESS)
 }

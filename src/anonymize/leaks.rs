@@ -1,0 +1,133 @@
+//! The leak check: independent face detectors run on the anonymised frames as written (read
+//! back from the file, so the encode is checked too). Every detection at or above the threshold
+//! that does not lie on a kept person's face is a leak — a face the tracks missed, or a cover too
+//! weak — with its frame, box, score and detector. `footing export` exits 1 when there is one.
+
+use std::collections::BTreeSet;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use anyhow::{Context, bail};
+use serde::Serialize;
+
+use crate::detect::model::{Model, ModelKind, resolve};
+use crate::media::FrameSource;
+use crate::model::{BBox, PersonId, Sequence, Target};
+
+/// The face detectors the check runs by default (both ship with Footing's model set).
+pub const DEFAULT_DETECTORS: [&str; 2] = ["retinaface-mnet025", "yunet"];
+
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Leak {
+    /// 1-based, as the app and MOT files count.
+    pub frame: u32,
+    /// `x, y, w, h` in image pixels.
+    pub bbox: [f64; 4],
+    pub score: f64,
+    pub detector: String,
+}
+
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct LeakReport {
+    pub detectors: Vec<String>,
+    pub threshold: f64,
+    pub frames_checked: u32,
+    /// Detections at or above the threshold, over all detectors.
+    pub detections: u64,
+    /// Of those, on a kept person's face (not leaks).
+    pub on_kept_faces: u64,
+    pub leaks: Vec<Leak>,
+    /// Checked frames where a kept person's face is annotated visible, not occluded, wholly in
+    /// the image and touched by no cover (another's face in front of it is covered, and then so
+    /// is part of it), and of those the frames where a detector still finds it.
+    pub kept_faces_visible: u32,
+    pub kept_faces_found: u32,
+}
+
+pub struct Checker {
+    models: Vec<Model>,
+    threshold: f64,
+}
+
+impl Checker {
+    /// Open the named face detectors (`footing setup --models` installs them).
+    pub fn load(names: &[String], threshold: f64) -> anyhow::Result<Checker> {
+        let mut models = Vec::new();
+        for name in names {
+            let file = resolve(name, None)
+                .with_context(|| format!("leak check: face detector '{name}' (run `footing setup --models DIR`, or pass --no-leak-check)"))?;
+            if !matches!(file.kind, ModelKind::RetinaFace | ModelKind::YuNet) {
+                bail!("leak check: '{name}' is a {} model, not a face detector", file.kind.name());
+            }
+            let mut m = Model::load(&file, 2).with_context(|| format!("leak check: loading {}", file.path.display()))?;
+            m.min_score = m.min_score.min(threshold);
+            models.push(m);
+        }
+        if models.is_empty() {
+            bail!("leak check: no detector named");
+        }
+        Ok(Checker { models, threshold })
+    }
+
+    /// Check every `step`-th frame of `source`, the anonymised media of `seq`.
+    /// `covered` is what the export painted (`super::plan`).
+    pub fn check(
+        &mut self,
+        seq: &Sequence,
+        source: &dyn FrameSource,
+        kept: &BTreeSet<PersonId>,
+        covered: &[Vec<super::Region>],
+        step: u32,
+        cancel: &AtomicBool,
+    ) -> anyhow::Result<LeakReport> {
+        let mut report =
+            LeakReport { detectors: self.models.iter().map(|m| m.file.name.clone()).collect(), threshold: self.threshold, ..LeakReport::default() };
+        let frames = source.len().min(seq.frame_count);
+        for f in (0..frames).step_by(step.max(1) as usize) {
+            if cancel.load(Ordering::Relaxed) {
+                bail!("leak check cancelled at frame {}", f + 1);
+            }
+            let img = source.frame(f).with_context(|| format!("leak check: '{}' frame {}", seq.name, f + 1))?;
+            report.frames_checked += 1;
+            // Kept faces at this frame, enlarged: a detector's box of a face differs from the
+            // annotator's (forehead, chin), so "on the face" means its centre inside this.
+            let kept_faces: Vec<(BBox, BBox, bool)> = seq
+                .persons
+                .iter()
+                .filter(|p| kept.contains(&p.id))
+                .filter_map(|p| p.box_at(Target::Face, f))
+                .map(|b| (super::cover(&b.bbox, 0.5, seq.width, seq.height).unwrap_or(b.bbox), b.bbox, !b.occluded))
+                .collect();
+            let mut found = vec![false; kept_faces.len()];
+            for m in &mut self.models {
+                let dets = m.detect(m.preprocessor().prepare(&img))?;
+                for d in dets.iter().filter(|d| d.score >= self.threshold) {
+                    report.detections += 1;
+                    let (cx, cy) = ((d.bbox[0] + d.bbox[2]) / 2.0, (d.bbox[1] + d.bbox[3]) / 2.0);
+                    let on = kept_faces.iter().position(|(k, _, _)| cx >= k.x && cx <= k.right() && cy >= k.y && cy <= k.bottom());
+                    match on {
+                        Some(i) => {
+                            report.on_kept_faces += 1;
+                            found[i] = true;
+                        }
+                        None => report.leaks.push(Leak {
+                            frame: f + 1,
+                            bbox: [d.bbox[0], d.bbox[1], d.bbox[2] - d.bbox[0], d.bbox[3] - d.bbox[1]],
+                            score: d.score,
+                            detector: m.file.name.clone(),
+                        }),
+                    }
+                }
+            }
+            for (i, (_, face, visible)) in kept_faces.iter().enumerate() {
+                // Visible: unoccluded and wholly inside the image.
+                let inside = face.x > 0.0 && face.y > 0.0 && face.right() < f64::from(seq.width) && face.bottom() < f64::from(seq.height);
+                let untouched = covered.get(f as usize).is_none_or(|rs| rs.iter().all(|r| r.bbox.intersection(face) <= 0.0));
+                if *visible && inside && untouched {
+                    report.kept_faces_visible += 1;
+                    report.kept_faces_found += u32::from(found[i]);
+                }
+            }
+        }
+        Ok(report)
+    }
+}

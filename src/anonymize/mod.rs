@@ -1,0 +1,160 @@
+//! Publishable data: the frames with every face covered but those of persons who agreed to show
+//! theirs, driven by the human-verified face tracks rather than a detector's per-frame guesses,
+//! then checked by independent face detectors (`leaks`).
+//!
+//! What is covered (`plan`): at every frame, the face box of every person not kept — amodal
+//! boxes clipped to the image, enlarged by `margin` of their size on each side, and spread over
+//! ±`dilate` frames so a face entering view or a keyframe set a frame late never shows. A person
+//! with a body track but no face track gets the head region of the body box (`head_of`).
+
+pub mod leaks;
+pub mod paint;
+pub mod write;
+
+use std::collections::BTreeSet;
+
+use crate::model::{BBox, Consent, PersonId, Sequence, Target};
+
+/// How a covered region is made unrecognisable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Blocks of the region's mean colour, at most `paint::PIXELATE_BLOCKS` across the face:
+    /// what is left is a few averages, which no transform inverts.
+    Pixelate,
+    /// A strong blur (three box passes of a third of the region's size), then pixelated lightly
+    /// so that no deconvolution recovers the face.
+    Blur,
+    /// A solid black box.
+    Fill,
+}
+
+impl Method {
+    pub fn parse(s: &str) -> Option<Method> {
+        match s {
+            "pixelate" => Some(Method::Pixelate),
+            "blur" => Some(Method::Blur),
+            "fill" => Some(Method::Fill),
+            _ => None,
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct Params {
+    pub method: Method,
+    /// Fraction of the face box's size added on each side.
+    pub margin: f64,
+    /// Frames before and after each face box that it covers too.
+    pub dilate: u32,
+    /// Persons whose faces stay visible besides those with `Consent::PublishFace`.
+    pub keep: BTreeSet<PersonId>,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self { method: Method::Pixelate, margin: 0.2, dilate: 3, keep: BTreeSet::new() }
+    }
+}
+
+/// One covered rectangle at one frame, and why.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Region {
+    pub person: PersonId,
+    /// In image pixels, inside the image.
+    pub bbox: BBox,
+    /// From the body's head region (the person has no face track).
+    pub from_body: bool,
+}
+
+/// The persons whose faces stay visible: consent in the project, or named by `keep`.
+pub fn kept(seq: &Sequence, p: &Params) -> BTreeSet<PersonId> {
+    seq.persons.iter().filter(|x| x.consent == Consent::PublishFace || p.keep.contains(&x.id)).map(|x| x.id).collect()
+}
+
+/// The head region of a body box, for persons without a face track: the top of the box, the
+/// middle 70 % of its width, as tall as the larger of a quarter of the body's height and 60 % of
+/// that width (a standing person's head and neck fill about the top seventh; a close, cut-off
+/// upper body is wider than tall, so its head is measured from the width).
+pub fn head_of(body: &BBox) -> BBox {
+    let w = body.w * 0.7;
+    let h = (body.h * 0.25).max(w * 0.6).min(body.h);
+    BBox::new(body.x + body.w * 0.15, body.y, w, h)
+}
+
+/// `b` enlarged by `margin` of its size on each side and clipped to a `width × height` image;
+/// `None` when nothing of it is inside.
+pub fn cover(b: &BBox, margin: f64, width: u32, height: u32) -> Option<BBox> {
+    let (x0, y0) = ((b.x - b.w * margin).max(0.0), (b.y - b.h * margin).max(0.0));
+    let (x1, y1) = ((b.right() + b.w * margin).min(f64::from(width)), (b.bottom() + b.h * margin).min(f64::from(height)));
+    (x1 > x0 && y1 > y0).then(|| BBox::new(x0, y0, x1 - x0, y1 - y0))
+}
+
+/// Every frame's regions to cover (`frame_count` lists; see the module documentation).
+pub fn plan(seq: &Sequence, p: &Params) -> Vec<Vec<Region>> {
+    let n = seq.frame_count as usize;
+    let keep = kept(seq, p);
+    let mut out: Vec<Vec<Region>> = vec![Vec::new(); n];
+    for person in seq.persons.iter().filter(|x| !keep.contains(&x.id)) {
+        let has_face = person.face.as_ref().is_some_and(|t| !t.is_empty());
+        let (target, from_body) = if has_face { (Target::Face, false) } else { (Target::Body, true) };
+        let Some(track) = person.track(target) else { continue };
+        for fb in track.boxes().filter(|b| (b.frame as usize) < n) {
+            let face = if from_body { head_of(&fb.bbox) } else { fb.bbox };
+            let Some(bbox) = cover(&face, p.margin, seq.width, seq.height) else { continue };
+            let lo = fb.frame.saturating_sub(p.dilate) as usize;
+            let hi = ((fb.frame + p.dilate) as usize).min(n - 1);
+            for regions in &mut out[lo..=hi] {
+                regions.push(Region { person: person.id, bbox, from_body });
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Keyframe, Person, Track};
+
+    fn seq() -> Sequence {
+        let mut s = Sequence::new("s", 640, 480, 50, 25.0);
+        let mut a = Person::new(1);
+        a.face = Some(Track::new(vec![Keyframe::new(10, BBox::new(100.0, 100.0, 40.0, 50.0)), Keyframe::outside(20, BBox::new(100.0, 100.0, 40.0, 50.0))]));
+        let mut b = Person::new(2);
+        b.body = Some(Track::new(vec![Keyframe::new(0, BBox::new(600.0, 100.0, 100.0, 300.0)), Keyframe::new(49, BBox::new(600.0, 100.0, 100.0, 300.0))]));
+        let mut c = Person::new(3);
+        c.consent = Consent::PublishFace;
+        c.face = Some(Track::new(vec![Keyframe::new(0, BBox::new(300.0, 100.0, 40.0, 50.0)), Keyframe::new(49, BBox::new(300.0, 100.0, 40.0, 50.0))]));
+        s.persons = vec![a, b, c];
+        s
+    }
+
+    #[test]
+    fn faces_are_enlarged_clipped_and_spread_over_neighbouring_frames() {
+        let s = seq();
+        let plan = plan(&s, &Params::default());
+        // P1's face lives on frames 10..19; dilated by 3 it covers 7..22.
+        let p1: Vec<usize> = (0..50).filter(|&f| plan[f].iter().any(|r| r.person == 1)).collect();
+        assert_eq!(p1, (7..=22).collect::<Vec<_>>());
+        let r = plan[15].iter().find(|r| r.person == 1).unwrap();
+        assert_eq!(r.bbox, BBox::new(92.0, 90.0, 56.0, 70.0), "20 % on each side");
+        // P2 has no face track: the head of its body, clipped at the image's right edge.
+        let h = plan[0].iter().find(|r| r.person == 2).unwrap();
+        assert!(h.from_body);
+        assert_eq!(h.bbox, BBox::new(601.0, 85.0, 39.0, 105.0));
+        // P3 agreed: never covered; --keep does the same for P1.
+        assert!(plan.iter().flatten().all(|r| r.person != 3));
+        let keep = Params { keep: [1].into(), ..Params::default() };
+        assert!(super::plan(&s, &keep).iter().flatten().all(|r| r.person == 2));
+    }
+
+    #[test]
+    fn the_head_of_a_standing_body_and_of_a_close_upper_body() {
+        assert_eq!(head_of(&BBox::new(0.0, 0.0, 100.0, 400.0)), BBox::new(15.0, 0.0, 70.0, 100.0));
+        // Wider than tall: 60 % of the head's width, capped by the box.
+        let close = head_of(&BBox::new(0.0, 0.0, 400.0, 300.0));
+        assert_eq!((close.w, close.h), (280.0, 168.0));
+        assert_eq!(cover(&BBox::new(700.0, 0.0, 10.0, 10.0), 0.2, 640, 480), None);
+    }
+}

@@ -1,0 +1,163 @@
+//! `footing export --format video --anonymize` on the bundled sample: the covered faces change,
+//! the kept one does not, the media and ground truth are complete, bad input writes nothing, and
+//! the leak check (independent face detectors on the written video) finds nothing on the
+//! anonymised sample but finds the face a deliberately shrunk box leaves open.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use footing::model::{BBox, MediaRef, Target};
+
+fn sample() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.footing.json")
+}
+
+fn footing(args: &[&str]) -> (i32, String, String) {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_footing"));
+    cmd.args(args).arg("--quiet");
+    if let Some(m) = std::env::var_os("FOOTING_MODELS") {
+        cmd.env("FOOTING_MODELS", m);
+    }
+    let out = cmd.output().unwrap();
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
+fn have_models(test: &str) -> bool {
+    ["retinaface_mnet025.onnx", "yunet_2023mar_dynamic.onnx"].iter().all(|f| common::reference::models_with(f, test).is_some())
+}
+
+/// Mean absolute difference of two frames inside a box.
+fn diff_in(a: &image::RgbImage, b: &image::RgbImage, r: &BBox) -> f64 {
+    let (x0, y0, x1, y1) = (r.x.max(0.0) as u32, r.y.max(0.0) as u32, (r.right() as u32).min(a.width()), (r.bottom() as u32).min(a.height()));
+    let (mut sum, mut n) = (0.0f64, 0.0f64);
+    for y in y0..y1 {
+        for x in x0..x1 {
+            let (p, q) = (a.get_pixel(x, y).0, b.get_pixel(x, y).0);
+            sum += (0..3).map(|c| (f64::from(p[c]) - f64::from(q[c])).abs()).sum::<f64>() / 3.0;
+            n += 1.0;
+        }
+    }
+    sum / n.max(1.0)
+}
+
+#[test]
+fn the_sample_anonymised_covers_every_face_but_the_kept_one() {
+    footing::setup::ensure_ffmpeg(false).expect("ffmpeg (footing setup)");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("published");
+    let (code, stdout, err) =
+        footing(&["export", sample().to_str().unwrap(), "--format", "video", "--anonymize", "--keep", "1", "--no-leak-check", "-o", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stdout}{err}");
+    // The media: every frame, the source's size; the project points at it; GT beside it.
+    let published = footing::project::load(&out.join("anonymized.footing.json")).unwrap();
+    let seq = &published.sequences[0];
+    assert!(matches!(&seq.media, MediaRef::Video { path } if path == "sample/sample.mp4"), "{:?}", seq.media);
+    assert!(seq.proposals.is_empty());
+    let written = footing::media::open(&out.join("sample/sample.mp4")).unwrap();
+    let source = footing::media::open(&sample().with_file_name("sample.mp4")).unwrap();
+    assert_eq!((written.len(), written.size()), (source.len(), source.size()));
+    assert!((written.fps() - source.fps()).abs() < 1e-6);
+    assert!(out.join("mot/anonymized-body").is_dir() && out.join("mot/anonymized-face").is_dir());
+    assert!(out.join("cvat/sample.xml").is_file());
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("anonymize-report.json")).unwrap()).unwrap();
+    assert_eq!(report["sequences"][0]["kept"], serde_json::json!([1]));
+    assert_eq!(report["sequences"][0]["frames"], 500);
+    // Covered faces changed a lot, the kept face only by the encoder's noise.
+    let params = footing::anonymize::Params { keep: [1].into(), ..Default::default() };
+    let plan = footing::anonymize::plan(seq, &params);
+    let (mut checked_cover, mut checked_keep) = (0, 0);
+    for f in (0..500).step_by(25) {
+        let (a, b) = (source.frame(f).unwrap(), written.frame(f).unwrap());
+        for p in &seq.persons {
+            let Some(face) = p.box_at(Target::Face, f).filter(|b| !b.occluded) else { continue };
+            let d = diff_in(&a, &b, &face.bbox);
+            // Where another's covered face lies over the kept one, that part is covered too.
+            let touched = plan[f as usize].iter().any(|r| r.bbox.intersection(&face.bbox) > 0.0);
+            if p.id == 1 && !touched {
+                assert!(d < 4.0, "frame {f}: the kept face changed by {d}");
+                checked_keep += 1;
+            } else if p.id != 1 && face.bbox.x > 0.0 && face.bbox.right() < 640.0 && face.bbox.w > 12.0 {
+                assert!(d > 8.0, "frame {f}: P{}'s face changed by only {d}", p.id);
+                checked_cover += 1;
+            }
+        }
+    }
+    assert!(checked_cover >= 10 && checked_keep >= 10, "{checked_cover} covered, {checked_keep} kept faces compared");
+}
+
+#[test]
+fn bad_input_is_a_clear_error_and_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x");
+    let s = sample();
+    let (code, _, err) =
+        footing(&["export", s.to_str().unwrap(), "--format", "video", "--anonymize", "--keep", "99", "--no-leak-check", "-o", out.to_str().unwrap()]);
+    assert_ne!(code, 0);
+    assert!(err.contains("--keep 99") && err.contains("no person P99"), "{err}");
+    let (code, _, err) = footing(&["export", s.to_str().unwrap(), "--format", "video", "-o", out.to_str().unwrap()]);
+    assert_ne!(code, 0);
+    assert!(err.contains("--anonymize"), "{err}");
+    // Media missing; and a sequence without face tracks.
+    let mut ds = footing::project::load(&s).unwrap();
+    ds.sequences[0].media = MediaRef::Video { path: "gone.mp4".into() };
+    let p = dir.path().join("p.footing.json");
+    footing::project::save(&ds, &p).unwrap();
+    let (code, _, err) = footing(&["export", p.to_str().unwrap(), "--format", "video", "--anonymize", "--no-leak-check", "-o", out.to_str().unwrap()]);
+    assert_ne!(code, 0);
+    assert!(err.contains("gone.mp4") && err.contains("not found"), "{err}");
+    for person in &mut ds.sequences[0].persons {
+        person.face = None;
+    }
+    footing::project::save(&ds, &p).unwrap();
+    let (code, _, err) = footing(&["export", p.to_str().unwrap(), "--format", "video", "--anonymize", "--no-leak-check", "-o", out.to_str().unwrap()]);
+    assert_ne!(code, 0);
+    assert!(err.contains("no face tracks"), "{err}");
+    assert!(!out.exists(), "nothing written");
+    let leftovers: Vec<_> =
+        std::fs::read_dir(dir.path()).unwrap().filter_map(Result::ok).filter(|e| e.file_name().to_string_lossy().starts_with(".footing-anonymize")).collect();
+    assert!(leftovers.is_empty(), "no staging folder left behind");
+}
+
+/// The leak check on the sample (both bundled face detectors): nothing of the
+/// covered persons is found, the kept face still is (every 10th frame: the check is the slow
+/// part in a debug build); a face box shrunk to a fifth of its size
+/// leaves most of the face open, and the check says so with exit 1.
+#[test]
+fn the_leak_check_passes_the_sample_and_catches_a_shrunk_face_box() {
+    if !have_models("the_leak_check_passes_the_sample_and_catches_a_shrunk_face_box") {
+        return;
+    }
+    footing::setup::ensure_ffmpeg(false).expect("ffmpeg (footing setup)");
+    footing::detect::runtime::ensure_runtime(false).expect("ONNX Runtime (footing setup)");
+    let dir = tempfile::tempdir().unwrap();
+    let run = |project: &Path, out: &Path| {
+        footing(&["export", project.to_str().unwrap(), "--format", "video", "--anonymize", "--keep", "1", "--leak-every", "10", "-o", out.to_str().unwrap()])
+    };
+    let (code, stdout, err) = run(&sample(), &dir.path().join("ok"));
+    assert_eq!(code, 0, "{stdout}{err}");
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("ok/anonymize-report.json")).unwrap()).unwrap();
+    let check = &report["sequences"][0]["leak_check"];
+    assert_eq!(report["leaks"], 0, "{check}");
+    assert_eq!(check["frames_checked"], 50);
+    let (found, visible) = (check["kept_faces_found"].as_f64().unwrap(), check["kept_faces_visible"].as_f64().unwrap());
+    assert!(visible >= 25.0 && found >= 0.95 * visible, "kept face found on {found} of {visible} frames");
+
+    // The fixture: P2's face boxes shrunk to a fifth around their centres.
+    let mut ds = footing::project::load(&sample()).unwrap();
+    let base = sample().parent().unwrap().to_path_buf();
+    let seq = &mut ds.sequences[0];
+    seq.media = MediaRef::Video { path: base.join("sample.mp4").to_string_lossy().into_owned() };
+    for k in &mut seq.persons.iter_mut().find(|p| p.id == 2).unwrap().face.as_mut().unwrap().keyframes {
+        let b = k.bbox;
+        k.bbox = BBox::new(b.x + b.w * 0.4, b.y + b.h * 0.4, b.w * 0.2, b.h * 0.2);
+    }
+    let shrunk = dir.path().join("shrunk.footing.json");
+    footing::project::save(&ds, &shrunk).unwrap();
+    let (code, stdout, err) = run(&shrunk, &dir.path().join("leaky"));
+    assert_eq!(code, 1, "{stdout}{err}");
+    assert!(stdout.contains("leak: frame") && err.contains("leaks"), "{stdout}{err}");
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("leaky/anonymize-report.json")).unwrap()).unwrap();
+    assert!(report["leaks"].as_u64().unwrap() >= 5, "{}", report["leaks"]);
+}
