@@ -653,3 +653,39 @@ fn filling_a_track_from_proposals_is_one_undoable_step_and_g_finds_its_weakest_f
     h.run();
     assert_eq!(h.state().doc.dataset.sequences[0].persons[0], before);
 }
+
+/// View → Preview anonymised paints the export's covers on the frame; a person's consent (the
+/// Persons panel's "face ok") takes their face out of them, as one undoable edit.
+#[test]
+fn the_anonymised_preview_covers_faces_and_follows_consent() {
+    footing::setup::ensure_ffmpeg(false).unwrap();
+    let project = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.footing.json");
+    let mut app = App::open_path(&project).unwrap();
+    app.nav.frame = 183;
+    let mut h = harness(app);
+    h.run();
+    h.get_by_label("View").click();
+    h.run();
+    h.get_by_label("Preview anonymised").click();
+    h.run();
+    let shown = |h: &mut Harness<'_, App>| {
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(30);
+        while !h.state().texture_is_current() && std::time::Instant::now() < deadline {
+            h.step();
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        h.run();
+        h.state().frames.covers_shown()
+    };
+    assert!(h.state().nav.preview_anonymized);
+    let before = shown(&mut h);
+    let faces = h.state().doc.dataset.sequences[0].persons.iter().filter(|p| p.box_at(Target::Face, 183).is_some()).count();
+    assert!(before >= faces && faces >= 2, "{before} covers for {faces} faces at frame 183");
+    // Everyone agrees: nothing to cover.
+    let ids: Vec<u32> = h.state().doc.dataset.sequences[0].persons.iter().map(|p| p.id).collect();
+    for id in ids {
+        h.state_mut().push(footing::gui::UiCommand::Edit(footing::edit::Command::SetConsent { seq: 0, id, consent: footing::model::Consent::PublishFace }));
+    }
+    h.run();
+    assert_eq!(shown(&mut h), 0);
+}

@@ -112,6 +112,27 @@ pub fn plan(seq: &Sequence, p: &Params) -> Vec<Vec<Region>> {
     out
 }
 
+/// The regions of one frame, by the same rule as `plan` (the app's anonymised preview: one
+/// frame at a time, without planning a 45,000-frame sequence on every edit).
+pub fn regions_at(seq: &Sequence, p: &Params, frame: u32) -> Vec<Region> {
+    let keep = kept(seq, p);
+    let mut out: Vec<Region> = Vec::new();
+    for person in seq.persons.iter().filter(|x| !keep.contains(&x.id)) {
+        let has_face = person.face.as_ref().is_some_and(|t| !t.is_empty());
+        let (target, from_body) = if has_face { (Target::Face, false) } else { (Target::Body, true) };
+        let Some(track) = person.track(target) else { continue };
+        let last = seq.frame_count.saturating_sub(1);
+        for g in frame.saturating_sub(p.dilate)..=(frame + p.dilate).min(last) {
+            let Some(fb) = track.box_at(g) else { continue };
+            let face = if from_body { head_of(&fb.bbox) } else { fb.bbox };
+            if let Some(bbox) = cover(&face, p.margin, seq.width, seq.height) {
+                out.push(Region { person: person.id, bbox, from_body });
+            }
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -147,6 +168,20 @@ mod tests {
         assert!(plan.iter().flatten().all(|r| r.person != 3));
         let keep = Params { keep: [1].into(), ..Params::default() };
         assert!(super::plan(&s, &keep).iter().flatten().all(|r| r.person == 2));
+    }
+
+    #[test]
+    fn one_frame_at_a_time_covers_what_the_plan_covers() {
+        let s = seq();
+        let p = Params::default();
+        let plan = plan(&s, &p);
+        for f in 0..50 {
+            let mut a: Vec<String> = plan[f as usize].iter().map(|r| format!("{r:?}")).collect();
+            let mut b: Vec<String> = regions_at(&s, &p, f).iter().map(|r| format!("{r:?}")).collect();
+            a.sort();
+            b.sort();
+            assert_eq!(a, b, "frame {f}");
+        }
     }
 
     #[test]

@@ -26,6 +26,8 @@ pub enum UiCommand {
     SetRange(Option<(u32, u32)>),
     SetHidden(PersonId, bool),
     SetGhosts(bool),
+    /// The canvas shows the frame anonymised (every face but the consenting persons' covered).
+    SetAnonymizedPreview(bool),
     FitFrame,
     ToggleHelp,
     /// Show (or close) the suggested failure tags.
@@ -132,6 +134,7 @@ impl App {
                 }
             }
             UiCommand::SetGhosts(on) => self.nav.show_outside_ghosts = on,
+            UiCommand::SetAnonymizedPreview(on) => self.nav.preview_anonymized = on,
             UiCommand::FitFrame => self.panels.canvas.fit(),
             UiCommand::ToggleHelp => self.panels.help.toggle(),
             UiCommand::ShowSuggestions(on) => {

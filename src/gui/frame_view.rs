@@ -19,6 +19,18 @@ pub struct FrameView {
     texture: Option<egui::TextureHandle>,
     /// (sequence, frame) the texture shows.
     shown: Option<(usize, u32)>,
+    /// What the shown texture's covers were made from (`Cover::key`); None: no covers.
+    covered: Option<u64>,
+    /// Rectangles painted on the shown texture.
+    painted: usize,
+}
+
+/// Rectangles painted over the frame before it is shown (the anonymised preview), and a key
+/// that changes whenever they may have (the document's revision and the frame).
+pub struct Cover {
+    pub key: u64,
+    pub regions: Vec<crate::model::BBox>,
+    pub method: crate::anonymize::Method,
 }
 
 impl FrameView {
@@ -74,17 +86,19 @@ impl FrameView {
     /// Upload frame `(seq, frame)` when it has been decoded. Until then the nearest decoded frame
     /// stands in (scrubbing shows pictures continuously; the canvas marks it as not exact).
     /// A frame that does not decode shows a placeholder; its error comes back for the status line.
-    pub fn update(&mut self, ctx: &egui::Context, key: (usize, u32), playing: i32) -> Option<String> {
+    pub fn update(&mut self, ctx: &egui::Context, key: (usize, u32), playing: i32, cover: Option<&Cover>) -> Option<String> {
         let m = self.media.as_ref()?;
         m.request(key.1, playing);
-        if self.shown == Some(key) {
+        if self.shown == Some(key) && self.covered == cover.map(|c| c.key) {
             return None;
         }
+        self.covered = cover.map(|c| c.key);
         let Some(f) = m.try_get(key.1) else {
             ctx.request_repaint_after(std::time::Duration::from_millis(5));
             let closer = |k: u32| self.shown.is_none_or(|(s, n)| s != key.0 || k.abs_diff(key.1) < n.abs_diff(key.1));
-            if let Some((k, img)) = m.nearest(key.1).filter(|(k, _)| closer(*k)) {
-                self.upload(ctx, &img);
+            // The nearest frame's faces are elsewhere: the anonymised preview waits for the exact one.
+            if let Some((k, img)) = m.nearest(key.1).filter(|(k, _)| cover.is_none() && closer(*k)) {
+                self.upload(ctx, &img, None);
                 self.shown = Some((key.0, k));
             }
             return None;
@@ -96,17 +110,35 @@ impl FrameView {
                 (Arc::new(media::placeholder(w, h)), Some(e.to_string()))
             }
         };
-        self.upload(ctx, &img);
+        self.upload(ctx, &img, cover);
         self.shown = Some(key);
         error
     }
 
-    fn upload(&mut self, ctx: &egui::Context, img: &image::RgbImage) {
+    fn upload(&mut self, ctx: &egui::Context, img: &image::RgbImage, cover: Option<&Cover>) {
+        let painted;
+        self.painted = cover.map_or(0, |c| c.regions.len());
+        let img = match cover {
+            Some(c) => {
+                let mut copy = img.clone();
+                for r in &c.regions {
+                    crate::anonymize::paint::cover(&mut copy, r, c.method);
+                }
+                painted = copy;
+                &painted
+            }
+            None => img,
+        };
         let ci = egui::ColorImage::from_rgb([img.width() as usize, img.height() as usize], img.as_raw());
         match &mut self.texture {
             Some(t) => t.set(ci, egui::TextureOptions::LINEAR),
             None => self.texture = Some(ctx.load_texture("frame", ci, egui::TextureOptions::LINEAR)),
         }
+    }
+
+    /// How many rectangles the anonymised preview painted on the shown frame.
+    pub fn covers_shown(&self) -> usize {
+        self.painted
     }
 
     /// The frame number the texture shows, when it is of sequence `seq`.

@@ -23,11 +23,23 @@ pub struct Nav {
     pub playing: i32,
     pub hidden: HashSet<PersonId>,
     pub show_outside_ghosts: bool,
+    /// Show the frame as the anonymised export would write it (`crate::anonymize`).
+    pub preview_anonymized: bool,
 }
 
 impl Default for Nav {
     fn default() -> Self {
-        Self { seq: 0, frame: 0, selection: None, range: None, tool: Tool::Select, playing: 0, hidden: HashSet::new(), show_outside_ghosts: false }
+        Self {
+            seq: 0,
+            frame: 0,
+            selection: None,
+            range: None,
+            tool: Tool::Select,
+            playing: 0,
+            hidden: HashSet::new(),
+            show_outside_ghosts: false,
+            preview_anonymized: false,
+        }
     }
 }
 

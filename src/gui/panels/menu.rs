@@ -48,6 +48,14 @@ impl MenuBar {
                     if ui.checkbox(&mut ghosts, "Ghost boxes where outside").changed() {
                         cx.push(UiCommand::SetGhosts(ghosts));
                     }
+                    let mut anonymized = cx.nav.preview_anonymized;
+                    if ui
+                        .checkbox(&mut anonymized, "Preview anonymised")
+                        .on_hover_text("every face covered as `footing export --format video --anonymize` would (persons with 'face ok' stay visible)")
+                        .changed()
+                    {
+                        cx.push(UiCommand::SetAnonymizedPreview(anonymized));
+                    }
                     if ui.button("Fit frame").clicked() {
                         cx.push(UiCommand::FitFrame);
                         ui.close();
