@@ -13,7 +13,7 @@ pub mod write;
 
 use std::collections::BTreeSet;
 
-use crate::model::{BBox, Consent, PersonId, Sequence, Target};
+use crate::model::{BBox, Consent, Person, PersonId, Sequence, Target, Track};
 
 /// How a covered region is made unrecognisable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -90,15 +90,22 @@ pub fn cover(b: &BBox, margin: f64, width: u32, height: u32) -> Option<BBox> {
     (x1 > x0 && y1 > y0).then(|| BBox::new(x0, y0, x1 - x0, y1 - y0))
 }
 
+/// The track a person's covers come from: the face track, or — without one — the body's
+/// (`true`: its head region).
+fn what_covers(person: &Person) -> Option<(&Track, bool)> {
+    match person.face.as_ref().filter(|t| !t.is_empty()) {
+        Some(face) => Some((face, false)),
+        None => person.track(Target::Body).map(|b| (b, true)),
+    }
+}
+
 /// Every frame's regions to cover (`frame_count` lists; see the module documentation).
 pub fn plan(seq: &Sequence, p: &Params) -> Vec<Vec<Region>> {
     let n = seq.frame_count as usize;
     let keep = kept(seq, p);
     let mut out: Vec<Vec<Region>> = vec![Vec::new(); n];
     for person in seq.persons.iter().filter(|x| !keep.contains(&x.id)) {
-        let has_face = person.face.as_ref().is_some_and(|t| !t.is_empty());
-        let (target, from_body) = if has_face { (Target::Face, false) } else { (Target::Body, true) };
-        let Some(track) = person.track(target) else { continue };
+        let Some((track, from_body)) = what_covers(person) else { continue };
         for fb in track.boxes().filter(|b| (b.frame as usize) < n) {
             let face = if from_body { head_of(&fb.bbox) } else { fb.bbox };
             let Some(bbox) = cover(&face, p.margin, seq.width, seq.height) else { continue };
@@ -118,9 +125,7 @@ pub fn regions_at(seq: &Sequence, p: &Params, frame: u32) -> Vec<Region> {
     let keep = kept(seq, p);
     let mut out: Vec<Region> = Vec::new();
     for person in seq.persons.iter().filter(|x| !keep.contains(&x.id)) {
-        let has_face = person.face.as_ref().is_some_and(|t| !t.is_empty());
-        let (target, from_body) = if has_face { (Target::Face, false) } else { (Target::Body, true) };
-        let Some(track) = person.track(target) else { continue };
+        let Some((track, from_body)) = what_covers(person) else { continue };
         let last = seq.frame_count.saturating_sub(1);
         for g in frame.saturating_sub(p.dilate)..=(frame + p.dilate).min(last) {
             let Some(fb) = track.box_at(g) else { continue };
@@ -136,7 +141,7 @@ pub fn regions_at(seq: &Sequence, p: &Params, frame: u32) -> Vec<Region> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Keyframe, Person, Track};
+    use crate::model::Keyframe;
 
     fn seq() -> Sequence {
         let mut s = Sequence::new("s", 640, 480, 50, 25.0);
