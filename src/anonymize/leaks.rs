@@ -35,6 +35,9 @@ pub struct LeakReport {
     pub detections: u64,
     /// Of those, on a kept person's face (not leaks).
     pub on_kept_faces: u64,
+    /// Of those, mostly (≥ `ON_COVER` of the box) on the export's own covers: a detector that
+    /// finds a face-shaped blob where a face was covered sees the cover, not the face.
+    pub on_covers: u64,
     pub leaks: Vec<Leak>,
     /// Checked frames where a kept person's face is annotated visible, not occluded, wholly in
     /// the image and touched by no cover (another's face in front of it is covered, and then so
@@ -42,6 +45,10 @@ pub struct LeakReport {
     pub kept_faces_visible: u32,
     pub kept_faces_found: u32,
 }
+
+/// The share of a detection's box inside the covers above which it is the cover's, not a leak.
+/// A cover that is too small (a shrunk face box) leaves most of the detected face outside it.
+pub const ON_COVER: f64 = 0.6;
 
 pub struct Checker {
     models: Vec<Model>,
@@ -104,11 +111,14 @@ impl Checker {
                     report.detections += 1;
                     let (cx, cy) = ((d.bbox[0] + d.bbox[2]) / 2.0, (d.bbox[1] + d.bbox[3]) / 2.0);
                     let on = kept_faces.iter().position(|(k, _, _)| cx >= k.x && cx <= k.right() && cy >= k.y && cy <= k.bottom());
+                    let det = BBox::new(d.bbox[0], d.bbox[1], d.bbox[2] - d.bbox[0], d.bbox[3] - d.bbox[1]);
+                    let under_covers: f64 = covered.get(f as usize).map_or(0.0, |rs| rs.iter().map(|r| r.bbox.intersection(&det)).sum());
                     match on {
                         Some(i) => {
                             report.on_kept_faces += 1;
                             found[i] = true;
                         }
+                        None if det.area() > 0.0 && under_covers / det.area() >= ON_COVER => report.on_covers += 1,
                         None => report.leaks.push(Leak {
                             frame: f + 1,
                             bbox: [d.bbox[0], d.bbox[1], d.bbox[2] - d.bbox[0], d.bbox[3] - d.bbox[1]],

@@ -109,12 +109,13 @@ fn anonymized(a: Args, quiet: bool) -> super::CliResult {
         );
         if let Some(c) = &s.leak_check {
             println!(
-                "  leak check ({}, score >= {}): {} frames, {} detections, {} on kept faces, {} leaks; kept faces found on {} of {} visible",
+                "  leak check ({}, score >= {}): {} frames, {} detections, {} on kept faces, {} on covers, {} leaks; kept faces found on {} of {} visible",
                 c.detectors.join(" + "),
                 c.threshold,
                 c.frames_checked,
                 c.detections,
                 c.on_kept_faces,
+                c.on_covers,
                 c.leaks.len(),
                 c.kept_faces_found,
                 c.kept_faces_visible
