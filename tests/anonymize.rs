@@ -161,3 +161,45 @@ fn the_leak_check_passes_the_sample_and_catches_a_shrunk_face_box() {
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("leaky/anonymize-report.json")).unwrap()).unwrap();
     assert!(report["leaks"].as_u64().unwrap() >= 5, "{}", report["leaks"]);
 }
+
+/// A frame-folder sequence comes out as a frame folder: every frame, the same size, in MOT's
+/// naming, the covered face changed and the project pointing at the new folder.
+#[test]
+fn a_frame_folder_sequence_is_written_as_frames() {
+    footing::setup::ensure_ffmpeg(false).expect("ffmpeg (footing setup)");
+    let dir = tempfile::tempdir().unwrap();
+    let frames = dir.path().join("frames");
+    std::fs::create_dir_all(&frames).unwrap();
+    let video = footing::media::open(&sample().with_file_name("sample.mp4")).unwrap();
+    for f in 0..12 {
+        video.frame(f * 20).unwrap().save(frames.join(format!("frame_{f:03}.png"))).unwrap();
+    }
+    let full = footing::project::load(&sample()).unwrap();
+    let mut seq = footing::model::Sequence::new("folder", 640, 480, 12, 25.0);
+    seq.media = MediaRef::ImageFolder { path: "frames".into() };
+    // P2's face, every 20th frame of the sample as keyframes 0..11.
+    let p2 = full.sequences[0].person(2).unwrap();
+    let mut person = footing::model::Person::new(2);
+    let kfs: Vec<footing::model::Keyframe> =
+        (0..12).filter_map(|f| p2.box_at(Target::Face, f * 20).map(|b| footing::model::Keyframe::new(f, b.bbox))).collect();
+    assert!(kfs.len() >= 6, "P2 has a face on enough of those frames");
+    person.face = Some(footing::model::Track::new(kfs));
+    seq.persons.push(person);
+    let ds = footing::model::Dataset { name: "folder".into(), sequences: vec![seq] };
+    let project = dir.path().join("folder.footing.json");
+    footing::project::save(&ds, &project).unwrap();
+    let out = dir.path().join("out");
+    let (code, stdout, err) =
+        footing(&["export", project.to_str().unwrap(), "--format", "video", "--anonymize", "--no-leak-check", "-o", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stdout}{err}");
+    let published = footing::project::load(&out.join("anonymized.footing.json")).unwrap();
+    assert_eq!(published.sequences[0].media, MediaRef::ImageFolder { path: "folder/img1".into() });
+    let written = footing::media::open(&out.join("folder/img1")).unwrap();
+    assert_eq!((written.len(), written.size()), (12, (640, 480)));
+    let source = footing::media::open(&frames).unwrap();
+    let face = published.sequences[0].persons[0].face.as_ref().unwrap().keyframes[0].clone();
+    let (a, b) = (source.frame(face.frame).unwrap(), written.frame(face.frame).unwrap());
+    assert!(diff_in(&a, &b, &face.bbox) > 8.0, "the face is covered");
+    let outside = BBox::new(0.0, 400.0, 100.0, 80.0);
+    assert!(diff_in(&a, &b, &outside) < 4.0, "the rest only by JPEG");
+}

@@ -112,7 +112,16 @@ impl Sink {
             }
             Sink::Folder(dir, names) => {
                 let path = dir.join(&names[index as usize]);
-                img.save(&path).with_context(|| format!("writing {}", path.display()))
+                let jpeg = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("jpg") || e.eq_ignore_ascii_case("jpeg"));
+                let written = if jpeg {
+                    // Quality 95, not the encoder's default 75: a published dataset's frames.
+                    std::fs::File::create(&path)
+                        .map_err(image::ImageError::IoError)
+                        .and_then(|f| image::codecs::jpeg::JpegEncoder::new_with_quality(std::io::BufWriter::new(f), 95).encode_image(img))
+                } else {
+                    img.save(&path)
+                };
+                written.with_context(|| format!("writing {}", path.display()))
             }
         }
     }
