@@ -129,19 +129,6 @@ impl App {
         self.doc.sequence(self.nav.seq).map_or(0, |s| s.frame_count)
     }
 
-    /// The covers of the anonymised preview at the current frame (the export's defaults and the
-    /// persons' consent), when it is on.
-    fn anonymized_preview(&self) -> Option<super::frame_view::Cover> {
-        if !self.nav.preview_anonymized {
-            return None;
-        }
-        let seq = self.doc.sequence(self.nav.seq)?;
-        let params = crate::anonymize::Params::default();
-        let regions = crate::anonymize::regions_at(seq, &params, self.nav.frame).into_iter().map(|r| r.bbox).collect();
-        let key = self.doc.history.revision().wrapping_mul(1_000_003) ^ u64::from(self.nav.frame);
-        Some(super::frame_view::Cover { key, regions, method: params.method })
-    }
-
     pub fn push(&mut self, c: UiCommand) {
         self.commands.push(c);
     }
@@ -359,7 +346,8 @@ impl App {
         self.dropped_files(ui);
         let history = &self.doc.history;
         self.derived.refresh(&self.doc.dataset, self.nav.seq, |i| history.sequence_revision(i), history.revision());
-        let cover = self.anonymized_preview();
+        let seq = self.doc.sequence(self.nav.seq).filter(|_| self.nav.preview_anonymized);
+        let cover = seq.map(|s| super::frame_view::Cover::preview(s, self.nav.frame, self.doc.history.revision()));
         if let Some(e) = self.frames.update(ui.ctx(), (self.nav.seq, self.nav.frame), self.nav.playing, cover.as_ref()) {
             self.status = e;
         }

@@ -33,6 +33,15 @@ pub struct Cover {
     pub method: crate::anonymize::Method,
 }
 
+impl Cover {
+    /// The anonymised preview of `frame`: the export's defaults and the persons' consent.
+    pub fn preview(seq: &crate::model::Sequence, frame: u32, revision: u64) -> Cover {
+        let params = crate::anonymize::Params::default();
+        let regions = crate::anonymize::regions_at(seq, &params, frame).into_iter().map(|r| r.bbox).collect();
+        Cover { key: revision.wrapping_mul(1_000_003) ^ u64::from(frame), regions, method: params.method }
+    }
+}
+
 impl FrameView {
     /// Open the media at `path` (None: the sequence has none) for a sequence of `frames` frames;
     /// a length mismatch comes back as a note for the status line. A video shows its proxy when
