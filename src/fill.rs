@@ -174,14 +174,14 @@ pub fn fill_gap(a: u32, start: BBox, b: u32, end: BBox, proposals: &ProposalInde
     if b <= a + 1 {
         return Vec::new();
     }
-    // Nodes in frame order: 0 = start, then each frame's candidates, last = end.
-    // A keyframe looks like the proposal on its person, where there is one.
-    let looks = |f: u32, k: &BBox| on_keyframe(proposals, f, k).and_then(|c| c.feature);
-    let mut nodes: Vec<(u32, Candidate)> = vec![(a, Candidate { bbox: start, score: 1.0, feature: looks(a, &start) })];
     // Where the detector does not find the keyframe's person at both ends (hidden, cut by the
     // image border, an amodal box around a half-visible body), its boxes between them are no
     // evidence of that person: the line.
-    let Some(convention) = Convention::between(a, &start, b, &end, proposals) else { return linear_gap(a, start, b, end) };
+    let (Some(on_a), Some(on_b)) = (on_keyframe(proposals, a, &start), on_keyframe(proposals, b, &end)) else { return linear_gap(a, start, b, end) };
+    let convention = Convention::between(a, &start, &on_a, b, &end, &on_b);
+    // Nodes in frame order: 0 = start, then each frame's candidates, last = end. A keyframe
+    // looks like the proposal on its person.
+    let mut nodes: Vec<(u32, Candidate)> = vec![(a, Candidate { bbox: start, score: 1.0, feature: on_a.feature })];
     for f in a + 1..b {
         // A proposal that does not overlap the line's box costs `line` (3) on its own, more
         // than the frame's `skip` (1): not a candidate, which keeps crowded frames small.
@@ -189,7 +189,7 @@ pub fn fill_gap(a: u32, start: BBox, b: u32, end: BBox, proposals: &ProposalInde
         let annotated = proposals.at(f).iter().map(|c| Candidate { bbox: convention.apply(f, &c.bbox), ..*c });
         nodes.extend(annotated.filter(|c| p.line <= p.skip || c.bbox.iou(&lin) > 0.0).map(|c| (f, c)));
     }
-    nodes.push((b, Candidate { bbox: end, score: 1.0, feature: looks(b, &end) }));
+    nodes.push((b, Candidate { bbox: end, score: 1.0, feature: on_b.feature }));
     // Between close keyframes the line itself is good evidence: skipping the proposals there
     // costs less, so they replace the line only where they agree with it well.
     let p = &FillParams { skip: p.skip * (f64::from(b - a) / f64::from(p.trust_line_below.max(1))).min(1.0), ..p.clone() };
@@ -279,9 +279,9 @@ struct Convention {
 }
 
 impl Convention {
-    fn between(a: u32, start: &BBox, b: u32, end: &BBox, proposals: &ProposalIndex) -> Option<Self> {
-        let bias = |f: u32, k: &BBox| on_keyframe(proposals, f, k).map(|c| offsets(k, &c.bbox));
-        Some(Self { a, b, at_a: bias(a, start)?, at_b: bias(b, end)? })
+    /// From the keyframes at `a` and `b` and the proposals found on them.
+    fn between(a: u32, start: &BBox, on_a: &Candidate, b: u32, end: &BBox, on_b: &Candidate) -> Self {
+        Self { a, b, at_a: offsets(start, &on_a.bbox), at_b: offsets(end, &on_b.bbox) }
     }
 
     fn apply(&self, frame: u32, bbox: &BBox) -> BBox {
