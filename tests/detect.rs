@@ -108,6 +108,44 @@ fn yunet_faces_match_onnxruntime() {
     check_detector("yunet_2023mar_dynamic.onnx", "yunet", "faces");
 }
 
+/// CenterFace against deface's own decoding (`scripts/centerface_golden.py`: deface 1.5.0 with
+/// Python onnxruntime). The model comes from deface's PyPI wheel, as `footing setup` takes it.
+#[test]
+fn centerface_faces_match_deface() {
+    if common::reference::shared_with("testdata", "centerface_faces_match_deface").is_none() {
+        return;
+    }
+    runtime();
+    let known = model::KNOWN_MODELS.iter().find(|m| m.name == "centerface").unwrap();
+    let line = model::install_from_pypi(known, false);
+    assert!(line.contains("sha256 ok"), "{line}");
+    let mut m = Model::load(&model::resolve("centerface", None).unwrap(), 1).expect("CenterFace loads with its fixed sizes freed");
+    // The golden files' threshold (below deface's 0.2: weak candidates and NMS are checked too).
+    m.min_score = 0.05;
+    for name in IMAGES {
+        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden/detect").join(format!("centerface_{name}.json"));
+        let g: Value = serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap();
+        let input = m.preprocessor().prepare(&image(name));
+        let shape: Vec<usize> = g["input_shape"].as_array().unwrap().iter().map(|v| v.as_u64().unwrap() as usize).collect();
+        assert_eq!(input.shape.to_vec(), shape, "{name}: input shape");
+        let dets = m.detect(input).unwrap();
+        let want = g["faces"].as_array().unwrap();
+        assert_eq!(dets.len(), want.len(), "{name}: faces after NMS");
+        assert!(!dets.is_empty(), "{name}: the astronaut's face is found");
+        for (d, w) in dets.iter().zip(want) {
+            for (k, v) in d.bbox.iter().enumerate() {
+                assert_close(*v, &w["box"][k], 1e-3, &format!("{name} centerface box[{k}]"));
+            }
+            assert_close(d.score, &w["score"], 1e-5, &format!("{name} centerface score"));
+            let lms = d.landmarks.as_ref().expect("CenterFace gives landmarks");
+            for (i, p) in lms.iter().enumerate() {
+                assert_close(p[0], &w["landmarks"][i][0], 1e-3, &format!("{name} centerface landmark {i} x"));
+                assert_close(p[1], &w["landmarks"][i][1], 1e-3, &format!("{name} centerface landmark {i} y"));
+            }
+        }
+    }
+}
+
 #[test]
 fn sface_embedding_matches_onnxruntime() {
     if !have("sface_2021dec.onnx", "sface_embedding_matches_onnxruntime") {

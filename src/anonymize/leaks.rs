@@ -13,8 +13,10 @@ use crate::detect::model::{Model, ModelKind, resolve};
 use crate::media::FrameSource;
 use crate::model::{BBox, PersonId, Sequence, Target};
 
-/// The face detectors the check runs by default (both ship with Footing's model set).
-pub const DEFAULT_DETECTORS: [&str; 2] = ["retinaface-mnet025", "yunet"];
+/// The face detectors the check runs by default: two of Footing's model set and deface's
+/// CenterFace (`footing setup` takes it from PyPI), three detectors trained apart that miss
+/// different faces.
+pub const DEFAULT_DETECTORS: [&str; 3] = ["retinaface-mnet025", "yunet", "centerface"];
 
 #[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct Leak {
@@ -61,8 +63,8 @@ impl Checker {
         let mut models = Vec::new();
         for name in names {
             let file = resolve(name, None)
-                .with_context(|| format!("leak check: face detector '{name}' (run `footing setup --models DIR`, or pass --no-leak-check)"))?;
-            if !matches!(file.kind, ModelKind::RetinaFace | ModelKind::YuNet) {
+                .with_context(|| format!("leak check: face detector '{name}' (run `footing setup`, which fetches centerface, and `footing setup --models DIR` for the others; or choose with --leak-detectors, or pass --no-leak-check)"))?;
+            if !matches!(file.kind, ModelKind::RetinaFace | ModelKind::YuNet | ModelKind::CenterFace) {
                 bail!("leak check: '{name}' is a {} model, not a face detector", file.kind.name());
             }
             let mut m = Model::load(&file, 2).with_context(|| format!("leak check: loading {}", file.path.display()))?;

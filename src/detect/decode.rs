@@ -21,12 +21,21 @@ pub fn iou(a: &[f64; 4], b: &[f64; 4]) -> f64 {
 
 /// Greedy NMS: by score descending (ties: earlier first), keep a box unless its IoU with a kept
 /// one is above `iou_thresh`.
-pub fn nms(mut dets: Vec<RawDet>, iou_thresh: f64) -> Vec<RawDet> {
+pub fn nms(dets: Vec<RawDet>, iou_thresh: f64) -> Vec<RawDet> {
+    nms_by(dets, |iou| iou > iou_thresh)
+}
+
+/// Greedy NMS suppressing at or above `iou_thresh` (CenterFace's own rule, `ovr >= 0.3`).
+pub fn nms_at_or_above(dets: Vec<RawDet>, iou_thresh: f64) -> Vec<RawDet> {
+    nms_by(dets, |iou| iou >= iou_thresh)
+}
+
+fn nms_by(mut dets: Vec<RawDet>, suppressed: impl Fn(f64) -> bool) -> Vec<RawDet> {
     // A stable sort keeps equal scores in index order.
     dets.sort_by(|a, b| b.score.total_cmp(&a.score));
     let mut keep: Vec<RawDet> = Vec::new();
     for d in dets {
-        if keep.iter().all(|k| iou(&k.bbox, &d.bbox) <= iou_thresh) {
+        if !keep.iter().any(|k| suppressed(iou(&k.bbox, &d.bbox))) {
             keep.push(d);
         }
     }
@@ -142,6 +151,44 @@ pub fn yunet(levels: &[YunetLevel], min_score: f64) -> Vec<RawDet> {
     out
 }
 
+/// CenterFace's four stride-4 maps over an `h`×`w` grid (CHW, batch 1): `heat` [1], `scale`
+/// [2] (log height, log width), `offset` [2] (row, column), `lms` [10] (y, x per landmark).
+pub struct CenterFaceMaps<'a> {
+    pub rows: usize,
+    pub cols: usize,
+    pub heat: &'a [f32],
+    pub scale: &'a [f32],
+    pub offset: &'a [f32],
+    pub lms: &'a [f32],
+}
+
+/// CenterFace (deface 1.5.0's `CenterFace.decode`): a face at every cell whose heat is above
+/// `min_score`, centred at `(cell + offset + 0.5) · 4`, sized `exp(scale) · 4`, its top-left
+/// clipped at 0 and its bottom-right at the input size `in_w`×`in_h` (the model sees the padded
+/// frame; boxes are not amodal). Landmarks are fractions of the box from its top-left.
+pub fn centerface(m: &CenterFaceMaps, in_w: usize, in_h: usize, min_score: f64) -> Vec<RawDet> {
+    let plane = m.rows * m.cols;
+    let (wf, hf) = (in_w as f64, in_h as f64);
+    let mut out = Vec::new();
+    for i in 0..plane {
+        let score = f64::from(m.heat[i]);
+        if score <= min_score {
+            continue;
+        }
+        let (r, c) = ((i / m.cols) as f64, (i % m.cols) as f64);
+        // deface takes exp in float32, then works in float64.
+        let s0 = f64::from(m.scale[i].exp()) * 4.0;
+        let s1 = f64::from(m.scale[plane + i].exp()) * 4.0;
+        let (o0, o1) = (f64::from(m.offset[i]), f64::from(m.offset[plane + i]));
+        let x1 = ((c + o1 + 0.5) * 4.0 - s1 / 2.0).max(0.0).min(wf);
+        let y1 = ((r + o0 + 0.5) * 4.0 - s0 / 2.0).max(0.0).min(hf);
+        let bbox = [x1, y1, (x1 + s1).min(wf), (y1 + s0).min(hf)];
+        let landmarks = std::array::from_fn(|j| [f64::from(m.lms[(2 * j + 1) * plane + i]) * s1 + x1, f64::from(m.lms[2 * j * plane + i]) * s0 + y1]);
+        out.push(RawDet { bbox, score, landmarks: Some(landmarks) });
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -157,6 +204,33 @@ mod tests {
         // IoU exactly at the threshold is kept (suppression needs strictly more).
         let half = nms(vec![det([0., 0., 2., 1.], 0.9), det([0., 0., 1., 1.], 0.8)], 0.5);
         assert_eq!(half.len(), 2);
+    }
+
+    #[test]
+    fn centerface_decodes_a_cell_and_clips_at_the_frame() {
+        // A 2x2 grid (8x8 input): cell (row 1, col 0) is a face of log-size ln(2) -> 8x8 px.
+        let (rows, cols) = (2, 2);
+        let mut heat = vec![0.1f32; 4];
+        heat[2] = 0.9;
+        let mut scale = vec![0f32; 8];
+        scale[2] = 2f32.ln();
+        scale[4 + 2] = 2f32.ln();
+        let offset = vec![0f32; 8];
+        let mut lms = vec![0f32; 40];
+        lms[4 + 2] = 0.5; // channel 1, landmark 0's x: half the width right of the box's left
+        lms[2 * 4 + 2] = 0.25; // channel 2, landmark 1's y: a quarter of the height below its top
+        let maps = CenterFaceMaps { rows, cols, heat: &heat, scale: &scale, offset: &offset, lms: &lms };
+        let d = centerface(&maps, 8, 8, 0.5);
+        assert_eq!(d.len(), 1);
+        // Centre (0.5·4, 1.5·4) = (2, 6), 8 px: x1 = -2 -> 0, y1 = 2, x2 = 0 + 8 -> 8, y2 = 10 -> 8.
+        assert_eq!(d[0].bbox, [0.0, 2.0, 8.0, 8.0]);
+        let lm = d[0].landmarks.unwrap();
+        assert_eq!(lm[0], [4.0, 2.0]);
+        assert_eq!(lm[1], [0.0, 4.0]);
+        // CenterFace suppresses at the threshold itself.
+        let pair = vec![RawDet { bbox: [0., 0., 2., 1.], score: 0.9, landmarks: None }, RawDet { bbox: [0., 0., 1., 1.], score: 0.8, landmarks: None }];
+        assert_eq!(nms_at_or_above(pair.clone(), 0.5).len(), 1);
+        assert_eq!(nms(pair, 0.5).len(), 2);
     }
 
     #[test]

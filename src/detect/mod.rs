@@ -9,6 +9,7 @@
 pub mod decode;
 pub mod imageops;
 pub mod model;
+mod onnx_dims;
 pub mod prefill;
 pub mod resumable;
 pub mod runtime;
