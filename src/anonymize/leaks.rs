@@ -78,7 +78,8 @@ impl Checker {
     }
 
     /// Check every `step`-th frame of `source`, the anonymised media of `seq`.
-    /// `covered` is what the export painted (`super::plan`).
+    /// `covered` is what the export painted (`super::plan`); `progress(n)` after n frames.
+    #[allow(clippy::too_many_arguments)]
     pub fn check(
         &mut self,
         seq: &Sequence,
@@ -87,6 +88,7 @@ impl Checker {
         covered: &[Vec<super::Region>],
         step: u32,
         cancel: &AtomicBool,
+        progress: &mut dyn FnMut(u32),
     ) -> anyhow::Result<LeakReport> {
         let mut report =
             LeakReport { detectors: self.models.iter().map(|m| m.file.name.clone()).collect(), threshold: self.threshold, ..LeakReport::default() };
@@ -139,6 +141,7 @@ impl Checker {
                     report.kept_faces_found += u32::from(found[i]);
                 }
             }
+            progress(report.frames_checked);
         }
         Ok(report)
     }

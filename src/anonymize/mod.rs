@@ -9,6 +9,7 @@
 
 pub mod leaks;
 pub mod paint;
+pub mod publish;
 pub mod write;
 
 use std::collections::BTreeSet;

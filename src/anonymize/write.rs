@@ -209,17 +209,10 @@ fn sequence(
     Ok((report, media))
 }
 
-/// The whole export. `progress(done, total)` counts frames over all sequences.
-pub fn export(
-    ds: &Dataset,
-    project: &Path,
-    out: &Path,
-    p: &Params,
-    cancel: &AtomicBool,
-    mut progress: impl FnMut(u64, u64),
-) -> anyhow::Result<(Report, Dataset)> {
+/// The whole export (relative media resolved against `base`, the project's folder).
+/// `progress(done, total)` counts frames over all sequences.
+pub fn export(ds: &Dataset, base: &Path, out: &Path, p: &Params, cancel: &AtomicBool, mut progress: impl FnMut(u64, u64)) -> anyhow::Result<(Report, Dataset)> {
     let clock = std::time::Instant::now();
-    let base = project.parent().unwrap_or(Path::new("."));
     let media_paths = validate(ds, base, p)?;
     if out.exists() && std::fs::read_dir(out).map(|mut d| d.next().is_some()).unwrap_or(true) {
         bail!("{}: exists and is not empty (an anonymised export writes a fresh folder)", out.display());

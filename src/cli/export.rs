@@ -66,36 +66,23 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
 }
 
 fn anonymized(a: Args, quiet: bool) -> super::CliResult {
-    use crate::anonymize::{Method, Params, leaks, write};
+    use crate::anonymize::publish::{LeakOptions, Stage, publish};
+    use crate::anonymize::{Method, Params};
     anyhow::ensure!((0.0..=2.0).contains(&a.margin), "--margin {}: a fraction of the face box, 0 to 2", a.margin);
     anyhow::ensure!(a.leak_threshold > 0.0 && a.leak_threshold <= 1.0, "--leak-threshold {}: a score in (0, 1]", a.leak_threshold);
     let ds = super::load_project(&a.project)?;
     let params =
         Params { method: Method::parse(&a.method).expect("clap checked"), margin: a.margin, dilate: a.dilate_frames, keep: a.keep.iter().copied().collect() };
-    // The detectors load before anything is written: a missing model is an error up front.
-    let mut checker = if a.no_leak_check { None } else { Some(leaks::Checker::load(&a.leak_detectors, a.leak_threshold)?) };
+    let leak = (!a.no_leak_check).then(|| LeakOptions { detectors: a.leak_detectors.clone(), threshold: a.leak_threshold, every: a.leak_every });
     let cancel = std::sync::atomic::AtomicBool::new(false);
     let bar = super::spinner(quiet, "anonymising");
-    let (mut report, published) = write::export(&ds, &a.project, &a.output, &params, &cancel, |done, total| {
-        bar.set_message(format!("anonymising: frame {done} of {total}"));
+    let base = a.project.parent().unwrap_or(std::path::Path::new("."));
+    let report = publish(&ds, base, &a.output, &params, leak.as_ref(), &cancel, |stage, done, total| {
+        let what = if stage == Stage::Writing { "anonymising" } else { "leak check" };
+        bar.set_message(format!("{what}: frame {done} of {total}"));
     })?;
     bar.finish_and_clear();
-    let mut leaks_total = 0;
-    if let Some(checker) = checker.as_mut() {
-        for (seq, rep) in published.sequences.iter().zip(&mut report.sequences) {
-            let media = a.output.join(&rep.media);
-            let source = crate::media::open(&media)?;
-            let kept = crate::anonymize::kept(seq, &params);
-            let bar = super::spinner(quiet, format!("leak check: {}", seq.name));
-            let covered = crate::anonymize::plan(seq, &params);
-            let check = checker.check(seq, source.as_ref(), &kept, &covered, a.leak_every, &cancel)?;
-            bar.finish_and_clear();
-            leaks_total += check.leaks.len();
-            rep.leak_check = Some(check);
-        }
-    }
-    report.leaks = leaks_total;
-    write::write_report(&a.output, &report)?;
+    let leaks_total = report.leaks;
     for s in &report.sequences {
         println!(
             "{}: {} frames → {} ({} regions on {} frames; covered P{:?}, kept P{:?})",

@@ -17,7 +17,7 @@ use super::label_dialog::LabelDialog;
 use super::nav::Nav;
 use super::panels::{PanelCtx, Panels};
 use super::project_dialogs::ProjectQuestion;
-use super::{grid_job, prefill_job, preview};
+use super::{anonymize_job, grid_job, prefill_job, preview};
 
 /// Seconds between autosaves.
 pub const AUTOSAVE_SECS: f64 = 30.0;
@@ -28,6 +28,7 @@ pub struct Jobs {
     pub preview: Option<Job<preview::Outcome>>,
     pub grid: Option<Job<grid_job::Outcome>>,
     pub prefill: Option<Job<Result<prefill_job::Finished, String>>>,
+    pub anonymize: Option<Job<Result<anonymize_job::Outcome, String>>>,
 }
 
 /// What finished jobs left to show.
@@ -37,6 +38,8 @@ pub struct Results {
     pub grid: Option<grid_job::Outcome>,
     /// What the last pre-fill did (or why it failed).
     pub prefill_report: Option<String>,
+    /// The last anonymised export (or why it failed).
+    pub anonymize: Option<Result<anonymize_job::Outcome, String>>,
 }
 
 pub struct App {
@@ -230,34 +233,8 @@ impl App {
         self.panels.prefill.settings = settings.clone();
     }
 
-    /// Land finished detections through the edit layer, as one undo step.
-    fn land_prefill(&mut self, fin: prefill_job::Finished) {
-        let Some(seq) = self.doc.sequence(fin.landing.seq) else { return };
-        let (cmds, sum) = crate::detect::prefill::land(seq, &fin.frames, &fin.landing);
-        self.doc.history.begin_group("Pre-fill");
-        for c in cmds {
-            self.edit(c);
-        }
-        self.doc.history.end_group();
-        // The detections are in the document (and its autosave): the checkpoint is spent.
-        fin.landed();
-        let secs = fin.stats.wall.as_secs_f64().max(1e-9);
-        let report = format!(
-            "pre-fill: {} frames ({:.1} fps){}: {} new persons ({} body+face), {} detector keyframes, {} proposals{}",
-            fin.stats.frames,
-            fin.stats.frames as f64 / secs,
-            if fin.resumed > 0 { format!(", {} resumed from the checkpoint", fin.resumed) } else { String::new() },
-            sum.new_persons,
-            sum.paired,
-            sum.keyframes,
-            sum.proposals,
-            if sum.kept_manual > 0 { format!("; {} detections left out where your boxes are", sum.kept_manual) } else { String::new() }
-        );
-        self.status = report.clone();
-        self.results.prefill_report = Some(report);
-    }
-
     fn poll_jobs(&mut self) {
+        self.poll_anonymize();
         if let Some(done) = self.jobs.prefill.as_ref().and_then(Job::poll) {
             self.jobs.prefill = None;
             match done.and_then(|r| r) {

@@ -46,6 +46,11 @@ pub enum UiCommand {
     /// Run pre-fill; it resumes from an interrupted run's checkpoint unless the settings say restart.
     RunPrefill(super::prefill_job::Settings),
     CancelPrefill,
+    /// Open (or close) the "Export anonymised" window.
+    ShowAnonymize(bool),
+    /// Write the anonymised export and check it, in the background.
+    RunAnonymize(super::anonymize_job::Settings),
+    CancelAnonymize,
     /// Stop building the video's proxy (the original keeps being shown).
     CancelProxy,
     /// Make detector keyframes the annotator's own: one person (all targets when `None`), over a range or all frames.
@@ -190,6 +195,13 @@ impl App {
                 }
             }
             UiCommand::RunPrefill(settings) => self.start_prefill(&settings),
+            UiCommand::ShowAnonymize(open) => self.panels.anonymize.open = open,
+            UiCommand::RunAnonymize(settings) => self.start_anonymize(&settings),
+            UiCommand::CancelAnonymize => {
+                if let Some(j) = &self.jobs.anonymize {
+                    j.cancel();
+                }
+            }
             UiCommand::CancelPrefill => {
                 if let Some(j) = &self.jobs.prefill {
                     j.cancel();

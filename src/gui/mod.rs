@@ -2,6 +2,7 @@
 //! `app` holds the state and runs the frame, `command` is the one place it changes, `panels`
 //! draw through a narrow context, `canvas` and `timeline` are the two big views.
 
+mod anonymize_job;
 mod app;
 pub mod bench;
 pub mod canvas;

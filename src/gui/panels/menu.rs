@@ -136,6 +136,11 @@ impl MenuBar {
                     ui.close();
                 }
             }
+            ui.separator();
+            if ui.button("Anonymised video...").on_hover_text("every face covered but those with consent, then checked for leaks").clicked() {
+                cx.push(UiCommand::ShowAnonymize(true));
+                ui.close();
+            }
         });
         ui.separator();
         if ui.button("Quit").clicked() {

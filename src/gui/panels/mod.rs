@@ -3,6 +3,7 @@
 //! what was computed, all read-only — and asks for changes by pushing [`UiCommand`]s. No panel
 //! sees the `App` (the manner of rerun's `ViewerContext` and the egui demo's windows).
 
+mod anonymize;
 mod dataset;
 mod grid;
 mod help;
@@ -26,6 +27,7 @@ use super::nav::Nav;
 use super::timeline::Timeline;
 use crate::model::Sequence;
 
+pub use anonymize::AnonymizePanel;
 pub use help::Help;
 pub use prefill::PrefillPanel;
 pub use preview::PreviewPanel;
@@ -81,6 +83,7 @@ pub struct Panels {
     pub dataset: dataset::DatasetPanel,
     pub canvas: Canvas,
     pub help: Help,
+    pub anonymize: AnonymizePanel,
     /// Every side-panel section starts expanded (the UI benchmark's worst case).
     pub all_open: bool,
 }
@@ -105,5 +108,8 @@ impl Panels {
         });
         egui::CentralPanel::default().show(ui, |ui| self.canvas.show(ui, cx));
         self.help.show(ui.ctx());
+        if self.anonymize.open {
+            self.anonymize.show(ui.ctx(), cx);
+        }
     }
 }

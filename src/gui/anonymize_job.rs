@@ -1,0 +1,96 @@
+//! "Export anonymised…" from the app: `anonymize::publish` (write, move into place, leak check,
+//! report) as a background job with progress and cancel; its report stays for the window to
+//! list the leaks (each one a click from its frame).
+
+use std::collections::BTreeSet;
+use std::path::PathBuf;
+use std::sync::atomic::Ordering;
+
+use crate::anonymize::publish::{LeakOptions, Stage, publish};
+use crate::anonymize::write::Report;
+use crate::anonymize::{Method, Params};
+use crate::jobs::{Job, Waker};
+use crate::model::{Dataset, PersonId};
+
+use super::app::App;
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Settings {
+    pub method: Method,
+    /// Of the face box's size, on each side.
+    pub margin: f64,
+    pub dilate: u32,
+    /// Persons kept besides those whose consent is recorded.
+    pub keep: BTreeSet<PersonId>,
+    /// A folder that does not exist yet, or an empty one.
+    pub out: PathBuf,
+    /// `None`: no leak check.
+    pub leak: Option<LeakOptions>,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self { method: Method::Pixelate, margin: 0.2, dilate: 3, keep: BTreeSet::new(), out: PathBuf::new(), leak: Some(LeakOptions::default()) }
+    }
+}
+
+/// What a finished export left: where it is and its report.
+pub struct Outcome {
+    pub out: PathBuf,
+    pub report: Report,
+}
+
+/// A running export's stage (0 writing, 1 checking), readable by the window.
+pub type StageFlag = std::sync::Arc<std::sync::atomic::AtomicU8>;
+
+pub fn start(ds: Dataset, base: PathBuf, s: &Settings, stage: StageFlag, wake: Option<Waker>) -> std::io::Result<Job<Result<Outcome, String>>> {
+    let s = s.clone();
+    Job::spawn("anonymize", 0, wake, move |progress| {
+        let params = Params { method: s.method, margin: s.margin, dilate: s.dilate, keep: s.keep.clone() };
+        let report = publish(&ds, &base, &s.out, &params, s.leak.as_ref(), progress.cancel_flag(), |st, done, total| {
+            stage.store(u8::from(st == Stage::Checking), Ordering::Relaxed);
+            progress.set(done as usize, total as usize);
+        });
+        report.map(|report| Outcome { out: s.out.clone(), report }).map_err(|e| format!("{e:#}"))
+    })
+}
+
+impl App {
+    pub(super) fn start_anonymize(&mut self, settings: &super::anonymize_job::Settings) {
+        if self.jobs.anonymize.is_some() {
+            return;
+        }
+        self.results.anonymize = None;
+        let stage = self.panels.anonymize.stage.clone();
+        stage.store(0, Ordering::Relaxed);
+        match start(self.doc.dataset.clone(), self.doc.base_dir.clone(), settings, stage, self.waker()) {
+            Ok(job) => {
+                self.jobs.anonymize = Some(job);
+                self.status = format!("anonymised export to {}...", settings.out.display());
+            }
+            Err(e) => self.status = format!("anonymised export: {e}"),
+        }
+        self.panels.anonymize.settings = settings.clone();
+    }
+
+    pub(super) fn poll_anonymize(&mut self) {
+        let Some(done) = self.jobs.anonymize.as_ref().and_then(Job::poll) else { return };
+        self.jobs.anonymize = None;
+        match done.and_then(|r| r) {
+            Ok(out) => {
+                let r = &out.report;
+                let checked = r.sequences.iter().any(|s| s.leak_check.is_some());
+                self.status = match (checked, r.leaks) {
+                    (false, _) => format!("anonymised export in {} (no leak check)", out.out.display()),
+                    (true, 0) => format!("anonymised export in {}: no leaks", out.out.display()),
+                    (true, n) => format!("anonymised export in {}: {n} leaks, listed in the export window", out.out.display()),
+                };
+                self.results.anonymize = Some(Ok(out));
+            }
+            Err(e) => {
+                self.status = format!("anonymised export: {}", e.lines().next().unwrap_or_default());
+                self.results.anonymize = Some(Err(e));
+            }
+        }
+    }
+}
