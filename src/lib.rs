@@ -5,6 +5,7 @@
 
 pub mod anonymize;
 pub mod cli;
+pub mod compare;
 pub mod detect;
 pub mod edit;
 pub mod effort;

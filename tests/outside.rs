@@ -152,6 +152,42 @@ fn eval_equals_trackeval_on_real_mot17_in_its_own_folder_layout() {
     assert!(err.contains("Tracker file not found: X/data/MOT17-02-DPM.txt"), "{err}");
 }
 
+/// `footing compare` of MOT17-02-SDP's ground truth (imported by the MOT17 rule) and MPNTrack's
+/// results imported as a project scores B against A with the numbers `footing eval` gives that
+/// pair (A exported as MOT, B's original file), and lists every ID switch as a disagreement.
+#[test]
+fn compare_of_mot17_gt_and_mpntrack_equals_eval_of_the_pair() {
+    let Some(dir) = outside("mot/MOT17-MPNTrack", "compare_of_mot17_gt_and_mpntrack_equals_eval_of_the_pair") else { return };
+    let gt = dir.join("gt/mot_challenge/MOT17-train/MOT17-02-SDP");
+    let results = dir.join("trackers/mot_challenge/MOT17-train/MPNTrack/data/MOT17-02-SDP.txt");
+    let tmp = tempfile::tempdir().unwrap();
+    let (a, b) = (tmp.path().join("a.footing.json"), tmp.path().join("b.footing.json"));
+    let s = |p: &Path| p.to_str().unwrap().to_string();
+    assert_eq!(footing(&["import", &s(&gt), "--mot-benchmark", "MOT17", "-o", &s(&a)]).0, 0);
+    assert_eq!(footing(&["import", &s(&results), "--mot-benchmark", "MOT15", "-o", &s(&b)]).0, 0);
+    let (code, out, err) = footing(&["compare", &s(&a), &s(&b), "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let c: Value = serde_json::from_str(&out).unwrap();
+    let body = &c["sequences"][0]["targets"][0];
+    assert_eq!(body["target"], "body");
+    let exported = tmp.path().join("a-mot");
+    assert_eq!(footing(&["export", &s(&a), "--format", "mot", "-o", &s(&exported)]).0, 0);
+    let a_gt = exported.join("footing-body/MOT17-02-SDP/gt/gt.txt");
+    let (code, out, err) = footing(&["eval", &s(&a_gt), &s(&results), "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let e: Value = serde_json::from_str(&out).unwrap();
+    let summary = &e["MOT17-02-SDP"]["summary"];
+    for (ours, theirs) in [("hota", "HOTA"), ("det_a", "DetA"), ("ass_a", "AssA"), ("idf1", "IDF1"), ("mota", "MOTA"), ("idsw", "IDSW")] {
+        let (x, y) = (body[ours].as_f64().unwrap(), summary[theirs].as_f64().unwrap());
+        assert!((x - y).abs() <= 1e-12, "{ours}: compare {x}, eval {y}");
+    }
+    // Each ID switch is in one disagreement (a swap holds two).
+    let listed: usize = body["disagreements"].as_array().unwrap().iter().map(|d| d["a_persons"].as_array().unwrap().len()).sum();
+    assert_eq!(listed as f64, summary["IDSW"].as_f64().unwrap());
+    let only_a: u64 = body["only_a"].as_array().unwrap().iter().map(|o| o["boxes"].as_u64().unwrap()).sum();
+    assert_eq!(only_a + body["iou"]["matched"].as_u64().unwrap(), body["boxes_a"].as_u64().unwrap());
+}
+
 #[test]
 fn the_folder_mode_reads_footings_own_exports() {
     let dir = tempfile::tempdir().unwrap();

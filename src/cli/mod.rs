@@ -2,6 +2,7 @@
 //! Exit codes: 0 ok, 1 findings (validate), 2 error.
 
 mod bench;
+mod compare;
 mod effort;
 mod eval;
 mod export;
@@ -70,6 +71,8 @@ pub enum Command {
     Fill(fill::Args),
     /// Keyframes a simulated annotator needs with linear interpolation vs the proposal fill, per 100 boxes.
     Effort(effort::Args),
+    /// How far two annotations of the same sequences agree: B scored against A (HOTA, IDF1, MOTA), matched IoUs, boxes one side has, identity disagreements, failure-tag agreement.
+    Compare(compare::Args),
     /// Suggest failure-event tags (the study's taxonomy) from the ground truth, to confirm in the app or add with --apply.
     Suggest(suggest::Args),
     /// Render the synthetic sample scene (frames, exact GT, tags, project, MOT and CVAT exports).
@@ -122,6 +125,7 @@ pub fn main() -> ExitCode {
         Some(Command::Suggest(a)) => suggest::run(a),
         Some(Command::Fill(a)) => fill::run(a),
         Some(Command::Effort(a)) => effort::run(a),
+        Some(Command::Compare(a)) => compare::run(a),
         Some(Command::Open(a)) => open_app(Some(a.path), !a.no_proxy),
         Some(Command::Frame(a)) => frame::run(a),
         Some(Command::Setup(a)) => setup::run(a),

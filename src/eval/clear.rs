@@ -44,6 +44,12 @@ pub struct IdSwitch {
 
 impl Clear {
     pub fn eval(d: &SequenceData) -> (Clear, Vec<IdSwitch>) {
+        Self::eval_with(d, |_, _| {})
+    }
+
+    /// [`Clear::eval`], calling `matched(t, pairs)` with each frame's matches (indices into
+    /// `d.gt_ids[t]` and `d.tracker_ids[t]`): what `compare` reads its IoUs and identities from.
+    pub fn eval_with(d: &SequenceData, mut matched: impl FnMut(usize, &[(usize, usize)])) -> (Clear, Vec<IdSwitch>) {
         let mut r = Clear::default();
         if d.num_tracker_dets == 0 {
             r.clr_fn = d.num_gt_dets as i64;
@@ -90,6 +96,7 @@ impl Clear {
                 .collect();
             let neg: Vec<f64> = score.iter().map(|v| -v).collect();
             let pairs: Vec<(usize, usize)> = lsa(&neg, g.len(), m).into_iter().filter(|(i, j)| score[i * m + j] > 0.0 + EPS).collect();
+            matched(t, &pairs);
             let owners_before = tracker_owner.clone();
             for &(i, j) in &pairs {
                 let (gi, kj) = (g[i], k[j]);

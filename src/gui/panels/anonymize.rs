@@ -20,6 +20,8 @@ pub struct AnonymizePanel {
     pub settings: Settings,
     /// The output folder as typed.
     out_text: String,
+    /// Propose a fresh output folder once the running export is done.
+    propose: bool,
     /// The running export's stage (written by the job).
     pub stage: StageFlag,
 }
@@ -38,7 +40,12 @@ impl AnonymizePanel {
 
     pub fn show(&mut self, ctx: &egui::Context, cx: &mut PanelCtx) {
         let mut open = self.open;
-        egui::Window::new("Export anonymised").open(&mut open).resizable(false).default_width(380.0).show(ctx, |ui| self.contents(ui, cx));
+        egui::Window::new("Export anonymised")
+            .open(&mut open)
+            .resizable(false)
+            .default_width(380.0)
+            .default_pos([420.0, 60.0])
+            .show(ctx, |ui| self.contents(ui, cx));
         if open != self.open {
             cx.push(UiCommand::ShowAnonymize(open));
         }
@@ -47,8 +54,9 @@ impl AnonymizePanel {
     fn contents(&mut self, ui: &mut egui::Ui, cx: &mut PanelCtx) {
         let running = cx.jobs.anonymize.is_some();
         // Proposed once the last export's folder exists, so the next one goes beside it.
-        if self.out_text.is_empty() && !running {
+        if (self.out_text.is_empty() || self.propose) && !running {
             self.out_text = Self::default_out(cx).display().to_string();
+            self.propose = false;
         }
         let st = &mut self.settings;
         ui.add_enabled_ui(!running, |ui| {
@@ -133,7 +141,7 @@ impl AnonymizePanel {
             {
                 cx.push(UiCommand::RunAnonymize(st.clone()));
                 // The next export goes to a fresh folder.
-                self.out_text.clear();
+                self.propose = true;
             }
         });
         self.report(ui, cx);
