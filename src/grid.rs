@@ -215,8 +215,12 @@ pub struct GridResult {
 
 /// Run every cell; `base` is the project's folder (media paths are relative to it), for the
 /// shot changes BoT-FaceSORT reads from the media.
-pub fn run(ds: &Dataset, base: &std::path::Path, mut progress: impl FnMut(usize, usize)) -> Vec<GridResult> {
-    let cells = cells(ds);
+pub fn run(ds: &Dataset, base: &std::path::Path, progress: impl FnMut(usize, usize)) -> Vec<GridResult> {
+    run_cells(ds, base, cells(ds), progress)
+}
+
+/// [`run`] over chosen cells (e.g. `footing grid --configs`).
+pub fn run_cells(ds: &Dataset, base: &std::path::Path, cells: Vec<Cell>, mut progress: impl FnMut(usize, usize)) -> Vec<GridResult> {
     let total = cells.len();
     let needs_shots = cells.iter().any(|c| c.tracker.kind == TrackerKind::BotFaceSort);
     let shots: Vec<Vec<bool>> = ds.sequences.iter().map(|s| if needs_shots { shot_changes(s, base) } else { Vec::new() }).collect();

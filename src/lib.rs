@@ -26,6 +26,7 @@ pub mod open;
 pub mod paths;
 pub mod project;
 pub mod qa;
+pub mod report;
 pub mod setup;
 pub mod suggest;
 pub mod synth;

@@ -12,8 +12,36 @@ pub struct Args {
     #[arg(long, conflicts_with = "csv")]
     pub json: bool,
     /// CSV: one row per cell and sequence (plus COMBINED).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "latex")]
     pub csv: bool,
+    /// Table II alone as a LaTeX `booktabs` table, ready to `\input`.
+    #[arg(long, conflicts_with = "json")]
+    pub latex: bool,
+    /// Only these configurations (names such as B-GT-BT-30; `*` matches any run of characters).
+    #[arg(long, value_delimiter = ',')]
+    pub configs: Vec<String>,
+}
+
+/// Run the grid (with a progress bar unless quiet), keeping the configurations `configs` names
+/// (all when empty); an unmatched pattern is an error that lists the names.
+pub(crate) fn run_grid(ds: &crate::model::Dataset, base: &std::path::Path, quiet: bool, configs: &[String]) -> anyhow::Result<Vec<GridResult>> {
+    let all = grid::cells(ds);
+    let names: Vec<String> = all.iter().map(|c| c.name()).collect();
+    for p in configs {
+        anyhow::ensure!(
+            names.iter().any(|n| super::report::glob(p, n)),
+            "--configs {p}: no configuration of this project is called that (there are: {})",
+            names.join(", ")
+        );
+    }
+    let chosen: Vec<grid::Cell> = all.into_iter().filter(|c| configs.is_empty() || configs.iter().any(|p| super::report::glob(p, &c.name()))).collect();
+    let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(0) };
+    let results = grid::run_cells(ds, base, chosen, |i, n| {
+        bar.set_length(n as u64);
+        bar.set_position(i as u64);
+    });
+    bar.finish_and_clear();
+    Ok(results)
 }
 
 fn pct(r: &crate::eval::SequenceResult, k: &str) -> f64 {
@@ -22,14 +50,11 @@ fn pct(r: &crate::eval::SequenceResult, k: &str) -> f64 {
 
 pub fn run(a: Args, quiet: bool) -> super::CliResult {
     let ds = super::load_project(&a.project)?;
-    let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(0) };
     let base = a.project.parent().map(std::path::Path::to_path_buf).unwrap_or_default();
-    let results = grid::run(&ds, &base, |i, n| {
-        bar.set_length(n as u64);
-        bar.set_position(i as u64);
-    });
-    bar.finish_and_clear();
-    if a.json {
+    let results = run_grid(&ds, &base, quiet, &a.configs)?;
+    if a.latex {
+        print!("{}", crate::report::grid_tables(&results)[0].to_latex());
+    } else if a.json {
         let cells: Vec<serde_json::Value> = results
             .iter()
             .map(|g| {

@@ -14,6 +14,7 @@ mod import;
 mod info;
 mod prefill;
 mod proxy;
+mod report;
 mod setup;
 mod suggest;
 mod synth;
@@ -73,6 +74,8 @@ pub enum Command {
     Effort(effort::Args),
     /// How far two annotations of the same sequences agree: B scored against A (HOTA, IDF1, MOTA), matched IoUs, boxes one side has, identity disagreements, failure-tag agreement.
     Compare(compare::Args),
+    /// The study's tables and figures from a project in one folder: index.html, SVG/PNG figures, CSV/Markdown/LaTeX tables.
+    Report(report::Args),
     /// Suggest failure-event tags (the study's taxonomy) from the ground truth, to confirm in the app or add with --apply.
     Suggest(suggest::Args),
     /// Render the synthetic sample scene (frames, exact GT, tags, project, MOT and CVAT exports).
@@ -126,6 +129,7 @@ pub fn main() -> ExitCode {
         Some(Command::Fill(a)) => fill::run(a),
         Some(Command::Effort(a)) => effort::run(a),
         Some(Command::Compare(a)) => compare::run(a),
+        Some(Command::Report(a)) => report::run(a, quiet),
         Some(Command::Open(a)) => open_app(Some(a.path), !a.no_proxy),
         Some(Command::Frame(a)) => frame::run(a),
         Some(Command::Setup(a)) => setup::run(a),
