@@ -457,6 +457,20 @@ fn the_experiment_grid_runs_in_the_background_and_loads_a_configuration_into_the
     assert_eq!(preview.name, "F-GT-BS-120");
     let cell = expected.iter().find(|g| g.cell.name() == "F-GT-BS-120").unwrap();
     assert_eq!(preview.result.clear.idsw, cell.combined.clear.idsw);
+    // The failure chart is drawn under the table (its legend names the categories with switches).
+    let fig = footing::report::failure_figure(&expected);
+    assert!(!fig.series.is_empty());
+    for s in &fig.series {
+        h.get_by_label(&s.name);
+    }
+    // "Write report..." (its folder chosen in a file dialog) writes footing report's files.
+    let dir = tempfile::tempdir().unwrap();
+    h.state_mut().push(footing::gui::UiCommand::WriteReport(dir.path().to_path_buf()));
+    h.run();
+    assert!(h.state().status.starts_with("report: "), "{}", h.state().status);
+    for f in ["index.html", "grid.tex", "failures.svg", "failures.png", "dataset.csv"] {
+        assert!(dir.path().join(f).is_file(), "{f}");
+    }
 }
 
 /// A CVAT for video file of `frames` frames with one `label` track over frames 0..=frames-1.

@@ -43,6 +43,8 @@ pub enum UiCommand {
     RunPreview(super::preview::Settings),
     /// Run every configuration of the experiment grid on the dataset.
     RunGrid,
+    /// Write the report of the last grid run into this folder (`footing report`'s files).
+    WriteReport(PathBuf),
     /// Run pre-fill; it resumes from an interrupted run's checkpoint unless the settings say restart.
     RunPrefill(super::prefill_job::Settings),
     CancelPrefill,
@@ -193,6 +195,13 @@ impl App {
                     }
                     Err(e) => self.status = format!("experiment grid: {e}"),
                 }
+            }
+            UiCommand::WriteReport(dir) => {
+                self.status = match self.results.grid.as_ref().map(|g| crate::report::write(&self.doc.dataset, &g.results, &dir)) {
+                    Some(Ok(w)) => format!("report: {} ({} files)", dir.join("index.html").display(), w.files.len()),
+                    Some(Err(e)) => format!("report: {e:#}"),
+                    None => "report: run the experiment grid first".into(),
+                };
             }
             UiCommand::RunPrefill(settings) => self.start_prefill(&settings),
             UiCommand::ShowAnonymize(open) => self.panels.anonymize.open = open,

@@ -14,7 +14,7 @@ figure{margin:1em 0 2em}figure svg{max-width:100%;height:auto}.files{font-size:1
 
 pub fn page(ds: &Dataset, tables: &[Table], figures: &[Figure]) -> String {
     let mut out = format!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{0} - Footing report</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{0}</h1>\n<p>{1} sequences, written by <code>footing report</code> {2}.</p>\n",
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{0} - Footing report</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<h1>{0}</h1>\n<p>{1} sequence(s), written by <code>footing report</code> {2}.</p>\n",
         html_escape(&ds.name),
         ds.sequences.len(),
         env!("CARGO_PKG_VERSION")
