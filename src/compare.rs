@@ -43,8 +43,10 @@ pub struct Disagreement {
     /// B's person matched to each of `a_persons` before and from `frame` on.
     pub b_before: Vec<i64>,
     pub b_after: Vec<i64>,
-    /// The last frame (1-based) the first of `a_persons` stays with its new B person.
-    pub until: u32,
+    /// For each of `a_persons`, the last frame (1-based) it stays with its new B person.
+    pub until: Vec<u32>,
+    /// For each, whether its new B person belonged to another of A's persons just before.
+    pub takeover: Vec<bool>,
 }
 
 /// Boxes one side has where the other has none that matches, per person.
@@ -237,7 +239,8 @@ fn disagreements(events: &[eval::IdSwitch], matched: &[Vec<(usize, usize, f64)>]
                 a_persons: g.iter().map(|e| e.person).collect(),
                 b_before: g.iter().map(|e| e.from).collect(),
                 b_after: g.iter().map(|e| e.to).collect(),
-                until: until(g[0].person, g[0].to, frame),
+                until: g.iter().map(|e| until(e.person, e.to, frame)).collect(),
+                takeover: g.iter().map(|e| e.takeover).collect(),
             });
         }
     }

@@ -51,7 +51,7 @@ fn one_identity_swap_is_one_disagreement_at_its_frame() {
     let mut who: Vec<(i64, i64, i64)> = d.a_persons.iter().zip(&d.b_before).zip(&d.b_after).map(|((p, x), y)| (*p, *x, *y)).collect();
     who.sort();
     assert_eq!(who, vec![(1, 1, 4), (4, 4, 1)]);
-    assert!(d.until > d.frame);
+    assert!(d.until.iter().all(|u| *u > d.frame), "{:?}", d.until);
     assert!(body.only_a.is_empty() && body.only_b.is_empty(), "every box still has its twin");
     assert_eq!(body.iou.min, 1.0);
     assert!(body.idf1 < 1.0 && body.ass_a < 1.0 && body.det_a == 1.0);

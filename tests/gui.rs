@@ -794,3 +794,39 @@ fn the_anonymised_export_window_lists_leaks_that_seek_to_their_frame() {
         std::fs::read_dir(dir.path()).unwrap().flatten().map(|e| e.file_name()).filter(|n| n.to_string_lossy().starts_with(".footing-anonymize")).collect();
     assert!(left.is_empty(), "staging folders left: {left:?}");
 }
+
+/// File → Compare with… loads a second annotation (the sample with two identities swapped from
+/// frame 151) as ghost boxes and its one disagreement as the review queue; "Accept B's" is the
+/// swap that makes A agree, one undo step, after which nothing disagrees.
+#[test]
+fn compare_with_lists_the_disagreement_and_accepting_bs_side_is_one_undo_step() {
+    let project = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.footing.json");
+    let dir = tempfile::tempdir().unwrap();
+    let mut b = footing::project::load(&project).unwrap();
+    footing::edit::History::new().apply(&mut b, footing::edit::Command::SwapFrom { seq: 0, a: 1, b: 4, frame: 150, target: Some(Target::Body) }).unwrap();
+    let b_path = dir.path().join("b.footing.json");
+    footing::project::save(&b, &b_path).unwrap();
+    let mut h = harness(App::open_path(&project).unwrap());
+    h.run();
+    h.state_mut().push(footing::gui::UiCommand::CompareWith(b_path));
+    h.run();
+    assert!(h.state().panels.compare.open, "{}", h.state().status);
+    h.get_by_label_contains("1 of 1 disagreements");
+    h.get_by_label("Next >").click();
+    // Fixed steps: the seek decodes video frames, whose arrival asks for repaints for a while.
+    h.run_steps(4);
+    assert_eq!(h.state().nav.frame, 150, "the queue seeks to the disagreement");
+    h.get_by_label("Accept B's").click();
+    h.run_steps(4);
+    h.get_by_label_contains("No identity disagreement left");
+    let a = &h.state().doc.dataset.sequences[0];
+    for f in [150, 200, 260] {
+        let (ours, theirs) =
+            (a.person(1).unwrap().box_at(Target::Body, f).map(|x| x.bbox), b.sequences[0].person(1).unwrap().box_at(Target::Body, f).map(|x| x.bbox));
+        assert_eq!(ours, theirs, "frame {f}: P1 has B's box");
+    }
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+    let original = footing::project::load(&project).unwrap();
+    assert_eq!(h.state().doc.dataset.sequences[0].persons, original.sequences[0].persons, "one undo step takes it all back");
+}

@@ -31,6 +31,8 @@ pub struct Leak {
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct LeakReport {
     pub detectors: Vec<String>,
+    /// The score each detector's detections count from (`threshold` unless given as `name:score`).
+    pub detector_thresholds: Vec<f64>,
     pub threshold: f64,
     pub frames_checked: u32,
     /// Detections at or above the threshold, over all detectors.
@@ -53,23 +55,39 @@ pub struct LeakReport {
 pub const ON_COVER: f64 = 0.6;
 
 pub struct Checker {
-    models: Vec<Model>,
+    /// Each detector with the score from which its detections count.
+    models: Vec<(Model, f64)>,
     threshold: f64,
 }
 
+/// `name` or `name:score` (a threshold of its own for that detector: detectors' scores are not
+/// on one scale — CenterFace scores small faces far lower than RetinaFace does).
+fn name_and_threshold(arg: &str, default: f64) -> anyhow::Result<(&str, f64)> {
+    match arg.rsplit_once(':') {
+        Some((name, t)) if !name.is_empty() && t.parse::<f64>().is_ok() => {
+            let t: f64 = t.parse()?;
+            anyhow::ensure!(t > 0.0 && t <= 1.0, "leak check: '{arg}': a score threshold in (0, 1]");
+            Ok((name, t))
+        }
+        _ => Ok((arg, default)),
+    }
+}
+
 impl Checker {
-    /// Open the named face detectors (`footing setup --models` installs them).
+    /// Open the named face detectors (`footing setup --models` installs them); `name:score`
+    /// gives one its own threshold.
     pub fn load(names: &[String], threshold: f64) -> anyhow::Result<Checker> {
         let mut models = Vec::new();
-        for name in names {
+        for arg in names {
+            let (name, own) = name_and_threshold(arg, threshold)?;
             let file = resolve(name, None)
                 .with_context(|| format!("leak check: face detector '{name}' (run `footing setup`, which fetches centerface, and `footing setup --models DIR` for the others; or choose with --leak-detectors, or pass --no-leak-check)"))?;
             if !matches!(file.kind, ModelKind::RetinaFace | ModelKind::YuNet | ModelKind::CenterFace) {
                 bail!("leak check: '{name}' is a {} model, not a face detector", file.kind.name());
             }
             let mut m = Model::load(&file, 2).with_context(|| format!("leak check: loading {}", file.path.display()))?;
-            m.min_score = m.min_score.min(threshold);
-            models.push(m);
+            m.min_score = m.min_score.min(own);
+            models.push((m, own));
         }
         if models.is_empty() {
             bail!("leak check: no detector named");
@@ -90,8 +108,12 @@ impl Checker {
         cancel: &AtomicBool,
         progress: &mut dyn FnMut(u32),
     ) -> anyhow::Result<LeakReport> {
-        let mut report =
-            LeakReport { detectors: self.models.iter().map(|m| m.file.name.clone()).collect(), threshold: self.threshold, ..LeakReport::default() };
+        let mut report = LeakReport {
+            detectors: self.models.iter().map(|(m, _)| m.file.name.clone()).collect(),
+            detector_thresholds: self.models.iter().map(|(_, t)| *t).collect(),
+            threshold: self.threshold,
+            ..LeakReport::default()
+        };
         let frames = source.len().min(seq.frame_count);
         for f in (0..frames).step_by(step.max(1) as usize) {
             if cancel.load(Ordering::Relaxed) {
@@ -109,9 +131,9 @@ impl Checker {
                 .map(|b| (super::cover(&b.bbox, 0.5, seq.width, seq.height).unwrap_or(b.bbox), b.bbox, !b.occluded))
                 .collect();
             let mut found = vec![false; kept_faces.len()];
-            for m in &mut self.models {
+            for (m, threshold) in &mut self.models {
                 let dets = m.detect(m.preprocessor().prepare(&img))?;
-                for d in dets.iter().filter(|d| d.score >= self.threshold) {
+                for d in dets.iter().filter(|d| d.score >= *threshold) {
                     report.detections += 1;
                     let (cx, cy) = ((d.bbox[0] + d.bbox[2]) / 2.0, (d.bbox[1] + d.bbox[3]) / 2.0);
                     let on = kept_faces.iter().position(|(k, _, _)| cx >= k.x && cx <= k.right() && cy >= k.y && cy <= k.bottom());
@@ -144,5 +166,16 @@ impl Checker {
             progress(report.frames_checked);
         }
         Ok(report)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_detector_may_carry_its_own_threshold() {
+        assert_eq!(super::name_and_threshold("centerface:0.3", 0.8).unwrap(), ("centerface", 0.3));
+        assert_eq!(super::name_and_threshold("yunet", 0.8).unwrap(), ("yunet", 0.8));
+        assert_eq!(super::name_and_threshold("/models/a:b.onnx", 0.8).unwrap(), ("/models/a:b.onnx", 0.8));
+        assert!(super::name_and_threshold("centerface:1.5", 0.8).is_err());
     }
 }

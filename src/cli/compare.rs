@@ -67,7 +67,8 @@ fn print_text(c: &Comparison, max_listed: usize) {
             );
             for d in t.disagreements.iter().take(max_listed) {
                 let who: Vec<String> = d.a_persons.iter().zip(&d.b_before).zip(&d.b_after).map(|((p, x), y)| format!("A{p}: B{x} -> B{y}")).collect();
-                println!("        frame {:>5} to {:>5}  {:<6} {}", d.frame, d.until, d.kind, who.join(", "));
+                let last = d.until.iter().max().copied().unwrap_or(d.frame);
+                println!("        frame {:>5} to {:>5}  {:<6} {}", d.frame, last, d.kind, who.join(", "));
             }
             if t.disagreements.len() > max_listed {
                 println!("        ... {} more (--json lists all)", t.disagreements.len() - max_listed);

@@ -34,7 +34,7 @@ pub struct Args {
     /// Skip the leak check (independent face detectors on the written frames).
     #[arg(long)]
     pub no_leak_check: bool,
-    /// Face detectors of the leak check.
+    /// Face detectors of the leak check; `name:score` gives one its own threshold (e.g. centerface:0.4).
     #[arg(long, value_delimiter = ',', default_values_t = crate::anonymize::leaks::DEFAULT_DETECTORS.map(String::from))]
     pub leak_detectors: Vec<String>,
     /// A detection at or above this score off every kept face is a leak (0.8: a usual operating
@@ -97,7 +97,12 @@ fn anonymized(a: Args, quiet: bool) -> super::CliResult {
         if let Some(c) = &s.leak_check {
             println!(
                 "  leak check ({}, score >= {}): {} frames, {} detections, {} on kept faces, {} on covers, {} leaks; kept faces found on {} of {} visible",
-                c.detectors.join(" + "),
+                c.detectors
+                    .iter()
+                    .zip(&c.detector_thresholds)
+                    .map(|(d, t)| if *t == c.threshold { d.clone() } else { format!("{d} >= {t}") })
+                    .collect::<Vec<_>>()
+                    .join(" + "),
                 c.threshold,
                 c.frames_checked,
                 c.detections,

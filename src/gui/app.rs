@@ -40,6 +40,8 @@ pub struct Results {
     pub prefill_report: Option<String>,
     /// The last anonymised export (or why it failed).
     pub anonymize: Option<Result<anonymize_job::Outcome, String>>,
+    /// A second annotation compared with the document ("Compare with...").
+    pub compare: Option<super::compare_view::Loaded>,
 }
 
 pub struct App {

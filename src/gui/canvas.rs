@@ -339,6 +339,7 @@ fn draw_boxes(cx: &PanelCtx, painter: &egui::Painter, t: &Transform) {
             }
         }
     }
+    super::compare_view::draw_ghosts(cx, painter, t);
     // Tracker preview: the tracker's ids beside the ground truth's.
     if let Some(out) = &cx.results.preview {
         for (id, b) in out.boxes.get(&frame).into_iter().flatten() {

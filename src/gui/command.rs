@@ -53,6 +53,20 @@ pub enum UiCommand {
     /// Write the anonymised export and check it, in the background.
     RunAnonymize(super::anonymize_job::Settings),
     CancelAnonymize,
+    /// Compare the document with a second annotation of the same sequences.
+    CompareWith(PathBuf),
+    CloseCompare,
+    /// Compare again (the document changed since).
+    Recompare,
+    /// Give A's persons of a disagreement B's boxes over its span.
+    AcceptB {
+        seq: usize,
+        target: Target,
+        frame: u32,
+        a_persons: Vec<i64>,
+    },
+    /// Take a disagreement off the review queue (A's side is right).
+    KeepA((String, u32, Vec<i64>)),
     /// Stop building the video's proxy (the original keeps being shown).
     CancelProxy,
     /// Make detector keyframes the annotator's own: one person (all targets when `None`), over a range or all frames.
@@ -204,6 +218,9 @@ impl App {
                 };
             }
             UiCommand::RunPrefill(settings) => self.start_prefill(&settings),
+            c @ (UiCommand::CompareWith(_) | UiCommand::CloseCompare | UiCommand::Recompare | UiCommand::AcceptB { .. } | UiCommand::KeepA(_)) => {
+                self.run_compare_command(c)
+            }
             UiCommand::ShowAnonymize(open) => self.panels.anonymize.open = open,
             UiCommand::RunAnonymize(settings) => self.start_anonymize(&settings),
             UiCommand::CancelAnonymize => {

@@ -7,6 +7,7 @@ mod app;
 pub mod bench;
 pub mod canvas;
 mod command;
+pub mod compare_view;
 mod derived;
 mod dialogs;
 mod document;

@@ -123,6 +123,16 @@ impl MenuBar {
             }
             ui.close();
         }
+        if ui
+            .button("Compare with...")
+            .on_hover_text("Another annotation of these sequences (a project, CVAT or MOT file): its boxes as ghosts, the identity disagreements to review")
+            .clicked()
+        {
+            if let Some(p) = rfd::FileDialog::new().pick_file() {
+                cx.push(UiCommand::CompareWith(p));
+            }
+            ui.close();
+        }
         ui.menu_button("Export", |ui| {
             for (label, fmt) in [
                 ("MOT Challenge GT...", ExportFormat::Mot),

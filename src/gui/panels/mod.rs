@@ -4,6 +4,7 @@
 //! sees the `App` (the manner of rerun's `ViewerContext` and the egui demo's windows).
 
 mod anonymize;
+mod compare;
 mod dataset;
 mod grid;
 mod help;
@@ -84,6 +85,7 @@ pub struct Panels {
     pub canvas: Canvas,
     pub help: Help,
     pub anonymize: AnonymizePanel,
+    pub compare: compare::ComparePanel,
     /// Every side-panel section starts expanded (the UI benchmark's worst case).
     pub all_open: bool,
 }
@@ -110,6 +112,9 @@ impl Panels {
         self.help.show(ui.ctx());
         if self.anonymize.open {
             self.anonymize.show(ui.ctx(), cx);
+        }
+        if self.compare.open {
+            self.compare.show(ui.ctx(), cx);
         }
     }
 }
