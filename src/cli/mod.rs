@@ -112,6 +112,16 @@ pub fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
     }
+    // A closed pipe (`footing grid --json | head`) ends the process quietly, as it ends `cat`,
+    // instead of `println!` panicking on EPIPE. The app (no subcommand or `open`) keeps Rust's
+    // default, where a write to a closed pipe is an error to handle.
+    #[cfg(unix)]
+    if std::env::args().nth(1).is_some_and(|a| a != "open") {
+        // SAFETY: as above, at start-up before any thread exists.
+        unsafe {
+            libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+        }
+    }
     let cli = Cli::parse();
     let quiet = cli.quiet;
     FORCE.store(cli.force, std::sync::atomic::Ordering::Relaxed);
