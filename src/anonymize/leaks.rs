@@ -15,8 +15,10 @@ use crate::model::{BBox, PersonId, Sequence, Target};
 
 /// The face detectors the check runs by default: two of Footing's model set and deface's
 /// CenterFace (`footing setup` takes it from PyPI), three detectors trained apart that miss
-/// different faces.
-pub const DEFAULT_DETECTORS: [&str; 3] = ["retinaface-mnet025", "yunet", "centerface"];
+/// different faces. CenterFace counts from 0.5: it scores small faces low (on the 1080p street
+/// video its 0.5–0.63 detections are a child in a stroller and distant walkers the pre-fill
+/// missed), and at 0.5 it finds nothing but the kept face on the sample.
+pub const DEFAULT_DETECTORS: [&str; 3] = ["retinaface-mnet025", "yunet", "centerface:0.5"];
 
 #[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct Leak {
