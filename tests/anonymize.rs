@@ -168,7 +168,35 @@ fn the_leak_check_passes_the_sample_and_catches_a_shrunk_face_box() {
     assert_eq!(code, 1, "{stdout}{err}");
     assert!(stdout.contains("leak: frame") && err.contains("leaks"), "{stdout}{err}");
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("leaky/anonymize-report.json")).unwrap()).unwrap();
-    assert!(report["leaks"].as_u64().unwrap() >= 5, "{}", report["leaks"]);
+    let leaky = report["leaks"].as_u64().unwrap();
+    assert!(leaky >= 5, "{leaky}");
+
+    // A detector pass (CenterFace on every source frame) covers the face the shrunk tracks miss.
+    let out = dir.path().join("passed");
+    let (_, stdout, err) = footing(&[
+        "export",
+        shrunk.to_str().unwrap(),
+        "--format",
+        "video",
+        "--anonymize",
+        "--keep",
+        "1",
+        "--leak-every",
+        "10",
+        "--detector-pass",
+        "centerface:0.5",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("anonymize-report.json")).unwrap()).unwrap();
+    let passed = report["leaks"].as_u64().unwrap();
+    assert!(passed * 4 < leaky, "with the detector pass {passed} leaks, without {leaky}: {stdout}{err}");
+    assert!(report["sequences"][0]["detector_regions"].as_u64().unwrap() > 100, "{}", report["sequences"][0]);
+    assert_eq!(report["detector_pass"], "centerface:0.5");
+    // The kept face is still found: the pass leaves it alone.
+    let check = &report["sequences"][0]["leak_check"];
+    let (found, visible) = (check["kept_faces_found"].as_f64().unwrap(), check["kept_faces_visible"].as_f64().unwrap());
+    assert!(found >= 0.95 * visible, "kept face found on {found} of {visible} frames");
 }
 
 /// A frame-folder sequence comes out as a frame folder: every frame, the same size, in MOT's

@@ -64,7 +64,7 @@ pub struct Checker {
 
 /// `name` or `name:score` (a threshold of its own for that detector: detectors' scores are not
 /// on one scale — CenterFace scores small faces far lower than RetinaFace does).
-fn name_and_threshold(arg: &str, default: f64) -> anyhow::Result<(&str, f64)> {
+pub(crate) fn name_and_threshold(arg: &str, default: f64) -> anyhow::Result<(&str, f64)> {
     match arg.rsplit_once(':') {
         Some((name, t)) if !name.is_empty() && t.parse::<f64>().is_ok() => {
             let t: f64 = t.parse()?;

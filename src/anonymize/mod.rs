@@ -50,12 +50,31 @@ pub struct Params {
     pub dilate: u32,
     /// Persons whose faces stay visible besides those with `Consent::PublishFace`.
     pub keep: BTreeSet<PersonId>,
+    /// A face detector (`name` or `name:score`) run on every source frame whose faces are
+    /// covered too, besides the tracks' (deface's way, on top of the verified tracks): faces
+    /// the tracks miss. Detections on a kept person's face are left alone.
+    pub detector_pass: Option<String>,
 }
 
 impl Default for Params {
     fn default() -> Self {
-        Self { method: Method::Pixelate, margin: 0.2, dilate: 3, keep: BTreeSet::new() }
+        Self { method: Method::Pixelate, margin: 0.2, dilate: 3, keep: BTreeSet::new(), detector_pass: None }
     }
+}
+
+/// Whether a detection (`x1, y1, x2, y2`) lies on one of `kept_faces` (its centre inside the face
+/// box enlarged by half its size: a detector's face box differs from the annotator's).
+pub fn on_kept_face(det: &[f64; 4], kept_faces: &[BBox], width: u32, height: u32) -> bool {
+    let (cx, cy) = ((det[0] + det[2]) / 2.0, (det[1] + det[3]) / 2.0);
+    kept_faces.iter().any(|f| {
+        let k = cover(f, 0.5, width, height).unwrap_or(*f);
+        cx >= k.x && cx <= k.right() && cy >= k.y && cy <= k.bottom()
+    })
+}
+
+/// The kept persons' face boxes at `frame`.
+pub fn kept_faces_at(seq: &Sequence, kept: &BTreeSet<PersonId>, frame: u32) -> Vec<BBox> {
+    seq.persons.iter().filter(|p| kept.contains(&p.id)).filter_map(|p| p.box_at(Target::Face, frame)).map(|b| b.bbox).collect()
 }
 
 /// One covered rectangle at one frame, and why.

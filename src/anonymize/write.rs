@@ -37,6 +37,8 @@ pub struct SequenceReport {
     pub regions: u64,
     /// Frames with at least one rectangle.
     pub frames_covered: u32,
+    /// Of `regions`, those the detector pass added (faces the tracks do not hold).
+    pub detector_regions: u64,
     /// Filled in by the leak check.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub leak_check: Option<super::leaks::LeakReport>,
@@ -48,6 +50,8 @@ pub struct Report {
     pub method: super::Method,
     pub margin: f64,
     pub dilate_frames: u32,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub detector_pass: Option<String>,
     pub sequences: Vec<SequenceReport>,
     /// Leaks over all sequences (0 when the check did not run).
     pub leaks: usize,
@@ -139,12 +143,14 @@ impl Sink {
 }
 
 /// Anonymise one sequence from `source` into `dir` (inside the staging folder).
+#[allow(clippy::too_many_arguments)] // each is one thing the export threads through; a struct would only rename them
 fn sequence(
     seq: &Sequence,
     source: &dyn FrameSource,
     stage: &Path,
     folder: &str,
     p: &Params,
+    mut pass: Option<&mut (crate::detect::Model, f64)>,
     cancel: &AtomicBool,
     progress: &mut dyn FnMut(u32),
 ) -> anyhow::Result<(SequenceReport, MediaRef)> {
@@ -169,18 +175,31 @@ fn sequence(
             (Sink::Video(start_encoder(&path, width, height, seq.fps)?, path), MediaRef::Video { path: format!("{folder}/{file}") }, format!("{folder}/{file}"))
         }
     };
-    let (mut painted, mut frames_covered) = (0u64, 0u32);
+    let (mut painted, mut frames_covered, mut detected) = (0u64, 0u32, 0u64);
+    let kept = super::kept(seq, p);
     for f in 0..frames {
         if cancel.load(Ordering::Relaxed) {
             bail!("cancelled after {f} of {frames} frames");
         }
         let mut img = source.frame(f).with_context(|| format!("sequence '{}', frame {}", seq.name, f + 1))?;
-        let here = &regions[f as usize];
-        for r in here {
-            paint::cover(&mut img, &r.bbox, p.method);
+        // The detector sees the source frame, before any cover.
+        let mut extra = Vec::new();
+        if let Some((model, threshold)) = pass.as_deref_mut() {
+            let kept_faces = super::kept_faces_at(seq, &kept, f);
+            for d in model.detect(model.preprocessor().prepare(&img))? {
+                if d.score >= *threshold && !super::on_kept_face(&d.bbox, &kept_faces, width, height) {
+                    let b = crate::model::BBox::new(d.bbox[0], d.bbox[1], d.bbox[2] - d.bbox[0], d.bbox[3] - d.bbox[1]);
+                    extra.extend(super::cover(&b, p.margin, width, height));
+                }
+            }
         }
-        painted += here.len() as u64;
-        frames_covered += u32::from(!here.is_empty());
+        let here = &regions[f as usize];
+        for r in here.iter().map(|r| &r.bbox).chain(&extra) {
+            paint::cover(&mut img, r, p.method);
+        }
+        painted += (here.len() + extra.len()) as u64;
+        detected += extra.len() as u64;
+        frames_covered += u32::from(!here.is_empty() || !extra.is_empty());
         sink.put(f, &img)?;
         progress(f + 1);
     }
@@ -204,6 +223,7 @@ fn sequence(
         covered_from_body: from_body,
         regions: painted,
         frames_covered,
+        detector_regions: detected,
         leak_check: None,
     };
     Ok((report, media))
@@ -214,6 +234,22 @@ fn sequence(
 pub fn export(ds: &Dataset, base: &Path, out: &Path, p: &Params, cancel: &AtomicBool, mut progress: impl FnMut(u64, u64)) -> anyhow::Result<(Report, Dataset)> {
     let clock = std::time::Instant::now();
     let media_paths = validate(ds, base, p)?;
+    // The detector pass's model loads before anything is written, as the leak check's do.
+    let mut pass = match &p.detector_pass {
+        Some(arg) => {
+            let (name, threshold) = super::leaks::name_and_threshold(arg, 0.5)?;
+            let file = crate::detect::model::resolve(name, None).with_context(|| format!("detector pass: '{name}'"))?;
+            anyhow::ensure!(
+                matches!(file.kind, crate::detect::ModelKind::RetinaFace | crate::detect::ModelKind::YuNet | crate::detect::ModelKind::CenterFace),
+                "detector pass: '{name}' is a {} model, not a face detector",
+                file.kind.name()
+            );
+            let mut m = crate::detect::Model::load(&file, 2).with_context(|| format!("detector pass: loading {}", file.path.display()))?;
+            m.min_score = m.min_score.min(threshold);
+            Some((m, threshold))
+        }
+        None => None,
+    };
     if out.exists() && std::fs::read_dir(out).map(|mut d| d.next().is_some()).unwrap_or(true) {
         bail!("{}: exists and is not empty (an anonymised export writes a fresh folder)", out.display());
     }
@@ -229,7 +265,8 @@ pub fn export(ds: &Dataset, base: &Path, out: &Path, p: &Params, cancel: &Atomic
     let mut done = 0u64;
     for (i, seq) in ds.sequences.iter().enumerate() {
         let before = done;
-        let (report, media) = sequence(seq, sources[i].as_ref(), stage.path(), &folders[i], p, cancel, &mut |f| progress(before + u64::from(f), total))?;
+        let (report, media) =
+            sequence(seq, sources[i].as_ref(), stage.path(), &folders[i], p, pass.as_mut(), cancel, &mut |f| progress(before + u64::from(f), total))?;
         done += u64::from(report.frames);
         published.sequences[i].media = media;
         // Pre-fill's proposals hold the faces' boxes and appearance: not for publication.
@@ -244,6 +281,7 @@ pub fn export(ds: &Dataset, base: &Path, out: &Path, p: &Params, cancel: &Atomic
         method: p.method,
         margin: p.margin,
         dilate_frames: p.dilate,
+        detector_pass: p.detector_pass.clone(),
         sequences: reports,
         leaks: 0,
         seconds: clock.elapsed().as_secs_f64(),

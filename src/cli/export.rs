@@ -34,6 +34,10 @@ pub struct Args {
     /// Skip the leak check (independent face detectors on the written frames).
     #[arg(long)]
     pub no_leak_check: bool,
+    /// Also cover every face this detector finds in each source frame (`name` or `name:score`,
+    /// default score 0.5), besides the tracks': faces nobody annotated. Kept faces stay visible.
+    #[arg(long, value_name = "MODEL[:SCORE]")]
+    pub detector_pass: Option<String>,
     /// Face detectors of the leak check; `name:score` gives one its own threshold (e.g. centerface:0.4).
     #[arg(long, value_delimiter = ',', default_values_t = crate::anonymize::leaks::DEFAULT_DETECTORS.map(String::from))]
     pub leak_detectors: Vec<String>,
@@ -71,8 +75,13 @@ fn anonymized(a: Args, quiet: bool) -> super::CliResult {
     anyhow::ensure!((0.0..=2.0).contains(&a.margin), "--margin {}: a fraction of the face box, 0 to 2", a.margin);
     anyhow::ensure!(a.leak_threshold > 0.0 && a.leak_threshold <= 1.0, "--leak-threshold {}: a score in (0, 1]", a.leak_threshold);
     let ds = super::load_project(&a.project)?;
-    let params =
-        Params { method: Method::parse(&a.method).expect("clap checked"), margin: a.margin, dilate: a.dilate_frames, keep: a.keep.iter().copied().collect() };
+    let params = Params {
+        method: Method::parse(&a.method).expect("clap checked"),
+        margin: a.margin,
+        dilate: a.dilate_frames,
+        keep: a.keep.iter().copied().collect(),
+        detector_pass: a.detector_pass.clone(),
+    };
     let leak = (!a.no_leak_check).then(|| LeakOptions { detectors: a.leak_detectors.clone(), threshold: a.leak_threshold, every: a.leak_every });
     let cancel = std::sync::atomic::AtomicBool::new(false);
     let bar = super::spinner(quiet, "anonymising");

@@ -26,11 +26,21 @@ pub struct Settings {
     pub out: PathBuf,
     /// `None`: no leak check.
     pub leak: Option<LeakOptions>,
+    /// Cover the faces a detector finds too (`anonymize::Params::detector_pass`).
+    pub detector_pass: Option<String>,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Self { method: Method::Pixelate, margin: 0.2, dilate: 3, keep: BTreeSet::new(), out: PathBuf::new(), leak: Some(LeakOptions::default()) }
+        Self {
+            method: Method::Pixelate,
+            margin: 0.2,
+            dilate: 3,
+            keep: BTreeSet::new(),
+            out: PathBuf::new(),
+            leak: Some(LeakOptions::default()),
+            detector_pass: None,
+        }
     }
 }
 
@@ -46,7 +56,7 @@ pub type StageFlag = std::sync::Arc<std::sync::atomic::AtomicU8>;
 pub fn start(ds: Dataset, base: PathBuf, s: &Settings, stage: StageFlag, wake: Option<Waker>) -> std::io::Result<Job<Result<Outcome, String>>> {
     let s = s.clone();
     Job::spawn("anonymize", 0, wake, move |progress| {
-        let params = Params { method: s.method, margin: s.margin, dilate: s.dilate, keep: s.keep.clone() };
+        let params = Params { method: s.method, margin: s.margin, dilate: s.dilate, keep: s.keep.clone(), detector_pass: s.detector_pass.clone() };
         let report = publish(&ds, &base, &s.out, &params, s.leak.as_ref(), progress.cancel_flag(), |st, done, total| {
             stage.store(u8::from(st == Stage::Checking), Ordering::Relaxed);
             progress.set(done as usize, total as usize);

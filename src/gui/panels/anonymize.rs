@@ -108,6 +108,11 @@ impl AnonymizePanel {
                     self.out_text = p.display().to_string();
                 }
             });
+            let mut pass = st.detector_pass.is_some();
+            let hint = "faces nobody annotated are covered too (detections on kept faces are left alone)";
+            if ui.checkbox(&mut pass, "also cover the faces CenterFace finds (score 0.5 and up)").on_hover_text(hint).changed() {
+                st.detector_pass = pass.then(|| "centerface:0.5".to_string());
+            }
             let mut check = st.leak.is_some();
             ui.checkbox(&mut check, "leak check (RetinaFace, YuNet, CenterFace on the written frames)");
             match (check, &mut st.leak) {
