@@ -64,7 +64,22 @@ pub struct Checker {
 
 /// `name` or `name:score` (a threshold of its own for that detector: detectors' scores are not
 /// on one scale — CenterFace scores small faces far lower than RetinaFace does).
-pub(crate) fn name_and_threshold(arg: &str, default: f64) -> anyhow::Result<(&str, f64)> {
+/// A face detector given as `name[:score]`, loaded with its threshold (`what` names the step in
+/// errors: the leak check, the detector pass).
+pub(crate) fn load_face_detector(arg: &str, default: f64, what: &str) -> anyhow::Result<(Model, f64)> {
+    let (name, threshold) = name_and_threshold(arg, default)?;
+    let file = resolve(name, None).with_context(|| {
+        format!("{what}: face detector '{name}' (run `footing setup`, which fetches centerface, and `footing setup --models DIR` for the others; or choose others with --leak-detectors / --detector-pass, or pass --no-leak-check)")
+    })?;
+    if !matches!(file.kind, ModelKind::RetinaFace | ModelKind::YuNet | ModelKind::CenterFace) {
+        bail!("{what}: '{name}' is a {} model, not a face detector", file.kind.name());
+    }
+    let mut m = Model::load(&file, 2).with_context(|| format!("{what}: loading {}", file.path.display()))?;
+    m.min_score = m.min_score.min(threshold);
+    Ok((m, threshold))
+}
+
+fn name_and_threshold(arg: &str, default: f64) -> anyhow::Result<(&str, f64)> {
     match arg.rsplit_once(':') {
         Some((name, t)) if !name.is_empty() && t.parse::<f64>().is_ok() => {
             let t: f64 = t.parse()?;
@@ -81,15 +96,7 @@ impl Checker {
     pub fn load(names: &[String], threshold: f64) -> anyhow::Result<Checker> {
         let mut models = Vec::new();
         for arg in names {
-            let (name, own) = name_and_threshold(arg, threshold)?;
-            let file = resolve(name, None)
-                .with_context(|| format!("leak check: face detector '{name}' (run `footing setup`, which fetches centerface, and `footing setup --models DIR` for the others; or choose with --leak-detectors, or pass --no-leak-check)"))?;
-            if !matches!(file.kind, ModelKind::RetinaFace | ModelKind::YuNet | ModelKind::CenterFace) {
-                bail!("leak check: '{name}' is a {} model, not a face detector", file.kind.name());
-            }
-            let mut m = Model::load(&file, 2).with_context(|| format!("leak check: loading {}", file.path.display()))?;
-            m.min_score = m.min_score.min(own);
-            models.push((m, own));
+            models.push(load_face_detector(arg, threshold, "leak check")?);
         }
         if models.is_empty() {
             bail!("leak check: no detector named");

@@ -235,21 +235,7 @@ pub fn export(ds: &Dataset, base: &Path, out: &Path, p: &Params, cancel: &Atomic
     let clock = std::time::Instant::now();
     let media_paths = validate(ds, base, p)?;
     // The detector pass's model loads before anything is written, as the leak check's do.
-    let mut pass = match &p.detector_pass {
-        Some(arg) => {
-            let (name, threshold) = super::leaks::name_and_threshold(arg, 0.5)?;
-            let file = crate::detect::model::resolve(name, None).with_context(|| format!("detector pass: '{name}'"))?;
-            anyhow::ensure!(
-                matches!(file.kind, crate::detect::ModelKind::RetinaFace | crate::detect::ModelKind::YuNet | crate::detect::ModelKind::CenterFace),
-                "detector pass: '{name}' is a {} model, not a face detector",
-                file.kind.name()
-            );
-            let mut m = crate::detect::Model::load(&file, 2).with_context(|| format!("detector pass: loading {}", file.path.display()))?;
-            m.min_score = m.min_score.min(threshold);
-            Some((m, threshold))
-        }
-        None => None,
-    };
+    let mut pass = p.detector_pass.as_deref().map(|arg| super::leaks::load_face_detector(arg, 0.5, "detector pass")).transpose()?;
     if out.exists() && std::fs::read_dir(out).map(|mut d| d.next().is_some()).unwrap_or(true) {
         bail!("{}: exists and is not empty (an anonymised export writes a fresh folder)", out.display());
     }
