@@ -806,14 +806,14 @@ fn compare_with_lists_the_disagreement_and_accepting_bs_side_is_one_undo_step() 
     footing::edit::History::new().apply(&mut b, footing::edit::Command::SwapFrom { seq: 0, a: 1, b: 4, frame: 150, target: Some(Target::Body) }).unwrap();
     let b_path = dir.path().join("b.footing.json");
     footing::project::save(&b, &b_path).unwrap();
+    // Fixed steps throughout: the sample's video frames arrive (and ask for repaints) for a while.
     let mut h = harness(App::open_path(&project).unwrap());
-    h.run();
+    h.run_steps(4);
     h.state_mut().push(footing::gui::UiCommand::CompareWith(b_path));
-    h.run();
+    h.run_steps(4);
     assert!(h.state().panels.compare.open, "{}", h.state().status);
     h.get_by_label_contains("1 of 1 disagreements");
     h.get_by_label("Next >").click();
-    // Fixed steps: the seek decodes video frames, whose arrival asks for repaints for a while.
     h.run_steps(4);
     assert_eq!(h.state().nav.frame, 150, "the queue seeks to the disagreement");
     h.get_by_label("Accept B's").click();
@@ -826,7 +826,7 @@ fn compare_with_lists_the_disagreement_and_accepting_bs_side_is_one_undo_step() 
         assert_eq!(ours, theirs, "frame {f}: P1 has B's box");
     }
     h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
-    h.run();
+    h.run_steps(4);
     let original = footing::project::load(&project).unwrap();
     assert_eq!(h.state().doc.dataset.sequences[0].persons, original.sequences[0].persons, "one undo step takes it all back");
 }
