@@ -168,35 +168,66 @@ fn the_leak_check_passes_the_sample_and_catches_a_shrunk_face_box() {
     assert_eq!(code, 1, "{stdout}{err}");
     assert!(stdout.contains("leak: frame") && err.contains("leaks"), "{stdout}{err}");
     let report: serde_json::Value = serde_json::from_slice(&std::fs::read(dir.path().join("leaky/anonymize-report.json")).unwrap()).unwrap();
-    let leaky = report["leaks"].as_u64().unwrap();
-    assert!(leaky >= 5, "{leaky}");
+    assert!(report["leaks"].as_u64().unwrap() >= 5, "{}", report["leaks"]);
+}
 
-    // A detector pass (CenterFace on every source frame) covers the face the shrunk tracks miss.
-    let out = dir.path().join("passed");
-    let (_, stdout, err) = footing(&[
-        "export",
-        shrunk.to_str().unwrap(),
-        "--format",
-        "video",
-        "--anonymize",
-        "--keep",
-        "1",
-        "--leak-every",
-        "10",
-        "--detector-pass",
-        "centerface:0.5",
-        "-o",
-        out.to_str().unwrap(),
-    ]);
-    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("anonymize-report.json")).unwrap()).unwrap();
-    let passed = report["leaks"].as_u64().unwrap();
-    assert!(passed * 4 < leaky, "with the detector pass {passed} leaks, without {leaky}: {stdout}{err}");
-    assert!(report["sequences"][0]["detector_regions"].as_u64().unwrap() > 100, "{}", report["sequences"][0]);
-    assert_eq!(report["detector_pass"], "centerface:0.5");
-    // The kept face is still found: the pass leaves it alone.
-    let check = &report["sequences"][0]["leak_check"];
+/// The detector pass (CenterFace on every source frame, its faces covered too) covers the face
+/// the shrunk tracks miss and leaves the kept face alone. On the first 120 frames of the shrunk
+/// fixture, so the pass stays cheap in a debug build.
+#[test]
+fn the_detector_pass_covers_the_faces_the_tracks_miss() {
+    if !have_models("the_detector_pass_covers_the_faces_the_tracks_miss") {
+        return;
+    }
+    footing::setup::ensure_ffmpeg(false).expect("ffmpeg (footing setup)");
+    footing::detect::runtime::ensure_runtime(false).expect("ONNX Runtime (footing setup)");
+    let dir = tempfile::tempdir().unwrap();
+    let mut ds = footing::project::load(&sample()).unwrap();
+    let base = sample().parent().unwrap().to_path_buf();
+    let seq = &mut ds.sequences[0];
+    seq.media = MediaRef::Video { path: base.join("sample.mp4").to_string_lossy().into_owned() };
+    seq.frame_count = 120;
+    for p in &mut seq.persons {
+        for t in [Target::Body, Target::Face] {
+            if let Some(track) = p.track_slot(t).as_mut() {
+                track.keyframes.retain(|k| k.frame < 120);
+            }
+        }
+        if p.id == 2 {
+            for k in &mut p.face.as_mut().unwrap().keyframes {
+                let b = k.bbox;
+                k.bbox = BBox::new(b.x + b.w * 0.4, b.y + b.h * 0.4, b.w * 0.2, b.h * 0.2);
+            }
+        }
+        p.prune_empty();
+    }
+    seq.persons.retain(|p| p.tracks().next().is_some());
+    seq.tags.retain(|t| t.first_frame < 120);
+    for t in &mut seq.tags {
+        t.last_frame = t.last_frame.min(119);
+    }
+    seq.proposals.retain(|p| p.frame < 120);
+    let project = dir.path().join("short.footing.json");
+    footing::project::save(&ds, &project).unwrap();
+    let run = |out: &Path, extra: &[&str]| {
+        let mut args =
+            vec!["export", project.to_str().unwrap(), "--format", "video", "--anonymize", "--keep", "1", "--leak-every", "5", "-o", out.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let (_, stdout, err) = footing(&args);
+        let report: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(out.join("anonymize-report.json")).unwrap_or_default()).unwrap_or_else(|e| panic!("{e}: {stdout}{err}"));
+        report
+    };
+    let without = run(&dir.path().join("without"), &[]);
+    let with = run(&dir.path().join("with"), &["--detector-pass", "centerface:0.5"]);
+    let (leaky, passed) = (without["leaks"].as_u64().unwrap(), with["leaks"].as_u64().unwrap());
+    assert!(leaky >= 3, "the fixture leaks: {leaky}");
+    assert!(passed * 4 < leaky, "with the detector pass {passed} leaks, without {leaky}");
+    assert!(with["sequences"][0]["detector_regions"].as_u64().unwrap() >= 20, "{}", with["sequences"][0]);
+    assert_eq!(with["detector_pass"], "centerface:0.5");
+    let check = &with["sequences"][0]["leak_check"];
     let (found, visible) = (check["kept_faces_found"].as_f64().unwrap(), check["kept_faces_visible"].as_f64().unwrap());
-    assert!(found >= 0.95 * visible, "kept face found on {found} of {visible} frames");
+    assert!(visible >= 10.0 && found >= 0.95 * visible, "the pass leaves the kept face alone: found on {found} of {visible} frames");
 }
 
 /// A frame-folder sequence comes out as a frame folder: every frame, the same size, in MOT's
