@@ -130,22 +130,15 @@ impl Checker {
             }
             let img = source.frame(f).with_context(|| format!("leak check: '{}' frame {}", seq.name, f + 1))?;
             report.frames_checked += 1;
-            // Kept faces at this frame, enlarged: a detector's box of a face differs from the
-            // annotator's (forehead, chin), so "on the face" means its centre inside this.
-            let kept_faces: Vec<(BBox, BBox, bool)> = seq
-                .persons
-                .iter()
-                .filter(|p| kept.contains(&p.id))
-                .filter_map(|p| p.box_at(Target::Face, f))
-                .map(|b| (super::cover(&b.bbox, 0.5, seq.width, seq.height).unwrap_or(b.bbox), b.bbox, !b.occluded))
-                .collect();
+            let kept_faces: Vec<crate::model::FrameBox> =
+                seq.persons.iter().filter(|p| kept.contains(&p.id)).filter_map(|p| p.box_at(Target::Face, f)).collect();
+            let face_boxes: Vec<BBox> = kept_faces.iter().map(|b| b.bbox).collect();
             let mut found = vec![false; kept_faces.len()];
             for (m, threshold) in &mut self.models {
                 let dets = m.detect(m.preprocessor().prepare(&img))?;
                 for d in dets.iter().filter(|d| d.score >= *threshold) {
                     report.detections += 1;
-                    let (cx, cy) = ((d.bbox[0] + d.bbox[2]) / 2.0, (d.bbox[1] + d.bbox[3]) / 2.0);
-                    let on = kept_faces.iter().position(|(k, _, _)| cx >= k.x && cx <= k.right() && cy >= k.y && cy <= k.bottom());
+                    let on = super::kept_face_under(&d.bbox, &face_boxes, seq.width, seq.height);
                     let det = BBox::new(d.bbox[0], d.bbox[1], d.bbox[2] - d.bbox[0], d.bbox[3] - d.bbox[1]);
                     let under_covers: f64 = covered.get(f as usize).map_or(0.0, |rs| rs.iter().map(|r| r.bbox.intersection(&det)).sum());
                     match on {
@@ -163,11 +156,12 @@ impl Checker {
                     }
                 }
             }
-            for (i, (_, face, visible)) in kept_faces.iter().enumerate() {
+            for (i, b) in kept_faces.iter().enumerate() {
                 // Visible: unoccluded and wholly inside the image.
+                let face = &b.bbox;
                 let inside = face.x > 0.0 && face.y > 0.0 && face.right() < f64::from(seq.width) && face.bottom() < f64::from(seq.height);
                 let untouched = covered.get(f as usize).is_none_or(|rs| rs.iter().all(|r| r.bbox.intersection(face) <= 0.0));
-                if *visible && inside && untouched {
+                if !b.occluded && inside && untouched {
                     report.kept_faces_visible += 1;
                     report.kept_faces_found += u32::from(found[i]);
                 }

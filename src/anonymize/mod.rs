@@ -62,11 +62,12 @@ impl Default for Params {
     }
 }
 
-/// Whether a detection (`x1, y1, x2, y2`) lies on one of `kept_faces` (its centre inside the face
-/// box enlarged by half its size: a detector's face box differs from the annotator's).
-pub fn on_kept_face(det: &[f64; 4], kept_faces: &[BBox], width: u32, height: u32) -> bool {
+/// Which of `kept_faces` a detection (`x1, y1, x2, y2`) lies on: its centre inside the face box
+/// enlarged by half its size (a detector's box of a face differs from the annotator's: forehead,
+/// chin). The detector pass and the leak check both ask this.
+pub fn kept_face_under(det: &[f64; 4], kept_faces: &[BBox], width: u32, height: u32) -> Option<usize> {
     let (cx, cy) = ((det[0] + det[2]) / 2.0, (det[1] + det[3]) / 2.0);
-    kept_faces.iter().any(|f| {
+    kept_faces.iter().position(|f| {
         let k = cover(f, 0.5, width, height).unwrap_or(*f);
         cx >= k.x && cx <= k.right() && cy >= k.y && cy <= k.bottom()
     })

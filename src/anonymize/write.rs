@@ -187,7 +187,7 @@ fn sequence(
         if let Some((model, threshold)) = pass.as_deref_mut() {
             let kept_faces = super::kept_faces_at(seq, &kept, f);
             for d in model.detect(model.preprocessor().prepare(&img))? {
-                if d.score >= *threshold && !super::on_kept_face(&d.bbox, &kept_faces, width, height) {
+                if d.score >= *threshold && super::kept_face_under(&d.bbox, &kept_faces, width, height).is_none() {
                     let b = crate::model::BBox::new(d.bbox[0], d.bbox[1], d.bbox[2] - d.bbox[0], d.bbox[3] - d.bbox[1]);
                     extra.extend(super::cover(&b, p.margin, width, height));
                 }

@@ -24,7 +24,7 @@ pub struct Loaded {
     pub path: PathBuf,
     pub b: Dataset,
     pub result: Comparison,
-    /// Items marked "keep A's" (by their place in `items`), until the comparison changes.
+    /// Disagreements marked "keep A's", by sequence name, frame and A's persons (`Loaded::key`).
     pub kept: BTreeSet<(String, u32, Vec<i64>)>,
     /// The document's revision the comparison was made at.
     pub revision: u64,

@@ -54,6 +54,25 @@ impl Bars {
         (0..self.bars.len()).map(|i| self.series.iter().map(|s| s.values.get(i).copied().unwrap_or(0.0)).sum::<f64>()).fold(0.0, f64::max)
     }
 
+    /// Each series' segments `(bar, from, to)`, stacked on the series before it (empty ones left out).
+    fn stacks(&self) -> Vec<Vec<(usize, f64, f64)>> {
+        let mut top = vec![0.0; self.bars.len()];
+        self.series
+            .iter()
+            .map(|s| {
+                (0..self.bars.len())
+                    .filter_map(|i| {
+                        let v = s.values.get(i).copied().unwrap_or(0.0);
+                        (v > 0.0).then(|| {
+                            top[i] += v;
+                            (i, top[i] - v, top[i])
+                        })
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
         root.fill(&WHITE).map_err(err)?;
@@ -83,33 +102,16 @@ impl Bars {
                 .label_style(("sans-serif", 13))
                 .draw()
                 .map_err(err)?;
-            let mut start = vec![0.0; n];
-            for s in &self.series {
+            for (s, segments) in self.series.iter().zip(self.stacks()) {
                 let color = RGBColor(s.color.0, s.color.1, s.color.2);
-                let rects: Vec<_> = (0..self.bars.len())
-                    .filter(|&i| s.values.get(i).copied().unwrap_or(0.0) > 0.0)
-                    .map(|i| {
-                        let (x0, x1) = (start[i], start[i] + s.values[i]);
-                        let mut r = Rectangle::new([(x0, SegmentValue::Exact(slot(i))), (x1, SegmentValue::Exact(slot(i) + 1))], color.filled());
-                        r.set_margin(3, 3, 0, 0);
-                        (r, i, x1)
-                    })
-                    .collect();
-                for (_, i, x1) in &rects {
-                    start[*i] = *x1;
-                }
-                c.draw_series(rects.into_iter().map(|r| r.0))
-                    .map_err(err)?
-                    .label(&s.name)
-                    .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 12, y + 6)], color.filled()));
+                let rects = segments.into_iter().map(|(i, lo, hi)| {
+                    let mut r = Rectangle::new([(lo, SegmentValue::Exact(slot(i))), (hi, SegmentValue::Exact(slot(i) + 1))], color.filled());
+                    r.set_margin(3, 3, 0, 0);
+                    r
+                });
+                c.draw_series(rects).map_err(err)?.label(&s.name).legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 12, y + 6)], color.filled()));
             }
-            c.configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 13))
-                .draw()
-                .map_err(err)?;
+            legend(&mut c).map_err(err)?;
         } else {
             let mut c = b.x_label_area_size(40).y_label_area_size(60).build_cartesian_2d((0..n).into_segmented(), 0f64..top).map_err(err)?;
             c.configure_mesh()
@@ -122,28 +124,16 @@ impl Bars {
                 .label_style(("sans-serif", 13))
                 .draw()
                 .map_err(err)?;
-            let mut start = vec![0.0; n];
-            for s in &self.series {
+            for (s, segments) in self.series.iter().zip(self.stacks()) {
                 let color = RGBColor(s.color.0, s.color.1, s.color.2);
-                let mut rects = Vec::new();
-                for i in 0..self.bars.len() {
-                    let v = s.values.get(i).copied().unwrap_or(0.0);
-                    if v > 0.0 {
-                        let mut r = Rectangle::new([(SegmentValue::Exact(i), start[i]), (SegmentValue::Exact(i + 1), start[i] + v)], color.filled());
-                        r.set_margin(0, 0, 6, 6);
-                        rects.push(r);
-                        start[i] += v;
-                    }
-                }
+                let rects = segments.into_iter().map(|(i, lo, hi)| {
+                    let mut r = Rectangle::new([(SegmentValue::Exact(i), lo), (SegmentValue::Exact(i + 1), hi)], color.filled());
+                    r.set_margin(0, 0, 6, 6);
+                    r
+                });
                 c.draw_series(rects).map_err(err)?.label(&s.name).legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 12, y + 6)], color.filled()));
             }
-            c.configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 13))
-                .draw()
-                .map_err(err)?;
+            legend(&mut c).map_err(err)?;
         }
         root.present().map_err(err)
     }
@@ -167,6 +157,18 @@ impl Bars {
         img.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png).map_err(|e| e.to_string())?;
         Ok(Figure { name: self.name, title: self.title.clone(), svg, png })
     }
+}
+
+/// The legend box, at the end of the value axis (the headroom in `draw` leaves it room).
+fn legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+    c: &mut ChartContext<'a, DB, CT>,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    c.configure_series_labels()
+        .position(SeriesLabelPosition::UpperRight)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 13))
+        .draw()
 }
 
 #[cfg(test)]
