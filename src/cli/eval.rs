@@ -41,26 +41,67 @@ pub struct Args {
     /// Frames in each sequence (default: the last frame in either file; seqinfo.ini beside gt/ wins).
     #[arg(long)]
     pub frames: Option<usize>,
+    /// Print where the time went (read and parse, preprocessing and IoU, each metric; summed
+    /// over the threads) to stderr.
+    #[arg(long)]
+    pub timings: bool,
+}
+
+/// Time per stage, summed over sequences (and so over threads in folder mode).
+#[derive(Default)]
+struct StageTimes {
+    read: std::time::Duration,
+    prepare: std::time::Duration,
+    metrics: eval::MetricTimes,
+}
+
+impl StageTimes {
+    fn add(&mut self, o: &StageTimes) {
+        self.read += o.read;
+        self.prepare += o.prepare;
+        self.metrics.hota += o.metrics.hota;
+        self.metrics.clear += o.metrics.clear;
+        self.metrics.identity += o.metrics.identity;
+    }
+
+    fn print(&self, wall: std::time::Duration) {
+        let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
+        eprintln!(
+            "wall {:.1} ms; summed over threads: read+parse {:.1} ms, preprocess+IoU {:.1} ms, HOTA {:.1} ms, CLEAR {:.1} ms, Identity {:.1} ms",
+            ms(wall),
+            ms(self.read),
+            ms(self.prepare),
+            ms(self.metrics.hota),
+            ms(self.metrics.clear),
+            ms(self.metrics.identity)
+        );
+    }
 }
 
 pub fn run(a: Args) -> super::CliResult {
+    let clock = std::time::Instant::now();
     if let Some(gt) = &a.gt_folder {
-        return run_folders(&a, gt, a.trackers_folder.as_deref().expect("clap requires it"));
+        return run_folders(&a, gt, a.trackers_folder.as_deref().expect("clap requires it"), clock);
     }
     if !a.files.len().is_multiple_of(2) {
         anyhow::bail!("eval takes pairs GT RESULTS; got {} paths", a.files.len());
     }
     let mut results = Vec::new();
+    let mut times = StageTimes::default();
     for pair in a.files.chunks(2) {
         let (gt_path, tr_path) = (&pair[0], &pair[1]);
+        let read = std::time::Instant::now();
         let gt = mot::read(gt_path)?;
         let tr = mot::read(tr_path)?;
+        times.read += read.elapsed();
         let info = gt_path.parent().and_then(|p| p.parent()).map(|p| p.join("seqinfo.ini")).filter(|p| p.exists());
         let info = info.map(|p| SeqInfo::read(&p)).transpose()?;
         let frames = a.frames.or(info.as_ref().filter(|i| !i.missing.contains(&"seqLength")).map(|i| i.length as usize));
         let name = info.map(|i| i.name).unwrap_or_else(|| tr_path.file_stem().map_or("seq".into(), |s| s.to_string_lossy().into_owned()));
+        let prepare = std::time::Instant::now();
         let data = eval::prepare_with(&gt, &tr, frames, a.mot_benchmark).map_err(|e| anyhow::anyhow!("{} vs {}: {e}", gt_path.display(), tr_path.display()))?;
-        results.push(eval::evaluate(&name, &data));
+        times.prepare += prepare.elapsed();
+        results.push(eval::evaluate_timed(&name, &data, &mut times.metrics));
     }
     let combined = eval::combine(&results);
     if a.json {
@@ -88,6 +129,9 @@ pub fn run(a: Args) -> super::CliResult {
             }
         }
     }
+    if a.timings {
+        times.print(clock.elapsed());
+    }
     Ok(ExitCode::SUCCESS)
 }
 
@@ -108,7 +152,8 @@ fn read_seqmap(path: &Path) -> anyhow::Result<Vec<String>> {
 }
 
 /// One sequence of a tracker, read and evaluated; errors name the file.
-fn evaluate_sequence(split_dir: &Path, tracker_dir: &Path, seq: &str, rule: MotBenchmark) -> anyhow::Result<SequenceResult> {
+fn evaluate_sequence(split_dir: &Path, tracker_dir: &Path, seq: &str, rule: MotBenchmark, times: &mut StageTimes) -> anyhow::Result<SequenceResult> {
+    let read = std::time::Instant::now();
     let seq_dir = split_dir.join(seq);
     let ini = seq_dir.join("seqinfo.ini");
     if !ini.exists() {
@@ -125,13 +170,16 @@ fn evaluate_sequence(split_dir: &Path, tracker_dir: &Path, seq: &str, rule: MotB
         anyhow::bail!("Tracker file not found: {name}/data/{seq}.txt ({})", tracker_file.display());
     }
     let tr = mot::read(&tracker_file)?;
+    times.read += read.elapsed();
+    let prepare = std::time::Instant::now();
     let data = eval::prepare_with(&gt, &tr, Some(info.length as usize), Some(rule))
         .map_err(|e| anyhow::anyhow!("{} vs {}: {e}", seq_dir.join("gt/gt.txt").display(), tracker_file.display()))?;
-    Ok(eval::evaluate(seq, &data))
+    times.prepare += prepare.elapsed();
+    Ok(eval::evaluate_timed(seq, &data, &mut times.metrics))
 }
 
 /// TrackEval's `run_mot_challenge.py` layout, every tracker, sequences on all cores.
-fn run_folders(a: &Args, gt: &Path, trackers: &Path) -> super::CliResult {
+fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) -> super::CliResult {
     let split = format!("{}-{}", a.benchmark, a.split);
     let split_dir = gt.join(&split);
     let seqmap = a.seqmap.clone().unwrap_or_else(|| gt.join("seqmaps").join(format!("{split}.txt")));
@@ -156,6 +204,7 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path) -> super::CliResult {
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(seqs.len().max(1));
     let mut all = serde_json::Map::new();
     let mut tables = String::new();
+    let times = std::sync::Mutex::new(StageTimes::default());
     for name in &names {
         let tracker_dir = tracker_root.join(name);
         // Sequences in parallel, results kept in seqmap order; the first error (in order) wins.
@@ -164,12 +213,14 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path) -> super::CliResult {
         std::thread::scope(|s| {
             for _ in 0..threads {
                 s.spawn(|| {
+                    let mut mine = StageTimes::default();
                     loop {
                         let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                         let Some(seq) = seqs.get(i) else { break };
-                        let r = evaluate_sequence(&split_dir, &tracker_dir, seq, rule);
+                        let r = evaluate_sequence(&split_dir, &tracker_dir, seq, rule, &mut mine);
                         *slots[i].lock().expect("slot") = Some(r);
                     }
+                    times.lock().expect("times").add(&mine);
                 });
             }
         });
@@ -188,6 +239,9 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path) -> super::CliResult {
         println!("{}", serde_json::to_string_pretty(&serde_json::Value::Object(all))?);
     } else {
         print!("{tables}");
+    }
+    if a.timings {
+        times.into_inner().expect("times").print(clock.elapsed());
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use super::{EPS, SequenceData, lsa};
+use super::{EPS, SequenceData};
 
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Clear {
@@ -67,10 +67,17 @@ impl Clear {
         let mut matched_count = vec![0u32; g_n];
         let mut frag_count = vec![0u32; g_n];
         let mut prev_tracker: Vec<Option<usize>> = vec![None; g_n];
-        let mut prev_step: Vec<Option<usize>> = vec![None; g_n];
+        // TrackEval's `prev_timestep_tracker_id`, reset on every frame that has both GT and
+        // tracker boxes: a person's entry counts only if it was set on the previous such frame
+        // (`step` counts them), which spares clearing the array each frame.
+        let mut prev_step_tracker: Vec<usize> = vec![0; g_n];
+        let mut prev_step_at: Vec<usize> = vec![usize::MAX; g_n];
         // Which person each tracker id was last matched to, for the takeover flag.
         let mut tracker_owner: Vec<Option<usize>> = vec![None; d.num_tracker_ids];
         let mut events = Vec::new();
+        let mut assigner = super::Assigner::default();
+        let (mut score, mut pairs) = (Vec::new(), Vec::new());
+        let mut step = 0usize;
         for t in 0..d.num_timesteps {
             let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
             if g.is_empty() {
@@ -82,22 +89,24 @@ impl Clear {
                 g.iter().for_each(|&gi| gt_count[gi] += 1);
                 continue;
             }
+            step += 1;
+            let was_matched_last = |gi: usize| prev_step_at[gi] == step - 1;
             let m = k.len();
-            let score: Vec<f64> = (0..g.len() * m)
-                .map(|x| {
-                    let (i, j) = (x / m, x % m);
-                    if s[x] < 0.5 - EPS {
+            score.clear();
+            for (i, &gi) in g.iter().enumerate() {
+                score.extend(s[i * m..(i + 1) * m].iter().zip(k).map(|(&sim, &kj)| {
+                    if sim < 0.5 - EPS {
                         0.0
                     } else {
-                        let bonus = if prev_step[g[i]] == Some(k[j]) { 1000.0 } else { 0.0 };
-                        bonus + s[x]
+                        let bonus = if was_matched_last(gi) && prev_step_tracker[gi] == kj { 1000.0 } else { 0.0 };
+                        bonus + sim
                     }
-                })
-                .collect();
-            let neg: Vec<f64> = score.iter().map(|v| -v).collect();
-            let pairs: Vec<(usize, usize)> = lsa(&neg, g.len(), m).into_iter().filter(|(i, j)| score[i * m + j] > 0.0 + EPS).collect();
+                }));
+            }
+            assigner.maximise_positive(&score, g.len(), m, &mut pairs);
+            pairs.retain(|&(i, j)| score[i * m + j] > 0.0 + EPS);
             matched(t, &pairs);
-            let owners_before = tracker_owner.clone();
+            // `tracker_owner` still holds the owners before this frame here.
             for &(i, j) in &pairs {
                 let (gi, kj) = (g[i], k[j]);
                 if let Some(prev) = prev_tracker[gi].filter(|p| *p != kj) {
@@ -107,23 +116,24 @@ impl Clear {
                         person: d.gt_original[gi],
                         from: d.tracker_original[prev],
                         to: d.tracker_original[kj],
-                        takeover: owners_before[kj].is_some_and(|o| o != gi),
+                        takeover: tracker_owner[kj].is_some_and(|o| o != gi),
                     });
                 }
             }
             g.iter().for_each(|&gi| gt_count[gi] += 1);
-            let not_prev: Vec<bool> = prev_step.iter().map(Option::is_none).collect();
-            prev_step.iter_mut().for_each(|p| *p = None);
             for &(i, j) in &pairs {
-                matched_count[g[i]] += 1;
-                prev_tracker[g[i]] = Some(k[j]);
-                prev_step[g[i]] = Some(k[j]);
-                tracker_owner[k[j]] = Some(g[i]);
-            }
-            for x in 0..g_n {
-                if not_prev[x] && prev_step[x].is_some() {
-                    frag_count[x] += 1;
+                let (gi, kj) = (g[i], k[j]);
+                matched_count[gi] += 1;
+                // A fragment starts where a person matched now was not matched on the last step.
+                if !was_matched_last(gi) {
+                    frag_count[gi] += 1;
                 }
+                prev_tracker[gi] = Some(kj);
+                tracker_owner[kj] = Some(gi);
+            }
+            for &(i, j) in &pairs {
+                prev_step_tracker[g[i]] = k[j];
+                prev_step_at[g[i]] = step;
             }
             let nm = pairs.len() as i64;
             r.clr_tp += nm;

@@ -49,28 +49,75 @@ pub fn box_iou(a: &[f64; 4], b: &[f64; 4]) -> f64 {
     inter / union
 }
 
-type Frames = Vec<Vec<(i64, [f64; 4])>>;
-
-fn by_frame(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, what: &str) -> Result<Frames, String> {
-    let mut out: Frames = vec![Vec::new(); t];
-    for r in rows.iter().filter(|r| keep(r)) {
-        let i = r.frame as usize - 1;
-        let slot = out.get_mut(i).ok_or_else(|| format!("{what} line {}: frame {} is past the sequence's {t} frames", r.line, r.frame))?;
-        if slot.iter().any(|(id, _)| *id == r.id) {
-            return Err(format!("{what} line {}: id {} appears twice in frame {}", r.line, r.id, r.frame));
-        }
-        slot.push((r.id, [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h]));
-    }
-    Ok(out)
+/// Rows of one file that take part, grouped by frame without a vector per frame:
+/// frame `f`'s are `items[start[f]..start[f + 1]]`, in file order.
+struct Grouped {
+    start: Vec<usize>,
+    /// (dense id, box, index of the row in the file's rows).
+    items: Vec<(usize, [f64; 4], usize)>,
+    /// The original ids, ascending; the dense id indexes it.
+    ids: Vec<i64>,
 }
 
-fn relabel(frames: &Frames) -> (Vec<Vec<usize>>, Vec<i64>) {
-    let mut ids: Vec<i64> = frames.iter().flatten().map(|(id, _)| *id).collect();
+impl Grouped {
+    fn frame(&self, f: usize) -> &[(usize, [f64; 4], usize)] {
+        &self.items[self.start[f]..self.start[f + 1]]
+    }
+}
+
+/// The rows `keep` accepts, grouped by frame (counting sort: stable, no per-frame vectors),
+/// with (when `checked_as` names the file) the error the reading stops at first in file
+/// order: a frame past the sequence, or an id twice in one frame.
+fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked_as: Option<&str>) -> Result<Grouped, String> {
+    let kept: Vec<usize> = (0..rows.len()).filter(|&k| keep(&rows[k])).collect();
+    let first_past = kept.iter().copied().find(|&k| rows[k].frame as usize > t);
+    let mut ids: Vec<i64> = kept.iter().map(|&k| rows[k].id).collect();
     ids.sort_unstable();
     ids.dedup();
-    let map = |id: i64| ids.binary_search(&id).expect("collected above");
-    let relabelled = frames.iter().map(|f| f.iter().map(|(id, _)| map(*id)).collect()).collect();
-    (relabelled, ids)
+    let mut start = vec![0usize; t + 1];
+    let in_range = |k: &usize| (rows[*k].frame as usize) <= t;
+    for &k in kept.iter().filter(|k| in_range(k)) {
+        start[rows[k].frame as usize] += 1;
+    }
+    for f in 1..=t {
+        start[f] += start[f - 1];
+    }
+    let mut fill = start.clone();
+    let mut items = vec![(0, [0.0; 4], 0); start[t]];
+    for &k in kept.iter().filter(|k| in_range(k)) {
+        let r = &rows[k];
+        let slot = &mut fill[r.frame as usize - 1];
+        items[*slot] = (ids.binary_search(&r.id).expect("collected above"), [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h], k);
+        *slot += 1;
+    }
+    // A second row of an id in a frame: the stamp holds the frame it was last seen in.
+    let mut stamp = vec![usize::MAX; ids.len()];
+    let mut first_twice: Option<usize> = None;
+    for f in 0..t {
+        for &(id, _, k) in &items[start[f]..start[f + 1]] {
+            if stamp[id] == f {
+                first_twice = Some(first_twice.map_or(k, |m| m.min(k)));
+            }
+            stamp[id] = f;
+        }
+    }
+    let Some(what) = checked_as else {
+        return Ok(Grouped { start, items, ids });
+    };
+    match (first_past, first_twice) {
+        (Some(p), d) if d.is_none_or(|d| p < d) => Err(format!("{what} line {}: frame {} is past the sequence's {t} frames", rows[p].line, rows[p].frame)),
+        (_, Some(d)) => Err(format!("{what} line {}: id {} appears twice in frame {}", rows[d].line, rows[d].id, rows[d].frame)),
+        _ => Ok(Grouped { start, items, ids }),
+    }
+}
+
+/// IoU as [`box_iou`], returning its exact 0 early for boxes apart in x (most pairs).
+#[inline]
+fn iou_or_zero(a: &[f64; 4], b: &[f64; 4]) -> f64 {
+    if (a[0] + a[2]).min(b[0] + b[2]) - a[0].max(b[0]) <= 0.0 {
+        return 0.0;
+    }
+    box_iou(a, b)
 }
 
 /// Build the evaluation data. GT rows with confidence 0 ("ignore") are dropped as TrackEval
@@ -95,54 +142,82 @@ pub fn prepare_with(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usi
     let zero_marked = |r: &MotRow| r.conf.trunc() == 0.0;
     let classes = benchmark.filter(|b| b.has_classes());
     let class_of = |r: &MotRow| r.class.map_or(-1, |c| c.trunc() as i64);
-    let gt_frames = by_frame(gt, t, |r| !zero_marked(r) && classes.is_none_or(|_| class_of(r) == 1), "ground truth")?;
-    let mut tr_frames = by_frame(tracker, t, |_| true, "tracker")?;
+    let g = group_rows(gt, t, |r| !zero_marked(r) && classes.is_none_or(|_| class_of(r) == 1), Some("ground truth"))?;
+    let k = group_rows(tracker, t, |_| true, Some("tracker"))?;
+    let mut removed = vec![false; k.items.len()];
     if let Some(bench) = classes {
         // Every GT row of the frame takes part in the distractor match.
-        let mut all_gt: Vec<Vec<(&MotRow, [f64; 4])>> = vec![Vec::new(); t];
-        for r in gt {
-            if let Some(slot) = all_gt.get_mut(r.frame as usize - 1) {
-                slot.push((r, [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h]));
-            }
-        }
-        for (g, k) in all_gt.iter().zip(tr_frames.iter_mut()) {
-            if g.is_empty() || k.is_empty() || !g.iter().any(|(r, _)| bench.is_distractor(class_of(r))) {
+        // Rows past the sequence or twice in a frame are not checked here: only kept rows are.
+        let all = group_rows(gt, t, |r| r.frame as usize <= t, None)?;
+        let mut score = Vec::new();
+        let mut pairs = Vec::new();
+        let mut assigner = super::Assigner::default();
+        for f in 0..t {
+            let (a, b) = (all.frame(f), k.frame(f));
+            if a.is_empty() || b.is_empty() || !a.iter().any(|&(_, _, r)| bench.is_distractor(class_of(&gt[r]))) {
                 continue;
             }
-            let (rows, cols) = (g.len(), k.len());
-            let mut cost = vec![0.0; rows * cols];
-            for (i, (_, a)) in g.iter().enumerate() {
-                for (j, (_, b)) in k.iter().enumerate() {
-                    let iou = box_iou(a, b);
-                    cost[i * cols + j] = -(if iou < 0.5 - super::EPS { 0.0 } else { iou });
+            score.clear();
+            for (_, ga, _) in a {
+                score.extend(b.iter().map(|(_, kb, _)| {
+                    let iou = iou_or_zero(ga, kb);
+                    if iou < 0.5 - super::EPS { 0.0 } else { iou }
+                }));
+            }
+            assigner.maximise_positive(&score, a.len(), b.len(), &mut pairs);
+            for &(i, j) in &pairs {
+                if score[i * b.len() + j] > 0.0 + super::EPS && bench.is_distractor(class_of(&gt[a[i].2])) {
+                    removed[k.start[f] + j] = true;
                 }
             }
-            let mut remove = vec![false; cols];
-            for (i, j) in super::lsa(&cost, rows, cols) {
-                if -cost[i * cols + j] > 0.0 + super::EPS && bench.is_distractor(class_of(g[i].0)) {
-                    remove[j] = true;
-                }
-            }
-            let mut j = 0;
-            k.retain(|_| {
-                j += 1;
-                !remove[j - 1]
-            });
         }
     }
-    let (gt_ids, gt_original) = relabel(&gt_frames);
-    let (tracker_ids, tracker_original) = relabel(&tr_frames);
-    let similarity = gt_frames.iter().zip(&tr_frames).map(|(g, k)| g.iter().flat_map(|(_, a)| k.iter().map(move |(_, b)| box_iou(a, b))).collect()).collect();
+    // Tracker ids seen only in removed boxes are gone: relabel over what is left.
+    let mut used = vec![false; k.ids.len()];
+    for (x, &(id, _, _)) in k.items.iter().enumerate() {
+        used[id] |= !removed[x];
+    }
+    let mut dense = vec![usize::MAX; k.ids.len()];
+    let mut tracker_original = Vec::new();
+    for (id, &u) in used.iter().enumerate() {
+        if u {
+            dense[id] = tracker_original.len();
+            tracker_original.push(k.ids[id]);
+        }
+    }
+    let mut gt_ids = Vec::with_capacity(t);
+    let mut tracker_ids = Vec::with_capacity(t);
+    let mut similarity = Vec::with_capacity(t);
+    let mut kept_boxes: Vec<[f64; 4]> = Vec::new();
+    for f in 0..t {
+        let ks = k.start[f]..k.start[f + 1];
+        kept_boxes.clear();
+        let mut ids = Vec::with_capacity(ks.len());
+        for x in ks {
+            if !removed[x] {
+                ids.push(dense[k.items[x].0]);
+                kept_boxes.push(k.items[x].1);
+            }
+        }
+        let gf = g.frame(f);
+        let mut sim = Vec::with_capacity(gf.len() * kept_boxes.len());
+        for (_, a, _) in gf {
+            sim.extend(kept_boxes.iter().map(|b| iou_or_zero(a, b)));
+        }
+        gt_ids.push(gf.iter().map(|&(id, _, _)| id).collect::<Vec<usize>>());
+        tracker_ids.push(ids);
+        similarity.push(sim);
+    }
     Ok(SequenceData {
         num_timesteps: t,
-        num_gt_dets: gt_ids.iter().map(Vec::len).sum(),
+        num_gt_dets: g.items.len(),
         num_tracker_dets: tracker_ids.iter().map(Vec::len).sum(),
-        num_gt_ids: gt_original.len(),
+        num_gt_ids: g.ids.len(),
         num_tracker_ids: tracker_original.len(),
         gt_ids,
         tracker_ids,
         similarity,
-        gt_original,
+        gt_original: g.ids,
         tracker_original,
     })
 }

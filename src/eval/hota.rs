@@ -1,6 +1,6 @@
 //! HOTA (Luiten et al.), as TrackEval's `metrics/hota.py`.
 
-use super::{EPS, SequenceData, lsa};
+use super::{EPS, SequenceData};
 
 pub const N_ALPHA: usize = 19;
 
@@ -50,10 +50,12 @@ impl Hota {
         let (g_n, k_n) = (d.num_gt_ids, d.num_tracker_ids);
         let mut pmc = vec![0.0; g_n * k_n];
         let (gt_count, tr_count) = d.id_counts();
+        let mut colsum: Vec<f64> = Vec::new();
         for t in 0..d.num_timesteps {
             let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
             let m = k.len();
-            let colsum: Vec<f64> = (0..m).map(|j| (0..g.len()).map(|i| s[i * m + j]).sum()).collect();
+            colsum.clear();
+            colsum.extend((0..m).map(|j| (0..g.len()).map(|i| s[i * m + j]).sum::<f64>()));
             for (i, &gi) in g.iter().enumerate() {
                 let rowsum: f64 = s[i * m..(i + 1) * m].iter().sum();
                 for (j, &kj) in k.iter().enumerate() {
@@ -70,6 +72,8 @@ impl Hota {
             })
             .collect();
         let mut matches = vec![vec![0.0; g_n * k_n]; N_ALPHA];
+        let mut assigner = super::Assigner::default();
+        let (mut score, mut pairs) = (Vec::new(), Vec::new());
         for t in 0..d.num_timesteps {
             let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
             if g.is_empty() {
@@ -81,19 +85,33 @@ impl Hota {
                 continue;
             }
             let m = k.len();
-            let score: Vec<f64> = (0..g.len() * m).map(|x| -(gas[g[x / m] * k_n + k[x % m]] * s[x])).collect();
-            let pairs = lsa(&score, g.len(), m);
+            score.clear();
+            for (i, &gi) in g.iter().enumerate() {
+                let row = &gas[gi * k_n..(gi + 1) * k_n];
+                score.extend(s[i * m..(i + 1) * m].iter().zip(k).map(|(&sim, &kj)| row[kj] * sim));
+            }
+            // A pair scoring 0 has similarity 0 (its global alignment is positive wherever the
+            // two ever overlap), so no alpha would keep it: the positive pairs are all that count.
+            assigner.maximise_positive(&score, g.len(), m, &mut pairs);
+            // The alphas ascend, so the ones a pair passes are a prefix: count them once.
+            let mut kept = [0usize; N_ALPHA];
+            let mut loc = [0.0; N_ALPHA];
+            for &(i, j) in &pairs {
+                let sim = s[i * m + j];
+                let passed = ALPHAS.iter().take_while(|&&alpha| sim >= alpha - EPS).count();
+                for a in 0..passed {
+                    kept[a] += 1;
+                    loc[a] += sim;
+                    matches[a][g[i] * k_n + k[j]] += 1.0;
+                }
+            }
             for a in 0..N_ALPHA {
-                let keep: Vec<&(usize, usize)> = pairs.iter().filter(|(i, j)| s[i * m + j] >= ALPHAS[a] - EPS).collect();
-                let nm = keep.len() as f64;
+                let nm = kept[a] as f64;
                 r.tp[a] += nm;
                 r.fn_[a] += g.len() as f64 - nm;
                 r.fp[a] += m as f64 - nm;
-                if !keep.is_empty() {
-                    r.loc_a[a] += keep.iter().map(|(i, j)| s[i * m + j]).sum::<f64>();
-                    for (i, j) in keep {
-                        matches[a][g[*i] * k_n + k[*j]] += 1.0;
-                    }
+                if kept[a] > 0 {
+                    r.loc_a[a] += loc[a];
                 }
             }
         }

@@ -2,27 +2,27 @@
 //! without preprocessing: HOTA, CLEAR (with every ID switch as an event), Identity and Count,
 //! per sequence and combined with TrackEval's rules.
 
+mod assign;
 mod clear;
 mod data;
 mod hota;
 mod identity;
 mod report;
 
+pub use assign::Assigner;
 pub use clear::{Clear, IdSwitch};
 pub use data::{SequenceData, prepare, prepare_with};
 pub use hota::{ALPHAS, Hota};
 pub use identity::Identity;
-pub use report::{Count, SequenceResult, combine, evaluate};
+pub use report::{Count, MetricTimes, SequenceResult, combine, evaluate, evaluate_timed};
 
 /// `np.finfo(float).eps`, the tolerance TrackEval puts on its thresholds.
 pub(crate) const EPS: f64 = f64::EPSILON;
 
 /// scipy's `linear_sum_assignment` minimising `cost` (row-major `rows × cols`): pairs in
-/// ascending row order.
+/// ascending row order. One-off calls; loops keep an [`Assigner`].
 pub(crate) fn lsa(cost: &[f64], rows: usize, cols: usize) -> Vec<(usize, usize)> {
-    if rows == 0 || cols == 0 {
-        return Vec::new();
-    }
-    let (r, c) = lsap::solve(rows, cols, &cost.to_vec(), false).expect("finite costs always have an assignment");
-    r.into_iter().zip(c).collect()
+    let mut out = Vec::new();
+    Assigner::default().minimise(cost, rows, cols, &mut out);
+    out
 }

@@ -25,12 +25,33 @@ pub struct SequenceResult {
 }
 
 pub fn evaluate(name: &str, d: &SequenceData) -> SequenceResult {
+    evaluate_timed(name, d, &mut MetricTimes::default())
+}
+
+/// Time spent in each metric, summed over the sequences it is passed for (`eval --timings`).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct MetricTimes {
+    pub hota: std::time::Duration,
+    pub clear: std::time::Duration,
+    pub identity: std::time::Duration,
+}
+
+/// [`evaluate`], adding each metric's time to `times`.
+pub fn evaluate_timed(name: &str, d: &SequenceData, times: &mut MetricTimes) -> SequenceResult {
+    let clock = std::time::Instant::now();
+    let hota = Hota::eval(d);
+    let after_hota = clock.elapsed();
     let (clear, idsw_events) = Clear::eval(d);
+    let after_clear = clock.elapsed();
+    let identity = Identity::eval(d);
+    times.hota += after_hota;
+    times.clear += after_clear - after_hota;
+    times.identity += clock.elapsed() - after_clear;
     SequenceResult {
         name: name.to_string(),
-        hota: Hota::eval(d),
+        hota,
         clear,
-        identity: Identity::eval(d),
+        identity,
         count: Count {
             dets: d.num_tracker_dets as i64,
             gt_dets: d.num_gt_dets as i64,

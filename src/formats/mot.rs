@@ -12,6 +12,10 @@ use crate::model::{BBox, Dataset, Keyframe, MediaRef, PersonId, Sequence, Source
 use super::FormatError;
 use super::seqinfo::SeqInfo;
 
+/// The columns after the confidence: up to three (class, visibility, MOT15's world
+/// coordinates) held inline, so ground-truth rows need no allocation each; embeddings spill.
+pub type Tail = smallvec::SmallVec<[f64; 3]>;
+
 /// One parsed row. `tail` holds every column after the confidence (class, visibility, … or an
 /// appearance vector in embedding files).
 #[derive(Clone, Debug, PartialEq)]
@@ -23,7 +27,7 @@ pub struct MotRow {
     pub conf: f64,
     pub class: Option<f64>,
     pub visibility: Option<f64>,
-    pub tail: Vec<f64>,
+    pub tail: Tail,
     /// 1-based line in the file, for later messages.
     pub line: usize,
 }
@@ -57,64 +61,147 @@ pub fn parse(text: &str, path: &Path) -> Result<Vec<MotRow>, FormatError> {
 
 /// Parse the lines of `text`, which starts after `lines_before` lines of the file.
 fn parse_lines(text: &str, lines_before: usize, path: &Path) -> Result<Vec<MotRow>, FormatError> {
-    let mut rows = Vec::new();
+    // ~40 bytes a row in MOTChallenge files: one allocation for the rows, none per row.
+    let mut rows = Vec::with_capacity(text.len() / 40 + 1);
+    let mut values: Vec<f64> = Vec::with_capacity(16);
     for (i, raw) in text.lines().enumerate() {
         let line = lines_before + i + 1;
-        let content = raw.trim();
-        // Blank lines and `#` comments (converters write a header) carry no row.
-        if content.is_empty() || content.starts_with('#') {
+        values.clear();
+        if !number_fields(raw.as_bytes(), &mut values) && !fields_slowly(raw, line, path, &mut values)? {
             continue;
         }
-        let mut values = Vec::with_capacity(10);
-        let mut col = 1;
-        // `,` (with or without spaces after it) as MOTChallenge writes, else whitespace.
-        let comma = content.contains(',');
-        let fields: Box<dyn Iterator<Item = &str>> = if comma { Box::new(content.split(',')) } else { Box::new(content.split_ascii_whitespace()) };
-        let mut fields = fields.peekable();
-        while let Some(field) = fields.next() {
-            let f = field.trim();
-            // One trailing empty field (`1,2,...,-1,`) is a writer's habit, as TrackEval allows.
-            if f.is_empty() && comma && fields.peek().is_none() && !values.is_empty() {
-                break;
-            }
-            let v: f64 = f.parse().map_err(|_| {
-                let what = if f.is_empty() { "an empty field".to_string() } else { format!("'{f}'") };
-                FormatError::at(path, line, Some(col), format!("{what} is not a number (column {})", values.len() + 1))
-            })?;
-            if !v.is_finite() {
-                return Err(FormatError::at(path, line, Some(col), format!("'{f}' is not a finite number")));
-            }
-            values.push(v);
-            col += field.len() + 1;
-        }
-        if values.len() < 6 {
-            return Err(FormatError::at(path, line, None, format!("{} columns; a MOT row needs at least frame,id,left,top,width,height", values.len())));
-        }
-        let frame = values[0];
-        if frame < 1.0 || frame.fract() != 0.0 || frame > f64::from(u32::MAX) {
-            return Err(FormatError::at(path, line, Some(1), format!("frame {frame} is not a whole number ≥ 1 (MOT frames start at 1)")));
-        }
-        if let Some(e) = crate::limits::frames_error(frame as u64) {
-            return Err(FormatError::at(path, line, Some(1), format!("frame {frame}: {e}")));
-        }
-        if values[1].fract() != 0.0 {
-            return Err(FormatError::at(path, line, None, format!("id {} is not a whole number", values[1])));
-        }
-        let (class, visibility) = (values.get(7).copied(), values.get(8).copied());
-        // The columns after the confidence move into `tail` without a copy.
-        let tail = if values.len() > 7 { values.split_off(7) } else { Vec::new() };
-        rows.push(MotRow {
-            frame: frame as u32,
-            id: values[1] as i64,
-            bbox: BBox::new(values[2], values[3], values[4], values[5]),
-            conf: values.get(6).copied().unwrap_or(1.0),
-            class,
-            visibility,
-            tail,
-            line,
-        });
+        rows.push(row_of(&values, line, path)?);
     }
     Ok(rows)
+}
+
+/// The fields of a line in the one shape nearly every MOT file has: numbers as `-?d+(.d+)?`
+/// between commas, spaces or tabs around them, at most one trailing comma. `false` (with
+/// `values` in any state) when the line is anything else; [`fields_slowly`] reads those.
+/// Each value equals `str::parse::<f64>`'s: a mantissa below 2^53 over a power of ten up to
+/// 10^22 is exact in both operands, and one IEEE division rounds correctly, as std does;
+/// longer numbers go to std's parser itself.
+fn number_fields(line: &[u8], values: &mut Vec<f64>) -> bool {
+    const POW10: [f64; 23] = [1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22];
+    let n = line.len();
+    let mut at = 0;
+    let skip_blanks = |mut at: usize| {
+        while at < n && (line[at] == b' ' || line[at] == b'\t') {
+            at += 1;
+        }
+        at
+    };
+    loop {
+        at = skip_blanks(at);
+        let start = at;
+        let negative = at < n && line[at] == b'-';
+        at += usize::from(negative);
+        let (mut mantissa, mut digits, mut decimals) = (0u64, 0u32, 0usize);
+        while at < n && line[at].is_ascii_digit() {
+            mantissa = mantissa.wrapping_mul(10).wrapping_add(u64::from(line[at] - b'0'));
+            digits += 1;
+            at += 1;
+        }
+        if digits == 0 {
+            return false;
+        }
+        if at < n && line[at] == b'.' {
+            at += 1;
+            let before = digits;
+            while at < n && line[at].is_ascii_digit() {
+                mantissa = mantissa.wrapping_mul(10).wrapping_add(u64::from(line[at] - b'0'));
+                digits += 1;
+                at += 1;
+            }
+            decimals = (digits - before) as usize;
+            if decimals == 0 {
+                return false;
+            }
+        }
+        // 19 digits cannot wrap a u64; past 2^53 or 10^22 the quotient could round twice, and
+        // std's parser (Eisel–Lemire) reads the field: 32-bit floats printed in full have 17.
+        if digits > 19 || mantissa > 1 << 53 || decimals >= POW10.len() {
+            let field = &line[start..at];
+            // The field is ASCII: `-`, digits, one `.`.
+            let Ok(v) = std::str::from_utf8(field).unwrap_or_default().parse::<f64>() else { return false };
+            values.push(v);
+        } else {
+            let v = mantissa as f64 / POW10[decimals];
+            values.push(if negative { -v } else { v });
+        }
+        at = skip_blanks(at);
+        if at == n {
+            return values.len() > 1;
+        }
+        if line[at] != b',' {
+            return false;
+        }
+        at = skip_blanks(at + 1);
+        if at == n {
+            // `1,2,...,-1,`: one trailing empty field, a writer's habit TrackEval allows.
+            return true;
+        }
+    }
+}
+
+/// Any line [`number_fields`] does not take: blank lines and `#` comments (`Ok(false)`: no
+/// row), whitespace-separated columns, exponents, `nan`/`inf` (refused), and the errors.
+fn fields_slowly(raw: &str, line: usize, path: &Path, values: &mut Vec<f64>) -> Result<bool, FormatError> {
+    values.clear();
+    let content = raw.trim();
+    // Blank lines and `#` comments (converters write a header) carry no row.
+    if content.is_empty() || content.starts_with('#') {
+        return Ok(false);
+    }
+    let mut col = 1;
+    // `,` (with or without spaces after it) as MOTChallenge writes, else whitespace.
+    let comma = content.contains(',');
+    let fields: Box<dyn Iterator<Item = &str>> = if comma { Box::new(content.split(',')) } else { Box::new(content.split_ascii_whitespace()) };
+    let mut fields = fields.peekable();
+    while let Some(field) = fields.next() {
+        let f = field.trim();
+        // One trailing empty field (`1,2,...,-1,`) is a writer's habit, as TrackEval allows.
+        if f.is_empty() && comma && fields.peek().is_none() && !values.is_empty() {
+            break;
+        }
+        let v: f64 = f.parse().map_err(|_| {
+            let what = if f.is_empty() { "an empty field".to_string() } else { format!("'{f}'") };
+            FormatError::at(path, line, Some(col), format!("{what} is not a number (column {})", values.len() + 1))
+        })?;
+        if !v.is_finite() {
+            return Err(FormatError::at(path, line, Some(col), format!("'{f}' is not a finite number")));
+        }
+        values.push(v);
+        col += field.len() + 1;
+    }
+    Ok(true)
+}
+
+/// One row from a line's numbers, checked.
+fn row_of(values: &[f64], line: usize, path: &Path) -> Result<MotRow, FormatError> {
+    if values.len() < 6 {
+        return Err(FormatError::at(path, line, None, format!("{} columns; a MOT row needs at least frame,id,left,top,width,height", values.len())));
+    }
+    let frame = values[0];
+    if frame < 1.0 || frame.fract() != 0.0 || frame > f64::from(u32::MAX) {
+        return Err(FormatError::at(path, line, Some(1), format!("frame {frame} is not a whole number ≥ 1 (MOT frames start at 1)")));
+    }
+    if let Some(e) = crate::limits::frames_error(frame as u64) {
+        return Err(FormatError::at(path, line, Some(1), format!("frame {frame}: {e}")));
+    }
+    if values[1].fract() != 0.0 {
+        return Err(FormatError::at(path, line, None, format!("id {} is not a whole number", values[1])));
+    }
+    Ok(MotRow {
+        frame: frame as u32,
+        id: values[1] as i64,
+        bbox: BBox::new(values[2], values[3], values[4], values[5]),
+        conf: values.get(6).copied().unwrap_or(1.0),
+        class: values.get(7).copied(),
+        visibility: values.get(8).copied(),
+        tail: values.get(7..).map(Tail::from_slice).unwrap_or_default(),
+        line,
+    })
 }
 
 pub fn read(path: &Path) -> Result<Vec<MotRow>, FormatError> {
@@ -460,6 +547,60 @@ mod parallel_tests {
             let text = lines.join("\n");
             let err = parse(&text, p).unwrap_err().to_string();
             assert!(err.contains(&format!("long.txt:{bad_line}:")) && err.contains("'x' is not a number"), "{err}");
+        }
+    }
+}
+
+#[cfg(test)]
+mod fast_path_tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// What the general reader makes of a line (`None`: no row or an error).
+    fn slowly(line: &str) -> Option<Vec<f64>> {
+        let mut v = Vec::new();
+        match fields_slowly(line, 1, Path::new("t.txt"), &mut v) {
+            Ok(true) => Some(v),
+            _ => None,
+        }
+    }
+
+    fn fast(line: &str) -> Option<Vec<f64>> {
+        let mut v = Vec::new();
+        number_fields(line.as_bytes(), &mut v).then_some(v)
+    }
+
+    fn same_bits(a: &[f64], b: &[f64]) -> bool {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+    }
+
+    #[test]
+    fn the_fast_path_takes_only_what_it_reads_exactly() {
+        for line in ["1,2,3.5,-4.25,5,6,1,-1,-1", " 1 , 2,3,4,5,6 ", "1,2,3,4,5,6,", "7,0.0,-0,1.000000000000000001,2,3", "1,2,3,4,5,6\t", "1,0.0,1098.0538330078123,437.79,38.2166748046875,-110.68978881835938", "12345678901234567890,1,1,1,1,1"] {
+            let (f, s) = (fast(line), slowly(line));
+            assert!(same_bits(&f.clone().expect(line), &s.clone().unwrap()), "{line}: {f:?} vs {s:?}");
+        }
+        // What it leaves to the general reader, which reads or refuses them.
+        for line in ["", "# header", "1 2 3 4 5 6", "1,2,3e2,4,5,6", "1,,3,4,5,6", "1,2,+3,4,5,6", "1,2,.5,4,5,6", "1,2,nan,4,5,6", "1,2,3,4,5,6,,", "1,2,3\u{a0},4,5,6"] {
+            assert_eq!(fast(line), None, "{line}");
+        }
+    }
+
+    proptest! {
+        /// Any line of decimal numbers: the fast path either declines or gives std's bits.
+        #[test]
+        fn fast_numbers_equal_std(nums in prop::collection::vec((any::<bool>(), prop_oneof![0u64..100_000, 0u64..(1u64 << 54), 0u64..u64::MAX], 0usize..25, 0usize..4), 6..12), trailing in any::<bool>()) {
+            let fields: Vec<String> = nums.iter().map(|&(neg, m, decimals, pad)| {
+                let digits = m.to_string();
+                let digits = if decimals > 0 { format!("{}.{:0>w$}", &digits[..digits.len().saturating_sub(decimals)], &digits[digits.len().saturating_sub(decimals)..], w = decimals) } else { digits };
+                let digits = if digits.starts_with('.') { format!("0{digits}") } else { digits };
+                format!("{}{}{}", " ".repeat(pad), if neg { "-" } else { "" }, digits)
+            }).collect();
+            let line = fields.join(",") + if trailing { "," } else { "" };
+            if let Some(f) = fast(&line) {
+                let s = slowly(&line).expect("std reads it");
+                prop_assert!(same_bits(&f, &s), "{}: {:?} vs {:?}", line, f, s);
+            }
         }
     }
 }

@@ -31,7 +31,7 @@ pub fn group_by_frame(rows: &[MotRow], with_features: bool) -> Vec<FrameDetectio
     let mut frames: Vec<FrameDetections> = (1..=last).map(|frame| FrameDetections { frame, detections: vec![], shot_change: false }).collect();
     for r in rows {
         // Embedding files: frame,-1,x,y,w,h,score,e0,e1,… (the vector follows the score).
-        let feature = (with_features && !r.tail.is_empty()).then(|| r.tail.clone());
+        let feature = (with_features && !r.tail.is_empty()).then(|| r.tail.to_vec());
         frames[(r.frame - 1) as usize].detections.push(Detection { tlwh: [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h], score: r.conf, feature });
     }
     frames
