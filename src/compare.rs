@@ -149,8 +149,7 @@ fn target_agreement(target: Target, d: &SequenceData) -> TargetAgreement {
     // Per frame, A's (relabelled) person → B's person and the IoU of the pair.
     let mut matched: Vec<Vec<(usize, usize, f64)>> = vec![Vec::new(); d.num_timesteps];
     Clear::eval_with(d, |t, pairs| {
-        let m = d.tracker_ids[t].len();
-        matched[t] = pairs.iter().map(|&(i, j)| (d.gt_ids[t][i], d.tracker_ids[t][j], d.similarity[t][i * m + j])).collect();
+        matched[t] = pairs.iter().map(|&(i, j)| (d.gt_ids[t][i], d.tracker_ids[t][j], d.iou(t, i, j))).collect();
     });
     let mut ious: Vec<f64> = matched.iter().flatten().map(|x| x.2).collect();
     ious.sort_by(f64::total_cmp);

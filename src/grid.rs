@@ -106,8 +106,6 @@ pub fn gt_rows(seq: &Sequence, target: Target) -> Vec<MotRow> {
                 id: i64::from(id),
                 bbox: b.bbox,
                 conf: 1.0,
-                class: Some(1.0),
-                visibility: Some(1.0),
                 tail: smallvec::smallvec![1.0, 1.0],
                 line: 0,
             })
@@ -153,7 +151,7 @@ pub fn track_rows_with(seq: &Sequence, cell: &Cell, shots: &[bool]) -> Vec<MotRo
     cfg.frame_rate = seq.fps;
     track::run(&cfg, &frames, EmptyFrames::Update)
         .into_iter()
-        .map(|(frame, id, bbox, conf)| MotRow { frame, id, bbox, conf, class: None, visibility: None, tail: Default::default(), line: 0 })
+        .map(|(frame, id, bbox, conf)| MotRow { frame, id, bbox, conf, tail: Default::default(), line: 0 })
         .collect()
 }
 

@@ -7,7 +7,7 @@ use footing::model::BBox;
 use footing::track::{self, Detection, EmptyFrames, FrameDetections, TrackerConfig};
 
 fn row(frame: u32, id: i64, x: f64) -> MotRow {
-    MotRow { frame, id, bbox: BBox::new(x, 0.0, 50.0, 100.0), conf: 1.0, class: None, visibility: None, tail: Default::default(), line: 0 }
+    MotRow { frame, id, bbox: BBox::new(x, 0.0, 50.0, 100.0), conf: 1.0, tail: Default::default(), line: 0 }
 }
 
 fn events(gt: &[MotRow], tr: &[MotRow]) -> Vec<(u32, i64, i64, i64, bool)> {

@@ -151,8 +151,58 @@ fn read_seqmap(path: &Path) -> anyhow::Result<Vec<String>> {
     Ok(text.lines().skip(1).filter_map(|l| l.split(',').next().map(str::trim)).filter(|s| !s.is_empty()).map(str::to_string).collect())
 }
 
-/// One sequence of a tracker, read and evaluated; errors name the file.
-fn evaluate_sequence(split_dir: &Path, tracker_dir: &Path, seq: &str, rule: MotBenchmark, times: &mut StageTimes) -> anyhow::Result<SequenceResult> {
+/// `f` over `items` on `threads` threads, the heaviest (`weight`) started first; results in
+/// the items' order, each thread's stage times added to `times`.
+fn parallel_map<T: Sync, R: Send>(
+    items: &[T],
+    threads: usize,
+    weight: impl Fn(&T) -> u64,
+    times: &std::sync::Mutex<StageTimes>,
+    f: impl Fn(&T, &mut StageTimes) -> R + Sync,
+) -> Vec<R> {
+    let mut order: Vec<usize> = (0..items.len()).collect();
+    order.sort_by_key(|&i| std::cmp::Reverse(weight(&items[i])));
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<Option<R>>> = items.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    std::thread::scope(|s| {
+        for _ in 0..threads.max(1) {
+            s.spawn(|| {
+                let mut mine = StageTimes::default();
+                while let Some(&i) = order.get(next.fetch_add(1, std::sync::atomic::Ordering::Relaxed)) {
+                    let r = f(&items[i], &mut mine);
+                    *slots[i].lock().expect("slot") = Some(r);
+                }
+                times.lock().expect("times").add(&mine);
+            });
+        }
+    });
+    slots.into_iter().map(|s| s.into_inner().expect("slot").expect("every item ran")).collect()
+}
+
+/// Every sequence's ground truth, each distinct file parsed once: MOT16/17 ship a sequence's
+/// `gt.txt` once per public detector (MOT17-02-DPM, -FRCNN and -SDP hold the same bytes), and
+/// every tracker is scored against the same files. `None` where a file cannot be read or
+/// parsed: [`evaluate_sequence`] reads it again to report that in its turn.
+fn read_ground_truths(files: &[PathBuf], threads: usize, times: &std::sync::Mutex<StageTimes>) -> Vec<Option<std::sync::Arc<Vec<mot::MotRow>>>> {
+    let clock = std::time::Instant::now();
+    let bytes: Vec<Option<Vec<u8>>> = files.iter().map(|f| crate::limits::read_file(f).ok()).collect();
+    // Which earlier file has the same bytes (itself if none).
+    let same_as: Vec<usize> = (0..files.len()).map(|i| (0..i).find(|&j| bytes[j].is_some() && bytes[j] == bytes[i]).unwrap_or(i)).collect();
+    times.lock().expect("times").read += clock.elapsed();
+    let unique: Vec<usize> = (0..files.len()).filter(|&i| same_as[i] == i).collect();
+    let weight = |i: &usize| bytes[*i].as_ref().map_or(0, |b| b.len() as u64);
+    let parsed = parallel_map(&unique, threads, weight, times, |&i, mine| {
+        let clock = std::time::Instant::now();
+        let rows = bytes[i].as_deref().and_then(|b| mot::parse_bytes(b, &files[i]).ok()).map(std::sync::Arc::new);
+        mine.read += clock.elapsed();
+        rows
+    });
+    (0..files.len()).map(|i| parsed[unique.binary_search(&same_as[i]).expect("a unique file")].clone()).collect()
+}
+
+/// One sequence of a tracker, read and evaluated; errors name the file. `gt`: the sequence's
+/// ground truth parsed already, if it could be.
+fn evaluate_sequence(split_dir: &Path, tracker_dir: &Path, seq: &str, gt: Option<&Vec<mot::MotRow>>, rule: MotBenchmark, times: &mut StageTimes) -> anyhow::Result<SequenceResult> {
     let read = std::time::Instant::now();
     let seq_dir = split_dir.join(seq);
     let ini = seq_dir.join("seqinfo.ini");
@@ -163,7 +213,15 @@ fn evaluate_sequence(split_dir: &Path, tracker_dir: &Path, seq: &str, rule: MotB
     if info.missing.contains(&"seqLength") {
         anyhow::bail!("{}: no seqLength", ini.display());
     }
-    let gt = mot::read(&seq_dir.join("gt").join("gt.txt"))?;
+    let gt_file = seq_dir.join("gt").join("gt.txt");
+    let reread;
+    let gt = match gt {
+        Some(rows) => rows,
+        None => {
+            reread = mot::read(&gt_file)?;
+            &reread
+        }
+    };
     let tracker_file = tracker_dir.join("data").join(format!("{seq}.txt"));
     if !tracker_file.exists() {
         let name = tracker_dir.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
@@ -172,8 +230,7 @@ fn evaluate_sequence(split_dir: &Path, tracker_dir: &Path, seq: &str, rule: MotB
     let tr = mot::read(&tracker_file)?;
     times.read += read.elapsed();
     let prepare = std::time::Instant::now();
-    let data = eval::prepare_with(&gt, &tr, Some(info.length as usize), Some(rule))
-        .map_err(|e| anyhow::anyhow!("{} vs {}: {e}", seq_dir.join("gt/gt.txt").display(), tracker_file.display()))?;
+    let data = eval::prepare_with(gt, &tr, Some(info.length as usize), Some(rule)).map_err(|e| anyhow::anyhow!("{} vs {}: {e}", gt_file.display(), tracker_file.display()))?;
     times.prepare += prepare.elapsed();
     Ok(eval::evaluate_timed(seq, &data, &mut times.metrics))
 }
@@ -205,29 +262,16 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
     let mut all = serde_json::Map::new();
     let mut tables = String::new();
     let times = std::sync::Mutex::new(StageTimes::default());
+    let gt_files: Vec<PathBuf> = seqs.iter().map(|seq| split_dir.join(seq).join("gt").join("gt.txt")).collect();
+    let ground_truth = read_ground_truths(&gt_files, threads, &times);
     for name in &names {
         let tracker_dir = tracker_root.join(name);
-        // Sequences in parallel, results kept in seqmap order; the first error (in order) wins.
-        let next = std::sync::atomic::AtomicUsize::new(0);
-        let slots: Vec<std::sync::Mutex<Option<anyhow::Result<SequenceResult>>>> = seqs.iter().map(|_| std::sync::Mutex::new(None)).collect();
-        std::thread::scope(|s| {
-            for _ in 0..threads {
-                s.spawn(|| {
-                    let mut mine = StageTimes::default();
-                    loop {
-                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                        let Some(seq) = seqs.get(i) else { break };
-                        let r = evaluate_sequence(&split_dir, &tracker_dir, seq, rule, &mut mine);
-                        *slots[i].lock().expect("slot") = Some(r);
-                    }
-                    times.lock().expect("times").add(&mine);
-                });
-            }
-        });
-        let mut results = Vec::with_capacity(seqs.len());
-        for slot in slots {
-            results.push(slot.into_inner().expect("slot").expect("every sequence ran")?);
-        }
+        // The largest sequences first, so that the last one to start is a short one.
+        let size = |i: &usize| std::fs::metadata(tracker_dir.join("data").join(format!("{}.txt", seqs[*i]))).map_or(0, |m| m.len());
+        let order: Vec<usize> = (0..seqs.len()).collect();
+        let evaluated = parallel_map(&order, threads, size, &times, |&i, mine| evaluate_sequence(&split_dir, &tracker_dir, &seqs[i], ground_truth[i].as_deref(), rule, mine));
+        // The first error in seqmap order wins.
+        let results = evaluated.into_iter().collect::<anyhow::Result<Vec<SequenceResult>>>()?;
         let combined = eval::combine(&results);
         if a.json {
             all.insert(name.clone(), results_json(&results, &combined));

@@ -23,8 +23,10 @@ pub struct Assigner {
     order: Vec<usize>,
     negated: Vec<f64>,
     edges: Vec<(usize, usize, f64)>,
+    chosen: Vec<usize>,
+    pairs: Vec<(usize, usize)>,
     parent: Vec<usize>,
-    grouped: Vec<(usize, usize, usize, f64)>,
+    grouped: Vec<(usize, usize)>,
     group_rows: Vec<usize>,
     group_cols: Vec<usize>,
     /// How many `maximise_positive` calls needed scipy's search over the whole matrix.
@@ -75,32 +77,47 @@ impl Assigner {
     /// A group they do not prove unique — a tie within 1e-9 of the largest score, where
     /// scipy's search order decides — sends the whole matrix to scipy's search.
     pub fn maximise_positive(&mut self, score: &[f64], rows: usize, cols: usize, out: &mut Vec<(usize, usize)>) {
-        out.clear();
-        self.edges.clear();
-        let mut largest: f64 = 1.0;
+        let mut edges = std::mem::take(&mut self.edges);
+        edges.clear();
         for i in 0..rows {
-            for (j, &s) in score[i * cols..(i + 1) * cols].iter().enumerate() {
-                if s > 0.0 {
-                    self.edges.push((i, j, s));
-                    largest = largest.max(s);
-                }
-            }
+            edges.extend(score[i * cols..(i + 1) * cols].iter().enumerate().filter(|(_, s)| **s > 0.0).map(|(j, &s)| (i, j, s)));
         }
-        if self.groups_decide(rows, 1e-9 * largest, out) {
+        let mut chosen = std::mem::take(&mut self.chosen);
+        self.assign_positive(&edges, rows, cols, &mut chosen);
+        out.clear();
+        out.extend(chosen.iter().map(|&e| (edges[e].0, edges[e].1)));
+        self.edges = edges;
+        self.chosen = chosen;
+    }
+
+    /// [`Self::maximise_positive`] for a matrix given by its positive entries `edges`
+    /// (row, column, score) in row-major order, every other entry 0: `out` gets the indices
+    /// of the chosen edges, in row order.
+    pub fn assign_positive(&mut self, edges: &[(usize, usize, f64)], rows: usize, cols: usize, out: &mut Vec<usize>) {
+        out.clear();
+        let largest = edges.iter().fold(1.0f64, |m, e| m.max(e.2));
+        if self.groups_decide(edges, rows, cols, 1e-9 * largest, out) {
             return;
         }
         self.full_searches += 1;
         let mut negated = std::mem::take(&mut self.negated);
         negated.clear();
-        negated.extend(score.iter().map(|s| -s));
-        self.minimise(&negated, rows, cols, out);
+        negated.resize(rows * cols, 0.0);
+        for &(i, j, s) in edges {
+            negated[i * cols + j] = -s;
+        }
+        let mut pairs = std::mem::take(&mut self.pairs);
+        self.minimise(&negated, rows, cols, &mut pairs);
+        // What the groups decided before one failed is dropped: the search answers for all.
+        out.clear();
+        out.extend(pairs.iter().filter_map(|&(i, j)| edges.binary_search_by(|e| (e.0, e.1).cmp(&(i, j))).ok()));
         self.negated = negated;
-        out.retain(|&(i, j)| score[i * cols + j] > 0.0);
+        self.pairs = pairs;
     }
 
-    /// The unique best matching of `self.edges`, group by group, into `out` (row order);
-    /// `false` when some group is too large to try or its best is not ahead by `margin`.
-    fn groups_decide(&mut self, rows: usize, margin: f64, out: &mut Vec<(usize, usize)>) -> bool {
+    /// The unique best matching of `edges`, group by group, into `out` (edge indices, row
+    /// order); `false` when some group's best is not proven unique by `margin`.
+    fn groups_decide(&mut self, edges: &[(usize, usize, f64)], rows: usize, cols: usize, margin: f64, out: &mut Vec<usize>) -> bool {
         // Union–find over rows (0..rows) and columns (rows..): a group is a connected set.
         let parent = &mut self.parent;
         parent.clear();
@@ -111,27 +128,25 @@ impl Assigner {
             }
             x
         }
-        let cols = self.edges.iter().map(|e| e.1 + 1).max().unwrap_or(0);
         parent.extend(0..rows + cols);
-        for &(i, j, _) in &self.edges {
+        for &(i, j, _) in edges {
             let (a, b) = (root(parent, i), root(parent, rows + j));
             parent[a.max(b)] = a.min(b);
         }
         // Edges in row order already; sorted by group, stable, they stay in row order inside it.
-        self.grouped.clear();
-        self.grouped.extend(self.edges.iter().map(|&(i, j, s)| (root(parent, i), i, j, s)));
-        self.grouped.sort_by_key(|e| e.0);
-        let grouped = std::mem::take(&mut self.grouped);
+        let mut grouped = std::mem::take(&mut self.grouped);
+        grouped.clear();
+        grouped.extend(edges.iter().enumerate().map(|(e, &(i, _, _))| (root(parent, i), e)));
+        grouped.sort_by_key(|g| g.0);
         let mut start = 0;
         let mut decided = true;
         while start < grouped.len() && decided {
             let group = grouped[start].0;
-            let end = start + grouped[start..].iter().take_while(|e| e.0 == group).count();
-            let edges = &grouped[start..end];
-            if edges.len() == 1 {
-                out.push((edges[0].1, edges[0].2));
+            let end = start + grouped[start..].iter().take_while(|g| g.0 == group).count();
+            if end - start == 1 {
+                out.push(grouped[start].1);
             } else {
-                decided = self.solve_group(edges, margin, out);
+                decided = self.solve_group(edges, &grouped[start..end], margin, out);
             }
             start = end;
         }
@@ -146,33 +161,33 @@ impl Assigner {
     /// at least scipy's optimum plus the reduced costs of its pairs, so it is worse by more
     /// than `margin` if it uses such a pair, and worse by a positive score if it only drops
     /// pairs: the optimum of the whole matrix, scipy's included, must hold exactly these.
-    fn solve_group(&mut self, edges: &[(usize, usize, usize, f64)], margin: f64, out: &mut Vec<(usize, usize)>) -> bool {
+    fn solve_group(&mut self, edges: &[(usize, usize, f64)], group: &[(usize, usize)], margin: f64, out: &mut Vec<usize>) -> bool {
         self.group_rows.clear();
-        self.group_rows.extend(edges.iter().map(|e| e.1));
+        self.group_rows.extend(group.iter().map(|g| edges[g.1].0));
         self.group_rows.dedup();
         self.group_cols.clear();
-        self.group_cols.extend(edges.iter().map(|e| e.2));
+        self.group_cols.extend(group.iter().map(|g| edges[g.1].1));
         self.group_cols.sort_unstable();
         self.group_cols.dedup();
         let (gr, gc) = (self.group_rows.len(), self.group_cols.len());
         let transpose = gc < gr;
         let (nr, nc) = if transpose { (gc, gr) } else { (gr, gc) };
-        let place = |rows: &[usize], cols: &[usize], e: &(usize, usize, usize, f64)| {
-            let (r, c) = (rows.binary_search(&e.1).expect("a group row"), cols.binary_search(&e.2).expect("a group column"));
+        let place = |rows: &[usize], cols: &[usize], e: &(usize, usize, f64)| {
+            let (r, c) = (rows.binary_search(&e.0).expect("a group row"), cols.binary_search(&e.1).expect("a group column"));
             if transpose { (c, r) } else { (r, c) }
         };
         self.cost.clear();
         self.cost.resize(nr * nc, 0.0);
-        for e in edges {
-            let (a, b) = place(&self.group_rows, &self.group_cols, e);
-            self.cost[a * nc + b] = -e.3;
+        for g in group {
+            let (a, b) = place(&self.group_rows, &self.group_cols, &edges[g.1]);
+            self.cost[a * nc + b] = -edges[g.1].2;
         }
         self.solve(nr, nc);
         let first = out.len();
-        for e in edges {
-            let (a, b) = place(&self.group_rows, &self.group_cols, e);
+        for g in group {
+            let (a, b) = place(&self.group_rows, &self.group_cols, &edges[g.1]);
             if self.col4row[a] == b {
-                out.push((e.1, e.2));
+                out.push(g.1);
             } else if self.cost[a * nc + b] - self.u[a] - self.v[b] <= margin {
                 out.truncate(first);
                 return false;

@@ -76,7 +76,8 @@ impl Clear {
         let mut tracker_owner: Vec<Option<usize>> = vec![None; d.num_tracker_ids];
         let mut events = Vec::new();
         let mut assigner = super::Assigner::default();
-        let (mut score, mut pairs) = (Vec::new(), Vec::new());
+        let (mut edges, mut edge_iou, mut chosen) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut pairs, mut ious) = (Vec::new(), Vec::new());
         let mut step = 0usize;
         for t in 0..d.num_timesteps {
             let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
@@ -92,19 +93,26 @@ impl Clear {
             step += 1;
             let was_matched_last = |gi: usize| prev_step_at[gi] == step - 1;
             let m = k.len();
-            score.clear();
-            for (i, &gi) in g.iter().enumerate() {
-                score.extend(s[i * m..(i + 1) * m].iter().zip(k).map(|(&sim, &kj)| {
-                    if sim < 0.5 - EPS {
-                        0.0
-                    } else {
-                        let bonus = if was_matched_last(gi) && prev_step_tracker[gi] == kj { 1000.0 } else { 0.0 };
-                        bonus + sim
-                    }
-                }));
+            // The nonzero scores: IoU from 0.5 (TrackEval zeroes the rest), plus 1000 for the
+            // pair matched on the last step.
+            edges.clear();
+            edge_iou.clear();
+            for o in s.iter().filter(|o| o.iou >= 0.5 - EPS) {
+                let (i, j) = (o.gt as usize, o.tracker as usize);
+                let bonus = if was_matched_last(g[i]) && prev_step_tracker[g[i]] == k[j] { 1000.0 } else { 0.0 };
+                edges.push((i, j, bonus + o.iou));
+                edge_iou.push(o.iou);
             }
-            assigner.maximise_positive(&score, g.len(), m, &mut pairs);
-            pairs.retain(|&(i, j)| score[i * m + j] > 0.0 + EPS);
+            assigner.assign_positive(&edges, g.len(), m, &mut chosen);
+            pairs.clear();
+            ious.clear();
+            for &e in &chosen {
+                let (i, j, score) = edges[e];
+                if score > 0.0 + EPS {
+                    pairs.push((i, j));
+                    ious.push(edge_iou[e]);
+                }
+            }
             matched(t, &pairs);
             // `tracker_owner` still holds the owners before this frame here.
             for &(i, j) in &pairs {
@@ -140,7 +148,7 @@ impl Clear {
             r.clr_fn += g.len() as i64 - nm;
             r.clr_fp += m as i64 - nm;
             if nm > 0 {
-                r.motp_sum += pairs.iter().map(|(i, j)| s[i * m + j]).sum::<f64>();
+                r.motp_sum += ious.iter().sum::<f64>();
             }
         }
         for x in 0..g_n {

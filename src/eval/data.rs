@@ -1,5 +1,7 @@
 //! One sequence's boxes as TrackEval holds them: ids relabelled to 0..N in ascending order of
-//! the original ids, and per frame the IoU matrix between ground truth (rows) and tracker (cols).
+//! the original ids, and per frame the IoUs between ground truth and tracker boxes — kept
+//! sparse: TrackEval's matrices are nearly all zeros (a box overlaps a few others), and every
+//! metric only ever adds, compares or matches the nonzero entries.
 
 use crate::formats::mot::{MotBenchmark, MotRow};
 
@@ -8,8 +10,8 @@ pub struct SequenceData {
     pub num_timesteps: usize,
     pub gt_ids: Vec<Vec<usize>>,
     pub tracker_ids: Vec<Vec<usize>>,
-    /// Per frame, row-major `gt × tracker` IoU.
-    pub similarity: Vec<Vec<f64>>,
+    /// Per frame, the nonzero IoUs of TrackEval's `gt × tracker` matrix, in row-major order.
+    pub similarity: Vec<Vec<Overlap>>,
     pub num_gt_ids: usize,
     pub num_tracker_ids: usize,
     pub num_gt_dets: usize,
@@ -19,7 +21,24 @@ pub struct SequenceData {
     pub tracker_original: Vec<i64>,
 }
 
+/// One nonzero entry of a frame's IoU matrix: indices into that frame's `gt_ids` and
+/// `tracker_ids`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Overlap {
+    pub gt: u32,
+    pub tracker: u32,
+    pub iou: f64,
+}
+
 impl SequenceData {
+    /// The IoU of box `i` of the ground truth and box `j` of the tracker on frame `t` (0 where
+    /// they do not overlap).
+    pub fn iou(&self, t: usize, i: usize, j: usize) -> f64 {
+        let key = (i as u32, j as u32);
+        let frame = &self.similarity[t];
+        frame.binary_search_by(|o| (o.gt, o.tracker).cmp(&key)).map_or(0.0, |x| frame[x].iou)
+    }
+
     /// How many frames each ground-truth id and each tracker id appears in.
     pub fn id_counts(&self) -> (Vec<f64>, Vec<f64>) {
         let mut gt = vec![0.0; self.num_gt_ids];
@@ -71,9 +90,11 @@ impl Grouped {
 fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked_as: Option<&str>) -> Result<Grouped, String> {
     let kept: Vec<usize> = (0..rows.len()).filter(|&k| keep(&rows[k])).collect();
     let first_past = kept.iter().copied().find(|&k| rows[k].frame as usize > t);
-    let mut ids: Vec<i64> = kept.iter().map(|&k| rows[k].id).collect();
-    ids.sort_unstable();
-    ids.dedup();
+    // Unchecked rows (the distractor match's) need no ids.
+    let dense = match checked_as {
+        Some(_) => DenseIds::of(kept.iter().map(|&k| rows[k].id)),
+        None => DenseIds::none(),
+    };
     let mut start = vec![0usize; t + 1];
     let in_range = |k: &usize| (rows[*k].frame as usize) <= t;
     for &k in kept.iter().filter(|k| in_range(k)) {
@@ -87,9 +108,13 @@ fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked
     for &k in kept.iter().filter(|k| in_range(k)) {
         let r = &rows[k];
         let slot = &mut fill[r.frame as usize - 1];
-        items[*slot] = (ids.binary_search(&r.id).expect("collected above"), [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h], k);
+        items[*slot] = (dense.index(r.id), [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h], k);
         *slot += 1;
     }
+    let ids = dense.ids;
+    let Some(what) = checked_as else {
+        return Ok(Grouped { start, items, ids });
+    };
     // A second row of an id in a frame: the stamp holds the frame it was last seen in.
     let mut stamp = vec![usize::MAX; ids.len()];
     let mut first_twice: Option<usize> = None;
@@ -101,13 +126,108 @@ fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked
             stamp[id] = f;
         }
     }
-    let Some(what) = checked_as else {
-        return Ok(Grouped { start, items, ids });
-    };
     match (first_past, first_twice) {
         (Some(p), d) if d.is_none_or(|d| p < d) => Err(format!("{what} line {}: frame {} is past the sequence's {t} frames", rows[p].line, rows[p].frame)),
         (_, Some(d)) => Err(format!("{what} line {}: id {} appears twice in frame {}", rows[d].line, rows[d].id, rows[d].frame)),
         _ => Ok(Grouped { start, items, ids }),
+    }
+}
+
+/// Original ids numbered 0..N in ascending order, as TrackEval relabels them. Ids are small
+/// numbers in practice: over a span up to 4 M a table answers, else a binary search.
+struct DenseIds {
+    ids: Vec<i64>,
+    min: i64,
+    table: Vec<u32>,
+}
+
+impl DenseIds {
+    fn none() -> DenseIds {
+        DenseIds { ids: Vec::new(), min: 0, table: Vec::new() }
+    }
+
+    fn of(ids: impl Iterator<Item = i64> + Clone) -> DenseIds {
+        let (min, max) = ids.clone().fold((i64::MAX, i64::MIN), |(lo, hi), id| (lo.min(id), hi.max(id)));
+        if min > max {
+            return DenseIds::none();
+        }
+        match max.checked_sub(min).filter(|span| *span < 1 << 22) {
+            Some(span) => {
+                let mut table = vec![u32::MAX; span as usize + 1];
+                ids.for_each(|id| table[(id - min) as usize] = 0);
+                let mut sorted = Vec::new();
+                for (x, slot) in table.iter_mut().enumerate() {
+                    if *slot == 0 {
+                        *slot = sorted.len() as u32;
+                        sorted.push(min + x as i64);
+                    }
+                }
+                DenseIds { ids: sorted, min, table }
+            }
+            None => {
+                let mut sorted: Vec<i64> = ids.collect();
+                sorted.sort_unstable();
+                sorted.dedup();
+                DenseIds { ids: sorted, min, table: Vec::new() }
+            }
+        }
+    }
+
+    /// The dense number of an id given to [`DenseIds::of`] (0 for [`DenseIds::none`]).
+    fn index(&self, id: i64) -> usize {
+        if self.ids.is_empty() {
+            0
+        } else if self.table.is_empty() {
+            self.ids.binary_search(&id).expect("collected above")
+        } else {
+            self.table[(id - self.min) as usize] as usize
+        }
+    }
+}
+
+/// Every pair of `rows` × `boxes` with a positive IoU, as (row, box, IoU) in row-major order.
+/// Boxes sorted by left edge bound the search: a box overlaps a row only if it starts left of
+/// the row's right edge and no further left than the widest box reaches.
+struct Overlaps {
+    order: Vec<usize>,
+    lefts: Vec<f64>,
+    row_hits: Vec<(usize, f64)>,
+}
+
+impl Overlaps {
+    fn new() -> Overlaps {
+        Overlaps { order: Vec::new(), lefts: Vec::new(), row_hits: Vec::new() }
+    }
+
+    fn find(&mut self, rows: &[(usize, [f64; 4], usize)], boxes: &[(usize, [f64; 4], usize)], out: &mut Vec<(usize, usize, f64)>) {
+        out.clear();
+        if boxes.len() <= 8 {
+            for (i, (_, a, _)) in rows.iter().enumerate() {
+                out.extend(boxes.iter().enumerate().map(|(j, (_, b, _))| (i, j, iou_or_zero(a, b))).filter(|o| o.2 > 0.0));
+            }
+            return;
+        }
+        self.order.clear();
+        self.order.extend(0..boxes.len());
+        self.order.sort_unstable_by(|&x, &y| boxes[x].1[0].total_cmp(&boxes[y].1[0]));
+        self.lefts.clear();
+        self.lefts.extend(self.order.iter().map(|&j| boxes[j].1[0]));
+        let widest = boxes.iter().fold(0.0f64, |w, b| w.max(b.1[2]));
+        for (i, (_, a, _)) in rows.iter().enumerate() {
+            let right = a[0] + a[2];
+            // A pixel and a part in 1e9 of slack cover the rounding of `left + width`.
+            let reach = a[0] - widest - 1.0 - 1e-9 * (a[0].abs() + widest);
+            let (lo, hi) = (self.lefts.partition_point(|&x| x < reach), self.lefts.partition_point(|&x| x < right));
+            self.row_hits.clear();
+            for &j in &self.order[lo..hi.max(lo)] {
+                let iou = iou_or_zero(a, &boxes[j].1);
+                if iou > 0.0 {
+                    self.row_hits.push((j, iou));
+                }
+            }
+            self.row_hits.sort_unstable_by_key(|h| h.0);
+            out.extend(self.row_hits.iter().map(|&(j, iou)| (i, j, iou)));
+        }
     }
 }
 
@@ -141,42 +261,74 @@ pub fn prepare_with(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usi
     let t = num_timesteps.unwrap_or(last);
     let zero_marked = |r: &MotRow| r.conf.trunc() == 0.0;
     let classes = benchmark.filter(|b| b.has_classes());
-    let class_of = |r: &MotRow| r.class.map_or(-1, |c| c.trunc() as i64);
+    let class_of = |r: &MotRow| r.class().map_or(-1, |c| c.trunc() as i64);
     let g = group_rows(gt, t, |r| !zero_marked(r) && classes.is_none_or(|_| class_of(r) == 1), Some("ground truth"))?;
     let k = group_rows(tracker, t, |_| true, Some("tracker"))?;
-    let mut removed = vec![false; k.items.len()];
-    if let Some(bench) = classes {
-        // Every GT row of the frame takes part in the distractor match.
-        // Rows past the sequence or twice in a frame are not checked here: only kept rows are.
-        let all = group_rows(gt, t, |r| r.frame as usize <= t, None)?;
-        let mut score = Vec::new();
-        let mut pairs = Vec::new();
-        let mut assigner = super::Assigner::default();
-        for f in 0..t {
-            let (a, b) = (all.frame(f), k.frame(f));
-            if a.is_empty() || b.is_empty() || !a.iter().any(|&(_, _, r)| bench.is_distractor(class_of(&gt[r]))) {
-                continue;
-            }
-            score.clear();
-            for (_, ga, _) in a {
-                score.extend(b.iter().map(|(_, kb, _)| {
-                    let iou = iou_or_zero(ga, kb);
-                    if iou < 0.5 - super::EPS { 0.0 } else { iou }
-                }));
-            }
-            assigner.maximise_positive(&score, a.len(), b.len(), &mut pairs);
-            for &(i, j) in &pairs {
-                if score[i * b.len() + j] > 0.0 + super::EPS && bench.is_distractor(class_of(&gt[a[i].2])) {
-                    removed[k.start[f] + j] = true;
+    // With classes every GT row of the frame takes part in the distractor match (rows past the
+    // sequence or twice in a frame are checked only among the kept rows, as TrackEval does).
+    let all = match classes {
+        Some(_) => Some(group_rows(gt, t, |r| r.frame as usize <= t, None)?),
+        None => None,
+    };
+    let mut assigner = super::Assigner::default();
+    let mut finder = Overlaps::new();
+    let (mut overlaps, mut edges, mut chosen) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut removed, mut new_col, mut new_row) = (Vec::new(), Vec::new(), Vec::new());
+    let mut gt_ids = Vec::with_capacity(t);
+    let mut tracker_ids: Vec<Vec<usize>> = Vec::with_capacity(t);
+    let mut similarity = Vec::with_capacity(t);
+    for f in 0..t {
+        let kept_gt = g.frame(f);
+        let rows = all.as_ref().map_or(kept_gt, |a| a.frame(f));
+        let boxes = k.frame(f);
+        // Each IoU once: the distractor match and the similarity read the same ones.
+        finder.find(rows, boxes, &mut overlaps);
+        removed.clear();
+        removed.resize(boxes.len(), false);
+        if let Some(bench) = classes
+            && rows.iter().any(|&(_, _, r)| bench.is_distractor(class_of(&gt[r])))
+        {
+            edges.clear();
+            edges.extend(overlaps.iter().filter(|o| o.2 >= 0.5 - super::EPS));
+            assigner.assign_positive(&edges, rows.len(), boxes.len(), &mut chosen);
+            for &e in &chosen {
+                let (i, j, iou) = edges[e];
+                if iou > 0.0 + super::EPS && bench.is_distractor(class_of(&gt[rows[i].2])) {
+                    removed[j] = true;
                 }
             }
         }
+        // Positions among what is kept: tracker boxes not removed, GT rows of class 1 (the
+        // kept rows are a subsequence of the frame's rows, both in file order).
+        new_col.clear();
+        let mut n = 0;
+        new_col.extend(removed.iter().map(|&r| {
+            n += usize::from(!r);
+            if r { u32::MAX } else { n as u32 - 1 }
+        }));
+        new_row.clear();
+        let mut next = 0;
+        new_row.extend(rows.iter().map(|&(_, _, r)| {
+            if next < kept_gt.len() && kept_gt[next].2 == r {
+                next += 1;
+                next as u32 - 1
+            } else {
+                u32::MAX
+            }
+        }));
+        let sim: Vec<Overlap> = overlaps
+            .iter()
+            .filter(|&&(i, j, _)| new_row[i] != u32::MAX && new_col[j] != u32::MAX)
+            .map(|&(i, j, iou)| Overlap { gt: new_row[i], tracker: new_col[j], iou })
+            .collect();
+        gt_ids.push(kept_gt.iter().map(|&(id, _, _)| id).collect::<Vec<usize>>());
+        // Tracker ids as `k` numbers them for now; relabelled below.
+        tracker_ids.push(boxes.iter().zip(&removed).filter(|(_, r)| !**r).map(|(&(id, _, _), _)| id).collect());
+        similarity.push(sim);
     }
     // Tracker ids seen only in removed boxes are gone: relabel over what is left.
     let mut used = vec![false; k.ids.len()];
-    for (x, &(id, _, _)) in k.items.iter().enumerate() {
-        used[id] |= !removed[x];
-    }
+    tracker_ids.iter().flatten().for_each(|&id| used[id] = true);
     let mut dense = vec![usize::MAX; k.ids.len()];
     let mut tracker_original = Vec::new();
     for (id, &u) in used.iter().enumerate() {
@@ -185,29 +337,7 @@ pub fn prepare_with(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usi
             tracker_original.push(k.ids[id]);
         }
     }
-    let mut gt_ids = Vec::with_capacity(t);
-    let mut tracker_ids = Vec::with_capacity(t);
-    let mut similarity = Vec::with_capacity(t);
-    let mut kept_boxes: Vec<[f64; 4]> = Vec::new();
-    for f in 0..t {
-        let ks = k.start[f]..k.start[f + 1];
-        kept_boxes.clear();
-        let mut ids = Vec::with_capacity(ks.len());
-        for x in ks {
-            if !removed[x] {
-                ids.push(dense[k.items[x].0]);
-                kept_boxes.push(k.items[x].1);
-            }
-        }
-        let gf = g.frame(f);
-        let mut sim = Vec::with_capacity(gf.len() * kept_boxes.len());
-        for (_, a, _) in gf {
-            sim.extend(kept_boxes.iter().map(|b| iou_or_zero(a, b)));
-        }
-        gt_ids.push(gf.iter().map(|&(id, _, _)| id).collect::<Vec<usize>>());
-        tracker_ids.push(ids);
-        similarity.push(sim);
-    }
+    tracker_ids.iter_mut().flatten().for_each(|id| *id = dense[*id]);
     Ok(SequenceData {
         num_timesteps: t,
         num_gt_dets: g.items.len(),
@@ -220,4 +350,52 @@ pub fn prepare_with(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usi
         gt_original: g.ids,
         tracker_original,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn boxes(raw: &[(i32, i32, i32, i32)], scale: f64) -> Vec<(usize, [f64; 4], usize)> {
+        raw.iter().enumerate().map(|(k, &(x, y, w, h))| (0, [f64::from(x) * scale, f64::from(y), f64::from(w) * scale, f64::from(h)], k)).collect()
+    }
+
+    proptest! {
+        /// The sorted search finds exactly the pairs (and IoUs, in order) that trying all finds.
+        #[test]
+        fn the_search_by_left_edge_misses_no_overlap(rows in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..30),
+                                                      cols in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..30),
+                                                      big in any::<bool>()) {
+            // Also far from the origin, where `left + width` rounds.
+            let scale = if big { 1.0e15 } else { 1.0 };
+            let (a, b) = (boxes(&rows, scale), boxes(&cols, scale));
+            let mut all = Vec::new();
+            for (i, (_, p, _)) in a.iter().enumerate() {
+                for (j, (_, q, _)) in b.iter().enumerate() {
+                    let iou = box_iou(p, q);
+                    if iou > 0.0 {
+                        all.push((i, j, iou));
+                    }
+                }
+            }
+            let mut found = Vec::new();
+            Overlaps::new().find(&a, &b, &mut found);
+            prop_assert_eq!(found, all);
+        }
+    }
+
+    #[test]
+    fn ids_are_numbered_in_ascending_order_by_table_or_search() {
+        for ids in [vec![7, 3, 3, 12, -2], vec![i64::MIN, 5, i64::MAX, 5]] {
+            let d = DenseIds::of(ids.iter().copied());
+            let mut sorted = ids.clone();
+            sorted.sort_unstable();
+            sorted.dedup();
+            assert_eq!(d.ids, sorted);
+            for id in ids {
+                assert_eq!(d.ids[d.index(id)], id);
+            }
+        }
+    }
 }

@@ -50,19 +50,24 @@ impl Hota {
         let (g_n, k_n) = (d.num_gt_ids, d.num_tracker_ids);
         let mut pmc = vec![0.0; g_n * k_n];
         let (gt_count, tr_count) = d.id_counts();
-        let mut colsum: Vec<f64> = Vec::new();
+        let (mut colsum, mut rowsum): (Vec<f64>, Vec<f64>) = (Vec::new(), Vec::new());
         for t in 0..d.num_timesteps {
             let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
-            let m = k.len();
+            // Row and column sums of the frame's matrix, each added in the order the dense
+            // matrix would add it (zeros change no sum).
             colsum.clear();
-            colsum.extend((0..m).map(|j| (0..g.len()).map(|i| s[i * m + j]).sum::<f64>()));
-            for (i, &gi) in g.iter().enumerate() {
-                let rowsum: f64 = s[i * m..(i + 1) * m].iter().sum();
-                for (j, &kj) in k.iter().enumerate() {
-                    let denom = colsum[j] + rowsum - s[i * m + j];
-                    let v = if denom > 0.0 + EPS { s[i * m + j] / denom } else { 0.0 };
-                    pmc[gi * k_n + kj] += v;
-                }
+            colsum.resize(k.len(), 0.0);
+            rowsum.clear();
+            rowsum.resize(g.len(), 0.0);
+            for o in s {
+                rowsum[o.gt as usize] += o.iou;
+                colsum[o.tracker as usize] += o.iou;
+            }
+            for o in s {
+                let (i, j) = (o.gt as usize, o.tracker as usize);
+                let denom = colsum[j] + rowsum[i] - o.iou;
+                let v = if denom > 0.0 + EPS { o.iou / denom } else { 0.0 };
+                pmc[g[i] * k_n + k[j]] += v;
             }
         }
         let gas: Vec<f64> = (0..g_n * k_n)
@@ -73,7 +78,7 @@ impl Hota {
             .collect();
         let mut matches = vec![vec![0.0; g_n * k_n]; N_ALPHA];
         let mut assigner = super::Assigner::default();
-        let (mut score, mut pairs) = (Vec::new(), Vec::new());
+        let (mut edges, mut edge_iou, mut chosen) = (Vec::new(), Vec::new(), Vec::new());
         for t in 0..d.num_timesteps {
             let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
             if g.is_empty() {
@@ -85,19 +90,25 @@ impl Hota {
                 continue;
             }
             let m = k.len();
-            score.clear();
-            for (i, &gi) in g.iter().enumerate() {
-                let row = &gas[gi * k_n..(gi + 1) * k_n];
-                score.extend(s[i * m..(i + 1) * m].iter().zip(k).map(|(&sim, &kj)| row[kj] * sim));
+            edges.clear();
+            edge_iou.clear();
+            for o in s {
+                let (i, j) = (o.gt as usize, o.tracker as usize);
+                let score = gas[g[i] * k_n + k[j]] * o.iou;
+                if score > 0.0 {
+                    edges.push((i, j, score));
+                    edge_iou.push(o.iou);
+                }
             }
             // A pair scoring 0 has similarity 0 (its global alignment is positive wherever the
             // two ever overlap), so no alpha would keep it: the positive pairs are all that count.
-            assigner.maximise_positive(&score, g.len(), m, &mut pairs);
+            assigner.assign_positive(&edges, g.len(), m, &mut chosen);
             // The alphas ascend, so the ones a pair passes are a prefix: count them once.
             let mut kept = [0usize; N_ALPHA];
             let mut loc = [0.0; N_ALPHA];
-            for &(i, j) in &pairs {
-                let sim = s[i * m + j];
+            for &e in &chosen {
+                let (i, j, _) = edges[e];
+                let sim = edge_iou[e];
                 let passed = ALPHAS.iter().take_while(|&&alpha| sim >= alpha - EPS).count();
                 for a in 0..passed {
                     kept[a] += 1;

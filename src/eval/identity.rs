@@ -25,12 +25,8 @@ impl Identity {
         let (gt_count, tr_count) = d.id_counts();
         for t in 0..d.num_timesteps {
             let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
-            for (i, &gi) in g.iter().enumerate() {
-                for (j, &kj) in k.iter().enumerate() {
-                    if s[i * k.len() + j] >= 0.5 {
-                        pmc[gi * k_n + kj] += 1.0;
-                    }
-                }
+            for o in s.iter().filter(|o| o.iou >= 0.5) {
+                pmc[g[o.gt as usize] * k_n + k[o.tracker as usize]] += 1.0;
             }
         }
         let n = g_n + k_n;

@@ -25,11 +25,21 @@ pub struct MotRow {
     pub id: i64,
     pub bbox: BBox,
     pub conf: f64,
-    pub class: Option<f64>,
-    pub visibility: Option<f64>,
     pub tail: Tail,
     /// 1-based line in the file, for later messages.
     pub line: usize,
+}
+
+impl MotRow {
+    /// Column 8: the class in MOT16/17/20 ground truth.
+    pub fn class(&self) -> Option<f64> {
+        self.tail.first().copied()
+    }
+
+    /// Column 9: the visibility in MOT16/17/20 ground truth.
+    pub fn visibility(&self) -> Option<f64> {
+        self.tail.get(1).copied()
+    }
 }
 
 /// Parse a MOT file. Every row needs at least the 6 box columns; a 7th (confidence) defaults to 1.
@@ -126,7 +136,8 @@ fn number_fields(line: &[u8], values: &mut Vec<f64>) -> bool {
             let Ok(v) = std::str::from_utf8(field).unwrap_or_default().parse::<f64>() else { return false };
             values.push(v);
         } else {
-            let v = mantissa as f64 / POW10[decimals];
+            // Integers (most ground-truth columns) need no division (10^0 = 1 is exact anyway).
+            let v = if decimals == 0 { mantissa as f64 } else { mantissa as f64 / POW10[decimals] };
             values.push(if negative { -v } else { v });
         }
         at = skip_blanks(at);
@@ -197,8 +208,6 @@ fn row_of(values: &[f64], line: usize, path: &Path) -> Result<MotRow, FormatErro
         id: values[1] as i64,
         bbox: BBox::new(values[2], values[3], values[4], values[5]),
         conf: values.get(6).copied().unwrap_or(1.0),
-        class: values.get(7).copied(),
-        visibility: values.get(8).copied(),
         tail: values.get(7..).map(Tail::from_slice).unwrap_or_default(),
         line,
     })
@@ -206,8 +215,13 @@ fn row_of(values: &[f64], line: usize, path: &Path) -> Result<MotRow, FormatErro
 
 pub fn read(path: &Path) -> Result<Vec<MotRow>, FormatError> {
     let bytes = crate::limits::read_file(path).map_err(|e| FormatError::io(path, e))?;
-    let text = String::from_utf8(bytes).map_err(|e| FormatError::file(path, format!("not UTF-8 text: {e}")))?;
-    parse(&text, path)
+    parse_bytes(&bytes, path)
+}
+
+/// [`parse`] of a file's bytes, which must be UTF-8 text.
+pub fn parse_bytes(bytes: &[u8], path: &Path) -> Result<Vec<MotRow>, FormatError> {
+    let text = std::str::from_utf8(bytes).map_err(|e| FormatError::file(path, format!("not UTF-8 text: {e}")))?;
+    parse(text, path)
 }
 
 /// Which MOTChallenge benchmark's rule reads a ground-truth file, as TrackEval's `BENCHMARK`:
@@ -264,8 +278,8 @@ impl MotBenchmark {
     pub fn detect(rows: &[MotRow]) -> Option<MotBenchmark> {
         let first = rows.first()?;
         let classes = rows.iter().all(|r| {
-            r.class.is_some_and(|c| c.fract() == 0.0 && (1.0..=13.0).contains(&c))
-                && r.visibility.is_some_and(|v| (0.0..=1.0).contains(&v))
+            r.class().is_some_and(|c| c.fract() == 0.0 && (1.0..=13.0).contains(&c))
+                && r.visibility().is_some_and(|v| (0.0..=1.0).contains(&v))
                 && r.tail.len() <= 3
         });
         if classes {
@@ -280,7 +294,7 @@ impl MotBenchmark {
         if r.conf.trunc() == 0.0 {
             return Err(Skip::ZeroMarked);
         }
-        match r.class {
+        match r.class() {
             Some(c) if self.has_classes() && c != 1.0 => Err(Skip::Class(c as i64)),
             _ => Ok(()),
         }
@@ -343,7 +357,7 @@ pub fn import_rows(
     let detected = benchmark.is_none();
     let benchmark = benchmark.or_else(|| MotBenchmark::detect(rows));
     if let Some(b) = benchmark.filter(|b| b.has_classes())
-        && let Some(r) = rows.iter().find(|r| r.class.is_none())
+        && let Some(r) = rows.iter().find(|r| r.class().is_none())
     {
         return Err(FormatError::at(
             path,
@@ -433,7 +447,7 @@ pub fn import_rows(
                 return Err(FormatError::at(path, r.line, None, format!("box {}x{} needs a positive width and height", r.bbox.w, r.bbox.h)));
             }
             let source = if is_gt { Source::Imported } else { Source::Detector { model: "mot".into(), score: r.conf } };
-            let occluded = r.visibility.is_some_and(|v| visibility_column && v < occluded_below(&r.bbox, &image));
+            let occluded = r.visibility().is_some_and(|v| visibility_column && v < occluded_below(&r.bbox, &image));
             // (A box wholly off the image has visibility 0 either way: it reads as not occluded.)
             keyframes.push(Keyframe { frame: r.frame - 1, bbox: r.bbox, occluded, outside: false, source });
             if list.get(i + 1).is_some_and(|n| n.frame > r.frame + 1) {
