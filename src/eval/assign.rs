@@ -133,11 +133,11 @@ impl Assigner {
             let (a, b) = (root(parent, i), root(parent, rows + j));
             parent[a.max(b)] = a.min(b);
         }
-        // Edges in row order already; sorted by group, stable, they stay in row order inside it.
+        // Sorted by (group, edge): inside a group the edges stay in row order.
         let mut grouped = std::mem::take(&mut self.grouped);
         grouped.clear();
         grouped.extend(edges.iter().enumerate().map(|(e, &(i, _, _))| (root(parent, i), e)));
-        grouped.sort_by_key(|g| g.0);
+        grouped.sort_unstable();
         let mut start = 0;
         let mut decided = true;
         while start < grouped.len() && decided {

@@ -524,11 +524,60 @@ pub fn export(ds: &Dataset, out: &Path, bench: &str) -> std::io::Result<ExportCo
 
 /// The results layout a tracker writes: `frame,id,left,top,width,height,conf,-1,-1,-1`.
 pub fn results_text(rows: &[(u32, i64, BBox, f64)]) -> String {
-    let mut out = String::with_capacity(rows.len() * 64);
+    let mut out = String::with_capacity(rows.len() * 96);
+    let mut itoa = itoa::Buffer::new();
     for (frame, id, b, conf) in rows {
-        let _ = writeln!(out, "{frame},{id},{},{},{},{},{conf},-1,-1,-1", b.x, b.y, b.w, b.h);
+        out.push_str(itoa.format(*frame));
+        out.push(',');
+        out.push_str(itoa.format(*id));
+        for v in [b.x, b.y, b.w, b.h, *conf] {
+            out.push(',');
+            push_f64(&mut out, v);
+        }
+        out.push_str(",-1,-1,-1\n");
     }
     out
+}
+
+/// Append `v` as `format!("{v}")` lays it out — the fewest digits that read back to `v`,
+/// never an exponent — ~10× faster: zmij finds the digits, this lays them out. Where two
+/// such digit strings lie equally near `v` the two may pick differently in the last digit.
+pub fn push_f64(out: &mut String, v: f64) {
+    if !v.is_finite() {
+        out.push_str(&v.to_string());
+        return;
+    }
+    let mut buffer = zmij::Buffer::new();
+    let s = buffer.format_finite(v);
+    let Some(e) = s.find('e') else {
+        // zmij writes `1.0` where Rust writes `1`.
+        out.push_str(s.strip_suffix(".0").unwrap_or(s));
+        return;
+    };
+    let exp: i32 = s[e + 1..].parse().expect("zmij writes a decimal exponent");
+    let mantissa = &s[..e];
+    let (negative, mantissa) = mantissa.strip_prefix('-').map_or((false, mantissa), |m| (true, m));
+    let (whole, fraction) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    let digits = whole.len() + fraction.len();
+    // Where the decimal point falls among the digits.
+    let point = whole.len() as i32 + exp;
+    if negative {
+        out.push('-');
+    }
+    let all = whole.chars().chain(fraction.chars());
+    if point <= 0 {
+        out.push_str("0.");
+        out.extend(std::iter::repeat_n('0', (-point) as usize));
+        out.extend(all);
+    } else if point as usize >= digits {
+        out.extend(all);
+        out.extend(std::iter::repeat_n('0', point as usize - digits));
+    } else {
+        let mut all = all;
+        out.extend(all.by_ref().take(point as usize));
+        out.push('.');
+        out.extend(all);
+    }
 }
 
 #[cfg(test)]
@@ -569,6 +618,33 @@ mod parallel_tests {
 mod fast_path_tests {
     use super::*;
     use proptest::prelude::*;
+
+    proptest! {
+        /// Any finite double, tiny or huge: it reads back exactly, laid out as Rust's `{}`
+        /// with as many characters.
+        #[test]
+        fn floats_print_as_display_prints_them(bits in any::<u64>(), small in -1.0e7f64..1.0e7) {
+            for v in [f64::from_bits(bits), small, small.round(), small / 1e9] {
+                if v.is_finite() {
+                    let mut s = String::new();
+                    push_f64(&mut s, v);
+                    let display = format!("{v}");
+                    prop_assert_eq!(s.parse::<f64>().unwrap().to_bits(), v.to_bits(), "{}", s);
+                    prop_assert_eq!(s.len(), display.len(), "{} vs {}", s, display);
+                    prop_assert!(!s.contains('e'));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn edge_values_print_as_display_prints_them() {
+        for v in [0.0, -0.0, 1.0, -1.0, 100.0, 1e21, 1e22, 1.5e-7, 5e-324, f64::MAX, f64::MIN_POSITIVE, 123456789012345680.0, 0.1, 447.4205017089844] {
+            let mut s = String::new();
+            push_f64(&mut s, v);
+            assert_eq!(s, format!("{v}"));
+        }
+    }
 
     /// What the general reader makes of a line (`None`: no row or an error).
     fn slowly(line: &str) -> Option<Vec<f64>> {

@@ -60,7 +60,8 @@ pub(super) struct Book {
     pub(super) tracked: Vec<usize>,
     pub(super) lost: Vec<usize>,
     /// Ids of removed tracks (the official `removed_stracks`, used only by id).
-    pub(super) removed_ids: HashSet<u64>,
+    /// Ids of removed tracks, indexed by id (ids count up from 1).
+    pub(super) removed_ids: Vec<bool>,
     pub(super) frame_id: u32,
     pub(super) next_id: u64,
 }
@@ -134,9 +135,13 @@ impl Book {
         let mut lost_now = sub(&self.arena, &self.lost, &tracked_now);
         lost_now.extend(newly_lost);
         let removed = &self.removed_ids;
-        lost_now.retain(|&h| !removed.contains(&self.arena[h].id));
+        lost_now.retain(|&h| !removed.get(self.arena[h].id as usize).copied().unwrap_or(false));
         for &h in newly_removed {
-            self.removed_ids.insert(self.arena[h].id);
+            let id = self.arena[h].id as usize;
+            if self.removed_ids.len() <= id {
+                self.removed_ids.resize(id + 1, false);
+            }
+            self.removed_ids[id] = true;
         }
         let (t, l) = self.remove_duplicates(layout, iou, &tracked_now, &lost_now);
         self.tracked = t;
@@ -352,10 +357,22 @@ impl Classic {
     }
 }
 
+/// Below this many id comparisons a scan beats hashing (lists of a few dozen tracks).
+const SCAN_MAX: usize = 1024;
+
 /// `a`, then the items of `b` whose id is not in it yet.
 pub(super) fn joint(arena: &[Track], a: &[usize], b: &[usize]) -> Vec<usize> {
-    let mut seen: HashSet<u64> = a.iter().map(|&h| arena[h].id).collect();
     let mut out = a.to_vec();
+    if (a.len() + b.len()) * b.len() <= SCAN_MAX {
+        for &h in b {
+            let id = arena[h].id;
+            if !out.iter().any(|&o| arena[o].id == id) {
+                out.push(h);
+            }
+        }
+        return out;
+    }
+    let mut seen: HashSet<u64> = a.iter().map(|&h| arena[h].id).collect();
     for &h in b {
         if seen.insert(arena[h].id) {
             out.push(h);
@@ -366,6 +383,9 @@ pub(super) fn joint(arena: &[Track], a: &[usize], b: &[usize]) -> Vec<usize> {
 
 /// `a` without the ids in `b`, order kept.
 pub(super) fn sub(arena: &[Track], a: &[usize], b: &[usize]) -> Vec<usize> {
+    if a.len() * b.len() <= SCAN_MAX {
+        return a.iter().copied().filter(|&h| !b.iter().any(|&o| arena[o].id == arena[h].id)).collect();
+    }
     let ids: HashSet<u64> = b.iter().map(|&h| arena[h].id).collect();
     a.iter().copied().filter(|&h| !ids.contains(&arena[h].id)).collect()
 }
