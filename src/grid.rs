@@ -101,14 +101,7 @@ pub fn gt_rows(seq: &Sequence, target: Target) -> Vec<MotRow> {
         .iter()
         .filter_map(|p| p.track(target).map(|t| (p.id, t)))
         .flat_map(|(id, t)| {
-            t.boxes().map(move |b| MotRow {
-                frame: b.frame + 1,
-                id: i64::from(id),
-                bbox: b.bbox,
-                conf: 1.0,
-                tail: smallvec::smallvec![1.0, 1.0],
-                line: 0,
-            })
+            t.boxes().map(move |b| MotRow { frame: b.frame + 1, id: i64::from(id), bbox: b.bbox, conf: 1.0, tail: smallvec::smallvec![1.0, 1.0], line: 0 })
         })
         .collect();
     rows.sort_by_key(|r| (r.frame, r.id));

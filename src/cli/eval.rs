@@ -202,7 +202,14 @@ fn read_ground_truths(files: &[PathBuf], threads: usize, times: &std::sync::Mute
 
 /// One sequence of a tracker, read and evaluated; errors name the file. `gt`: the sequence's
 /// ground truth parsed already, if it could be.
-fn evaluate_sequence(split_dir: &Path, tracker_dir: &Path, seq: &str, gt: Option<&Vec<mot::MotRow>>, rule: MotBenchmark, times: &mut StageTimes) -> anyhow::Result<SequenceResult> {
+fn evaluate_sequence(
+    split_dir: &Path,
+    tracker_dir: &Path,
+    seq: &str,
+    gt: Option<&Vec<mot::MotRow>>,
+    rule: MotBenchmark,
+    times: &mut StageTimes,
+) -> anyhow::Result<SequenceResult> {
     let read = std::time::Instant::now();
     let seq_dir = split_dir.join(seq);
     let ini = seq_dir.join("seqinfo.ini");
@@ -230,7 +237,8 @@ fn evaluate_sequence(split_dir: &Path, tracker_dir: &Path, seq: &str, gt: Option
     let tr = mot::read(&tracker_file)?;
     times.read += read.elapsed();
     let prepare = std::time::Instant::now();
-    let data = eval::prepare_with(gt, &tr, Some(info.length as usize), Some(rule)).map_err(|e| anyhow::anyhow!("{} vs {}: {e}", gt_file.display(), tracker_file.display()))?;
+    let data = eval::prepare_with(gt, &tr, Some(info.length as usize), Some(rule))
+        .map_err(|e| anyhow::anyhow!("{} vs {}: {e}", gt_file.display(), tracker_file.display()))?;
     times.prepare += prepare.elapsed();
     Ok(eval::evaluate_timed(seq, &data, &mut times.metrics))
 }
@@ -269,7 +277,9 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
         // The largest sequences first, so that the last one to start is a short one.
         let size = |i: &usize| std::fs::metadata(tracker_dir.join("data").join(format!("{}.txt", seqs[*i]))).map_or(0, |m| m.len());
         let order: Vec<usize> = (0..seqs.len()).collect();
-        let evaluated = parallel_map(&order, threads, size, &times, |&i, mine| evaluate_sequence(&split_dir, &tracker_dir, &seqs[i], ground_truth[i].as_deref(), rule, mine));
+        let evaluated = parallel_map(&order, threads, size, &times, |&i, mine| {
+            evaluate_sequence(&split_dir, &tracker_dir, &seqs[i], ground_truth[i].as_deref(), rule, mine)
+        });
         // The first error in seqmap order wins.
         let results = evaluated.into_iter().collect::<anyhow::Result<Vec<SequenceResult>>>()?;
         let combined = eval::combine(&results);
