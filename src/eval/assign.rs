@@ -3,7 +3,7 @@
 //! [`Assigner::minimise`] is scipy's `rectangular_lsap.cpp` (Crouse's shortest augmenting path)
 //! step for step — the same float operations in the same order, the same tie rules — so where
 //! several assignments are optimal it returns the one scipy returns; its buffers live between
-//! calls. [`Assigner::maximise_positive`] answers TrackEval's question (which positive pairs
+//! calls. [`Assigner::assign_positive`] answers TrackEval's question (which positive pairs
 //! does scipy match?) without the search wherever the answer is unique, which on real
 //! sequences is most frames: boxes overlap in small groups.
 
@@ -22,14 +22,12 @@ pub struct Assigner {
     remaining: Vec<usize>,
     order: Vec<usize>,
     negated: Vec<f64>,
-    edges: Vec<(usize, usize, f64)>,
-    chosen: Vec<usize>,
     pairs: Vec<(usize, usize)>,
     parent: Vec<usize>,
     grouped: Vec<(usize, usize)>,
     group_rows: Vec<usize>,
     group_cols: Vec<usize>,
-    /// How many `maximise_positive` calls needed scipy's search over the whole matrix.
+    /// How many `assign_positive` calls needed scipy's search over the whole matrix.
     pub full_searches: usize,
 }
 
@@ -66,8 +64,10 @@ impl Assigner {
         }
     }
 
-    /// The pairs of scipy's `linear_sum_assignment(-score)` whose score is positive, in
-    /// ascending row order: every pair TrackEval keeps after its `score > 0 + eps`-style filters.
+    /// Of scipy's `linear_sum_assignment(-score)` for a matrix given by its positive entries
+    /// `edges` (row, column, score) in row-major order, every other entry 0, the pairs whose
+    /// score is positive: `out` gets their indices into `edges`, in row order. Every pair
+    /// TrackEval keeps after its `score > 0 + eps`-style filters is among them.
     ///
     /// Those pairs always form a maximum-weight matching of the positive pairs (zero pairs add
     /// nothing, and any matching extends to a full assignment with them). Where that matching
@@ -76,23 +76,6 @@ impl Assigner {
     /// alone, and kept if the search's dual values prove it unique ([`Self::solve_group`]).
     /// A group they do not prove unique — a tie within 1e-9 of the largest score, where
     /// scipy's search order decides — sends the whole matrix to scipy's search.
-    pub fn maximise_positive(&mut self, score: &[f64], rows: usize, cols: usize, out: &mut Vec<(usize, usize)>) {
-        let mut edges = std::mem::take(&mut self.edges);
-        edges.clear();
-        for i in 0..rows {
-            edges.extend(score[i * cols..(i + 1) * cols].iter().enumerate().filter(|(_, s)| **s > 0.0).map(|(j, &s)| (i, j, s)));
-        }
-        let mut chosen = std::mem::take(&mut self.chosen);
-        self.assign_positive(&edges, rows, cols, &mut chosen);
-        out.clear();
-        out.extend(chosen.iter().map(|&e| (edges[e].0, edges[e].1)));
-        self.edges = edges;
-        self.chosen = chosen;
-    }
-
-    /// [`Self::maximise_positive`] for a matrix given by its positive entries `edges`
-    /// (row, column, score) in row-major order, every other entry 0: `out` gets the indices
-    /// of the chosen edges, in row order.
     pub fn assign_positive(&mut self, edges: &[(usize, usize, f64)], rows: usize, cols: usize, out: &mut Vec<usize>) {
         out.clear();
         let largest = edges.iter().fold(1.0f64, |m, e| m.max(e.2));
@@ -297,6 +280,14 @@ mod tests {
     use super::Assigner;
     use proptest::prelude::*;
 
+    /// `assign_positive` on a dense matrix: the (row, column) pairs it keeps.
+    fn positive_pairs(a: &mut Assigner, score: &[f64], rows: usize, cols: usize) -> Vec<(usize, usize)> {
+        let edges: Vec<(usize, usize, f64)> = (0..rows * cols).filter(|&x| score[x] > 0.0).map(|x| (x / cols, x % cols, score[x])).collect();
+        let mut chosen = Vec::new();
+        a.assign_positive(&edges, rows, cols, &mut chosen);
+        chosen.iter().map(|&e| (edges[e].0, edges[e].1)).collect()
+    }
+
     /// The `lsap` crate (a port of scipy's code by others) as the reference.
     fn reference(cost: &[f64], rows: usize, cols: usize) -> Vec<(usize, usize)> {
         let (r, c) = lsap::solve(rows, cols, &cost.to_vec(), false).unwrap();
@@ -308,11 +299,10 @@ mod tests {
         // Two people, two tracker boxes, each box overlapping both: the best pairing is clear.
         let score = [0.9, 0.2, 0.3, 0.8];
         let mut a = Assigner::default();
-        let mut out = Vec::new();
-        a.maximise_positive(&score, 2, 2, &mut out);
-        assert_eq!((out.clone(), a.full_searches), (vec![(0, 0), (1, 1)], 0));
+        let out = positive_pairs(&mut a, &score, 2, 2);
+        assert_eq!((out, a.full_searches), (vec![(0, 0), (1, 1)], 0));
         // A tie (0.5 + 0.5 = 0.5 + 0.5): scipy's order decides, so scipy's search runs.
-        a.maximise_positive(&[0.5, 0.5, 0.5, 0.5], 2, 2, &mut out);
+        let out = positive_pairs(&mut a, &[0.5, 0.5, 0.5, 0.5], 2, 2);
         assert_eq!(a.full_searches, 1);
         assert_eq!(out, reference(&[-0.5; 4], 2, 2));
     }
@@ -333,7 +323,7 @@ mod tests {
             a.minimise(&cost, rows, cols, &mut out);
             prop_assert_eq!(&out, &reference(&cost, rows, cols));
             let score: Vec<f64> = cost.iter().map(|c| -c).collect();
-            a.maximise_positive(&score, rows, cols, &mut out);
+            let out = positive_pairs(&mut a, &score, rows, cols);
             let want: Vec<(usize, usize)> = reference(&cost, rows, cols).into_iter().filter(|&(i, j)| score[i * cols + j] > 0.0).collect();
             prop_assert_eq!(out, want);
         }
@@ -344,9 +334,7 @@ mod tests {
             let score: Vec<f64> = (0..rows * cols).map(|k| if cells[k].0 && cells[(k + 7) % 100].0 { f64::from(cells[k].1) / 1e5 } else { 0.0 }).collect();
             let cost: Vec<f64> = score.iter().map(|s| -s).collect();
             let want: Vec<(usize, usize)> = reference(&cost, rows, cols).into_iter().filter(|&(i, j)| score[i * cols + j] > 0.0).collect();
-            let mut out = Vec::new();
-            Assigner::default().maximise_positive(&score, rows, cols, &mut out);
-            prop_assert_eq!(out, want);
+            prop_assert_eq!(positive_pairs(&mut Assigner::default(), &score, rows, cols), want);
         }
 
         /// Sparse positive scores: groups of one or two pairs.
@@ -360,9 +348,7 @@ mod tests {
             }
             let cost: Vec<f64> = score.iter().map(|s| -s).collect();
             let want: Vec<(usize, usize)> = reference(&cost, rows, cols).into_iter().filter(|&(i, j)| score[i * cols + j] > 0.0).collect();
-            let mut out = Vec::new();
-            Assigner::default().maximise_positive(&score, rows, cols, &mut out);
-            prop_assert_eq!(out, want);
+            prop_assert_eq!(positive_pairs(&mut Assigner::default(), &score, rows, cols), want);
         }
     }
 }
