@@ -36,6 +36,24 @@ fn have_models(test: &str) -> bool {
     true
 }
 
+/// The detectors (`have_models`), ffmpeg and ONNX Runtime a leak check needs.
+fn ready_for_leak_checks(test: &str) -> bool {
+    if !have_models(test) {
+        return false;
+    }
+    footing::setup::ensure_ffmpeg(false).expect("ffmpeg (footing setup)");
+    footing::detect::runtime::ensure_runtime(false).expect("ONNX Runtime (footing setup)");
+    true
+}
+
+/// The shrunk-face fixture's change: a person's face boxes shrunk to a fifth around their centres.
+fn shrink_face_boxes(person: &mut footing::model::Person) {
+    for k in &mut person.face.as_mut().unwrap().keyframes {
+        let b = k.bbox;
+        k.bbox = BBox::new(b.x + b.w * 0.4, b.y + b.h * 0.4, b.w * 0.2, b.h * 0.2);
+    }
+}
+
 /// Mean absolute difference of two frames inside a box.
 fn diff_in(a: &image::RgbImage, b: &image::RgbImage, r: &BBox) -> f64 {
     let (x0, y0, x1, y1) = (r.x.max(0.0) as u32, r.y.max(0.0) as u32, (r.right() as u32).min(a.width()), (r.bottom() as u32).min(a.height()));
@@ -134,11 +152,9 @@ fn bad_input_is_a_clear_error_and_writes_nothing() {
 /// leaves most of the face open, and the check says so with exit 1.
 #[test]
 fn the_leak_check_passes_the_sample_and_catches_a_shrunk_face_box() {
-    if !have_models("the_leak_check_passes_the_sample_and_catches_a_shrunk_face_box") {
+    if !ready_for_leak_checks("the_leak_check_passes_the_sample_and_catches_a_shrunk_face_box") {
         return;
     }
-    footing::setup::ensure_ffmpeg(false).expect("ffmpeg (footing setup)");
-    footing::detect::runtime::ensure_runtime(false).expect("ONNX Runtime (footing setup)");
     let dir = tempfile::tempdir().unwrap();
     let run = |project: &Path, out: &Path| {
         footing(&["export", project.to_str().unwrap(), "--format", "video", "--anonymize", "--keep", "1", "--leak-every", "10", "-o", out.to_str().unwrap()])
@@ -158,10 +174,7 @@ fn the_leak_check_passes_the_sample_and_catches_a_shrunk_face_box() {
     let base = sample().parent().unwrap().to_path_buf();
     let seq = &mut ds.sequences[0];
     seq.media = MediaRef::Video { path: base.join("sample.mp4").to_string_lossy().into_owned() };
-    for k in &mut seq.persons.iter_mut().find(|p| p.id == 2).unwrap().face.as_mut().unwrap().keyframes {
-        let b = k.bbox;
-        k.bbox = BBox::new(b.x + b.w * 0.4, b.y + b.h * 0.4, b.w * 0.2, b.h * 0.2);
-    }
+    shrink_face_boxes(seq.persons.iter_mut().find(|p| p.id == 2).unwrap());
     let shrunk = dir.path().join("shrunk.footing.json");
     footing::project::save(&ds, &shrunk).unwrap();
     let (code, stdout, err) = run(&shrunk, &dir.path().join("leaky"));
@@ -176,11 +189,9 @@ fn the_leak_check_passes_the_sample_and_catches_a_shrunk_face_box() {
 /// fixture, so the pass stays cheap in a debug build.
 #[test]
 fn the_detector_pass_covers_the_faces_the_tracks_miss() {
-    if !have_models("the_detector_pass_covers_the_faces_the_tracks_miss") {
+    if !ready_for_leak_checks("the_detector_pass_covers_the_faces_the_tracks_miss") {
         return;
     }
-    footing::setup::ensure_ffmpeg(false).expect("ffmpeg (footing setup)");
-    footing::detect::runtime::ensure_runtime(false).expect("ONNX Runtime (footing setup)");
     let dir = tempfile::tempdir().unwrap();
     let mut ds = footing::project::load(&sample()).unwrap();
     let base = sample().parent().unwrap().to_path_buf();
@@ -194,10 +205,7 @@ fn the_detector_pass_covers_the_faces_the_tracks_miss() {
             }
         }
         if p.id == 2 {
-            for k in &mut p.face.as_mut().unwrap().keyframes {
-                let b = k.bbox;
-                k.bbox = BBox::new(b.x + b.w * 0.4, b.y + b.h * 0.4, b.w * 0.2, b.h * 0.2);
-            }
+            shrink_face_boxes(p);
         }
         p.prune_empty();
     }

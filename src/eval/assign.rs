@@ -34,6 +34,12 @@ pub struct Assigner {
 /// scipy's -1.
 const NONE: usize = usize::MAX;
 
+/// `v` as `n` copies of `x`, its allocation kept.
+fn reset<T: Clone>(v: &mut Vec<T>, n: usize, x: T) {
+    v.clear();
+    v.resize(n, x);
+}
+
 impl Assigner {
     /// scipy's `linear_sum_assignment(cost)` for a row-major `rows × cols` matrix of finite
     /// values: `out` gets the pairs in ascending row order.
@@ -84,8 +90,7 @@ impl Assigner {
         }
         self.full_searches += 1;
         let mut negated = std::mem::take(&mut self.negated);
-        negated.clear();
-        negated.resize(rows * cols, 0.0);
+        reset(&mut negated, rows * cols, 0.0);
         for &(i, j, s) in edges {
             negated[i * cols + j] = -s;
         }
@@ -159,8 +164,7 @@ impl Assigner {
             let (r, c) = (rows.binary_search(&e.0).expect("a group row"), cols.binary_search(&e.1).expect("a group column"));
             if transpose { (c, r) } else { (r, c) }
         };
-        self.cost.clear();
-        self.cost.resize(nr * nc, 0.0);
+        reset(&mut self.cost, nr * nc, 0.0);
         for g in group {
             let (a, b) = place(&self.group_rows, &self.group_cols, &edges[g.1]);
             self.cost[a * nc + b] = -edges[g.1].2;
@@ -181,24 +185,15 @@ impl Assigner {
 
     /// scipy's main loop over `self.cost` (`nr ≤ nc`), leaving `col4row`.
     fn solve(&mut self, nr: usize, nc: usize) {
-        self.u.clear();
-        self.u.resize(nr, 0.0);
-        self.v.clear();
-        self.v.resize(nc, 0.0);
-        self.shortest.clear();
-        self.shortest.resize(nc, f64::INFINITY);
-        self.path.clear();
-        self.path.resize(nc, NONE);
-        self.col4row.clear();
-        self.col4row.resize(nr, NONE);
-        self.row4col.clear();
-        self.row4col.resize(nc, NONE);
-        self.sr.clear();
-        self.sr.resize(nr, false);
-        self.sc.clear();
-        self.sc.resize(nc, false);
-        self.remaining.clear();
-        self.remaining.resize(nc, NONE);
+        reset(&mut self.u, nr, 0.0);
+        reset(&mut self.v, nc, 0.0);
+        reset(&mut self.shortest, nc, f64::INFINITY);
+        reset(&mut self.path, nc, NONE);
+        reset(&mut self.col4row, nr, NONE);
+        reset(&mut self.row4col, nc, NONE);
+        reset(&mut self.sr, nr, false);
+        reset(&mut self.sc, nc, false);
+        reset(&mut self.remaining, nc, NONE);
         for cur_row in 0..nr {
             let (sink, min_val) = self.augmenting_path(nc, cur_row);
             // Finite costs always leave a path.
