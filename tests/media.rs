@@ -40,25 +40,45 @@ fn encode(path: &Path, frames: u32, codec_args: &[&str]) {
     encode_with_inputs(path, frames, &[], codec_args);
 }
 
+/// Both decoders: the in-process one (FFmpeg's libraries, when linked) and the `ffmpeg` program.
+const BACKENDS: [media::Backend; 2] = [media::Backend::Best, media::Backend::Program];
+
+/// With the in-process decoder linked, it placed every frame itself: the program (its fallback)
+/// decoded none.
+fn assert_served_in_process(v: &media::Video, backend: media::Backend, name: &str) {
+    if backend == media::Backend::Best && v.decoder().starts_with("in-process") {
+        assert_eq!(v.program_frames(), 0, "{name}: frames the in-process decoder left to the program");
+    }
+}
+
 fn check_accuracy(path: &Path, frames: u32) {
+    for backend in BACKENDS {
+        check_accuracy_with(path, frames, backend);
+    }
+}
+
+fn check_accuracy_with(path: &Path, frames: u32, backend: media::Backend) {
     ffmpeg();
-    let v = media::Video::open(path).unwrap();
+    let name = format!("{} ({backend:?})", path.display());
+    let v = media::Video::open_with(path, backend).unwrap();
     assert_eq!(v.len(), frames, "{}: frame count from the container", path.display());
     assert_eq!(v.size(), (W, H));
     // Stepping.
     for k in 0..frames {
-        assert_eq!(read_index(&v.frame(k).unwrap()), k, "{}: step to {k}", path.display());
+        assert_eq!(read_index(&v.frame(k).unwrap()), k, "{name}: step to {k}");
     }
+    assert_served_in_process(&v, backend, &name);
     // Seeking, across keyframe boundaries, backwards and forwards.
-    let v = media::Video::open(path).unwrap();
+    let v = media::Video::open_with(path, backend).unwrap();
     let mut order: Vec<u32> = (0..frames).collect();
     let mut rng = footing::generate::Rng::new(3);
     for i in (1..order.len()).rev() {
         order.swap(i, rng.below(0, i as u32 + 1) as usize);
     }
     for &k in order.iter().take(40).chain([0, frames - 1, 12, 11, 13, 24, 1].iter()) {
-        assert_eq!(read_index(&v.frame(k).unwrap()), k, "{}: seek to {k}", path.display());
+        assert_eq!(read_index(&v.frame(k).unwrap()), k, "{name}: seek to {k}");
     }
+    assert_served_in_process(&v, backend, &name);
 }
 
 #[test]
@@ -267,12 +287,20 @@ fn plain_decode(path: &Path) -> Vec<u32> {
 /// Frame k through Footing, stepped and sought in shuffled order, is frame k of a plain decode.
 fn check_against_plain_decode(path: &Path) -> Vec<u32> {
     let reference = plain_decode(path);
-    let name = path.display();
-    let v = media::Video::open(path).unwrap_or_else(|e| panic!("{e}"));
+    for backend in BACKENDS {
+        check_against_with(path, &reference, backend);
+    }
+    reference
+}
+
+fn check_against_with(path: &Path, reference: &[u32], backend: media::Backend) {
+    let name = format!("{} ({backend:?})", path.display());
+    let v = media::Video::open_with(path, backend).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(v.len() as usize, reference.len(), "{name}: frames in the index vs a plain decode");
     let stepped: Vec<u32> = (0..v.len()).map(|k| read_index(&v.frame(k).unwrap())).collect();
     assert_eq!(stepped, reference, "{name}: stepping");
-    let v = media::Video::open(path).unwrap();
+    assert_served_in_process(&v, backend, &name);
+    let v = media::Video::open_with(path, backend).unwrap();
     let mut order: Vec<u32> = (0..v.len()).collect();
     let mut rng = footing::generate::Rng::new(5);
     for i in (1..order.len()).rev() {
@@ -281,7 +309,7 @@ fn check_against_plain_decode(path: &Path) -> Vec<u32> {
     for &k in order.iter().take(30).chain([0, v.len() - 1].iter()) {
         assert_eq!(read_index(&v.frame(k).unwrap()), reference[k as usize], "{name}: seek to {k}");
     }
-    reference
+    assert_served_in_process(&v, backend, &name);
 }
 
 /// Encode with extra inputs before the raw frames (which become the last input).

@@ -3,13 +3,15 @@
 
 mod cache;
 mod folder;
+#[cfg(libav)]
+mod libav;
 pub mod proxy;
 mod video;
 
 pub use cache::{FrameCache, Prefetcher, frame_cache_bytes};
 pub use folder::ImageFolder;
 pub use proxy::{Proxy, ProxyConfig};
-pub use video::{NO_FFMPEG, Video, find_ffmpeg};
+pub use video::{Backend, NO_FFMPEG, Video, find_ffmpeg};
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

@@ -16,6 +16,26 @@ use std::sync::atomic::{AtomicU32, Ordering};
 
 use super::{FrameSource, MediaError};
 
+/// The in-process decoder and the frame it will show next, when FFmpeg's libraries are linked.
+#[cfg(libav)]
+struct Native {
+    decoder: super::libav::Decoder,
+    /// The frame the decoder shows next, when known (it is after a frame was placed).
+    next: Option<u32>,
+}
+
+/// What became of a frame asked of the in-process decoder.
+#[cfg(libav)]
+enum NativeOutcome {
+    Frame(image::RgbImage),
+    /// This request failed (a read error, the file ends early): the `ffmpeg` program tries it
+    /// and reports its own cause.
+    Failed,
+    /// The decoder's frames cannot be placed in the probed index on this file: the `ffmpeg`
+    /// program decodes it from now on.
+    Unplaceable,
+}
+
 /// Where to find ffmpeg: `$FOOTING_FFMPEG`, then what `footing setup` installed, then `PATH`.
 pub fn find_ffmpeg() -> Option<PathBuf> {
     if let Some(p) = std::env::var_os("FOOTING_FFMPEG").map(PathBuf::from).filter(|p| p.is_file()) {
@@ -83,8 +103,15 @@ pub struct Video {
     stream: Mutex<Option<Streamer>>,
     /// What decoding has cost so far, to choose between decoding on and a new seek.
     costs: Mutex<Costs>,
-    /// ffmpeg processes started to decode frames (seeks), for benchmarks and tests.
+    /// Seeks: ffmpeg processes started, or in-process seeks, for benchmarks and tests.
     starts: AtomicU32,
+    /// Frames the `ffmpeg` program decoded (all of them without the in-process decoder).
+    program_frames: AtomicU32,
+    /// The in-process decoder (FFmpeg's libraries), used first when present.
+    /// `None` without the libraries, when `FOOTING_DECODER=process`, or once the file proved
+    /// unplaceable.
+    #[cfg(libav)]
+    native: Mutex<Option<Native>>,
 }
 
 fn run(ffmpeg: &Path, args: &[&str]) -> std::io::Result<std::process::Output> {
@@ -114,7 +141,14 @@ fn cause(stderr: &str) -> String {
 }
 
 impl Video {
+    /// Open with the fastest decoder there is (`Backend::Best`).
     pub fn open(path: &Path) -> Result<Video, MediaError> {
+        Video::open_with(path, Backend::Best)
+    }
+
+    pub fn open_with(path: &Path, backend: Backend) -> Result<Video, MediaError> {
+        #[cfg(not(libav))]
+        let _ = backend;
         let err = |message: String| MediaError::Open { path: path.to_path_buf(), message };
         if !path.is_file() {
             return Err(err("no such file".into()));
@@ -242,7 +276,20 @@ impl Video {
             stream: Mutex::new(None),
             costs: Mutex::new(Costs { frame_ms: 2.0, start_ms: 60.0 }),
             starts: AtomicU32::new(0),
+            program_frames: AtomicU32::new(0),
+            #[cfg(libav)]
+            native: open_native(path, backend),
         })
+    }
+
+    /// Which decoder serves frame requests: the in-process one (FFmpeg's libraries) or the
+    /// `ffmpeg` program.
+    pub fn decoder(&self) -> String {
+        #[cfg(libav)]
+        if self.native.lock().is_ok_and(|n| n.is_some()) {
+            return format!("in-process (libavcodec {})", super::libav::version());
+        }
+        "the ffmpeg program".to_string()
     }
 
     pub fn codec(&self) -> &str {
@@ -252,6 +299,12 @@ impl Video {
     /// How many decoder processes frame requests have started so far (each one is a seek).
     pub fn decoder_starts(&self) -> u32 {
         self.starts.load(Ordering::Relaxed)
+    }
+
+    /// How many frame requests the `ffmpeg` program served (with the in-process decoder:
+    /// the ones it could not, a truncated file's end say).
+    pub fn program_frames(&self) -> u32 {
+        self.program_frames.load(Ordering::Relaxed)
     }
 
     /// The last keyframe at or before frame k (0 when the index holds none before it).
@@ -312,6 +365,131 @@ impl Video {
     }
 }
 
+/// Which decoder serves frames.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Backend {
+    /// The in-process decoder when FFmpeg's libraries are linked and open the file, else the
+    /// `ffmpeg` program; `FOOTING_DECODER=process` in the environment asks for the program.
+    Best,
+    /// The `ffmpeg` program alone.
+    Program,
+}
+
+/// The in-process decoder for `path`, unless the program alone is asked for or the libraries
+/// cannot open the file (then the program decodes it).
+#[cfg(libav)]
+fn open_native(path: &Path, backend: Backend) -> Mutex<Option<Native>> {
+    let wanted = backend == Backend::Best && std::env::var("FOOTING_DECODER").map_or(true, |v| v != "process");
+    let threads = std::thread::available_parallelism().map_or(2, |n| n.get().min(4)) as u32;
+    let decoder = if wanted { super::libav::Decoder::open(path, threads).ok() } else { None };
+    Mutex::new(decoder.map(|decoder| Native { decoder, next: None }))
+}
+
+/// The frame whose probed time is `t` seconds, if any: the nearest, within a quarter of its
+/// gaps to its neighbours (a frame the index leaves out, before an edit list's start say,
+/// matches none).
+#[cfg(any(libav, test))]
+fn index_at(pts: &[f64], t: f64) -> Option<u32> {
+    let i = pts.partition_point(|&p| p < t);
+    let c = match (i.checked_sub(1), (i < pts.len()).then_some(i)) {
+        (Some(a), Some(b)) => {
+            if t - pts[a] <= pts[b] - t {
+                a
+            } else {
+                b
+            }
+        }
+        (Some(a), None) => a,
+        (None, Some(b)) => b,
+        (None, None) => return None,
+    };
+    let gaps = [c.checked_sub(1).map(|p| pts[c] - pts[p]), pts.get(c + 1).map(|n| n - pts[c])];
+    let gap = gaps.into_iter().flatten().fold(f64::INFINITY, f64::min);
+    let tolerance = if gap.is_finite() { gap / 4.0 } else { 0.01 };
+    ((pts[c] - t).abs() <= tolerance.max(1e-7)).then_some(c as u32)
+}
+
+/// The frame a decoded picture at `t` seconds is, when the decoder shows frame `next` next
+/// (if known): `next` itself where `t` lies between its neighbours' times — so frames whose
+/// times tie, or that two FFmpeg versions time a tick apart, follow each other in order — or
+/// where the picture has no time (the last of an AVI's B-frame stream, drained from the
+/// decoder), else the frame at `t` (`index_at`; a skipped frame makes the decoder jump ahead).
+#[cfg(any(libav, test))]
+fn place(pts: &[f64], next: Option<u32>, t: Option<f64>) -> Option<u32> {
+    let next = next.filter(|&n| (n as usize) < pts.len());
+    let Some(t) = t else { return next };
+    if let Some(n) = next.map(|n| n as usize) {
+        let after_previous = n == 0 || t > pts[n - 1] || pts[n - 1] == pts[n];
+        let before_following = pts.get(n + 1).is_none_or(|&f| t < f);
+        if after_previous && before_following && index_at(pts, t).is_none_or(|i| i as usize == n || pts[i as usize] == pts[n]) {
+            return Some(n as u32);
+        }
+    }
+    index_at(pts, t)
+}
+
+#[cfg(libav)]
+impl Video {
+    /// Frame `index` from the in-process decoder: decode on when it stands between the frame's
+    /// keyframe and the frame, else seek to that keyframe; every decoded frame is placed in the
+    /// probed index by its timestamp, so the frame returned is the one asked for whatever the
+    /// demuxer's seek did (landing past it, the seek is retried from earlier keyframes).
+    fn native_frame(&self, n: &mut Native, index: u32) -> NativeOutcome {
+        let kf = self.keyframe_before(index);
+        let skip = if index == 0 { i64::MIN } else { n.decoder.ticks(self.seek_time(index)) };
+        let mut from = match n.next {
+            Some(next) if (kf..=index).contains(&next) => None,
+            _ => Some(kf),
+        };
+        n.decoder.skip_before(skip);
+        for attempt in 0..4 {
+            if let Some(k) = from {
+                self.starts.fetch_add(1, Ordering::Relaxed);
+                n.next = None;
+                let at = (k > 0).then(|| n.decoder.ticks(self.pts[k as usize]));
+                if n.decoder.seek(at, skip).is_err() {
+                    return NativeOutcome::Unplaceable;
+                }
+            }
+            let mut placed = false;
+            loop {
+                let ts = match n.decoder.next() {
+                    Ok(Some(ts)) => ts,
+                    Ok(None) | Err(_) => {
+                        n.next = None;
+                        // Nothing placed since the seek: the timestamps do not fit the index.
+                        return if placed || from.is_none() { NativeOutcome::Failed } else { NativeOutcome::Unplaceable };
+                    }
+                };
+                let Some(i) = place(&self.pts, n.next, ts.map(|t| n.decoder.seconds(t))) else { continue };
+                placed = true;
+                n.next = Some(i + 1);
+                match i.cmp(&index) {
+                    std::cmp::Ordering::Less => continue,
+                    std::cmp::Ordering::Equal => {
+                        return match n.decoder.rgb(self.width, self.height) {
+                            Ok(img) => NativeOutcome::Frame(img),
+                            Err(_) => NativeOutcome::Failed,
+                        };
+                    }
+                    std::cmp::Ordering::Greater => break,
+                }
+            }
+            // Past the frame: decoding on, the decoder stood elsewhere than thought (seek);
+            // seeking, the demuxer landed after the keyframe (go back further).
+            let Some(k) = from else {
+                from = Some(kf);
+                continue;
+            };
+            if k == 0 {
+                return NativeOutcome::Unplaceable;
+            }
+            from = Some(if attempt >= 2 { 0 } else { self.keyframe_before(k - 1) });
+        }
+        NativeOutcome::Unplaceable
+    }
+}
+
 /// `AVPacket` flags as framecrc prints them.
 const PKT_KEY: u32 = 0x1;
 const PKT_DISCARD: u32 = 0x4;
@@ -334,10 +512,22 @@ impl FrameSource for Video {
         if index >= self.len() {
             return Err(ferr(format!("past the last frame ({})", self.len())));
         }
+        #[cfg(libav)]
+        {
+            let mut native = self.native.lock().map_err(|_| ferr("decoder lock poisoned".into()))?;
+            if let Some(n) = native.as_mut() {
+                match self.native_frame(n, index) {
+                    NativeOutcome::Frame(img) => return Ok(img),
+                    NativeOutcome::Failed => {}
+                    NativeOutcome::Unplaceable => *native = None,
+                }
+            }
+        }
         let mut guard = self.stream.lock().map_err(|_| ferr("decoder lock poisoned".into()))?;
         let mut costs = *self.costs.lock().map_err(|_| ferr("cost lock poisoned".into()))?;
         let kf = self.keyframe_before(index);
         // The running decoder goes on forward when that measures cheaper than a new one.
+        self.program_frames.fetch_add(1, Ordering::Relaxed);
         let reuse = guard.as_ref().is_some_and(|s| s.next <= index && costs.decode_on(s.next, index, kf));
         let started = std::time::Instant::now();
         if !reuse {
@@ -368,6 +558,49 @@ impl FrameSource for Video {
     }
 
     fn describe(&self) -> String {
-        format!("{} ({}, {} frames, {}x{}, {:.3} fps)", self.path.display(), self.codec, self.len(), self.width, self.height, self.fps)
+        format!(
+            "{} ({}, {} frames, {}x{}, {:.3} fps; decoded {})",
+            self.path.display(),
+            self.codec,
+            self.len(),
+            self.width,
+            self.height,
+            self.fps,
+            self.decoder()
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{index_at, place};
+
+    #[test]
+    fn decoded_pictures_are_placed_by_time_then_by_order() {
+        let pts = [0.0, 0.04, 0.08, 0.16, 0.2];
+        // By time, within a quarter of the gaps; between frames, nothing.
+        assert_eq!(index_at(&pts, 0.08), Some(2));
+        assert_eq!(index_at(&pts, 0.0899), Some(2));
+        assert_eq!(index_at(&pts, 0.12), None);
+        assert_eq!(index_at(&pts, -0.04), None, "before the first frame: an edit list's hidden frame");
+        assert_eq!(index_at(&pts, 0.3), None);
+        assert_eq!(index_at(&[], 0.0), None);
+        // Decoding on, the next frame is the next one, also where the time is a tick off.
+        assert_eq!(place(&pts, Some(3), Some(0.161)), Some(3));
+        // A frame skipped (a non-reference one before a seek's target): placed by time.
+        assert_eq!(place(&pts, Some(1), Some(0.16)), Some(3));
+        // Unknown position: by time.
+        assert_eq!(place(&pts, None, Some(0.2)), Some(4));
+        // A picture without a time: the next one, if the position is known and inside.
+        assert_eq!(place(&pts, Some(4), None), Some(4));
+        assert_eq!(place(&pts, Some(5), None), None);
+        assert_eq!(place(&pts, None, None), None);
+        // Two frames with one time (a muxer's rounding): shown in order, one after the other.
+        let tied = [0.0, 1.12, 1.12, 1.2];
+        assert_eq!(place(&tied, None, Some(1.12)), Some(1));
+        assert_eq!(place(&tied, Some(2), Some(1.12)), Some(2));
+        // One FFmpeg times the second 1.121, another 1.120: the same frame either way.
+        assert_eq!(place(&tied, Some(2), Some(1.121)), Some(2));
+        assert_eq!(place(&tied, Some(3), Some(1.2)), Some(3));
     }
 }

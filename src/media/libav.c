@@ -1,0 +1,234 @@
+/* Footing's in-process video decoder: the few FFmpeg calls `src/media/libav.rs` needs, behind a
+ * small C API of plain integers and pointers, so that no FFmpeg struct layout crosses into Rust
+ * (the same Rust code works with every FFmpeg this compiles against: 4.x to 7.x).
+ *
+ * One decoder is used by one thread at a time (the Rust side holds it behind a mutex). */
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/error.h>
+#include <libavutil/log.h>
+#include <libswscale/swscale.h>
+
+typedef struct FtDecoder {
+    AVFormatContext *fmt;
+    AVCodecContext *codec;
+    AVPacket *pkt;
+    AVFrame *frame;
+    struct SwsContext *sws;
+    int stream;
+    /* The end of the file was reached and the decoder is being drained. */
+    int draining;
+    /* A keyframe has gone to the decoder since the last seek: packets before it are dropped,
+     * as the decoder could only show them damaged. */
+    int seen_key;
+    /* Packets whose pts is below this are decoded only if other frames refer to them
+     * (AVDISCARD_NONREF): frames before a seek's target are never shown. */
+    int64_t skip_before;
+    /* The colour conversion last set on `sws` (-1: none yet). */
+    int sws_space, sws_full;
+} FtDecoder;
+
+static void ft_error(char *err, size_t len, const char *what, int code) {
+    char cause[AV_ERROR_MAX_STRING_SIZE] = {0};
+    if (code < 0) {
+        av_strerror(code, cause, sizeof cause);
+        snprintf(err, len, "%s: %s", what, cause);
+    } else {
+        snprintf(err, len, "%s", what);
+    }
+}
+
+void ft_close(FtDecoder *d) {
+    if (!d) return;
+    sws_freeContext(d->sws);
+    av_frame_free(&d->frame);
+    av_packet_free(&d->pkt);
+    avcodec_free_context(&d->codec);
+    avformat_close_input(&d->fmt);
+    free(d);
+}
+
+/* Open `url`'s first video stream (what `ffmpeg -map 0:v:0` takes) with `threads` decoding
+ * threads. NULL on failure, with the cause in `err`. */
+FtDecoder *ft_open(const char *url, int threads, char *err, size_t errlen) {
+    av_log_set_level(AV_LOG_QUIET);
+    FtDecoder *d = calloc(1, sizeof *d);
+    if (!d) {
+        ft_error(err, errlen, "out of memory", 0);
+        return NULL;
+    }
+    d->stream = -1;
+    d->sws_space = -1;
+    d->skip_before = INT64_MIN;
+    int ret = avformat_open_input(&d->fmt, url, NULL, NULL);
+    if (ret < 0) {
+        ft_error(err, errlen, "opening", ret);
+        goto fail;
+    }
+    ret = avformat_find_stream_info(d->fmt, NULL);
+    if (ret < 0) {
+        ft_error(err, errlen, "reading stream info", ret);
+        goto fail;
+    }
+    for (unsigned i = 0; i < d->fmt->nb_streams; i++) {
+        AVStream *st = d->fmt->streams[i];
+        if (d->stream < 0 && st->codecpar->codec_type == AVMEDIA_TYPE_VIDEO) {
+            d->stream = (int)i;
+        } else {
+            /* The demuxer then skips what is not decoded (audio, other videos). */
+            st->discard = AVDISCARD_ALL;
+        }
+    }
+    if (d->stream < 0) {
+        ft_error(err, errlen, "no video stream", 0);
+        goto fail;
+    }
+    AVStream *st = d->fmt->streams[d->stream];
+    const AVCodec *decoder = avcodec_find_decoder(st->codecpar->codec_id);
+    if (!decoder) {
+        ft_error(err, errlen, "no decoder for this codec in the linked FFmpeg", 0);
+        goto fail;
+    }
+    d->codec = avcodec_alloc_context3(decoder);
+    d->pkt = av_packet_alloc();
+    d->frame = av_frame_alloc();
+    if (!d->codec || !d->pkt || !d->frame) {
+        ft_error(err, errlen, "out of memory", 0);
+        goto fail;
+    }
+    ret = avcodec_parameters_to_context(d->codec, st->codecpar);
+    if (ret < 0) {
+        ft_error(err, errlen, "codec parameters", ret);
+        goto fail;
+    }
+    d->codec->pkt_timebase = st->time_base;
+    d->codec->thread_count = threads;
+    ret = avcodec_open2(d->codec, decoder, NULL);
+    if (ret < 0) {
+        ft_error(err, errlen, "opening the decoder", ret);
+        goto fail;
+    }
+    return d;
+fail:
+    ft_close(d);
+    return NULL;
+}
+
+/* The stream's coded size, time base, and the file's start time in microseconds (what the
+ * `ffmpeg` program subtracts from every timestamp; 0 when unknown). */
+void ft_info(const FtDecoder *d, int *width, int *height, int *tb_num, int *tb_den, int64_t *start_us) {
+    const AVStream *st = d->fmt->streams[d->stream];
+    *width = st->codecpar->width;
+    *height = st->codecpar->height;
+    *tb_num = st->time_base.num;
+    *tb_den = st->time_base.den;
+    *start_us = d->fmt->start_time == AV_NOPTS_VALUE ? 0 : d->fmt->start_time;
+}
+
+/* Seek to the keyframe at or before `ts` (the stream's time base; INT64_MIN: the file's start)
+ * and reset the decoder. Packets with pts below `skip_before` are then decoded only as
+ * references. */
+int ft_seek(FtDecoder *d, int64_t ts, int64_t skip_before, char *err, size_t errlen) {
+    int ret;
+    if (ts == INT64_MIN) {
+        ret = avformat_seek_file(d->fmt, -1, INT64_MIN, INT64_MIN, INT64_MIN, 0);
+        if (ret < 0) ret = av_seek_frame(d->fmt, d->stream, INT64_MIN, AVSEEK_FLAG_BACKWARD | AVSEEK_FLAG_ANY);
+    } else {
+        ret = avformat_seek_file(d->fmt, d->stream, INT64_MIN, ts, ts, 0);
+    }
+    if (ret < 0) {
+        ft_error(err, errlen, "seeking", ret);
+        return ret;
+    }
+    avcodec_flush_buffers(d->codec);
+    d->draining = 0;
+    d->seen_key = 0;
+    d->skip_before = skip_before;
+    return 0;
+}
+
+/* Only decode frames at or after `skip_before` in full (see `ft_seek`). */
+void ft_skip_before(FtDecoder *d, int64_t skip_before) {
+    d->skip_before = skip_before;
+}
+
+/* Decode the next frame in presentation order. 1: a frame, its best-effort timestamp in `ts`
+ * (the stream's time base; INT64_MIN when it has none); 0: the end of the stream; < 0: an
+ * error, the cause in `err`. A read error ends the stream, as it does for the `ffmpeg`
+ * program; a damaged packet is skipped. */
+int ft_next(FtDecoder *d, int64_t *ts, char *err, size_t errlen) {
+    for (;;) {
+        int ret = avcodec_receive_frame(d->codec, d->frame);
+        if (ret == 0) {
+            *ts = d->frame->best_effort_timestamp == AV_NOPTS_VALUE ? INT64_MIN : d->frame->best_effort_timestamp;
+            return 1;
+        }
+        if (ret == AVERROR_EOF) return 0;
+        if (ret != AVERROR(EAGAIN)) {
+            ft_error(err, errlen, "decoding", ret);
+            return ret;
+        }
+        if (d->draining) return 0;
+        ret = av_read_frame(d->fmt, d->pkt);
+        if (ret < 0) {
+            d->draining = 1;
+            avcodec_send_packet(d->codec, NULL);
+            continue;
+        }
+        int wanted = d->pkt->stream_index == d->stream && (d->seen_key || (d->pkt->flags & AV_PKT_FLAG_KEY));
+        if (wanted) {
+            d->seen_key = 1;
+            int before = d->pkt->pts != AV_NOPTS_VALUE && d->pkt->pts < d->skip_before;
+            d->codec->skip_frame = before ? AVDISCARD_NONREF : AVDISCARD_DEFAULT;
+            avcodec_send_packet(d->codec, d->pkt);
+        }
+        av_packet_unref(d->pkt);
+    }
+}
+
+/* The frame `ft_next` returned last, as packed RGB24 of `width` x `height` (scaled when the
+ * stream changed size, as the `ffmpeg` program does), with the frame's own colour matrix and
+ * range. */
+int ft_rgb(FtDecoder *d, uint8_t *out, int width, int height, char *err, size_t errlen) {
+    const AVFrame *f = d->frame;
+    if (f->width <= 0 || f->height <= 0 || f->format < 0) {
+        ft_error(err, errlen, "the decoder returned an empty frame", 0);
+        return -1;
+    }
+    struct SwsContext *sws = sws_getCachedContext(d->sws, f->width, f->height, (enum AVPixelFormat)f->format, width, height,
+                                                  AV_PIX_FMT_RGB24, SWS_BICUBIC, NULL, NULL, NULL);
+    if (!sws) {
+        ft_error(err, errlen, "no conversion from this pixel format to RGB", 0);
+        return -1;
+    }
+    if (sws != d->sws) d->sws_space = -1;
+    d->sws = sws;
+    /* The matrix and range the frame says it has (what the `ffmpeg` program's scale filter
+     * applies); the JPEG formats are full range whatever the flag says. */
+    int space = f->colorspace == AVCOL_SPC_UNSPECIFIED ? SWS_CS_DEFAULT : (int)f->colorspace;
+    int full = f->color_range == AVCOL_RANGE_JPEG || f->format == AV_PIX_FMT_YUVJ420P || f->format == AV_PIX_FMT_YUVJ422P ||
+               f->format == AV_PIX_FMT_YUVJ444P || f->format == AV_PIX_FMT_YUVJ440P;
+    if (space != d->sws_space || full != d->sws_full) {
+        int *inv, *table, src_range, dst_range, brightness, contrast, saturation;
+        if (sws_getColorspaceDetails(sws, &inv, &src_range, &table, &dst_range, &brightness, &contrast, &saturation) >= 0) {
+            sws_setColorspaceDetails(sws, sws_getCoefficients(space), full, table, dst_range, brightness, contrast, saturation);
+        }
+        d->sws_space = space;
+        d->sws_full = full;
+    }
+    uint8_t *dst[4] = {out, NULL, NULL, NULL};
+    int stride[4] = {width * 3, 0, 0, 0};
+    if (sws_scale(d->sws, (const uint8_t *const *)f->data, f->linesize, 0, f->height, dst, stride) <= 0) {
+        ft_error(err, errlen, "colour conversion failed", 0);
+        return -1;
+    }
+    return 0;
+}
+
+/* LIBAVCODEC_VERSION_INT of the library actually loaded. */
+unsigned ft_version(void) { return avcodec_version(); }
