@@ -107,11 +107,21 @@ pub struct Video {
     starts: AtomicU32,
     /// Frames the `ffmpeg` program decoded (all of them without the in-process decoder).
     program_frames: AtomicU32,
-    /// The in-process decoder (FFmpeg's libraries), used first when present.
-    /// `None` without the libraries, when `FOOTING_DECODER=process`, or once the file proved
-    /// unplaceable.
+    /// The in-process decoder (FFmpeg's libraries), used first when there is one.
     #[cfg(libav)]
-    native: Mutex<Option<Native>>,
+    native: Mutex<NativeSlot>,
+}
+
+/// The in-process decoder is opened on the first frame asked for, not with the video: a
+/// dataset's videos are all probed when it opens, and only the ones looked at need a decoder
+/// (threads, buffers).
+#[cfg(libav)]
+enum NativeSlot {
+    Unopened,
+    Open(Native),
+    /// The program alone: asked for, the libraries could not open the file, or its frames
+    /// proved unplaceable.
+    Off,
 }
 
 fn run(ffmpeg: &Path, args: &[&str]) -> std::io::Result<std::process::Output> {
@@ -278,7 +288,11 @@ impl Video {
             starts: AtomicU32::new(0),
             program_frames: AtomicU32::new(0),
             #[cfg(libav)]
-            native: open_native(path, backend),
+            native: Mutex::new(if backend == Backend::Best && std::env::var("FOOTING_DECODER").map_or(true, |v| v != "process") {
+                NativeSlot::Unopened
+            } else {
+                NativeSlot::Off
+            }),
         })
     }
 
@@ -286,7 +300,7 @@ impl Video {
     /// `ffmpeg` program.
     pub fn decoder(&self) -> String {
         #[cfg(libav)]
-        if self.native.lock().is_ok_and(|n| n.is_some()) {
+        if self.native.lock().is_ok_and(|n| !matches!(*n, NativeSlot::Off)) {
             return format!("in-process (libavcodec {})", super::libav::version());
         }
         "the ffmpeg program".to_string()
@@ -373,16 +387,6 @@ pub enum Backend {
     Best,
     /// The `ffmpeg` program alone.
     Program,
-}
-
-/// The in-process decoder for `path`, unless the program alone is asked for or the libraries
-/// cannot open the file (then the program decodes it).
-#[cfg(libav)]
-fn open_native(path: &Path, backend: Backend) -> Mutex<Option<Native>> {
-    let wanted = backend == Backend::Best && std::env::var("FOOTING_DECODER").map_or(true, |v| v != "process");
-    let threads = std::thread::available_parallelism().map_or(2, |n| n.get().min(4)) as u32;
-    let decoder = if wanted { super::libav::Decoder::open(path, threads).ok() } else { None };
-    Mutex::new(decoder.map(|decoder| Native { decoder, next: None }))
 }
 
 /// The frame whose probed time is `t` seconds, if any: the nearest, within a quarter of its
@@ -515,11 +519,18 @@ impl FrameSource for Video {
         #[cfg(libav)]
         {
             let mut native = self.native.lock().map_err(|_| ferr("decoder lock poisoned".into()))?;
-            if let Some(n) = native.as_mut() {
+            if matches!(*native, NativeSlot::Unopened) {
+                let threads = std::thread::available_parallelism().map_or(2, |n| n.get().min(4)) as u32;
+                *native = match super::libav::Decoder::open(&self.path, threads) {
+                    Ok(decoder) => NativeSlot::Open(Native { decoder, next: None }),
+                    Err(_) => NativeSlot::Off,
+                };
+            }
+            if let NativeSlot::Open(n) = &mut *native {
                 match self.native_frame(n, index) {
                     NativeOutcome::Frame(img) => return Ok(img),
                     NativeOutcome::Failed => {}
-                    NativeOutcome::Unplaceable => *native = None,
+                    NativeOutcome::Unplaceable => *native = NativeSlot::Off,
                 }
             }
         }
