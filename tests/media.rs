@@ -403,3 +403,39 @@ fn stepping_backwards_decodes_runs_not_a_gop_per_frame() {
     let starts = video.decoder_starts();
     assert!(starts <= 6, "{starts} decoder starts for 45 backward steps");
 }
+
+/// The two decoders give the same pixels (up to the rounding of two FFmpeg versions' colour
+/// conversion): plain H.264, an odd size in 4:4:4, full-range MJPEG, and a BT.709-tagged stream.
+#[test]
+fn both_decoders_give_the_same_pixels() {
+    ffmpeg();
+    let dir = tempfile::tempdir().unwrap();
+    let cases: [(&str, &[&str]); 4] = [
+        ("plain.mp4", &["-c:v", "libx264", "-g", "8", "-pix_fmt", "yuv420p"]),
+        ("odd.mkv", &["-vf", "scale=333:197,format=yuv444p", "-c:v", "libx264", "-g", "8"]),
+        ("full.avi", &["-c:v", "mjpeg", "-q:v", "2", "-pix_fmt", "yuvj422p"]),
+        ("bt709.mp4", &["-c:v", "libx264", "-g", "8", "-pix_fmt", "yuv420p", "-colorspace", "bt709", "-color_primaries", "bt709", "-color_trc", "bt709"]),
+    ];
+    for (name, args) in cases {
+        let p = dir.path().join(name);
+        // Colour bars and gradients: flat grey index frames would convert alike under any matrix.
+        let st = Command::new(ffmpeg())
+            .args(["-v", "error", "-nostdin", "-y", "-f", "lavfi", "-i", "testsrc2=size=320x240:rate=25", "-frames:v", "20"])
+            .args(args)
+            .arg(&p)
+            .status()
+            .unwrap();
+        assert!(st.success(), "encoding {name}");
+        let best = media::Video::open(&p).unwrap();
+        let program = media::Video::open_with(&p, media::Backend::Program).unwrap();
+        assert_eq!(best.size(), program.size(), "{name}");
+        for k in [0, 13, 5, 19] {
+            let (a, b) = (best.frame(k).unwrap(), program.frame(k).unwrap());
+            let diffs: Vec<u8> = a.as_raw().iter().zip(b.as_raw()).map(|(x, y)| x.abs_diff(*y)).collect();
+            let max = diffs.iter().copied().max().unwrap_or(0);
+            let mean = diffs.iter().map(|&d| f64::from(d)).sum::<f64>() / diffs.len() as f64;
+            assert!(max <= 2 && mean < 0.05, "{name} frame {k}: the decoders differ (max {max}, mean {mean:.3})");
+        }
+        assert_served_in_process(&best, media::Backend::Best, name);
+    }
+}

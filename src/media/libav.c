@@ -31,6 +31,10 @@ typedef struct FtDecoder {
     int64_t skip_before;
     /* The colour conversion last set on `sws` (-1: none yet). */
     int sws_space, sws_full;
+    /* What swscale writes into: rows padded to 64 bytes plus a spare row, as its SIMD paths
+     * may write a little past a row's end; copied packed into the caller's buffer. */
+    uint8_t *scratch;
+    size_t scratch_size;
 } FtDecoder;
 
 static void ft_error(char *err, size_t len, const char *what, int code) {
@@ -46,6 +50,7 @@ static void ft_error(char *err, size_t len, const char *what, int code) {
 void ft_close(FtDecoder *d) {
     if (!d) return;
     sws_freeContext(d->sws);
+    av_free(d->scratch);
     av_frame_free(&d->frame);
     av_packet_free(&d->pkt);
     avcodec_free_context(&d->codec);
@@ -221,12 +226,23 @@ int ft_rgb(FtDecoder *d, uint8_t *out, int width, int height, char *err, size_t 
         d->sws_space = space;
         d->sws_full = full;
     }
-    uint8_t *dst[4] = {out, NULL, NULL, NULL};
-    int stride[4] = {width * 3, 0, 0, 0};
+    size_t row = (size_t)width * 3, padded = (row + 63) & ~(size_t)63, need = padded * ((size_t)height + 1);
+    if (need > d->scratch_size) {
+        av_free(d->scratch);
+        d->scratch = av_malloc(need);
+        d->scratch_size = d->scratch ? need : 0;
+        if (!d->scratch) {
+            ft_error(err, errlen, "out of memory", 0);
+            return -1;
+        }
+    }
+    uint8_t *dst[4] = {d->scratch, NULL, NULL, NULL};
+    int stride[4] = {(int)padded, 0, 0, 0};
     if (sws_scale(d->sws, (const uint8_t *const *)f->data, f->linesize, 0, f->height, dst, stride) <= 0) {
         ft_error(err, errlen, "colour conversion failed", 0);
         return -1;
     }
+    for (int y = 0; y < height; y++) memcpy(out + (size_t)y * row, d->scratch + (size_t)y * padded, row);
     return 0;
 }
 
