@@ -131,25 +131,36 @@ impl Document {
     pub fn save_with(&mut self, path: Option<PathBuf>, overwrite: bool) -> Result<PathBuf, SaveError> {
         let path = path.or_else(|| self.path.clone()).ok_or_else(|| SaveError::Other("no project path yet: use Save As".into()))?;
         let own = self.path.as_deref() == Some(path.as_path());
-        if own {
-            if let Some(h) = &self.read_only {
-                return Err(SaveError::ReadOnly(h.clone()));
-            }
-        } else {
-            let lock = ProjectLock::acquire(&path, "footing app", false).map_err(|e| SaveError::Other(e.to_string()))?;
-            self.lock = Some(lock);
-            self.read_only = None;
+        if own && let Some(h) = &self.read_only {
+            return Err(SaveError::ReadOnly(h.clone()));
         }
+        // Another path's lock, held from here; the document's own lock is let go only once the
+        // save there succeeded (a failed Save As keeps the project it has).
+        let new_lock = if own { None } else { Some(ProjectLock::acquire(&path, "footing app", false).map_err(|e| SaveError::Other(e.to_string()))?) };
         let loaded = if own { self.disk.clone() } else { None };
+        // Media paths are stored relative to the project file: written relative to the folder
+        // it is saved in (Save As elsewhere), kept as they were if the save fails.
+        let new_dir = path.parent().filter(|d| !d.as_os_str().is_empty()).map(Path::to_path_buf).unwrap_or_else(|| self.base_dir.clone());
+        let before = self.rebase_media(&new_dir);
         let written = project::save_checked(&self.dataset, &path, loaded.as_ref(), overwrite || !own).map_err(|e| match e {
             project::ProjectError::ChangedOnDisk { path } => SaveError::ChangedOnDisk(path),
             other => SaveError::Other(other.to_string()),
-        })?;
+        });
+        let written = match written {
+            Ok(w) => w,
+            Err(e) => {
+                if let Some((dir, media)) = before {
+                    self.restore_media(dir, media);
+                }
+                return Err(e);
+            }
+        };
+        if let Some(lock) = new_lock {
+            self.lock = Some(lock);
+            self.read_only = None;
+        }
         self.disk = Some(written);
         let _ = std::fs::remove_file(project::autosave_path(&path));
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            self.rebase_media(dir);
-        }
         self.path = Some(path.clone());
         self.saved_revision = self.history.revision();
         self.autosaved_revision = self.saved_revision;
@@ -183,12 +194,22 @@ impl Document {
     }
 
     /// Media paths are stored relative to the project file; keep them valid when it moves.
-    fn rebase_media(&mut self, new_dir: &Path) {
+    /// Not an edit (nothing to undo: the files stay where they are, only the folder they are
+    /// named from changes), so not through the edit layer. Returns what it replaced.
+    fn rebase_media(&mut self, new_dir: &Path) -> Option<(PathBuf, Vec<MediaRef>)> {
         if new_dir == self.base_dir {
-            return;
+            return None;
         }
+        let media = self.dataset.sequences.iter().map(|s| s.media.clone()).collect();
         crate::open::relative_media(&mut self.dataset, &self.base_dir, new_dir);
-        self.base_dir = new_dir.to_path_buf();
+        Some((std::mem::replace(&mut self.base_dir, new_dir.to_path_buf()), media))
+    }
+
+    fn restore_media(&mut self, base_dir: PathBuf, media: Vec<MediaRef>) {
+        for (s, m) in self.dataset.sequences.iter_mut().zip(media) {
+            s.media = m;
+        }
+        self.base_dir = base_dir;
     }
 
     /// Where sequence `seq`'s media is on disk (its path resolved against the project's folder).
@@ -197,5 +218,40 @@ impl Document {
             MediaRef::ImageFolder { path } | MediaRef::Video { path } => Some(self.base_dir.join(path)),
             MediaRef::None => None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Save As into another folder writes media paths that resolve from the new folder (they
+    /// were written relative to the old one), and a failed save leaves them as they were.
+    #[test]
+    fn save_as_elsewhere_writes_media_paths_from_the_new_folder() {
+        let tmp = tempfile::tempdir().unwrap();
+        let (old, new) = (tmp.path().join("old"), tmp.path().join("new"));
+        std::fs::create_dir_all(old.join("videos")).unwrap();
+        std::fs::create_dir_all(&new).unwrap();
+        let mut seq = Sequence::new("a", 64, 48, 10, 25.0);
+        seq.media = MediaRef::Video { path: "videos/a.mp4".into() };
+        let mut ds = Dataset::default();
+        ds.sequences.push(seq);
+        let mut doc = Document::new(ds, Some(old.join("p.footing.json")), old.clone());
+        doc.save(None).unwrap();
+        let target = new.join("copy.footing.json");
+        doc.save(Some(target.clone())).unwrap();
+        let saved = project::load(&target).unwrap();
+        let MediaRef::Video { path } = &saved.sequences[0].media else { panic!("media lost") };
+        assert_eq!(new.join(path), old.join("videos/a.mp4"), "the saved path resolves from the new folder");
+        assert_eq!(doc.media_path(&doc.dataset.sequences[0]), Some(old.join("videos/a.mp4")));
+        // A save that fails (the name is taken by a folder) changes nothing in memory.
+        let before = doc.dataset.sequences[0].media.clone();
+        let blocked = tmp.path().join("elsewhere");
+        std::fs::create_dir_all(blocked.join("taken.footing.json")).unwrap();
+        assert!(doc.save(Some(blocked.join("taken.footing.json"))).is_err());
+        assert_eq!(doc.path.as_deref(), Some(target.as_path()));
+        assert_eq!(doc.dataset.sequences[0].media, before);
+        assert_eq!(doc.media_path(&doc.dataset.sequences[0]), Some(old.join("videos/a.mp4")));
     }
 }
