@@ -165,6 +165,25 @@ fn broken_videos_give_clear_errors() {
             assert!(v.len() < 60 || last.is_err(), "a truncated file must not pretend to be whole");
         }
     }
+    // Damaged in the middle (a bad sector, a broken copy): every frame asked of either decoder,
+    // stepped and sought, is a frame of the right size or an error naming the file — no crash.
+    let mut damaged = bytes.clone();
+    let mut rng = footing::generate::Rng::new(11);
+    for _ in 0..400 {
+        let at = rng.below(bytes.len() as u32 / 4, bytes.len() as u32) as usize;
+        damaged[at] = rng.below(0, 256) as u8;
+    }
+    let bad = dir.path().join("damaged.mp4");
+    std::fs::write(&bad, &damaged).unwrap();
+    for backend in BACKENDS {
+        let Ok(v) = media::Video::open_with(&bad, backend) else { continue };
+        for k in (0..v.len()).chain([v.len() / 2, 3, v.len().saturating_sub(1), 0]) {
+            match v.frame(k) {
+                Ok(img) => assert_eq!(img.dimensions(), v.size()),
+                Err(e) => assert!(e.to_string().contains("damaged.mp4"), "{e}"),
+            }
+        }
+    }
 }
 
 #[test]
