@@ -121,9 +121,9 @@ pub fn open(path: &Path, labels: &LabelMap) -> Result<Opened, OpenError> {
             return open(only, labels);
         }
         let annotated = formats::is_annotation_folder(path);
-        // A folder of frames is a new, empty sequence over them; anything else a dataset.
-        if !annotated && crate::media::open(path).is_ok() {
-            let seq = sequence_over(path)?;
+        // A folder of frames is a new, empty sequence over them (listed once: the probe is the
+        // test); anything else a dataset.
+        if let Some(seq) = (!annotated).then(|| sequence_over(path).ok()).flatten() {
             let name = seq.name.clone();
             return Ok(Opened { dataset: Dataset { name, sequences: vec![seq] }, base_dir: PathBuf::new(), kind: OpenedKind::Media, notes: Vec::new() });
         }
