@@ -7,7 +7,7 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use std::process::Child;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use anyhow::{Context, bail};
@@ -87,18 +87,10 @@ fn validate(ds: &Dataset, base: &Path, p: &Params) -> anyhow::Result<Vec<PathBuf
 }
 
 fn start_encoder(path: &Path, width: u32, height: u32, fps: f64) -> anyhow::Result<Child> {
-    let ffmpeg = media::find_ffmpeg().ok_or_else(|| anyhow::anyhow!(media::NO_FFMPEG))?;
-    Command::new(&ffmpeg)
-        .args(["-v", "error", "-nostdin", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", &format!("{width}x{height}"), "-r", &format!("{fps}"), "-i", "-"])
-        // Near-lossless outside the covered regions (they are what a dataset is published for);
-        // one frame in, one frame out, at the source's rate.
-        .args(["-c:v", "libx264", "-preset", "veryfast", "-crf", "17", "-pix_fmt", "yuv420p", "-fps_mode", "passthrough", "-map_metadata", "-1"])
-        .arg(path)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .with_context(|| format!("starting {}", ffmpeg.display()))
+    // Near-lossless outside the covered regions (they are what a dataset is published for);
+    // one frame in, one frame out, at the source's rate.
+    let encode = "-c:v libx264 -preset veryfast -crf 17 -pix_fmt yuv420p -fps_mode passthrough -map_metadata -1";
+    media::encode::rgb_encoder(path, width, height, fps, &encode.split(' ').collect::<Vec<_>>())
 }
 
 /// Where each frame goes.

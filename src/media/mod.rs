@@ -2,6 +2,7 @@
 //! thread so the UI never waits on decoding.
 
 mod cache;
+pub mod encode;
 mod folder;
 #[cfg(libav)]
 mod libav;

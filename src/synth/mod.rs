@@ -179,19 +179,9 @@ fn push_state(track: &mut Vec<Keyframe>, f: u32, state: Option<(BBox, bool)>) {
 /// ffmpeg reading raw RGB frames on stdin and writing H.264. One thread and bit-exact flags
 /// make the file depend only on the frames and the ffmpeg build.
 fn start_encoder(path: &Path, fps: f64) -> anyhow::Result<std::process::Child> {
-    let ffmpeg = crate::media::find_ffmpeg().ok_or_else(|| anyhow::anyhow!(crate::media::NO_FFMPEG))?;
-    let size = format!("{WIDTH}x{HEIGHT}");
-    let rate = format!("{fps}");
-    let child = std::process::Command::new(ffmpeg)
-        .args(["-v", "error", "-nostdin", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", &size, "-r", &rate, "-i", "-"])
-        .args(["-c:v", "libx264", "-preset", "slow", "-crf", "23", "-g", "50", "-bf", "2", "-threads", "1"])
-        .args(["-vf", "scale=out_range=tv,format=yuv420p", "-map_metadata", "-1", "-fflags", "+bitexact", "-flags:v", "+bitexact"])
-        .arg(path)
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::null())
-        .stderr(std::process::Stdio::piped())
-        .spawn()?;
-    Ok(child)
+    let encode =
+        "-c:v libx264 -preset slow -crf 23 -g 50 -bf 2 -threads 1 -vf scale=out_range=tv,format=yuv420p -map_metadata -1 -fflags +bitexact -flags:v +bitexact";
+    crate::media::encode::rgb_encoder(path, WIDTH, HEIGHT, fps, &encode.split(' ').collect::<Vec<_>>())
 }
 
 /// What `write` produced.
