@@ -165,8 +165,11 @@ void ft_skip_before(FtDecoder *d, int64_t skip_before) {
 /* Decode the next frame in presentation order. 1: a frame, its best-effort timestamp in `ts`
  * (the stream's time base; INT64_MIN when it has none); 0: the end of the stream; < 0: an
  * error, the cause in `err`. A read error ends the stream, as it does for the `ffmpeg`
- * program; a damaged packet is skipped. */
+ * program; a damaged packet or frame is skipped. */
 int ft_next(FtDecoder *d, int64_t *ts, char *err, size_t errlen) {
+    /* A frame that fails to decode is skipped, as the `ffmpeg` program skips it; a run of them
+     * is a stream this decoder cannot read. */
+    int failures = 0;
     for (;;) {
         int ret = avcodec_receive_frame(d->codec, d->frame);
         if (ret == 0) {
@@ -175,6 +178,7 @@ int ft_next(FtDecoder *d, int64_t *ts, char *err, size_t errlen) {
         }
         if (ret == AVERROR_EOF) return 0;
         if (ret != AVERROR(EAGAIN)) {
+            if (++failures <= 64) continue;
             ft_error(err, errlen, "decoding", ret);
             return ret;
         }
