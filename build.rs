@@ -1,6 +1,7 @@
-//! Links FFmpeg's libraries for the in-process video decoder (`src/media/libav.rs`) when their
-//! development files are installed; without them Footing decodes through the `ffmpeg` program
-//! alone (slower far seeks, nothing else lost), so a fresh machine still builds.
+//! Compiles the in-process video decoder's shim (`src/media/libav.c`) against FFmpeg's headers
+//! when their development files are installed (it loads the libraries at run time); without
+//! them Footing decodes through the `ffmpeg` program alone (slower far seeks, nothing else
+//! lost), so a fresh machine still builds.
 //!
 //! `FOOTING_LIBAV=1` makes the libraries required (CI sets it, so a missing package fails the
 //! build instead of quietly testing the other decoder); `FOOTING_LIBAV=0` leaves them out.
@@ -17,8 +18,7 @@ fn main() {
     if wanted == "0" {
         return;
     }
-    // Probe without emitting link flags: the shim's static library must come first on the
-    // link line (a linker with --as-needed drops a shared library met before its first user).
+    // Probe for the headers and versions only: nothing links against the libraries.
     let mut found = Vec::new();
     for (name, version) in LIBS {
         match pkg_config::Config::new().atleast_version(version).cargo_metadata(false).probe(name) {
@@ -42,13 +42,8 @@ fn main() {
         build.includes(&lib.include_paths);
     }
     build.compile("footing_libav");
-    for lib in &found {
-        for dir in &lib.link_paths {
-            println!("cargo::rustc-link-search=native={}", dir.display());
-        }
-        for name in &lib.libs {
-            println!("cargo::rustc-link-lib={name}");
-        }
-    }
+    // Headers only: the libraries themselves are loaded at run time by their sonames (see the
+    // shim's opening comment: linked, they cost every process ~40 ms before main).
+    println!("cargo::rustc-link-lib=dl");
     println!("cargo::rustc-cfg=libav");
 }

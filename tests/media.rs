@@ -458,3 +458,22 @@ fn both_decoders_give_the_same_pixels() {
         assert_served_in_process(&best, media::Backend::Best, name);
     }
 }
+
+/// Where the build was told FFmpeg's libraries are required (`FOOTING_LIBAV=1`, as CI sets it),
+/// they also load and decode at run time: otherwise the checks above would quietly test the
+/// program twice.
+#[test]
+fn the_in_process_decoder_serves_where_it_is_required() {
+    if std::env::var("FOOTING_LIBAV").as_deref() != Ok("1") {
+        println!("skipped the_in_process_decoder_serves_where_it_is_required: FOOTING_LIBAV=1 not set (the libraries are optional)");
+        return;
+    }
+    ffmpeg();
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("idx.mp4");
+    encode(&p, 12, &["-c:v", "libx264", "-g", "6", "-pix_fmt", "yuv420p"]);
+    let v = media::Video::open(&p).unwrap();
+    assert_eq!(read_index(&v.frame(7).unwrap()), 7);
+    assert!(v.decoder().starts_with("in-process (libavcodec "), "decoded by {}", v.decoder());
+    assert_eq!(v.program_frames(), 0);
+}

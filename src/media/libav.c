@@ -2,7 +2,14 @@
  * small C API of plain integers and pointers, so that no FFmpeg struct layout crosses into Rust
  * (the same Rust code works with every FFmpeg this compiles against: 4.x to 7.x).
  *
+ * FFmpeg's libraries are loaded at run time (dlopen, by the sonames of the headers compiled
+ * against), not linked: linked, their ~130 dependencies cost every `footing` process ~40 ms
+ * before main (measured), and a machine without them could not start the binary at all. Here
+ * a command that decodes no video never loads them, and where they are missing video decodes
+ * through the `ffmpeg` program.
+ *
  * One decoder is used by one thread at a time (the Rust side holds it behind a mutex). */
+#include <dlfcn.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,7 +19,68 @@
 #include <libavformat/avformat.h>
 #include <libavutil/error.h>
 #include <libavutil/log.h>
+#include <libavutil/mem.h>
 #include <libswscale/swscale.h>
+
+/* Every FFmpeg function used, by library; called as AV(name)(...). */
+#define FT_AVUTIL(X) X(av_frame_alloc) X(av_frame_free) X(av_strerror) X(av_log_set_level) X(av_malloc) X(av_free)
+#define FT_SWSCALE(X)                                                                                                   \
+    X(sws_getCachedContext) X(sws_freeContext) X(sws_getColorspaceDetails) X(sws_setColorspaceDetails) X(sws_getCoefficients) \
+    X(sws_scale)
+#define FT_AVCODEC(X)                                                                                                    \
+    X(avcodec_find_decoder) X(avcodec_alloc_context3) X(avcodec_parameters_to_context) X(avcodec_open2) X(avcodec_free_context) \
+    X(avcodec_flush_buffers) X(avcodec_send_packet) X(avcodec_receive_frame) X(av_packet_alloc) X(av_packet_free)             \
+    X(av_packet_unref) X(avcodec_version)
+#define FT_AVFORMAT(X)                                                                                                   \
+    X(avformat_open_input) X(avformat_find_stream_info) X(avformat_close_input) X(avformat_seek_file) X(av_seek_frame)        \
+    X(av_read_frame)
+
+#define FT_POINTER(f) static __typeof__(f) *ft_##f;
+FT_AVUTIL(FT_POINTER)
+FT_SWSCALE(FT_POINTER)
+FT_AVCODEC(FT_POINTER)
+FT_AVFORMAT(FT_POINTER)
+#define AV(f) ft_##f
+
+#define FT_STR2(x) #x
+#define FT_STR(x) FT_STR2(x)
+
+static int ft_open_library(const char *name, void **handle, char *err, size_t errlen) {
+    *handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    if (!*handle) {
+        const char *why = dlerror();
+        snprintf(err, errlen, "%s", why ? why : name);
+        return -1;
+    }
+    return 0;
+}
+
+#define FT_RESOLVE(f)                                                                           \
+    if (!(ft_##f = (__typeof__(ft_##f))dlsym(handle, #f))) {                                   \
+        snprintf(err, errlen, "%s has no %s: not the FFmpeg this was built against", name, #f); \
+        return -1;                                                                              \
+    }
+
+/* Load the four libraries (once: the Rust side calls this under a `OnceLock`). 0, or -1 with
+ * the cause in `err`. */
+int ft_load(char *err, size_t errlen) {
+    void *handle;
+    const char *name;
+    name = "libavutil.so." FT_STR(LIBAVUTIL_VERSION_MAJOR);
+    if (ft_open_library(name, &handle, err, errlen)) return -1;
+    FT_AVUTIL(FT_RESOLVE)
+    name = "libswscale.so." FT_STR(LIBSWSCALE_VERSION_MAJOR);
+    if (ft_open_library(name, &handle, err, errlen)) return -1;
+    FT_SWSCALE(FT_RESOLVE)
+    name = "libavcodec.so." FT_STR(LIBAVCODEC_VERSION_MAJOR);
+    if (ft_open_library(name, &handle, err, errlen)) return -1;
+    FT_AVCODEC(FT_RESOLVE)
+    name = "libavformat.so." FT_STR(LIBAVFORMAT_VERSION_MAJOR);
+    if (ft_open_library(name, &handle, err, errlen)) return -1;
+    FT_AVFORMAT(FT_RESOLVE)
+    AV(av_log_set_level)(AV_LOG_QUIET);
+    return 0;
+}
 
 typedef struct FtDecoder {
     AVFormatContext *fmt;
@@ -40,7 +108,7 @@ typedef struct FtDecoder {
 static void ft_error(char *err, size_t len, const char *what, int code) {
     char cause[AV_ERROR_MAX_STRING_SIZE] = {0};
     if (code < 0) {
-        av_strerror(code, cause, sizeof cause);
+        AV(av_strerror)(code, cause, sizeof cause);
         snprintf(err, len, "%s: %s", what, cause);
     } else {
         snprintf(err, len, "%s", what);
@@ -49,19 +117,18 @@ static void ft_error(char *err, size_t len, const char *what, int code) {
 
 void ft_close(FtDecoder *d) {
     if (!d) return;
-    sws_freeContext(d->sws);
-    av_free(d->scratch);
-    av_frame_free(&d->frame);
-    av_packet_free(&d->pkt);
-    avcodec_free_context(&d->codec);
-    avformat_close_input(&d->fmt);
+    AV(sws_freeContext)(d->sws);
+    AV(av_free)(d->scratch);
+    AV(av_frame_free)(&d->frame);
+    AV(av_packet_free)(&d->pkt);
+    AV(avcodec_free_context)(&d->codec);
+    AV(avformat_close_input)(&d->fmt);
     free(d);
 }
 
 /* Open `url`'s first video stream (what `ffmpeg -map 0:v:0` takes) with `threads` decoding
  * threads. NULL on failure, with the cause in `err`. */
 FtDecoder *ft_open(const char *url, int threads, char *err, size_t errlen) {
-    av_log_set_level(AV_LOG_QUIET);
     FtDecoder *d = calloc(1, sizeof *d);
     if (!d) {
         ft_error(err, errlen, "out of memory", 0);
@@ -70,12 +137,12 @@ FtDecoder *ft_open(const char *url, int threads, char *err, size_t errlen) {
     d->stream = -1;
     d->sws_space = -1;
     d->skip_before = INT64_MIN;
-    int ret = avformat_open_input(&d->fmt, url, NULL, NULL);
+    int ret = AV(avformat_open_input)(&d->fmt, url, NULL, NULL);
     if (ret < 0) {
         ft_error(err, errlen, "opening", ret);
         goto fail;
     }
-    ret = avformat_find_stream_info(d->fmt, NULL);
+    ret = AV(avformat_find_stream_info)(d->fmt, NULL);
     if (ret < 0) {
         ft_error(err, errlen, "reading stream info", ret);
         goto fail;
@@ -94,26 +161,26 @@ FtDecoder *ft_open(const char *url, int threads, char *err, size_t errlen) {
         goto fail;
     }
     AVStream *st = d->fmt->streams[d->stream];
-    const AVCodec *decoder = avcodec_find_decoder(st->codecpar->codec_id);
+    const AVCodec *decoder = AV(avcodec_find_decoder)(st->codecpar->codec_id);
     if (!decoder) {
         ft_error(err, errlen, "no decoder for this codec in the linked FFmpeg", 0);
         goto fail;
     }
-    d->codec = avcodec_alloc_context3(decoder);
-    d->pkt = av_packet_alloc();
-    d->frame = av_frame_alloc();
+    d->codec = AV(avcodec_alloc_context3)(decoder);
+    d->pkt = AV(av_packet_alloc)();
+    d->frame = AV(av_frame_alloc)();
     if (!d->codec || !d->pkt || !d->frame) {
         ft_error(err, errlen, "out of memory", 0);
         goto fail;
     }
-    ret = avcodec_parameters_to_context(d->codec, st->codecpar);
+    ret = AV(avcodec_parameters_to_context)(d->codec, st->codecpar);
     if (ret < 0) {
         ft_error(err, errlen, "codec parameters", ret);
         goto fail;
     }
     d->codec->pkt_timebase = st->time_base;
     d->codec->thread_count = threads;
-    ret = avcodec_open2(d->codec, decoder, NULL);
+    ret = AV(avcodec_open2)(d->codec, decoder, NULL);
     if (ret < 0) {
         ft_error(err, errlen, "opening the decoder", ret);
         goto fail;
@@ -141,16 +208,16 @@ void ft_info(const FtDecoder *d, int *width, int *height, int *tb_num, int *tb_d
 int ft_seek(FtDecoder *d, int64_t ts, int64_t skip_before, char *err, size_t errlen) {
     int ret;
     if (ts == INT64_MIN) {
-        ret = avformat_seek_file(d->fmt, -1, INT64_MIN, INT64_MIN, INT64_MIN, 0);
-        if (ret < 0) ret = av_seek_frame(d->fmt, d->stream, INT64_MIN, AVSEEK_FLAG_BACKWARD | AVSEEK_FLAG_ANY);
+        ret = AV(avformat_seek_file)(d->fmt, -1, INT64_MIN, INT64_MIN, INT64_MIN, 0);
+        if (ret < 0) ret = AV(av_seek_frame)(d->fmt, d->stream, INT64_MIN, AVSEEK_FLAG_BACKWARD | AVSEEK_FLAG_ANY);
     } else {
-        ret = avformat_seek_file(d->fmt, d->stream, INT64_MIN, ts, ts, 0);
+        ret = AV(avformat_seek_file)(d->fmt, d->stream, INT64_MIN, ts, ts, 0);
     }
     if (ret < 0) {
         ft_error(err, errlen, "seeking", ret);
         return ret;
     }
-    avcodec_flush_buffers(d->codec);
+    AV(avcodec_flush_buffers)(d->codec);
     d->draining = 0;
     d->seen_key = 0;
     d->skip_before = skip_before;
@@ -171,7 +238,7 @@ int ft_next(FtDecoder *d, int64_t *ts, char *err, size_t errlen) {
      * is a stream this decoder cannot read. */
     int failures = 0;
     for (;;) {
-        int ret = avcodec_receive_frame(d->codec, d->frame);
+        int ret = AV(avcodec_receive_frame)(d->codec, d->frame);
         if (ret == 0) {
             *ts = d->frame->best_effort_timestamp == AV_NOPTS_VALUE ? INT64_MIN : d->frame->best_effort_timestamp;
             return 1;
@@ -183,10 +250,10 @@ int ft_next(FtDecoder *d, int64_t *ts, char *err, size_t errlen) {
             return ret;
         }
         if (d->draining) return 0;
-        ret = av_read_frame(d->fmt, d->pkt);
+        ret = AV(av_read_frame)(d->fmt, d->pkt);
         if (ret < 0) {
             d->draining = 1;
-            avcodec_send_packet(d->codec, NULL);
+            AV(avcodec_send_packet)(d->codec, NULL);
             continue;
         }
         int wanted = d->pkt->stream_index == d->stream && (d->seen_key || (d->pkt->flags & AV_PKT_FLAG_KEY));
@@ -194,9 +261,9 @@ int ft_next(FtDecoder *d, int64_t *ts, char *err, size_t errlen) {
             d->seen_key = 1;
             int before = d->pkt->pts != AV_NOPTS_VALUE && d->pkt->pts < d->skip_before;
             d->codec->skip_frame = before ? AVDISCARD_NONREF : AVDISCARD_DEFAULT;
-            avcodec_send_packet(d->codec, d->pkt);
+            AV(avcodec_send_packet)(d->codec, d->pkt);
         }
-        av_packet_unref(d->pkt);
+        AV(av_packet_unref)(d->pkt);
     }
 }
 
@@ -209,7 +276,7 @@ int ft_rgb(FtDecoder *d, uint8_t *out, int width, int height, char *err, size_t 
         ft_error(err, errlen, "the decoder returned an empty frame", 0);
         return -1;
     }
-    struct SwsContext *sws = sws_getCachedContext(d->sws, f->width, f->height, (enum AVPixelFormat)f->format, width, height,
+    struct SwsContext *sws = AV(sws_getCachedContext)(d->sws, f->width, f->height, (enum AVPixelFormat)f->format, width, height,
                                                   AV_PIX_FMT_RGB24, SWS_BICUBIC, NULL, NULL, NULL);
     if (!sws) {
         ft_error(err, errlen, "no conversion from this pixel format to RGB", 0);
@@ -224,16 +291,16 @@ int ft_rgb(FtDecoder *d, uint8_t *out, int width, int height, char *err, size_t 
                f->format == AV_PIX_FMT_YUVJ444P || f->format == AV_PIX_FMT_YUVJ440P;
     if (space != d->sws_space || full != d->sws_full) {
         int *inv, *table, src_range, dst_range, brightness, contrast, saturation;
-        if (sws_getColorspaceDetails(sws, &inv, &src_range, &table, &dst_range, &brightness, &contrast, &saturation) >= 0) {
-            sws_setColorspaceDetails(sws, sws_getCoefficients(space), full, table, dst_range, brightness, contrast, saturation);
+        if (AV(sws_getColorspaceDetails)(sws, &inv, &src_range, &table, &dst_range, &brightness, &contrast, &saturation) >= 0) {
+            AV(sws_setColorspaceDetails)(sws, AV(sws_getCoefficients)(space), full, table, dst_range, brightness, contrast, saturation);
         }
         d->sws_space = space;
         d->sws_full = full;
     }
     size_t row = (size_t)width * 3, padded = (row + 63) & ~(size_t)63, need = padded * ((size_t)height + 1);
     if (need > d->scratch_size) {
-        av_free(d->scratch);
-        d->scratch = av_malloc(need);
+        AV(av_free)(d->scratch);
+        d->scratch = AV(av_malloc)(need);
         d->scratch_size = d->scratch ? need : 0;
         if (!d->scratch) {
             ft_error(err, errlen, "out of memory", 0);
@@ -242,7 +309,7 @@ int ft_rgb(FtDecoder *d, uint8_t *out, int width, int height, char *err, size_t 
     }
     uint8_t *dst[4] = {d->scratch, NULL, NULL, NULL};
     int stride[4] = {(int)padded, 0, 0, 0};
-    if (sws_scale(d->sws, (const uint8_t *const *)f->data, f->linesize, 0, f->height, dst, stride) <= 0) {
+    if (AV(sws_scale)(d->sws, (const uint8_t *const *)f->data, f->linesize, 0, f->height, dst, stride) <= 0) {
         ft_error(err, errlen, "colour conversion failed", 0);
         return -1;
     }
@@ -251,4 +318,4 @@ int ft_rgb(FtDecoder *d, uint8_t *out, int width, int height, char *err, size_t 
 }
 
 /* LIBAVCODEC_VERSION_INT of the library actually loaded. */
-unsigned ft_version(void) { return avcodec_version(); }
+unsigned ft_version(void) { return AV(avcodec_version)(); }

@@ -1,5 +1,6 @@
 //! The in-process video decoder: FFmpeg's libraries through the small C shim `libav.c`
-//! (compiled and linked by `build.rs` when FFmpeg's development files are installed).
+//! (compiled by `build.rs` when FFmpeg's development files are installed; the libraries are
+//! loaded at run time, on the first frame decoded).
 //!
 //! Why in-process as well as the `ffmpeg` program: a far seek through a new process pays the
 //! program's start, the file's opening and a 6 MB pipe per 1080p frame before any decoding
@@ -17,6 +18,7 @@ struct FtDecoder {
 }
 
 unsafe extern "C" {
+    fn ft_load(err: *mut c_char, errlen: usize) -> c_int;
     fn ft_open(url: *const c_char, threads: c_int, err: *mut c_char, errlen: usize) -> *mut FtDecoder;
     fn ft_close(d: *mut FtDecoder);
     fn ft_info(d: *const FtDecoder, width: *mut c_int, height: *mut c_int, tb_num: *mut c_int, tb_den: *mut c_int, start_us: *mut i64);
@@ -27,11 +29,21 @@ unsafe extern "C" {
     fn ft_version() -> u32;
 }
 
-/// The linked libavcodec's version, as `major.minor.micro`.
-pub fn version() -> String {
-    // SAFETY: a pure function of the library.
-    let v = unsafe { ft_version() };
-    format!("{}.{}.{}", v >> 16, (v >> 8) & 0xff, v & 0xff)
+/// Load FFmpeg's libraries (once per process; ~40 ms the first time): the loaded
+/// libavcodec's version as `major.minor.micro`, or why they could not be loaded.
+pub fn load() -> Result<&'static str, &'static str> {
+    static LOADED: std::sync::OnceLock<Result<String, String>> = std::sync::OnceLock::new();
+    let loaded = LOADED.get_or_init(|| {
+        let mut err = ErrText::new();
+        // SAFETY: err is 256 bytes; OnceLock runs this once, on one thread.
+        if unsafe { ft_load(err.ptr(), 256) } < 0 {
+            return Err(err.text());
+        }
+        // SAFETY: the libraries are loaded.
+        let v = unsafe { ft_version() };
+        Ok(format!("{}.{}.{}", v >> 16, (v >> 8) & 0xff, v & 0xff))
+    });
+    loaded.as_deref().map_err(String::as_str)
 }
 
 /// One open file's first video stream and its decoder.
@@ -72,6 +84,7 @@ impl ErrText {
 
 impl Decoder {
     pub fn open(path: &Path, threads: u32) -> Result<Decoder, String> {
+        load().map_err(str::to_string)?;
         // `file:` so that a name with a colon is never read as another protocol.
         let absolute = std::path::absolute(path).map_err(|e| e.to_string())?;
         let url = CString::new(format!("file:{}", absolute.to_string_lossy())).map_err(|_| "the path holds a NUL byte".to_string())?;

@@ -300,8 +300,10 @@ impl Video {
     /// `ffmpeg` program.
     pub fn decoder(&self) -> String {
         #[cfg(libav)]
-        if self.native.lock().is_ok_and(|n| !matches!(*n, NativeSlot::Off)) {
-            return format!("in-process (libavcodec {})", super::libav::version());
+        if self.native.lock().is_ok_and(|n| !matches!(*n, NativeSlot::Off))
+            && let Ok(version) = super::libav::load()
+        {
+            return format!("in-process (libavcodec {version})");
         }
         "the ffmpeg program".to_string()
     }
