@@ -360,6 +360,14 @@ fn real_world_containers_match_a_plain_decode() {
     let avi = dir.path().join("h264_bframes.avi");
     encode(&avi, 50, &x264("12", "2"));
     assert_eq!(check_against_plain_decode(&avi), (0..50).collect::<Vec<_>>());
+    // Matroska with 3 B-frames, and an MPEG transport stream with B-frames (a broadcast or
+    // camera recording: its demuxer seeks near a time, not to a frame).
+    let mkv = dir.path().join("h264_bframes.mkv");
+    encode(&mkv, 45, &x264("15", "3"));
+    assert_eq!(check_against_plain_decode(&mkv), (0..45).collect::<Vec<_>>());
+    let mpegts = dir.path().join("h264_bframes.ts");
+    encode(&mpegts, 60, &["-c:v", "libx264", "-g", "12", "-bf", "2", "-pix_fmt", "yuv420p", "-f", "mpegts"]);
+    assert_eq!(check_against_plain_decode(&mpegts), (0..60).collect::<Vec<_>>());
     // QuickTime, as phones and cameras write it.
     let mov = dir.path().join("h264.mov");
     encode(&mov, 40, &x264("10", "2"));
