@@ -18,6 +18,14 @@ fn main() {
     if wanted == "0" {
         return;
     }
+    // The shim loads `libX.so.N` with dlopen: ELF systems (Linux, the BSDs), not macOS or Windows.
+    let os = std::env::var("CARGO_CFG_TARGET_OS").unwrap_or_default();
+    if std::env::var("CARGO_CFG_TARGET_FAMILY").as_deref() != Ok("unix") || matches!(os.as_str(), "macos" | "ios") {
+        if wanted == "1" {
+            panic!("FOOTING_LIBAV=1: the in-process decoder loads FFmpeg by ELF soname, not available on {os}");
+        }
+        return;
+    }
     // Probe for the headers and versions only: nothing links against the libraries.
     let mut found = Vec::new();
     for (name, version) in LIBS {
@@ -30,7 +38,7 @@ fn main() {
                     );
                 }
                 println!(
-                    "cargo::warning=FFmpeg's development libraries not found ({name}): video decodes through the ffmpeg program only (far seeks are slower). apt install libavformat-dev libavcodec-dev libavutil-dev libswscale-dev pkg-config, then rebuild."
+                    "cargo::warning=FFmpeg's development libraries not found ({name}): video decodes through the ffmpeg program only (far seeks are slower). apt install libavformat-dev libavcodec-dev libavutil-dev libswscale-dev pkg-config, then `touch build.rs` (or `cargo clean -p footing`) and build again."
                 );
                 return;
             }
@@ -40,6 +48,11 @@ fn main() {
     build.file("src/media/libav.c").warnings(true).extra_warnings(true).flag_if_supported("-std=c11");
     for lib in &found {
         build.includes(&lib.include_paths);
+    }
+    // Where pkg-config found them (an FFmpeg under /opt, say): tried before the loader's path.
+    if let Some(dir) = found.iter().find_map(|l| l.link_paths.first()).and_then(|d| d.to_str()) {
+        let quoted = format!("\"{}\"", dir.replace('\\', "\\\\").replace('"', "\\\""));
+        build.define("FT_LIBDIR", Some(quoted.as_str()));
     }
     build.compile("footing_libav");
     // Headers only: the libraries themselves are loaded at run time by their sonames (see the

@@ -130,7 +130,10 @@ impl Document {
     /// still what it read or wrote (unless `overwrite`). Another path takes that path's lock.
     pub fn save_with(&mut self, path: Option<PathBuf>, overwrite: bool) -> Result<PathBuf, SaveError> {
         let path = path.or_else(|| self.path.clone()).ok_or_else(|| SaveError::Other("no project path yet: use Save As".into()))?;
-        let own = self.path.as_deref() == Some(path.as_path());
+        // The document's own file however it is spelled (`./p.footing.json`, a symlinked folder):
+        // taking its lock as another path's would let it go if the save failed.
+        let own = self.path.as_deref().is_some_and(|p| same_place(p, &path));
+        let path = if own { self.path.clone().unwrap_or(path) } else { path };
         if own && let Some(h) = &self.read_only {
             return Err(SaveError::ReadOnly(h.clone()));
         }
@@ -221,6 +224,16 @@ impl Document {
     }
 }
 
+/// Whether two paths name one file: the same folder (resolved) and the same name. The file
+/// itself may not exist yet.
+fn same_place(a: &Path, b: &Path) -> bool {
+    let resolved = |p: &Path| {
+        let dir = p.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        std::fs::canonicalize(dir).ok().map(|d| d.join(p.file_name().unwrap_or_default()))
+    };
+    a == b || resolved(a).is_some_and(|r| Some(r) == resolved(b))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -239,6 +252,10 @@ mod tests {
         ds.sequences.push(seq);
         let mut doc = Document::new(ds, Some(old.join("p.footing.json")), old.clone());
         doc.save(None).unwrap();
+        // The own file spelled another way is the own file (its lock is not taken again).
+        let spelled = old.join("videos/../p.footing.json");
+        doc.save(Some(spelled)).unwrap();
+        assert_eq!(doc.path.as_deref(), Some(old.join("p.footing.json").as_path()));
         let target = new.join("copy.footing.json");
         doc.save(Some(target.clone())).unwrap();
         let saved = project::load(&target).unwrap();

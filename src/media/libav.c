@@ -5,7 +5,7 @@
  * FFmpeg's libraries are loaded at run time (dlopen, by the sonames of the headers compiled
  * against), not linked: linked, their ~130 dependencies cost every `footing` process ~40 ms
  * before main (measured), and a machine without them could not start the binary at all. Here
- * a command that decodes no video never loads them, and where they are missing video decodes
+ * a command that opens no video never loads them, and where they are missing video decodes
  * through the `ffmpeg` program.
  *
  * One decoder is used by one thread at a time (the Rust side holds it behind a mutex). */
@@ -25,7 +25,7 @@
 /* Every FFmpeg function used, by library; called as AV(name)(...). */
 #define FT_AVUTIL(X) X(av_frame_alloc) X(av_frame_free) X(av_strerror) X(av_log_set_level) X(av_malloc) X(av_free)
 #define FT_SWSCALE(X)                                                                                                   \
-    X(sws_getCachedContext) X(sws_freeContext) X(sws_getColorspaceDetails) X(sws_setColorspaceDetails) X(sws_getCoefficients) \
+    X(sws_getContext) X(sws_freeContext) X(sws_getColorspaceDetails) X(sws_setColorspaceDetails) X(sws_getCoefficients) \
     X(sws_scale)
 #define FT_AVCODEC(X)                                                                                                    \
     X(avcodec_find_decoder) X(avcodec_alloc_context3) X(avcodec_parameters_to_context) X(avcodec_open2) X(avcodec_free_context) \
@@ -46,7 +46,13 @@ FT_AVFORMAT(FT_POINTER)
 #define FT_STR(x) FT_STR2(x)
 
 static int ft_open_library(const char *name, void **handle, char *err, size_t errlen) {
-    *handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    *handle = NULL;
+#ifdef FT_LIBDIR
+    /* The folder pkg-config named at build time first (an FFmpeg outside the loader's path). */
+    char in_dir[4096];
+    if (snprintf(in_dir, sizeof in_dir, "%s/%s", FT_LIBDIR, name) < (int)sizeof in_dir) *handle = dlopen(in_dir, RTLD_NOW | RTLD_LOCAL);
+#endif
+    if (!*handle) *handle = dlopen(name, RTLD_NOW | RTLD_LOCAL);
     if (!*handle) {
         const char *why = dlerror();
         snprintf(err, errlen, "%s", why ? why : name);
@@ -97,7 +103,10 @@ typedef struct FtDecoder {
     /* Packets whose pts is below this are decoded only if other frames refer to them
      * (AVDISCARD_NONREF): frames before a seek's target are never shown. */
     int64_t skip_before;
-    /* The colour conversion last set on `sws` (-1: none yet). */
+    int may_skip;
+    /* What `sws` converts (its source size and format, the output size), and the colour
+     * matrix and range last set on it (-1: none yet). */
+    int sws_in_w, sws_in_h, sws_format, sws_out_w, sws_out_h;
     int sws_space, sws_full;
     /* What swscale writes into: rows padded to 64 bytes plus a spare row, as its SIMD paths
      * may write a little past a row's end; copied packed into the caller's buffer. */
@@ -178,6 +187,11 @@ FtDecoder *ft_open(const char *url, int threads, char *err, size_t errlen) {
         ft_error(err, errlen, "codec parameters", ret);
         goto fail;
     }
+    /* Frames nothing refers to may be skipped before a seek's target only where "non-reference"
+     * means exactly that (in HEVC a sub-layer non-reference picture can still be referenced
+     * by a higher temporal layer). */
+    enum AVCodecID id = st->codecpar->codec_id;
+    d->may_skip = id == AV_CODEC_ID_H264 || id == AV_CODEC_ID_MPEG4 || id == AV_CODEC_ID_MPEG2VIDEO || id == AV_CODEC_ID_MPEG1VIDEO;
     d->codec->pkt_timebase = st->time_base;
     d->codec->thread_count = threads;
     ret = AV(avcodec_open2)(d->codec, decoder, NULL);
@@ -240,7 +254,11 @@ int ft_next(FtDecoder *d, int64_t *ts, char *err, size_t errlen) {
     for (;;) {
         int ret = AV(avcodec_receive_frame)(d->codec, d->frame);
         if (ret == 0) {
-            *ts = d->frame->best_effort_timestamp == AV_NOPTS_VALUE ? INT64_MIN : d->frame->best_effort_timestamp;
+            /* The frame's own pts (the probe's times are packet pts), else libavcodec's guess
+             * (AVI: from dts, as the `ffmpeg` program guesses it). Not best_effort_timestamp
+             * alone: after one tie in the pts it may switch to dts for good, frames off. */
+            int64_t t = d->frame->pts != AV_NOPTS_VALUE ? d->frame->pts : d->frame->best_effort_timestamp;
+            *ts = t == AV_NOPTS_VALUE ? INT64_MIN : t;
             return 1;
         }
         if (ret == AVERROR_EOF) return 0;
@@ -259,7 +277,7 @@ int ft_next(FtDecoder *d, int64_t *ts, char *err, size_t errlen) {
         int wanted = d->pkt->stream_index == d->stream && (d->seen_key || (d->pkt->flags & AV_PKT_FLAG_KEY));
         if (wanted) {
             d->seen_key = 1;
-            int before = d->pkt->pts != AV_NOPTS_VALUE && d->pkt->pts < d->skip_before;
+            int before = d->may_skip && d->pkt->pts != AV_NOPTS_VALUE && d->pkt->pts < d->skip_before;
             d->codec->skip_frame = before ? AVDISCARD_NONREF : AVDISCARD_DEFAULT;
             AV(avcodec_send_packet)(d->codec, d->pkt);
         }
@@ -276,23 +294,39 @@ int ft_rgb(FtDecoder *d, uint8_t *out, int width, int height, char *err, size_t 
         ft_error(err, errlen, "the decoder returned an empty frame", 0);
         return -1;
     }
-    struct SwsContext *sws = AV(sws_getCachedContext)(d->sws, f->width, f->height, (enum AVPixelFormat)f->format, width, height,
-                                                  AV_PIX_FMT_RGB24, SWS_BICUBIC, NULL, NULL, NULL);
-    if (!sws) {
-        ft_error(err, errlen, "no conversion from this pixel format to RGB", 0);
-        return -1;
+    /* The JPEG formats are their plain ones at full range (what swscale makes of them anyway;
+     * named so, a kept context matches the next frame's). */
+    enum AVPixelFormat format = (enum AVPixelFormat)f->format;
+    int full = f->color_range == AVCOL_RANGE_JPEG;
+    switch (format) {
+    case AV_PIX_FMT_YUVJ420P: format = AV_PIX_FMT_YUV420P; full = 1; break;
+    case AV_PIX_FMT_YUVJ422P: format = AV_PIX_FMT_YUV422P; full = 1; break;
+    case AV_PIX_FMT_YUVJ444P: format = AV_PIX_FMT_YUV444P; full = 1; break;
+    case AV_PIX_FMT_YUVJ440P: format = AV_PIX_FMT_YUV440P; full = 1; break;
+    default: break;
     }
-    if (sws != d->sws) d->sws_space = -1;
-    d->sws = sws;
+    if (!d->sws || f->width != d->sws_in_w || f->height != d->sws_in_h || (int)format != d->sws_format || width != d->sws_out_w ||
+        height != d->sws_out_h) {
+        AV(sws_freeContext)(d->sws);
+        d->sws_space = -1;
+        d->sws = AV(sws_getContext)(f->width, f->height, format, width, height, AV_PIX_FMT_RGB24, SWS_BICUBIC, NULL, NULL, NULL);
+        if (!d->sws) {
+            ft_error(err, errlen, "no conversion from this pixel format to RGB", 0);
+            return -1;
+        }
+        d->sws_in_w = f->width;
+        d->sws_in_h = f->height;
+        d->sws_format = (int)format;
+        d->sws_out_w = width;
+        d->sws_out_h = height;
+    }
     /* The matrix and range the frame says it has (what the `ffmpeg` program's scale filter
-     * applies); the JPEG formats are full range whatever the flag says. */
+     * applies). */
     int space = f->colorspace == AVCOL_SPC_UNSPECIFIED ? SWS_CS_DEFAULT : (int)f->colorspace;
-    int full = f->color_range == AVCOL_RANGE_JPEG || f->format == AV_PIX_FMT_YUVJ420P || f->format == AV_PIX_FMT_YUVJ422P ||
-               f->format == AV_PIX_FMT_YUVJ444P || f->format == AV_PIX_FMT_YUVJ440P;
     if (space != d->sws_space || full != d->sws_full) {
         int *inv, *table, src_range, dst_range, brightness, contrast, saturation;
-        if (AV(sws_getColorspaceDetails)(sws, &inv, &src_range, &table, &dst_range, &brightness, &contrast, &saturation) >= 0) {
-            AV(sws_setColorspaceDetails)(sws, AV(sws_getCoefficients)(space), full, table, dst_range, brightness, contrast, saturation);
+        if (AV(sws_getColorspaceDetails)(d->sws, &inv, &src_range, &table, &dst_range, &brightness, &contrast, &saturation) >= 0) {
+            AV(sws_setColorspaceDetails)(d->sws, AV(sws_getCoefficients)(space), full, table, dst_range, brightness, contrast, saturation);
         }
         d->sws_space = space;
         d->sws_full = full;

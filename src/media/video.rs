@@ -436,6 +436,28 @@ fn place(pts: &[f64], next: Option<u32>, t: Option<f64>) -> Option<u32> {
 
 #[cfg(libav)]
 impl Video {
+    /// Whether the in-process decoder's first picture from the file's start places as frame 0:
+    /// a check that its FFmpeg and the probe's agree on where the file starts (the start time
+    /// subtracted, an edit list's hidden frames), so that no frame would be placed one off.
+    fn starts_at_frame_zero(&self, n: &mut Native) -> bool {
+        if n.decoder.seek(None, i64::MIN).is_err() {
+            return false;
+        }
+        // Pictures without a time cannot be placed before one is: give up after a GOP's worth.
+        for _ in 0..256 {
+            match n.decoder.next() {
+                Ok(Some(ts)) => {
+                    if let Some(i) = place(&self.pts, None, ts.map(|t| n.decoder.seconds(t))) {
+                        n.next = Some(i + 1);
+                        return i == 0;
+                    }
+                }
+                Ok(None) | Err(_) => return false,
+            }
+        }
+        false
+    }
+
     /// Frame `index` from the in-process decoder: decode on when it stands between the frame's
     /// keyframe and the frame, else seek to that keyframe; every decoded frame is placed in the
     /// probed index by its timestamp, so the frame returned is the one asked for whatever the
@@ -448,6 +470,9 @@ impl Video {
             _ => Some(kf),
         };
         n.decoder.skip_before(skip);
+        // Frames were placed on the way: the file's times fit the index, only this frame will
+        // not come (a damaged GOP); the program tries it, the decoder stays.
+        let mut placed_any = false;
         for attempt in 0..4 {
             if let Some(k) = from {
                 self.starts.fetch_add(1, Ordering::Relaxed);
@@ -469,6 +494,7 @@ impl Video {
                 };
                 let Some(i) = place(&self.pts, n.next, ts.map(|t| n.decoder.seconds(t))) else { continue };
                 placed = true;
+                placed_any = true;
                 n.next = Some(i + 1);
                 match i.cmp(&index) {
                     std::cmp::Ordering::Less => continue,
@@ -488,11 +514,11 @@ impl Video {
                 continue;
             };
             if k == 0 {
-                return NativeOutcome::Unplaceable;
+                break;
             }
             from = Some(if attempt >= 2 { 0 } else { self.keyframe_before(k - 1) });
         }
-        NativeOutcome::Unplaceable
+        if placed_any { NativeOutcome::Failed } else { NativeOutcome::Unplaceable }
     }
 }
 
@@ -524,7 +550,10 @@ impl FrameSource for Video {
             if matches!(*native, NativeSlot::Unopened) {
                 let threads = std::thread::available_parallelism().map_or(2, |n| n.get().min(4)) as u32;
                 *native = match super::libav::Decoder::open(&self.path, threads) {
-                    Ok(decoder) => NativeSlot::Open(Native { decoder, next: None }),
+                    Ok(decoder) => {
+                        let mut n = Native { decoder, next: None };
+                        if self.starts_at_frame_zero(&mut n) { NativeSlot::Open(n) } else { NativeSlot::Off }
+                    }
                     Err(_) => NativeSlot::Off,
                 };
             }
