@@ -243,8 +243,8 @@ void ft_skip_before(FtDecoder *d, int64_t skip_before) {
     d->skip_before = skip_before;
 }
 
-/* Decode the next frame in presentation order. 1: a frame, its best-effort timestamp in `ts`
- * (the stream's time base; INT64_MIN when it has none); 0: the end of the stream; < 0: an
+/* Decode the next frame in presentation order. 1: a frame, its pts (or libavcodec's guess
+ * where it has none) in `ts` (the stream's time base; INT64_MIN when there is neither); 0: the end of the stream; < 0: an
  * error, the cause in `err`. A read error ends the stream, as it does for the `ffmpeg`
  * program; a damaged packet or frame is skipped. */
 int ft_next(FtDecoder *d, int64_t *ts, char *err, size_t errlen) {
