@@ -72,18 +72,15 @@ static int ft_open_library(const char *name, void **handle, char *err, size_t er
 int ft_load(char *err, size_t errlen) {
     void *handle;
     const char *name;
-    name = "libavutil.so." FT_STR(LIBAVUTIL_VERSION_MAJOR);
-    if (ft_open_library(name, &handle, err, errlen)) return -1;
-    FT_AVUTIL(FT_RESOLVE)
-    name = "libswscale.so." FT_STR(LIBSWSCALE_VERSION_MAJOR);
-    if (ft_open_library(name, &handle, err, errlen)) return -1;
-    FT_SWSCALE(FT_RESOLVE)
-    name = "libavcodec.so." FT_STR(LIBAVCODEC_VERSION_MAJOR);
-    if (ft_open_library(name, &handle, err, errlen)) return -1;
-    FT_AVCODEC(FT_RESOLVE)
-    name = "libavformat.so." FT_STR(LIBAVFORMAT_VERSION_MAJOR);
-    if (ft_open_library(name, &handle, err, errlen)) return -1;
-    FT_AVFORMAT(FT_RESOLVE)
+#define FT_LIBRARY(file, major, functions)                            \
+    name = file ".so." FT_STR(major);                                 \
+    if (ft_open_library(name, &handle, err, errlen)) return -1;       \
+    functions(FT_RESOLVE)
+    FT_LIBRARY("libavutil", LIBAVUTIL_VERSION_MAJOR, FT_AVUTIL)
+    FT_LIBRARY("libswscale", LIBSWSCALE_VERSION_MAJOR, FT_SWSCALE)
+    FT_LIBRARY("libavcodec", LIBAVCODEC_VERSION_MAJOR, FT_AVCODEC)
+    FT_LIBRARY("libavformat", LIBAVFORMAT_VERSION_MAJOR, FT_AVFORMAT)
+#undef FT_LIBRARY
     AV(av_log_set_level)(AV_LOG_QUIET);
     return 0;
 }
@@ -217,9 +214,8 @@ void ft_info(const FtDecoder *d, int *width, int *height, int *tb_num, int *tb_d
 }
 
 /* Seek to the keyframe at or before `ts` (the stream's time base; INT64_MIN: the file's start)
- * and reset the decoder. Packets with pts below `skip_before` are then decoded only as
- * references. */
-int ft_seek(FtDecoder *d, int64_t ts, int64_t skip_before, char *err, size_t errlen) {
+ * and reset the decoder (what it skips is `ft_skip_before`'s). */
+int ft_seek(FtDecoder *d, int64_t ts, char *err, size_t errlen) {
     int ret;
     if (ts == INT64_MIN) {
         ret = AV(avformat_seek_file)(d->fmt, -1, INT64_MIN, INT64_MIN, INT64_MIN, 0);
@@ -234,11 +230,10 @@ int ft_seek(FtDecoder *d, int64_t ts, int64_t skip_before, char *err, size_t err
     AV(avcodec_flush_buffers)(d->codec);
     d->draining = 0;
     d->seen_key = 0;
-    d->skip_before = skip_before;
     return 0;
 }
 
-/* Only decode frames at or after `skip_before` in full (see `ft_seek`). */
+/* Packets with pts below `skip_before` are from now on decoded only if frames refer to them. */
 void ft_skip_before(FtDecoder *d, int64_t skip_before) {
     d->skip_before = skip_before;
 }

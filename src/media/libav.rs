@@ -22,7 +22,7 @@ unsafe extern "C" {
     fn ft_open(url: *const c_char, threads: c_int, err: *mut c_char, errlen: usize) -> *mut FtDecoder;
     fn ft_close(d: *mut FtDecoder);
     fn ft_info(d: *const FtDecoder, width: *mut c_int, height: *mut c_int, tb_num: *mut c_int, tb_den: *mut c_int, start_us: *mut i64);
-    fn ft_seek(d: *mut FtDecoder, ts: i64, skip_before: i64, err: *mut c_char, errlen: usize) -> c_int;
+    fn ft_seek(d: *mut FtDecoder, ts: i64, err: *mut c_char, errlen: usize) -> c_int;
     fn ft_skip_before(d: *mut FtDecoder, skip_before: i64);
     fn ft_next(d: *mut FtDecoder, ts: *mut i64, err: *mut c_char, errlen: usize) -> c_int;
     fn ft_rgb(d: *mut FtDecoder, out: *mut u8, width: c_int, height: c_int, err: *mut c_char, errlen: usize) -> c_int;
@@ -114,15 +114,15 @@ impl Decoder {
         ticks as f64 * self.tick - self.start
     }
 
-    /// Go to the keyframe at or before `ticks` (`None`: the file's start); frames before
-    /// `skip_before` ticks will not be shown, so they are decoded only as references.
-    pub fn seek(&mut self, ticks: Option<i64>, skip_before: i64) -> Result<(), String> {
+    /// Go to the keyframe at or before `ticks` (`None`: the file's start).
+    pub fn seek(&mut self, ticks: Option<i64>) -> Result<(), String> {
         let mut err = ErrText::new();
         // SAFETY: an open decoder; err is 256 bytes.
-        let ret = unsafe { ft_seek(self.raw.as_ptr(), ticks.unwrap_or(i64::MIN), skip_before, err.ptr(), 256) };
+        let ret = unsafe { ft_seek(self.raw.as_ptr(), ticks.unwrap_or(i64::MIN), err.ptr(), 256) };
         if ret < 0 { Err(err.text()) } else { Ok(()) }
     }
 
+    /// Frames before `skip_before` ticks will not be shown: decode them only as references.
     pub fn skip_before(&mut self, skip_before: i64) {
         // SAFETY: an open decoder.
         unsafe { ft_skip_before(self.raw.as_ptr(), skip_before) }

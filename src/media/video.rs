@@ -288,11 +288,7 @@ impl Video {
             starts: AtomicU32::new(0),
             program_frames: AtomicU32::new(0),
             #[cfg(libav)]
-            native: Mutex::new(if backend == Backend::Best && std::env::var("FOOTING_DECODER").map_or(true, |v| v != "process") {
-                NativeSlot::Unopened
-            } else {
-                NativeSlot::Off
-            }),
+            native: Mutex::new(if backend.allows_in_process() { NativeSlot::Unopened } else { NativeSlot::Off }),
         })
     }
 
@@ -384,11 +380,18 @@ impl Video {
 /// Which decoder serves frames.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Backend {
-    /// The in-process decoder when FFmpeg's libraries are linked and open the file, else the
+    /// The in-process decoder when FFmpeg's libraries load and open the file, else the
     /// `ffmpeg` program; `FOOTING_DECODER=process` in the environment asks for the program.
     Best,
     /// The `ffmpeg` program alone.
     Program,
+}
+
+#[cfg(libav)]
+impl Backend {
+    fn allows_in_process(self) -> bool {
+        self == Backend::Best && std::env::var("FOOTING_DECODER").map_or(true, |v| v != "process")
+    }
 }
 
 /// The frame whose probed time is `t` seconds, if any: the nearest, within a quarter of its
@@ -436,11 +439,21 @@ fn place(pts: &[f64], next: Option<u32>, t: Option<f64>) -> Option<u32> {
 
 #[cfg(libav)]
 impl Video {
+    /// The in-process decoder for this file, once its first picture proved to place as frame 0;
+    /// else the program decodes it.
+    fn open_native(&self) -> NativeSlot {
+        let threads = std::thread::available_parallelism().map_or(2, |n| n.get().min(4)) as u32;
+        let Ok(decoder) = super::libav::Decoder::open(&self.path, threads) else { return NativeSlot::Off };
+        let mut n = Native { decoder, next: None };
+        if self.starts_at_frame_zero(&mut n) { NativeSlot::Open(n) } else { NativeSlot::Off }
+    }
+
     /// Whether the in-process decoder's first picture from the file's start places as frame 0:
     /// a check that its FFmpeg and the probe's agree on where the file starts (the start time
     /// subtracted, an edit list's hidden frames), so that no frame would be placed one off.
     fn starts_at_frame_zero(&self, n: &mut Native) -> bool {
-        if n.decoder.seek(None, i64::MIN).is_err() {
+        n.decoder.skip_before(i64::MIN);
+        if n.decoder.seek(None).is_err() {
             return false;
         }
         // Pictures without a time cannot be placed before one is: give up after a GOP's worth.
@@ -478,7 +491,7 @@ impl Video {
                 self.starts.fetch_add(1, Ordering::Relaxed);
                 n.next = None;
                 let at = (k > 0).then(|| n.decoder.ticks(self.pts[k as usize]));
-                if n.decoder.seek(at, skip).is_err() {
+                if n.decoder.seek(at).is_err() {
                     return NativeOutcome::Unplaceable;
                 }
             }
@@ -548,14 +561,7 @@ impl FrameSource for Video {
         {
             let mut native = self.native.lock().map_err(|_| ferr("decoder lock poisoned".into()))?;
             if matches!(*native, NativeSlot::Unopened) {
-                let threads = std::thread::available_parallelism().map_or(2, |n| n.get().min(4)) as u32;
-                *native = match super::libav::Decoder::open(&self.path, threads) {
-                    Ok(decoder) => {
-                        let mut n = Native { decoder, next: None };
-                        if self.starts_at_frame_zero(&mut n) { NativeSlot::Open(n) } else { NativeSlot::Off }
-                    }
-                    Err(_) => NativeSlot::Off,
-                };
+                *native = self.open_native();
             }
             if let NativeSlot::Open(n) = &mut *native {
                 match self.native_frame(n, index) {

@@ -181,7 +181,7 @@ fn push_state(track: &mut Vec<Keyframe>, f: u32, state: Option<(BBox, bool)>) {
 fn start_encoder(path: &Path, fps: f64) -> anyhow::Result<std::process::Child> {
     let encode =
         "-c:v libx264 -preset slow -crf 23 -g 50 -bf 2 -threads 1 -vf scale=out_range=tv,format=yuv420p -map_metadata -1 -fflags +bitexact -flags:v +bitexact";
-    crate::media::encode::rgb_encoder(path, WIDTH, HEIGHT, fps, &encode.split(' ').collect::<Vec<_>>())
+    crate::media::encode::rgb_encoder(path, WIDTH, HEIGHT, fps, encode)
 }
 
 /// What `write` produced.
