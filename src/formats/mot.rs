@@ -44,21 +44,25 @@ impl MotRow {
 
 /// Parse a MOT file. Every row needs at least the 6 box columns; a 7th (confidence) defaults to 1.
 pub fn parse(text: &str, path: &Path) -> Result<Vec<MotRow>, FormatError> {
+    parse_rows(text.as_bytes(), path)
+}
+
+/// [`parse`] over bytes: only lines the fast path declines need to be UTF-8 (the fast path
+/// reads ASCII alone), so a file is not validated as a whole first.
+fn parse_rows(bytes: &[u8], path: &Path) -> Result<Vec<MotRow>, FormatError> {
     // Long files (detections with appearance vectors run to hundreds of MB) are parsed as two
     // halves on two threads, split after a newline; the first half's error wins, as it would
     // reading in order, and line numbers count on across the cut.
     const PARALLEL_MIN_BYTES: usize = 4 << 20;
-    if text.len() < PARALLEL_MIN_BYTES {
-        return parse_lines(text, 0, path);
+    if bytes.len() < PARALLEL_MIN_BYTES {
+        return parse_lines(bytes, 0, path);
     }
-    let bytes = text.as_bytes();
     let mid = bytes.len() / 2;
     let Some(nl) = memchr::memchr(b'\n', &bytes[mid..]) else {
-        return parse_lines(text, 0, path);
+        return parse_lines(bytes, 0, path);
     };
-    // A newline is always a char boundary.
-    let (first, second) = text.split_at(mid + nl + 1);
-    let lines_before = memchr::memchr_iter(b'\n', first.as_bytes()).count();
+    let (first, second) = bytes.split_at(mid + nl + 1);
+    let lines_before = memchr::memchr_iter(b'\n', first).count();
     let (a, b) = std::thread::scope(|s| {
         let a = s.spawn(|| parse_lines(first, 0, path));
         let b = parse_lines(second, lines_before, path);
@@ -69,90 +73,206 @@ pub fn parse(text: &str, path: &Path) -> Result<Vec<MotRow>, FormatError> {
     Ok(rows)
 }
 
-/// Parse the lines of `text`, which starts after `lines_before` lines of the file.
-fn parse_lines(text: &str, lines_before: usize, path: &Path) -> Result<Vec<MotRow>, FormatError> {
-    // ~40 bytes a row in MOTChallenge files: one allocation for the rows, none per row.
-    let mut rows = Vec::with_capacity(text.len() / 40 + 1);
+/// Parse the lines of `text`, which starts after `lines_before` lines of the file. Lines end
+/// at `\n` (a `\r` before it dropped), as `str::lines` splits them.
+fn parse_lines(text: &[u8], lines_before: usize, path: &Path) -> Result<Vec<MotRow>, FormatError> {
+    // One allocation for the rows, of the right size (counting newlines is cheap next to
+    // parsing), none per row.
+    let mut rows = Vec::with_capacity(memchr::memchr_iter(b'\n', text).count() + 1);
     let mut values: Vec<f64> = Vec::with_capacity(16);
-    for (i, raw) in text.lines().enumerate() {
-        let line = lines_before + i + 1;
+    let (mut at, mut line) = (0, lines_before);
+    while at < text.len() {
+        line += 1;
         values.clear();
-        if !number_fields(raw.as_bytes(), &mut values) && !fields_slowly(raw, line, path, &mut values)? {
-            continue;
+        if let Some(next) = number_fields(text, at, &mut values) {
+            at = next;
+        } else {
+            let end = memchr::memchr(b'\n', &text[at..]).map_or(text.len(), |k| at + k);
+            let raw = &text[at..end];
+            let raw = raw.strip_suffix(b"\r").unwrap_or(raw);
+            at = end + 1;
+            let raw = std::str::from_utf8(raw).map_err(|e| FormatError::at(path, line, None, format!("not UTF-8 text: {e}")))?;
+            if !fields_slowly(raw, line, path, &mut values)? {
+                continue;
+            }
         }
         rows.push(row_of(&values, line, path)?);
     }
     Ok(rows)
 }
 
-/// The fields of a line in the one shape nearly every MOT file has: numbers as `-?d+(.d+)?`
-/// between commas, spaces or tabs around them, at most one trailing comma. `false` (with
-/// `values` in any state) when the line is anything else; [`fields_slowly`] reads those.
+/// The fields of the line starting at `at`, in the one shape nearly every MOT file has:
+/// numbers as `-?d+(.d+)?` between commas, spaces or tabs around them, at most one trailing
+/// comma, then `\n`, `\r\n` or the end. The start of the next line, or `None` (with `values`
+/// in any state) when the line is anything else; [`fields_slowly`] reads those.
 /// Each value equals `str::parse::<f64>`'s: a mantissa below 2^53 over a power of ten up to
 /// 10^22 is exact in both operands, and one IEEE division rounds correctly, as std does;
 /// longer numbers go to std's parser itself.
-fn number_fields(line: &[u8], values: &mut Vec<f64>) -> bool {
+fn number_fields(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Option<usize> {
     const POW10: [f64; 23] = [1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22];
-    let n = line.len();
-    let mut at = 0;
+    let n = buf.len();
     let skip_blanks = |mut at: usize| {
-        while at < n && (line[at] == b' ' || line[at] == b'\t') {
+        while at < n && (buf[at] == b' ' || buf[at] == b'\t') {
             at += 1;
         }
         at
     };
+    // Where the line ends at `at` (a newline, CR LF, or the end of the text): the next line's start.
+    let line_end = |at: usize| match buf.get(at) {
+        None => Some(n),
+        Some(b'\n') => Some(at + 1),
+        Some(b'\r') if buf.get(at + 1) == Some(&b'\n') => Some(at + 2),
+        _ => None,
+    };
     loop {
         at = skip_blanks(at);
         let start = at;
-        let negative = at < n && line[at] == b'-';
+        let negative = at < n && buf[at] == b'-';
         at += usize::from(negative);
-        let (mut mantissa, mut digits, mut decimals) = (0u64, 0u32, 0usize);
-        while at < n && line[at].is_ascii_digit() {
-            mantissa = mantissa.wrapping_mul(10).wrapping_add(u64::from(line[at] - b'0'));
-            digits += 1;
-            at += 1;
-        }
+        let (mut mantissa, mut digits) = (0u64, 0u32);
+        at = read_digits(buf, at, &mut mantissa, &mut digits);
         if digits == 0 {
-            return false;
+            return None;
         }
-        if at < n && line[at] == b'.' {
-            at += 1;
+        let mut decimals = 0usize;
+        if at < n && buf[at] == b'.' {
             let before = digits;
-            while at < n && line[at].is_ascii_digit() {
-                mantissa = mantissa.wrapping_mul(10).wrapping_add(u64::from(line[at] - b'0'));
-                digits += 1;
-                at += 1;
-            }
+            at = read_digits(buf, at + 1, &mut mantissa, &mut digits);
             decimals = (digits - before) as usize;
             if decimals == 0 {
-                return false;
+                return None;
             }
         }
-        // 19 digits cannot wrap a u64; past 2^53 or 10^22 the quotient could round twice, and
-        // std's parser (Eisel–Lemire) reads the field: 32-bit floats printed in full have 17.
-        if digits > 19 || mantissa > 1 << 53 || decimals >= POW10.len() {
-            let field = &line[start..at];
+        // 19 digits cannot wrap a u64. Up to 2^53 both operands of the division are exact and
+        // it rounds once; beyond (32-bit floats printed in full have 17 digits) the quotient is
+        // rounded exactly by hand; past 19 digits or 10^22 std's parser reads the field.
+        if digits > 19 || decimals >= POW10.len() {
             // The field is ASCII: `-`, digits, one `.`.
-            let Ok(v) = std::str::from_utf8(field).unwrap_or_default().parse::<f64>() else { return false };
+            let v = std::str::from_utf8(&buf[start..at]).ok()?.parse::<f64>().ok()?;
             values.push(v);
         } else {
             // Integers (most ground-truth columns) need no division (10^0 = 1 is exact anyway).
-            let v = if decimals == 0 { mantissa as f64 } else { mantissa as f64 / POW10[decimals] };
+            let v = if mantissa > 1 << 53 {
+                quotient_rounded(mantissa, decimals)
+            } else if decimals == 0 {
+                mantissa as f64
+            } else {
+                mantissa as f64 / POW10[decimals]
+            };
             values.push(if negative { -v } else { v });
         }
         at = skip_blanks(at);
-        if at == n {
-            return values.len() > 1;
+        if let Some(next) = line_end(at) {
+            return (values.len() > 1).then_some(next);
         }
-        if line[at] != b',' {
-            return false;
+        if buf[at] != b',' {
+            return None;
         }
         at = skip_blanks(at + 1);
-        if at == n {
+        if let Some(next) = line_end(at) {
             // `1,2,...,-1,`: one trailing empty field, a writer's habit TrackEval allows.
-            return true;
+            return Some(next);
         }
     }
+}
+
+/// The decimal digits from `at` appended to `mantissa` (wrapping: past 19 digits the caller
+/// reads the field again); where they stop. Eight bytes at a time: the first non-digit found
+/// with bit tricks and the digits before it valued at once, so a field costs no branch per
+/// digit (mispredicted loop exits were most of the parse time).
+#[inline(always)]
+fn read_digits(buf: &[u8], mut at: usize, mantissa: &mut u64, digits: &mut u32) -> usize {
+    const POW10_U64: [u64; 9] = [1, 10, 100, 1_000, 10_000, 100_000, 1_000_000, 10_000_000, 100_000_000];
+    while let Some(chunk) = buf.get(at..at + 8) {
+        let t = u64::from_le_bytes(chunk.try_into().expect("eight bytes")).wrapping_sub(0x3030_3030_3030_3030);
+        // A byte's high bit is set from the first non-digit on (a byte below '0' borrows,
+        // one above '9' overflows 0x76; carries and borrows only run to higher bytes).
+        let non_digit = (t.wrapping_add(0x7676_7676_7676_7676) | t) & 0x8080_8080_8080_8080;
+        let len = (non_digit.trailing_zeros() / 8) as usize;
+        if len == 0 {
+            return at;
+        }
+        // The `len` digits moved to the top bytes: below them, leading zeros.
+        *mantissa = mantissa.wrapping_mul(POW10_U64[len]).wrapping_add(u64::from(digit_bytes_value(t << (64 - 8 * len))));
+        *digits += len as u32;
+        at += len;
+        if len < 8 {
+            return at;
+        }
+    }
+    while at < buf.len() && buf[at].is_ascii_digit() {
+        *mantissa = mantissa.wrapping_mul(10).wrapping_add(u64::from(buf[at] - b'0'));
+        *digits += 1;
+        at += 1;
+    }
+    at
+}
+
+/// The number eight digit values 0..=9 (one a byte, little-endian: the first digit in the low
+/// byte) spell, with three multiplications instead of eight (Lemire's SWAR reduction).
+#[inline(always)]
+fn digit_bytes_value(t: u64) -> u32 {
+    const MASK: u64 = 0x0000_00FF_0000_00FF;
+    const MUL1: u64 = 100 + (1_000_000 << 32);
+    const MUL2: u64 = 1 + (10_000 << 32);
+    let v = t.wrapping_mul(10).wrapping_add(t >> 8);
+    ((((v & MASK).wrapping_mul(MUL1)).wrapping_add(((v >> 16) & MASK).wrapping_mul(MUL2))) >> 32) as u32
+}
+
+/// `mantissa / 10^decimals` rounded to nearest, ties to even (what std's parser gives the
+/// decimal), for a mantissa of 64 bits and `decimals ≤ 22`, where one division of doubles
+/// could round twice. m / 10^k = (m / 5^k) · 2^-k and 5^k is exact: a first quotient lies
+/// within an ulp or two of the answer, and exact 128-bit integer arithmetic picks the
+/// correctly rounded neighbour.
+fn quotient_rounded(mantissa: u64, decimals: usize) -> f64 {
+    const POW5: [u64; 23] = {
+        let mut p = [1u64; 23];
+        let mut i = 1;
+        while i < 23 {
+            p[i] = p[i - 1] * 5;
+            i += 1;
+        }
+        p
+    };
+    let d = POW5[decimals];
+    if mantissa == 0 {
+        return 0.0;
+    }
+    let guess = mantissa as f64 / d as f64;
+    // guess = big · 2^e, big in [2^52, 2^53) (mantissa ≥ 1 and d < 2^53 keep it normal).
+    let bits = guess.to_bits();
+    let mut big = (bits & ((1 << 52) - 1)) | (1 << 52);
+    let mut e = ((bits >> 52) & 0x7ff) as i32 - 1075;
+    loop {
+        // 2·d·2^-e·(m/d − big·2^e) against the half ulp d (both sides scaled to integers).
+        let (a, b, half) = if e <= 0 {
+            ((mantissa as u128) << (1 - e), 2 * big as u128 * d as u128, d as u128)
+        } else {
+            (2 * mantissa as u128, (big as u128 * d as u128) << (e + 1), (d as u128) << e)
+        };
+        let above = a >= b;
+        let off = if above { a - b } else { b - a };
+        // Below a power of two the next double down is half as far.
+        let off = if !above && big == 1 << 52 { 2 * off } else { off };
+        if off < half || (off == half && big.is_multiple_of(2)) {
+            break;
+        }
+        if above {
+            big += 1;
+            if big == 1 << 53 {
+                big = 1 << 52;
+                e += 1;
+            }
+        } else {
+            big -= 1;
+            if big < 1 << 52 {
+                big = (1 << 53) - 1;
+                e -= 1;
+            }
+        }
+    }
+    // big < 2^53 is exact, and so is the power of two (the result is far from subnormal).
+    big as f64 * 2f64.powi(e - decimals as i32)
 }
 
 /// Any line [`number_fields`] does not take: blank lines and `#` comments (`Ok(false)`: no
@@ -218,10 +338,9 @@ pub fn read(path: &Path) -> Result<Vec<MotRow>, FormatError> {
     parse_bytes(&bytes, path)
 }
 
-/// [`parse`] of a file's bytes, which must be UTF-8 text.
+/// [`parse`] of a file's bytes: lines that are not UTF-8 text are errors naming their line.
 pub fn parse_bytes(bytes: &[u8], path: &Path) -> Result<Vec<MotRow>, FormatError> {
-    let text = std::str::from_utf8(bytes).map_err(|e| FormatError::file(path, format!("not UTF-8 text: {e}")))?;
-    parse(text, path)
+    parse_rows(bytes, path)
 }
 
 /// Which MOTChallenge benchmark's rule reads a ground-truth file, as TrackEval's `BENCHMARK`:
@@ -595,7 +714,7 @@ mod parallel_tests {
         assert!(text.len() > 4 << 20);
         let p = Path::new("long.txt");
         let halves = parse(&text, p).unwrap();
-        let one = parse_lines(&text, 0, p).unwrap();
+        let one = parse_lines(text.as_bytes(), 0, p).unwrap();
         assert_eq!(halves, one);
         assert_eq!(halves.last().unwrap().line, 200_000);
     }
@@ -657,7 +776,9 @@ mod fast_path_tests {
 
     fn fast(line: &str) -> Option<Vec<f64>> {
         let mut v = Vec::new();
-        number_fields(line.as_bytes(), &mut v).then_some(v)
+        let next = number_fields(line.as_bytes(), 0, &mut v)?;
+        assert_eq!(next, line.len(), "{line}: the whole line is read");
+        Some(v)
     }
 
     fn same_bits(a: &[f64], b: &[f64]) -> bool {
@@ -693,6 +814,78 @@ mod fast_path_tests {
         ] {
             assert_eq!(fast(line), None, "{line}");
         }
+    }
+
+    #[test]
+    fn digits_read_eight_at_a_time_stop_where_one_at_a_time_would() {
+        for text in ["0", "7", "12345678", "99999999", "123456789012", "00000009,", "3141592653589793238", "12.5", "1234567:", "12\u{e9}4", "1/", "42\n1"] {
+            // Long padding after, so the eight-byte path is taken; and none, for the byte loop.
+            for pad in ["", ",1,2,3,4,5,6,7,8"] {
+                let buf = format!("{text}{pad}");
+                let (mut m, mut n) = (0u64, 0u32);
+                let end = read_digits(buf.as_bytes(), 0, &mut m, &mut n);
+                let want = text.bytes().take_while(u8::is_ascii_digit).count();
+                assert_eq!((end, n as usize), (want, want), "{buf:?}");
+                let value: u64 = text[..want].parse().unwrap_or(0);
+                assert_eq!(m, value, "{buf:?}");
+            }
+        }
+    }
+
+    /// `m / 10^k` written out: `k` digits after the point.
+    fn decimal(m: u64, k: usize) -> String {
+        let digits = m.to_string();
+        if k == 0 {
+            return digits;
+        }
+        let cut = digits.len().saturating_sub(k);
+        format!("{}.{:0>k$}", if cut == 0 { "0" } else { &digits[..cut] }, &digits[cut..])
+    }
+
+    proptest! {
+        /// Past 2^53 the hand-rounded quotient is std's, ties included.
+        #[test]
+        fn long_mantissas_round_as_std(m in (1u64 << 53)..u64::MAX, k in 0usize..23) {
+            let text = decimal(m, k);
+            prop_assert_eq!(quotient_rounded(m, k).to_bits(), text.parse::<f64>().unwrap().to_bits(), "{}", text);
+        }
+    }
+
+    #[test]
+    fn halfway_mantissas_round_to_even() {
+        // 2^53 + 1 lies halfway between 2^53 and 2^53 + 2; 2^53 + 3 between + 2 and + 4.
+        for (m, k) in [
+            ((1u64 << 53) + 1, 0),
+            ((1 << 53) + 3, 0),
+            ((1 << 54) + 2, 0),
+            (18014398509481985, 1),
+            (u64::MAX, 0),
+            (u64::MAX, 22),
+            ((1 << 63) - 1, 0),
+            ((1 << 63) - 513, 0),
+            ((1 << 63) - 512, 0),
+            ((1 << 63) - 511, 0),
+            ((1 << 62) - 257, 3),
+            (10_000_000_000_000_000_000, 19),
+        ] {
+            let text = decimal(m, k);
+            assert_eq!(quotient_rounded(m, k).to_bits(), text.parse::<f64>().unwrap().to_bits(), "{text}");
+        }
+    }
+
+    #[test]
+    fn lines_end_at_newline_or_crlf_as_str_lines_splits_them() {
+        let text = "1,2,3,4,5,6\r\n2,3,4.5,5,6,7,\n\n# note\r\n3,4,123456789.123456789,6,7,8\n4,5,6,7,8,9";
+        let rows = parse(text, Path::new("t.txt")).unwrap();
+        let expected: Vec<(u32, usize)> = vec![(1, 1), (2, 2), (3, 5), (4, 6)];
+        assert_eq!(rows.iter().map(|r| (r.frame, r.line)).collect::<Vec<_>>(), expected);
+        assert_eq!(rows[1].bbox.x, 4.5);
+        assert_eq!(rows[2].bbox.x, "123456789.123456789".parse::<f64>().unwrap());
+        // A line that is not UTF-8 is an error naming it; the others are read.
+        let mut bytes = b"1,2,3,4,5,6\n2,3,4,5,6,7\n# caf".to_vec();
+        bytes.extend([0xe9, b'\n']);
+        let err = parse_bytes(&bytes, Path::new("t.txt")).unwrap_err().to_string();
+        assert!(err.contains("t.txt:3") && err.contains("not UTF-8"), "{err}");
     }
 
     proptest! {
