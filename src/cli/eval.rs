@@ -200,19 +200,10 @@ fn read_ground_truths(files: &[PathBuf], threads: usize, times: &std::sync::Mute
     (0..files.len()).map(|i| parsed[unique.binary_search(&same_as[i]).expect("a unique file")].clone()).collect()
 }
 
-/// One sequence of a tracker, read and evaluated; errors name the file. `gt`: the sequence's
-/// ground truth parsed already, if it could be.
-fn evaluate_sequence(
-    split_dir: &Path,
-    tracker_dir: &Path,
-    seq: &str,
-    gt: Option<&Vec<mot::MotRow>>,
-    rule: MotBenchmark,
-    times: &mut StageTimes,
-) -> anyhow::Result<SequenceResult> {
-    let read = std::time::Instant::now();
-    let seq_dir = split_dir.join(seq);
-    let ini = seq_dir.join("seqinfo.ini");
+/// The frame count a sequence's `seqinfo.ini` gives, which TrackEval needs for every sequence
+/// of the seqmap (and checks for all of them before anything else).
+fn sequence_length(split_dir: &Path, seq: &str) -> anyhow::Result<usize> {
+    let ini = split_dir.join(seq).join("seqinfo.ini");
     if !ini.exists() {
         anyhow::bail!("{}: ini file does not exist (TrackEval needs seqLength for every sequence of the seqmap)", ini.display());
     }
@@ -220,12 +211,50 @@ fn evaluate_sequence(
     if info.missing.contains(&"seqLength") {
         anyhow::bail!("{}: no seqLength", ini.display());
     }
-    let gt_file = seq_dir.join("gt").join("gt.txt");
+    Ok(info.length as usize)
+}
+
+/// Each sequence's ground truth preprocessed once per distinct file and length (the three
+/// copies of a MOT17 sequence share one), on all cores. `None` where the file could not be
+/// read: [`evaluate_sequence`] reads it again to report that in its turn.
+fn prepare_ground_truths(
+    rows: &[Option<std::sync::Arc<Vec<mot::MotRow>>>],
+    lengths: &[usize],
+    rule: MotBenchmark,
+    threads: usize,
+    times: &std::sync::Mutex<StageTimes>,
+) -> Vec<Option<std::sync::Arc<Result<eval::GroundTruth, String>>>> {
+    let same = |i: usize, j: usize| lengths[i] == lengths[j] && matches!((&rows[i], &rows[j]), (Some(a), Some(b)) if std::sync::Arc::ptr_eq(a, b));
+    let first: Vec<usize> = (0..rows.len()).map(|i| (0..i).find(|&j| same(i, j)).unwrap_or(i)).collect();
+    let unique: Vec<usize> = (0..rows.len()).filter(|&i| first[i] == i).collect();
+    let weight = |i: &usize| rows[*i].as_ref().map_or(0, |r| r.len() as u64);
+    let prepared = parallel_map(&unique, threads, weight, times, |&i, mine| {
+        let clock = std::time::Instant::now();
+        let gt = rows[i].as_ref().map(|r| std::sync::Arc::new(eval::GroundTruth::new(r, lengths[i], Some(rule))));
+        mine.prepare += clock.elapsed();
+        gt
+    });
+    (0..rows.len()).map(|i| prepared[unique.binary_search(&first[i]).expect("a unique one")].clone()).collect()
+}
+
+/// One sequence of a tracker, read and evaluated; errors name the file. `gt`: the sequence's
+/// ground truth prepared already, if its file could be read.
+fn evaluate_sequence(
+    split_dir: &Path,
+    tracker_dir: &Path,
+    seq: &str,
+    length: usize,
+    gt: Option<&Result<eval::GroundTruth, String>>,
+    rule: MotBenchmark,
+    times: &mut StageTimes,
+) -> anyhow::Result<SequenceResult> {
+    let read = std::time::Instant::now();
+    let gt_file = split_dir.join(seq).join("gt").join("gt.txt");
     let reread;
     let gt = match gt {
-        Some(rows) => rows,
+        Some(prepared) => prepared,
         None => {
-            reread = mot::read(&gt_file)?;
+            reread = eval::GroundTruth::new(&mot::read(&gt_file)?, length, Some(rule));
             &reread
         }
     };
@@ -237,7 +266,10 @@ fn evaluate_sequence(
     let tr = mot::read(&tracker_file)?;
     times.read += read.elapsed();
     let prepare = std::time::Instant::now();
-    let data = eval::prepare_with(gt, &tr, Some(info.length as usize), Some(rule))
+    let data = gt
+        .as_ref()
+        .map_err(String::clone)
+        .and_then(|g| g.against(&tr))
         .map_err(|e| anyhow::anyhow!("{} vs {}: {e}", gt_file.display(), tracker_file.display()))?;
     times.prepare += prepare.elapsed();
     Ok(eval::evaluate_timed(seq, &data, &mut times.metrics))
@@ -270,15 +302,16 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
     let mut all = serde_json::Map::new();
     let mut tables = String::new();
     let times = std::sync::Mutex::new(StageTimes::default());
+    let lengths = seqs.iter().map(|seq| sequence_length(&split_dir, seq)).collect::<anyhow::Result<Vec<usize>>>()?;
     let gt_files: Vec<PathBuf> = seqs.iter().map(|seq| split_dir.join(seq).join("gt").join("gt.txt")).collect();
-    let ground_truth = read_ground_truths(&gt_files, threads, &times);
+    let ground_truth = prepare_ground_truths(&read_ground_truths(&gt_files, threads, &times), &lengths, rule, threads, &times);
     for name in &names {
         let tracker_dir = tracker_root.join(name);
         // The largest sequences first, so that the last one to start is a short one.
         let size = |i: &usize| std::fs::metadata(tracker_dir.join("data").join(format!("{}.txt", seqs[*i]))).map_or(0, |m| m.len());
         let order: Vec<usize> = (0..seqs.len()).collect();
         let evaluated = parallel_map(&order, threads, size, &times, |&i, mine| {
-            evaluate_sequence(&split_dir, &tracker_dir, &seqs[i], ground_truth[i].as_deref(), rule, mine)
+            evaluate_sequence(&split_dir, &tracker_dir, &seqs[i], lengths[i], ground_truth[i].as_deref(), rule, mine)
         });
         // The first error in seqmap order wins.
         let results = evaluated.into_iter().collect::<anyhow::Result<Vec<SequenceResult>>>()?;

@@ -199,28 +199,37 @@ impl Overlaps {
         Overlaps { order: Vec::new(), lefts: Vec::new(), row_hits: Vec::new() }
     }
 
-    fn find(&mut self, rows: &[(usize, [f64; 4], usize)], boxes: &[(usize, [f64; 4], usize)], out: &mut Vec<(usize, usize, f64)>) {
+    fn find<R, B>(
+        &mut self,
+        rows: &[R],
+        boxes: &[B],
+        row_box: impl Fn(&R) -> &[f64; 4],
+        box_box: impl Fn(&B) -> &[f64; 4],
+        out: &mut Vec<(usize, usize, f64)>,
+    ) {
         out.clear();
         if boxes.len() <= 8 {
-            for (i, (_, a, _)) in rows.iter().enumerate() {
-                out.extend(boxes.iter().enumerate().map(|(j, (_, b, _))| (i, j, iou_or_zero(a, b))).filter(|o| o.2 > 0.0));
+            for (i, a) in rows.iter().enumerate() {
+                let a = row_box(a);
+                out.extend(boxes.iter().enumerate().map(|(j, b)| (i, j, iou_or_zero(a, box_box(b)))).filter(|o| o.2 > 0.0));
             }
             return;
         }
         self.order.clear();
         self.order.extend(0..boxes.len());
-        self.order.sort_unstable_by(|&x, &y| boxes[x].1[0].total_cmp(&boxes[y].1[0]));
+        self.order.sort_unstable_by(|&x, &y| box_box(&boxes[x])[0].total_cmp(&box_box(&boxes[y])[0]));
         self.lefts.clear();
-        self.lefts.extend(self.order.iter().map(|&j| boxes[j].1[0]));
-        let widest = boxes.iter().fold(0.0f64, |w, b| w.max(b.1[2]));
-        for (i, (_, a, _)) in rows.iter().enumerate() {
+        self.lefts.extend(self.order.iter().map(|&j| box_box(&boxes[j])[0]));
+        let widest = boxes.iter().fold(0.0f64, |w, b| w.max(box_box(b)[2]));
+        for (i, a) in rows.iter().enumerate() {
+            let a = row_box(a);
             let right = a[0] + a[2];
             // A pixel and a part in 1e9 of slack cover the rounding of `left + width`.
             let reach = a[0] - widest - 1.0 - 1e-9 * (a[0].abs() + widest);
             let (lo, hi) = (self.lefts.partition_point(|&x| x < reach), self.lefts.partition_point(|&x| x < right));
             self.row_hits.clear();
             for &j in &self.order[lo..hi.max(lo)] {
-                let iou = iou_or_zero(a, &boxes[j].1);
+                let iou = iou_or_zero(a, box_box(&boxes[j]));
                 if iou > 0.0 {
                     self.row_hits.push((j, iou));
                 }
@@ -259,97 +268,149 @@ pub fn prepare(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usize>) 
 pub fn prepare_with(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usize>, benchmark: Option<MotBenchmark>) -> Result<SequenceData, String> {
     let last = gt.iter().chain(tracker).map(|r| r.frame as usize).max().unwrap_or(0);
     let t = num_timesteps.unwrap_or(last);
-    let zero_marked = |r: &MotRow| r.conf.trunc() == 0.0;
-    let classes = benchmark.filter(|b| b.has_classes());
-    let class_of = |r: &MotRow| r.class().map_or(-1, |c| c.trunc() as i64);
-    let g = group_rows(gt, t, |r| !zero_marked(r) && classes.is_none_or(|_| class_of(r) == 1), Some("ground truth"))?;
-    let k = group_rows(tracker, t, |_| true, Some("tracker"))?;
-    // With classes every GT row of the frame takes part in the distractor match (rows past the
-    // sequence or twice in a frame are checked only among the kept rows, as TrackEval does).
-    let all = match classes {
-        Some(_) => Some(group_rows(gt, t, |r| r.frame as usize <= t, None)?),
-        None => None,
-    };
-    let mut assigner = super::Assigner::default();
-    let mut finder = Overlaps::new();
-    let (mut overlaps, mut edges, mut chosen) = (Vec::new(), Vec::new(), Vec::new());
-    let (mut removed, mut new_col, mut new_row) = (Vec::new(), Vec::new(), Vec::new());
-    let mut gt_ids = Vec::with_capacity(t);
-    let mut tracker_ids: Vec<Vec<usize>> = Vec::with_capacity(t);
-    let mut similarity = Vec::with_capacity(t);
-    for f in 0..t {
-        let kept_gt = g.frame(f);
-        let rows = all.as_ref().map_or(kept_gt, |a| a.frame(f));
-        let boxes = k.frame(f);
-        // Each IoU once: the distractor match and the similarity read the same ones.
-        finder.find(rows, boxes, &mut overlaps);
-        removed.clear();
-        removed.resize(boxes.len(), false);
-        if let Some(bench) = classes
-            && rows.iter().any(|&(_, _, r)| bench.is_distractor(class_of(&gt[r])))
-        {
-            edges.clear();
-            edges.extend(overlaps.iter().filter(|o| o.2 >= 0.5 - super::EPS));
-            assigner.assign_positive(&edges, rows.len(), boxes.len(), &mut chosen);
-            for &e in &chosen {
-                let (i, j, iou) = edges[e];
-                if iou > 0.0 + super::EPS && bench.is_distractor(class_of(&gt[rows[i].2])) {
-                    removed[j] = true;
+    GroundTruth::new(gt, t, benchmark)?.against(tracker)
+}
+
+/// One ground-truth row as the evaluation of a frame needs it.
+#[derive(Clone, Copy, Debug)]
+struct GtBox {
+    bbox: [f64; 4],
+    /// Its place among the frame's kept rows (`u32::MAX`: seen only by the distractor match).
+    kept: u32,
+    distractor: bool,
+}
+
+/// A sequence's ground truth, preprocessed and grouped by frame once, to be scored against any
+/// number of trackers with [`GroundTruth::against`]: MOT16/17 ship each ground truth once per
+/// public detector (three identical files), and every tracker meets the same ones.
+#[derive(Clone, Debug)]
+pub struct GroundTruth {
+    num_timesteps: usize,
+    /// Frame `f`'s rows are `boxes[start[f]..start[f + 1]]`: with classes every row of the
+    /// frame (the distractor match sees them all), else the kept ones; in file order.
+    start: Vec<usize>,
+    boxes: Vec<GtBox>,
+    /// Whether frame `f` has a distractor row (only then is a match needed).
+    has_distractor: Vec<bool>,
+    /// Per frame, the dense ids of the kept rows, in file order.
+    ids: Vec<Vec<usize>>,
+    /// The original ids of the kept rows, ascending.
+    original: Vec<i64>,
+    kept: usize,
+}
+
+impl GroundTruth {
+    /// The rows of `gt` as a `num_timesteps`-frame sequence under `benchmark`'s preprocessing
+    /// ([`prepare_with`]); the error names the first row past the sequence or twice in a frame.
+    pub fn new(gt: &[MotRow], num_timesteps: usize, benchmark: Option<MotBenchmark>) -> Result<GroundTruth, String> {
+        let t = num_timesteps;
+        let zero_marked = |r: &MotRow| r.conf.trunc() == 0.0;
+        let classes = benchmark.filter(|b| b.has_classes());
+        let class_of = |r: &MotRow| r.class().map_or(-1, |c| c.trunc() as i64);
+        let g = group_rows(gt, t, |r| !zero_marked(r) && classes.is_none_or(|_| class_of(r) == 1), Some("ground truth"))?;
+        // With classes every GT row of the frame takes part in the distractor match (rows past
+        // the sequence or twice in a frame are checked only among the kept rows, as TrackEval does).
+        let all = match classes {
+            Some(_) => Some(group_rows(gt, t, |r| r.frame as usize <= t, None)?),
+            None => None,
+        };
+        let seen = all.as_ref().unwrap_or(&g);
+        let mut boxes = Vec::with_capacity(seen.items.len());
+        let mut has_distractor = vec![false; t];
+        let mut ids = Vec::with_capacity(t);
+        for f in 0..t {
+            let kept_gt = g.frame(f);
+            // The kept rows are a subsequence of the frame's rows, both in file order.
+            let mut next = 0;
+            for &(_, bbox, r) in seen.frame(f) {
+                let kept = if next < kept_gt.len() && kept_gt[next].2 == r {
+                    next += 1;
+                    next as u32 - 1
+                } else {
+                    u32::MAX
+                };
+                let distractor = classes.is_some_and(|b| b.is_distractor(class_of(&gt[r])));
+                has_distractor[f] |= distractor;
+                boxes.push(GtBox { bbox, kept, distractor });
+            }
+            ids.push(kept_gt.iter().map(|&(id, _, _)| id).collect());
+        }
+        Ok(GroundTruth { num_timesteps: t, start: seen.start.clone(), boxes, has_distractor, ids, original: g.ids, kept: g.items.len() })
+    }
+
+    fn frame(&self, f: usize) -> &[GtBox] {
+        &self.boxes[self.start[f]..self.start[f + 1]]
+    }
+
+    /// The evaluation data of `tracker`'s rows against this ground truth.
+    pub fn against(&self, tracker: &[MotRow]) -> Result<SequenceData, String> {
+        let t = self.num_timesteps;
+        let k = group_rows(tracker, t, |_| true, Some("tracker"))?;
+        let mut assigner = super::Assigner::default();
+        let mut finder = Overlaps::new();
+        let (mut overlaps, mut edges, mut chosen) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut removed, mut new_col) = (Vec::new(), Vec::new());
+        let mut tracker_ids: Vec<Vec<usize>> = Vec::with_capacity(t);
+        let mut similarity = Vec::with_capacity(t);
+        for f in 0..t {
+            let rows = self.frame(f);
+            let boxes = k.frame(f);
+            // Each IoU once: the distractor match and the similarity read the same ones.
+            finder.find(rows, boxes, |r| &r.bbox, |b| &b.1, &mut overlaps);
+            removed.clear();
+            removed.resize(boxes.len(), false);
+            if self.has_distractor[f] {
+                edges.clear();
+                edges.extend(overlaps.iter().filter(|o| o.2 >= 0.5 - super::EPS));
+                assigner.assign_positive(&edges, rows.len(), boxes.len(), &mut chosen);
+                for &e in &chosen {
+                    let (i, j, iou) = edges[e];
+                    if iou > 0.0 + super::EPS && rows[i].distractor {
+                        removed[j] = true;
+                    }
                 }
             }
+            // Positions among what is kept: tracker boxes not removed, GT rows of class 1.
+            new_col.clear();
+            let mut n = 0;
+            new_col.extend(removed.iter().map(|&r| {
+                n += usize::from(!r);
+                if r { u32::MAX } else { n as u32 - 1 }
+            }));
+            let sim: Vec<Overlap> = overlaps
+                .iter()
+                .filter(|&&(i, j, _)| rows[i].kept != u32::MAX && new_col[j] != u32::MAX)
+                .map(|&(i, j, iou)| Overlap { gt: rows[i].kept, tracker: new_col[j], iou })
+                .collect();
+            // Tracker ids as `k` numbers them for now; relabelled below.
+            tracker_ids.push(boxes.iter().zip(&removed).filter(|(_, r)| !**r).map(|(&(id, _, _), _)| id).collect());
+            similarity.push(sim);
         }
-        // Positions among what is kept: tracker boxes not removed, GT rows of class 1 (the
-        // kept rows are a subsequence of the frame's rows, both in file order).
-        new_col.clear();
-        let mut n = 0;
-        new_col.extend(removed.iter().map(|&r| {
-            n += usize::from(!r);
-            if r { u32::MAX } else { n as u32 - 1 }
-        }));
-        new_row.clear();
-        let mut next = 0;
-        new_row.extend(rows.iter().map(|&(_, _, r)| {
-            if next < kept_gt.len() && kept_gt[next].2 == r {
-                next += 1;
-                next as u32 - 1
-            } else {
-                u32::MAX
+        // Tracker ids seen only in removed boxes are gone: relabel over what is left.
+        let mut used = vec![false; k.ids.len()];
+        tracker_ids.iter().flatten().for_each(|&id| used[id] = true);
+        let mut dense = vec![usize::MAX; k.ids.len()];
+        let mut tracker_original = Vec::new();
+        for (id, &u) in used.iter().enumerate() {
+            if u {
+                dense[id] = tracker_original.len();
+                tracker_original.push(k.ids[id]);
             }
-        }));
-        let sim: Vec<Overlap> = overlaps
-            .iter()
-            .filter(|&&(i, j, _)| new_row[i] != u32::MAX && new_col[j] != u32::MAX)
-            .map(|&(i, j, iou)| Overlap { gt: new_row[i], tracker: new_col[j], iou })
-            .collect();
-        gt_ids.push(kept_gt.iter().map(|&(id, _, _)| id).collect::<Vec<usize>>());
-        // Tracker ids as `k` numbers them for now; relabelled below.
-        tracker_ids.push(boxes.iter().zip(&removed).filter(|(_, r)| !**r).map(|(&(id, _, _), _)| id).collect());
-        similarity.push(sim);
-    }
-    // Tracker ids seen only in removed boxes are gone: relabel over what is left.
-    let mut used = vec![false; k.ids.len()];
-    tracker_ids.iter().flatten().for_each(|&id| used[id] = true);
-    let mut dense = vec![usize::MAX; k.ids.len()];
-    let mut tracker_original = Vec::new();
-    for (id, &u) in used.iter().enumerate() {
-        if u {
-            dense[id] = tracker_original.len();
-            tracker_original.push(k.ids[id]);
         }
+        tracker_ids.iter_mut().flatten().for_each(|id| *id = dense[*id]);
+        Ok(SequenceData {
+            num_timesteps: t,
+            num_gt_dets: self.kept,
+            num_tracker_dets: tracker_ids.iter().map(Vec::len).sum(),
+            num_gt_ids: self.original.len(),
+            num_tracker_ids: tracker_original.len(),
+            gt_ids: self.ids.clone(),
+            tracker_ids,
+            similarity,
+            gt_original: self.original.clone(),
+            tracker_original,
+        })
     }
-    tracker_ids.iter_mut().flatten().for_each(|id| *id = dense[*id]);
-    Ok(SequenceData {
-        num_timesteps: t,
-        num_gt_dets: g.items.len(),
-        num_tracker_dets: tracker_ids.iter().map(Vec::len).sum(),
-        num_gt_ids: g.ids.len(),
-        num_tracker_ids: tracker_original.len(),
-        gt_ids,
-        tracker_ids,
-        similarity,
-        gt_original: g.ids,
-        tracker_original,
-    })
 }
 
 #[cfg(test)]
@@ -380,7 +441,7 @@ mod tests {
                 }
             }
             let mut found = Vec::new();
-            Overlaps::new().find(&a, &b, &mut found);
+            Overlaps::new().find(&a, &b, |r| &r.1, |r| &r.1, &mut found);
             prop_assert_eq!(found, all);
         }
     }

@@ -11,7 +11,7 @@ mod report;
 
 pub use assign::Assigner;
 pub use clear::{Clear, IdSwitch};
-pub use data::{Overlap, SequenceData, prepare, prepare_with};
+pub use data::{GroundTruth, Overlap, SequenceData, prepare, prepare_with};
 pub use hota::{ALPHAS, Hota};
 pub use identity::Identity;
 pub use report::{Count, MetricTimes, SequenceResult, combine, evaluate, evaluate_timed};
