@@ -27,6 +27,9 @@ pub struct Assigner {
     grouped: Vec<(usize, usize)>,
     group_rows: Vec<usize>,
     group_cols: Vec<usize>,
+    /// Per column: (best score, its edge, second score), for [`Self::bests_decide`].
+    col_best: Vec<(f64, usize, f64)>,
+    taken: Vec<bool>,
     /// How many `assign_positive` calls needed scipy's search over the whole matrix.
     pub full_searches: usize,
 }
@@ -85,7 +88,7 @@ impl Assigner {
     pub fn assign_positive(&mut self, edges: &[(usize, usize, f64)], rows: usize, cols: usize, out: &mut Vec<usize>) {
         out.clear();
         let largest = edges.iter().fold(1.0f64, |m, e| m.max(e.2));
-        if self.groups_decide(edges, rows, cols, 1e-9 * largest, out) {
+        if self.bests_decide(edges, cols, 1e-9 * largest, out) || self.groups_decide(edges, rows, cols, 1e-9 * largest, out) {
             return;
         }
         self.full_searches += 1;
@@ -101,6 +104,59 @@ impl Assigner {
         out.extend(pairs.iter().filter_map(|&(i, j)| edges.binary_search_by(|e| (e.0, e.1).cmp(&(i, j))).ok()));
         self.negated = negated;
         self.pairs = pairs;
+    }
+
+    /// The unique best matching when every row's best pair beats its other pairs (and no
+    /// pair, 0) by more than `margin` and no two rows pick one column: each row then gets
+    /// the most it can, and any other matching loses more than `margin` on some row. The
+    /// same for columns. One pass over the edges; sparse frames are nearly all decided so.
+    fn bests_decide(&mut self, edges: &[(usize, usize, f64)], cols: usize, margin: f64, out: &mut Vec<usize>) -> bool {
+        out.clear();
+        reset(&mut self.col_best, cols, (0.0, usize::MAX, 0.0));
+        reset(&mut self.taken, cols, false);
+        let mut rows_decide = true;
+        let mut e = 0;
+        while e < edges.len() {
+            let row = edges[e].0;
+            let (mut best, mut second) = (e, 0.0f64);
+            while e < edges.len() && edges[e].0 == row {
+                let (_, j, score) = edges[e];
+                if score > edges[best].2 {
+                    second = second.max(edges[best].2);
+                    best = e;
+                } else if e != best {
+                    second = second.max(score);
+                }
+                let c = &mut self.col_best[j];
+                if score > c.0 {
+                    *c = (score, e, c.0);
+                } else {
+                    c.2 = c.2.max(score);
+                }
+                e += 1;
+            }
+            if rows_decide {
+                let j = edges[best].1;
+                rows_decide = edges[best].2 - second > margin && !self.taken[j];
+                self.taken[j] = true;
+                out.push(best);
+            }
+        }
+        if rows_decide {
+            return true;
+        }
+        out.clear();
+        let columns = self.col_best.iter().filter(|c| c.1 != usize::MAX);
+        if !columns.clone().all(|c| c.0 - c.2 > margin) {
+            return false;
+        }
+        out.extend(columns.map(|c| c.1));
+        out.sort_unstable();
+        // Two columns picking one row.
+        out.windows(2).all(|w| edges[w[0]].0 != edges[w[1]].0) || {
+            out.clear();
+            false
+        }
     }
 
     /// The unique best matching of `edges`, group by group, into `out` (edge indices, row
