@@ -184,10 +184,19 @@ fn parallel_map<T: Sync, R: Send>(
 /// every tracker is scored against the same files. `None` where a file cannot be read or
 /// parsed: [`evaluate_sequence`] reads it again to report that in its turn.
 fn read_ground_truths(files: &[PathBuf], threads: usize, times: &std::sync::Mutex<StageTimes>) -> Vec<Option<std::sync::Arc<Vec<mot::MotRow>>>> {
+    let all: Vec<usize> = (0..files.len()).collect();
+    let size = |i: &usize| std::fs::metadata(&files[*i]).map_or(0, |m| m.len());
+    let bytes: Vec<Option<Vec<u8>>> = parallel_map(&all, threads, size, times, |&i, mine| {
+        let clock = std::time::Instant::now();
+        let b = crate::limits::read_file(&files[i]).ok();
+        mine.read += clock.elapsed();
+        b
+    });
+    // Which earlier file has the same bytes (itself if none): lengths first, so that only
+    // copies are compared in full.
     let clock = std::time::Instant::now();
-    let bytes: Vec<Option<Vec<u8>>> = files.iter().map(|f| crate::limits::read_file(f).ok()).collect();
-    // Which earlier file has the same bytes (itself if none).
-    let same_as: Vec<usize> = (0..files.len()).map(|i| (0..i).find(|&j| bytes[j].is_some() && bytes[j] == bytes[i]).unwrap_or(i)).collect();
+    let same = |i: usize, j: usize| bytes[j].is_some() && bytes[j].as_ref().map(Vec::len) == bytes[i].as_ref().map(Vec::len) && bytes[j] == bytes[i];
+    let same_as: Vec<usize> = (0..files.len()).map(|i| (0..i).find(|&j| same(i, j)).unwrap_or(i)).collect();
     times.lock().expect("times").read += clock.elapsed();
     let unique: Vec<usize> = (0..files.len()).filter(|&i| same_as[i] == i).collect();
     let weight = |i: &usize| bytes[*i].as_ref().map_or(0, |b| b.len() as u64);

@@ -271,8 +271,9 @@ fn quotient_rounded(mantissa: u64, decimals: usize) -> f64 {
             }
         }
     }
-    // big < 2^53 is exact, and so is the power of two (the result is far from subnormal).
-    big as f64 * 2f64.powi(e - decimals as i32)
+    // big < 2^53 is exact, and so is the power of two (the result is far from subnormal:
+    // 2^-(52 + 22 · log2 10) at the least), built from its bits rather than by `powi`.
+    big as f64 * f64::from_bits(((1023 + e - decimals as i32) as u64) << 52)
 }
 
 /// Any line [`number_fields`] does not take: blank lines and `#` comments (`Ok(false)`: no
