@@ -76,7 +76,9 @@ impl Hota {
                 pmc[x] / (gt_count[gi] + tr_count[kj] - pmc[x])
             })
             .collect();
-        let mut matches = vec![vec![0.0; g_n * k_n]; N_ALPHA];
+        // Per pair of ids, how many of its matches passed exactly 1, 2, … 19 alphas (a match
+        // counts for every alpha up to the ones it passes: one write instead of up to 19).
+        let mut passed_counts = vec![[0u32; N_ALPHA]; g_n * k_n];
         let mut assigner = super::Assigner::default();
         let (mut edges, mut edge_iou, mut chosen) = (Vec::new(), Vec::new(), Vec::new());
         for t in 0..d.num_timesteps {
@@ -113,7 +115,9 @@ impl Hota {
                 for a in 0..passed {
                     kept[a] += 1;
                     loc[a] += sim;
-                    matches[a][g[i] * k_n + k[j]] += 1.0;
+                }
+                if passed > 0 {
+                    passed_counts[g[i] * k_n + k[j]][passed - 1] += 1;
                 }
             }
             for a in 0..N_ALPHA {
@@ -126,22 +130,31 @@ impl Hota {
                 }
             }
         }
-        for a in 0..N_ALPHA {
-            let mc = &matches[a];
-            let (mut ass_a, mut ass_re, mut ass_pr) = (0.0, 0.0, 0.0);
-            for x in 0..g_n * k_n {
-                if mc[x] == 0.0 {
+        // TrackEval's sums over the pairs, each alpha's in ascending pair order as before.
+        let (mut ass_a, mut ass_re, mut ass_pr) = ([0.0; N_ALPHA], [0.0; N_ALPHA], [0.0; N_ALPHA]);
+        for (x, counts) in passed_counts.iter().enumerate() {
+            if counts.iter().all(|&c| c == 0) {
+                continue;
+            }
+            let (gi, kj) = (x / k_n, x % k_n);
+            // The matches at alpha a: those that passed more than a alphas.
+            let mut mc = 0u32;
+            for a in (0..N_ALPHA).rev() {
+                mc += counts[a];
+                if mc == 0 {
                     continue;
                 }
-                let (gi, kj) = (x / k_n, x % k_n);
-                ass_a += mc[x] * (mc[x] / (gt_count[gi] + tr_count[kj] - mc[x]).max(1.0));
-                ass_re += mc[x] * (mc[x] / gt_count[gi].max(1.0));
-                ass_pr += mc[x] * (mc[x] / tr_count[kj].max(1.0));
+                let m = f64::from(mc);
+                ass_a[a] += m * (m / (gt_count[gi] + tr_count[kj] - m).max(1.0));
+                ass_re[a] += m * (m / gt_count[gi].max(1.0));
+                ass_pr[a] += m * (m / tr_count[kj].max(1.0));
             }
+        }
+        for a in 0..N_ALPHA {
             let tp = r.tp[a].max(1.0);
-            r.ass_a[a] = ass_a / tp;
-            r.ass_re[a] = ass_re / tp;
-            r.ass_pr[a] = ass_pr / tp;
+            r.ass_a[a] = ass_a[a] / tp;
+            r.ass_re[a] = ass_re[a] / tp;
+            r.ass_pr[a] = ass_pr[a] / tp;
             r.loc_a[a] = r.loc_a[a].max(1e-10) / r.tp[a].max(1e-10);
         }
         r.final_fields();
