@@ -77,8 +77,14 @@ fn parse_rows(bytes: &[u8], path: &Path) -> Result<Vec<MotRow>, FormatError> {
 /// at `\n` (a `\r` before it dropped), as `str::lines` splits them.
 fn parse_lines(text: &[u8], lines_before: usize, path: &Path) -> Result<Vec<MotRow>, FormatError> {
     // One allocation for the rows, of the right size (counting newlines is cheap next to
-    // parsing), none per row.
-    let mut rows = Vec::with_capacity(memchr::memchr_iter(b'\n', text).count() + 1);
+    // parsing), none per row. Blank and comment lines count too, so a file of newlines would
+    // ask for ~96 bytes per byte: no more than the shortest rows (11 bytes) could fill, and
+    // where even that is refused the rows grow as they come (a refused reservation aborts).
+    let mut rows = Vec::new();
+    let wanted = (memchr::memchr_iter(b'\n', text).count() + 1).min(text.len() / 11 + 1);
+    if rows.try_reserve_exact(wanted).is_err() {
+        rows = Vec::new();
+    }
     let mut values: Vec<f64> = Vec::with_capacity(16);
     let (mut at, mut line) = (0, lines_before);
     while at < text.len() {
@@ -129,7 +135,7 @@ fn number_fields(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Option<usi
         let start = at;
         let negative = at < n && buf[at] == b'-';
         at += usize::from(negative);
-        let (mut mantissa, mut digits) = (0u64, 0u32);
+        let (mut mantissa, mut digits) = (0u64, 0usize);
         at = read_digits(buf, at, &mut mantissa, &mut digits);
         if digits == 0 {
             return None;
@@ -138,7 +144,7 @@ fn number_fields(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Option<usi
         if at < n && buf[at] == b'.' {
             let before = digits;
             at = read_digits(buf, at + 1, &mut mantissa, &mut digits);
-            decimals = (digits - before) as usize;
+            decimals = digits - before;
             if decimals == 0 {
                 return None;
             }
@@ -149,6 +155,10 @@ fn number_fields(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Option<usi
         if digits > 19 || decimals >= POW10.len() {
             // The field is ASCII: `-`, digits, one `.`.
             let v = std::str::from_utf8(&buf[start..at]).ok()?.parse::<f64>().ok()?;
+            // Past f64's range std gives infinity: the general reader names the field.
+            if !v.is_finite() {
+                return None;
+            }
             values.push(v);
         } else {
             // Integers (most ground-truth columns) need no division (10^0 = 1 is exact anyway).
@@ -181,7 +191,7 @@ fn number_fields(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Option<usi
 /// with bit tricks and the digits before it valued at once, so a field costs no branch per
 /// digit (mispredicted loop exits were most of the parse time).
 #[inline(always)]
-fn read_digits(buf: &[u8], mut at: usize, mantissa: &mut u64, digits: &mut u32) -> usize {
+fn read_digits(buf: &[u8], mut at: usize, mantissa: &mut u64, digits: &mut usize) -> usize {
     const POW10_U64: [u64; 9] = [1, 10, 100, 1_000, 10_000, 100_000, 1_000_000, 10_000_000, 100_000_000];
     while let Some(chunk) = buf.get(at..at + 8) {
         let t = u64::from_le_bytes(chunk.try_into().expect("eight bytes")).wrapping_sub(0x3030_3030_3030_3030);
@@ -194,7 +204,7 @@ fn read_digits(buf: &[u8], mut at: usize, mantissa: &mut u64, digits: &mut u32) 
         }
         // The `len` digits moved to the top bytes: below them, leading zeros.
         *mantissa = mantissa.wrapping_mul(POW10_U64[len]).wrapping_add(u64::from(digit_bytes_value(t << (64 - 8 * len))));
-        *digits += len as u32;
+        *digits += len;
         at += len;
         if len < 8 {
             return at;
@@ -823,10 +833,10 @@ mod fast_path_tests {
             // Long padding after, so the eight-byte path is taken; and none, for the byte loop.
             for pad in ["", ",1,2,3,4,5,6,7,8"] {
                 let buf = format!("{text}{pad}");
-                let (mut m, mut n) = (0u64, 0u32);
+                let (mut m, mut n) = (0u64, 0usize);
                 let end = read_digits(buf.as_bytes(), 0, &mut m, &mut n);
                 let want = text.bytes().take_while(u8::is_ascii_digit).count();
-                assert_eq!((end, n as usize), (want, want), "{buf:?}");
+                assert_eq!((end, n), (want, want), "{buf:?}");
                 let value: u64 = text[..want].parse().unwrap_or(0);
                 assert_eq!(m, value, "{buf:?}");
             }
@@ -872,6 +882,16 @@ mod fast_path_tests {
             let text = decimal(m, k);
             assert_eq!(quotient_rounded(m, k).to_bits(), text.parse::<f64>().unwrap().to_bits(), "{text}");
         }
+    }
+
+    #[test]
+    fn numbers_past_f64s_range_are_errors_and_blank_files_reserve_little() {
+        let huge = format!("1,1,{},2,3,4", "9".repeat(400));
+        let err = parse(&huge, Path::new("t.txt")).unwrap_err().to_string();
+        assert!(err.contains("t.txt:1") && err.contains("not a finite number"), "{err}");
+        let blank = "\n".repeat(100_000);
+        let rows = parse_lines(blank.as_bytes(), 0, Path::new("t.txt")).unwrap();
+        assert!(rows.is_empty() && rows.capacity() <= blank.len() / 11 + 1, "{}", rows.capacity());
     }
 
     #[test]
