@@ -192,13 +192,10 @@ fn read_ground_truths(files: &[PathBuf], threads: usize, times: &std::sync::Mute
         mine.read += clock.elapsed();
         b
     });
-    // Which earlier file has the same bytes (itself if none): lengths first, so that only
-    // copies are compared in full.
+    // Which earlier file has the same bytes (a comparison of bytes checks lengths first).
     let clock = std::time::Instant::now();
-    let same = |i: usize, j: usize| bytes[j].is_some() && bytes[j].as_ref().map(Vec::len) == bytes[i].as_ref().map(Vec::len) && bytes[j] == bytes[i];
-    let same_as: Vec<usize> = (0..files.len()).map(|i| (0..i).find(|&j| same(i, j)).unwrap_or(i)).collect();
+    let (same_as, unique) = first_alike(files.len(), |i, j| bytes[j].is_some() && bytes[j] == bytes[i]);
     times.lock().expect("times").read += clock.elapsed();
-    let unique: Vec<usize> = (0..files.len()).filter(|&i| same_as[i] == i).collect();
     let weight = |i: &usize| bytes[*i].as_ref().map_or(0, |b| b.len() as u64);
     let parsed = parallel_map(&unique, threads, weight, times, |&i, mine| {
         let clock = std::time::Instant::now();
@@ -207,6 +204,14 @@ fn read_ground_truths(files: &[PathBuf], threads: usize, times: &std::sync::Mute
         rows
     });
     (0..files.len()).map(|i| parsed[unique.binary_search(&same_as[i]).expect("a unique file")].clone()).collect()
+}
+
+/// For each of `n` items the first one `same` as it (`same(i, j)`, j < i; itself if none), and
+/// the items that are their own first, ascending: the distinct ones, to be worked on once.
+fn first_alike(n: usize, same: impl Fn(usize, usize) -> bool) -> (Vec<usize>, Vec<usize>) {
+    let first: Vec<usize> = (0..n).map(|i| (0..i).find(|&j| same(i, j)).unwrap_or(i)).collect();
+    let unique = (0..n).filter(|&i| first[i] == i).collect();
+    (first, unique)
 }
 
 /// The frame count a sequence's `seqinfo.ini` gives, which TrackEval needs for every sequence
@@ -234,8 +239,7 @@ fn prepare_ground_truths(
     times: &std::sync::Mutex<StageTimes>,
 ) -> Vec<Option<std::sync::Arc<Result<eval::GroundTruth, String>>>> {
     let same = |i: usize, j: usize| lengths[i] == lengths[j] && matches!((&rows[i], &rows[j]), (Some(a), Some(b)) if std::sync::Arc::ptr_eq(a, b));
-    let first: Vec<usize> = (0..rows.len()).map(|i| (0..i).find(|&j| same(i, j)).unwrap_or(i)).collect();
-    let unique: Vec<usize> = (0..rows.len()).filter(|&i| first[i] == i).collect();
+    let (first, unique) = first_alike(rows.len(), same);
     let weight = |i: &usize| rows[*i].as_ref().map_or(0, |r| r.len() as u64);
     let prepared = parallel_map(&unique, threads, weight, times, |&i, mine| {
         let clock = std::time::Instant::now();

@@ -21,23 +21,21 @@ impl Identity {
             return Identity { idfp: d.num_tracker_dets as i64, ..Default::default() };
         }
         let k_n = d.num_tracker_ids;
-        // Frames each (GT id, tracker id) pair matches at IoU ≥ 0.5, sparse: a pair of ids that
-        // never overlaps is most pairs.
-        let mut pmc: std::collections::HashMap<(usize, usize), f64> = std::collections::HashMap::new();
+        // Frames each (GT id, tracker id) pair matches at IoU ≥ 0.5 (HOTA keeps the same table).
+        let mut pmc = vec![0.0; d.num_gt_ids * k_n];
         let (gt_count, tr_count) = d.id_counts();
         for t in 0..d.num_timesteps {
             let (g, k, s) = (&d.gt_ids[t], &d.tracker_ids[t], &d.similarity[t]);
             for o in s.iter().filter(|o| o.iou >= 0.5) {
-                *pmc.entry((g[o.gt as usize], k[o.tracker as usize])).or_insert(0.0) += 1.0;
+                pmc[g[o.gt as usize] * k_n + k[o.tracker as usize]] += 1.0;
             }
         }
         // TrackEval solves a (GT ids + tracker ids)² assignment whose cost is
         // ΣGT + Σtracker − 2·(matched counts), so its optimum holds a maximum-weight matching of
         // the counts and IDTP is that matching's weight: every count and sum is an integer below
         // 2^53, exact in any order, so the weight found on the sparse counts is the same number
-        // (and the (n)² matrix, 800 MB at 10,000 ids, is never built).
-        let mut edges: Vec<(usize, usize, f64)> = pmc.into_iter().map(|((i, j), c)| (i, j, c)).collect();
-        edges.sort_unstable_by_key(|e| (e.0, e.1));
+        // (and the (n)² matrix, 800 MB at 10,000 ids, is never built). Row-major, as it wants.
+        let edges: Vec<(usize, usize, f64)> = pmc.iter().enumerate().filter(|(_, c)| **c > 0.0).map(|(x, &c)| (x / k_n, x % k_n, c)).collect();
         let mut chosen = Vec::new();
         super::Assigner::default().assign_positive(&edges, d.num_gt_ids, k_n, &mut chosen);
         let idtp: f64 = chosen.iter().map(|&e| edges[e].2).sum();
