@@ -177,10 +177,11 @@ fn push_state(track: &mut Vec<Keyframe>, f: u32, state: Option<(BBox, bool)>) {
 }
 
 /// ffmpeg reading raw RGB frames on stdin and writing H.264. One thread and bit-exact flags
-/// make the file depend only on the frames and the ffmpeg build.
+/// make the file depend only on the frames and the ffmpeg build — the scaler's too: its SIMD
+/// kernels for RGB → YUV round differently from CPU to CPU (an AMD EPYC with AVX2 gave other
+/// bytes than the machine that first made the sample), its bit-exact path does not.
 fn start_encoder(path: &Path, fps: f64) -> anyhow::Result<std::process::Child> {
-    let encode =
-        "-c:v libx264 -preset slow -crf 23 -g 50 -bf 2 -threads 1 -vf scale=out_range=tv,format=yuv420p -map_metadata -1 -fflags +bitexact -flags:v +bitexact";
+    let encode = "-c:v libx264 -preset slow -crf 23 -g 50 -bf 2 -threads 1 -vf scale=out_range=tv:flags=bitexact+accurate_rnd,format=yuv420p -map_metadata -1 -fflags +bitexact -flags:v +bitexact";
     crate::media::encode::rgb_encoder(path, WIDTH, HEIGHT, fps, encode)
 }
 
