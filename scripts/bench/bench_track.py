@@ -46,8 +46,10 @@ import types
 import numpy as np
 
 HERE = osp.dirname(osp.abspath(__file__))
-BT_PKG = osp.join(HERE, "bytetrack_pkg")   # holds yolox/tracker/*.py exported from ifzhang/ByteTrack
-BS_PKG = osp.join(HERE, "botsort_pkg")     # holds tracker/*.py exported from NirAharon/BoT-SORT
+# The official files, exported from their repositories (never committed): beside this script, or
+# wherever BYTETRACK_PKG / BOTSORT_PKG say.
+BT_PKG = os.environ.get("BYTETRACK_PKG", osp.join(HERE, "bytetrack_pkg"))   # yolox/tracker/*.py of ifzhang/ByteTrack
+BS_PKG = os.environ.get("BOTSORT_PKG", osp.join(HERE, "botsort_pkg"))       # tracker/*.py of NirAharon/BoT-SORT
 
 
 def default_footing():

@@ -153,15 +153,15 @@ fn read_seqmap(path: &Path) -> anyhow::Result<Vec<String>> {
 
 /// `f` over `items` on `threads` threads, the heaviest (`weight`) started first; results in
 /// the items' order, each thread's stage times added to `times`.
-fn parallel_map<T: Sync, R: Send>(
+fn parallel_map<T: Sync, R: Send, W: Ord>(
     items: &[T],
     threads: usize,
-    weight: impl Fn(&T) -> u64,
+    weight: impl Fn(&T) -> W,
     times: &std::sync::Mutex<StageTimes>,
     f: impl Fn(&T, &mut StageTimes) -> R + Sync,
 ) -> Vec<R> {
     let mut order: Vec<usize> = (0..items.len()).collect();
-    order.sort_by_key(|&i| std::cmp::Reverse(weight(&items[i])));
+    order.sort_by_cached_key(|&i| std::cmp::Reverse(weight(&items[i])));
     let next = std::sync::atomic::AtomicUsize::new(0);
     let slots: Vec<std::sync::Mutex<Option<R>>> = items.iter().map(|_| std::sync::Mutex::new(None)).collect();
     std::thread::scope(|s| {
@@ -179,31 +179,81 @@ fn parallel_map<T: Sync, R: Send>(
     slots.into_iter().map(|s| s.into_inner().expect("slot").expect("every item ran")).collect()
 }
 
-/// Every sequence's ground truth, each distinct file parsed once: MOT16/17 ship a sequence's
-/// `gt.txt` once per public detector (MOT17-02-DPM, -FRCNN and -SDP hold the same bytes), and
-/// every tracker is scored against the same files. `None` where a file cannot be read or
-/// parsed: [`evaluate_sequence`] reads it again to report that in its turn.
-fn read_ground_truths(files: &[PathBuf], threads: usize, times: &std::sync::Mutex<StageTimes>) -> Vec<Option<std::sync::Arc<Vec<mot::MotRow>>>> {
-    let all: Vec<usize> = (0..files.len()).collect();
-    let size = |i: &usize| std::fs::metadata(&files[*i]).map_or(0, |m| m.len());
-    let bytes: Vec<Option<Vec<u8>>> = parallel_map(&all, threads, size, times, |&i, mine| {
+/// The sequences' ground truths, each distinct one (the same bytes, the same length) parsed and
+/// preprocessed once, by whichever thread of the evaluation's pool takes it: MOT16/17 ship a
+/// sequence's `gt.txt` once per public detector (MOT17-02-DPM, -FRCNN and -SDP hold the same
+/// bytes), and every tracker is scored against the same ones.
+struct Truths {
+    /// For each sequence, its distinct ground truth (an index into the vectors below).
+    of_seq: Vec<usize>,
+    files: Vec<PathBuf>,
+    lengths: Vec<usize>,
+    /// The file's bytes until parsed; `None` where it could not be read.
+    bytes: Vec<std::sync::Mutex<Option<Vec<u8>>>>,
+    /// `None` where the file could not be read or parsed: [`evaluate_sequence`] reads it again
+    /// to report that in its turn.
+    prepared: Vec<std::sync::OnceLock<Option<Result<eval::GroundTruth, String>>>>,
+}
+
+impl Truths {
+    /// Every file's bytes (on all cores), and which are the same.
+    fn read(files: &[PathBuf], lengths: &[usize], threads: usize, times: &std::sync::Mutex<StageTimes>) -> Truths {
+        let all: Vec<usize> = (0..files.len()).collect();
+        let size = |i: &usize| std::fs::metadata(&files[*i]).map_or(0, |m| m.len());
+        let mut bytes: Vec<Option<Vec<u8>>> = parallel_map(&all, threads, size, times, |&i, mine| {
+            let clock = std::time::Instant::now();
+            let b = crate::limits::read_file(&files[i]).ok();
+            mine.read += clock.elapsed();
+            b
+        });
+        // Which earlier file has the same bytes and length (comparing bytes checks sizes first).
         let clock = std::time::Instant::now();
-        let b = crate::limits::read_file(&files[i]).ok();
-        mine.read += clock.elapsed();
-        b
-    });
-    // Which earlier file has the same bytes (a comparison of bytes checks lengths first).
-    let clock = std::time::Instant::now();
-    let (same_as, unique) = first_alike(files.len(), |i, j| bytes[j].is_some() && bytes[j] == bytes[i]);
-    times.lock().expect("times").read += clock.elapsed();
-    let weight = |i: &usize| bytes[*i].as_ref().map_or(0, |b| b.len() as u64);
-    let parsed = parallel_map(&unique, threads, weight, times, |&i, mine| {
-        let clock = std::time::Instant::now();
-        let rows = bytes[i].as_deref().and_then(|b| mot::parse_bytes(b, &files[i]).ok()).map(std::sync::Arc::new);
-        mine.read += clock.elapsed();
-        rows
-    });
-    (0..files.len()).map(|i| parsed[unique.binary_search(&same_as[i]).expect("a unique file")].clone()).collect()
+        let (first, unique) = first_alike(files.len(), |i, j| lengths[i] == lengths[j] && bytes[j].is_some() && bytes[j] == bytes[i]);
+        times.lock().expect("times").read += clock.elapsed();
+        Truths {
+            of_seq: first.iter().map(|f| unique.binary_search(f).expect("a unique one")).collect(),
+            files: unique.iter().map(|&i| files[i].clone()).collect(),
+            lengths: unique.iter().map(|&i| lengths[i]).collect(),
+            bytes: unique.iter().map(|&i| std::sync::Mutex::new(bytes[i].take())).collect(),
+            prepared: unique.iter().map(|_| std::sync::OnceLock::new()).collect(),
+        }
+    }
+
+    /// The distinct ground truths not prepared yet.
+    fn pending(&self) -> impl Iterator<Item = usize> + '_ {
+        (0..self.prepared.len()).filter(|&k| self.prepared[k].get().is_none())
+    }
+
+    fn size(&self, k: usize) -> u64 {
+        self.bytes[k].lock().expect("bytes").as_ref().map_or(0, |b| b.len() as u64)
+    }
+
+    /// Parse and preprocess distinct ground truth `k` (once; its bytes are dropped after).
+    fn prepare(&self, k: usize, rule: MotBenchmark, times: &mut StageTimes) {
+        let bytes = self.bytes[k].lock().expect("bytes").take();
+        // Set even if this panics, so that no evaluation waits for it forever.
+        let prepared = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let clock = std::time::Instant::now();
+            let rows = bytes.and_then(|b| mot::parse_bytes(&b, &self.files[k]).ok());
+            times.read += clock.elapsed();
+            let clock = std::time::Instant::now();
+            let gt = rows.map(|r| eval::GroundTruth::new(&r, self.lengths[k], Some(rule)));
+            times.prepare += clock.elapsed();
+            gt
+        }));
+        match prepared {
+            Ok(gt) => _ = self.prepared[k].set(gt),
+            Err(panic) => {
+                _ = self.prepared[k].set(None);
+                std::panic::resume_unwind(panic);
+            }
+        }
+    }
+
+    /// Sequence `seq`'s ground truth, waiting for whoever prepares it.
+    fn of(&self, seq: usize) -> Option<&Result<eval::GroundTruth, String>> {
+        self.prepared[self.of_seq[seq]].wait().as_ref()
+    }
 }
 
 /// For each of `n` items the first one `same` as it (`same(i, j)`, j < i; itself if none), and
@@ -228,64 +278,54 @@ fn sequence_length(split_dir: &Path, seq: &str) -> anyhow::Result<usize> {
     Ok(info.length as usize)
 }
 
-/// Each sequence's ground truth preprocessed once per distinct file and length (the three
-/// copies of a MOT17 sequence share one), on all cores. `None` where the file could not be
-/// read: [`evaluate_sequence`] reads it again to report that in its turn.
-fn prepare_ground_truths(
-    rows: &[Option<std::sync::Arc<Vec<mot::MotRow>>>],
-    lengths: &[usize],
-    rule: MotBenchmark,
-    threads: usize,
-    times: &std::sync::Mutex<StageTimes>,
-) -> Vec<Option<std::sync::Arc<Result<eval::GroundTruth, String>>>> {
-    let same = |i: usize, j: usize| lengths[i] == lengths[j] && matches!((&rows[i], &rows[j]), (Some(a), Some(b)) if std::sync::Arc::ptr_eq(a, b));
-    let (first, unique) = first_alike(rows.len(), same);
-    let weight = |i: &usize| rows[*i].as_ref().map_or(0, |r| r.len() as u64);
-    let prepared = parallel_map(&unique, threads, weight, times, |&i, mine| {
-        let clock = std::time::Instant::now();
-        let gt = rows[i].as_ref().map(|r| std::sync::Arc::new(eval::GroundTruth::new(r, lengths[i], Some(rule))));
-        mine.prepare += clock.elapsed();
-        gt
-    });
-    (0..rows.len()).map(|i| prepared[unique.binary_search(&first[i]).expect("a unique one")].clone()).collect()
-}
-
-/// One sequence of a tracker, read and evaluated; errors name the file. `gt`: the sequence's
-/// ground truth prepared already, if its file could be read.
-fn evaluate_sequence(
+/// One sequence of a tracker, read and evaluated; errors name the file. `gt` gives the
+/// sequence's ground truth prepared, if its file could be read — asked for once the tracker's
+/// file is read, as another thread may be preparing it meanwhile.
+fn evaluate_sequence<'g>(
     split_dir: &Path,
     tracker_dir: &Path,
     seq: &str,
     length: usize,
-    gt: Option<&Result<eval::GroundTruth, String>>,
+    gt: impl FnOnce() -> Option<&'g Result<eval::GroundTruth, String>>,
     rule: MotBenchmark,
     times: &mut StageTimes,
 ) -> anyhow::Result<SequenceResult> {
     let read = std::time::Instant::now();
+    let tracker_file = tracker_dir.join("data").join(format!("{seq}.txt"));
+    let tr = if tracker_file.exists() {
+        mot::read(&tracker_file).map_err(anyhow::Error::from)
+    } else {
+        let name = tracker_dir.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+        Err(anyhow::anyhow!("Tracker file not found: {name}/data/{seq}.txt ({})", tracker_file.display()))
+    };
+    times.read += read.elapsed();
+    // The ground truth's errors first, as TrackEval reads it first.
     let gt_file = split_dir.join(seq).join("gt").join("gt.txt");
     let reread;
-    let gt = match gt {
+    let gt = match gt() {
         Some(prepared) => prepared,
         None => {
             reread = eval::GroundTruth::new(&mot::read(&gt_file)?, length, Some(rule));
             &reread
         }
     };
-    let tracker_file = tracker_dir.join("data").join(format!("{seq}.txt"));
-    if !tracker_file.exists() {
-        let name = tracker_dir.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-        anyhow::bail!("Tracker file not found: {name}/data/{seq}.txt ({})", tracker_file.display());
-    }
-    let tr = mot::read(&tracker_file)?;
-    times.read += read.elapsed();
+    let tr = tr?;
     let prepare = std::time::Instant::now();
     let data = gt
         .as_ref()
         .map_err(String::clone)
         .and_then(|g| g.against(&tr))
         .map_err(|e| anyhow::anyhow!("{} vs {}: {e}", gt_file.display(), tracker_file.display()))?;
+    drop(tr);
     times.prepare += prepare.elapsed();
     Ok(eval::evaluate_timed(seq, &data, &mut times.metrics))
+}
+
+/// Work for the threads of [`run_folders`]: ground truths to prepare (first, so that no
+/// evaluation waits long for one), then sequences to evaluate.
+enum Job {
+    Prepare(usize),
+    Evaluate(usize),
 }
 
 /// TrackEval's `run_mot_challenge.py` layout, every tracker, sequences on all cores.
@@ -317,17 +357,26 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
     let times = std::sync::Mutex::new(StageTimes::default());
     let lengths = seqs.iter().map(|seq| sequence_length(&split_dir, seq)).collect::<anyhow::Result<Vec<usize>>>()?;
     let gt_files: Vec<PathBuf> = seqs.iter().map(|seq| split_dir.join(seq).join("gt").join("gt.txt")).collect();
-    let ground_truth = prepare_ground_truths(&read_ground_truths(&gt_files, threads, &times), &lengths, rule, threads, &times);
+    let truths = Truths::read(&gt_files, &lengths, threads, &times);
     for name in &names {
         let tracker_dir = tracker_root.join(name);
-        // The largest sequences first, so that the last one to start is a short one.
-        let size = |i: &usize| std::fs::metadata(tracker_dir.join("data").join(format!("{}.txt", seqs[*i]))).map_or(0, |m| m.len());
-        let order: Vec<usize> = (0..seqs.len()).collect();
-        let evaluated = parallel_map(&order, threads, size, &times, |&i, mine| {
-            evaluate_sequence(&split_dir, &tracker_dir, &seqs[i], lengths[i], ground_truth[i].as_deref(), rule, mine)
+        // One pool and no barrier: the ground truths still to prepare (on the first tracker's
+        // turn), then the sequences, each kind largest first so that the last to start is short.
+        let mut jobs: Vec<Job> = truths.pending().map(Job::Prepare).collect();
+        jobs.extend((0..seqs.len()).map(Job::Evaluate));
+        let weight = |j: &Job| match *j {
+            Job::Prepare(k) => (1, truths.size(k)),
+            Job::Evaluate(i) => (0, std::fs::metadata(tracker_dir.join("data").join(format!("{}.txt", seqs[i]))).map_or(0, |m| m.len())),
+        };
+        let done = parallel_map(&jobs, threads, weight, &times, |job, mine| match *job {
+            Job::Prepare(k) => {
+                truths.prepare(k, rule, mine);
+                None
+            }
+            Job::Evaluate(i) => Some(evaluate_sequence(&split_dir, &tracker_dir, &seqs[i], lengths[i], || truths.of(i), rule, mine)),
         });
-        // The first error in seqmap order wins.
-        let results = evaluated.into_iter().collect::<anyhow::Result<Vec<SequenceResult>>>()?;
+        // The sequences' results in seqmap order; the first error in that order wins.
+        let results = done.into_iter().flatten().collect::<anyhow::Result<Vec<SequenceResult>>>()?;
         let combined = eval::combine(&results);
         if a.json {
             all.insert(name.clone(), results_json(&results, &combined));

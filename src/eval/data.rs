@@ -8,7 +8,8 @@ use crate::formats::mot::{MotBenchmark, MotRow};
 #[derive(Clone, Debug, Default)]
 pub struct SequenceData {
     pub num_timesteps: usize,
-    pub gt_ids: Vec<Vec<usize>>,
+    /// Shared with the [`GroundTruth`] it came from (every tracker meets the same).
+    pub gt_ids: std::sync::Arc<Vec<Vec<usize>>>,
     pub tracker_ids: Vec<Vec<usize>>,
     /// Per frame, the nonzero IoUs of TrackEval's `gt × tracker` matrix, in row-major order.
     pub similarity: Vec<Vec<Overlap>>,
@@ -86,35 +87,45 @@ impl Grouped {
 
 /// The rows `keep` accepts, grouped by frame (counting sort: stable, no per-frame vectors),
 /// with (when `checked_as` names the file) the error the reading stops at first in file
-/// order: a frame past the sequence, or an id twice in one frame.
+/// order: a frame past the sequence, or an id twice in one frame. The rows are read twice
+/// only (they are large and many: each pass over them is a pass over memory).
 fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked_as: Option<&str>) -> Result<Grouped, String> {
-    let kept: Vec<usize> = (0..rows.len()).filter(|&k| keep(&rows[k])).collect();
-    let first_past = kept.iter().copied().find(|&k| rows[k].frame as usize > t);
-    // Unchecked rows (the distractor match's) need no ids.
-    let dense = match checked_as {
-        Some(_) => DenseIds::of(kept.iter().map(|&k| rows[k].id)),
-        None => DenseIds::none(),
-    };
+    // Rows per frame, the first past the sequence, the smallest id.
     let mut start = vec![0usize; t + 1];
-    let in_range = |k: &usize| (rows[*k].frame as usize) <= t;
-    for &k in kept.iter().filter(|k| in_range(k)) {
-        start[rows[k].frame as usize] += 1;
+    let mut first_past = None;
+    let mut min_id = i64::MAX;
+    for (k, r) in rows.iter().enumerate() {
+        if !keep(r) {
+            continue;
+        }
+        match start.get_mut(r.frame as usize) {
+            Some(n) => *n += 1,
+            None => _ = first_past.get_or_insert(k),
+        }
+        min_id = min_id.min(r.id);
     }
     for f in 1..=t {
         start[f] += start[f - 1];
     }
+    // Each kept row into its frame's place, its id as an offset from the smallest for now.
     let mut fill = start.clone();
     let mut items = vec![(0, [0.0; 4], 0); start[t]];
-    for &k in kept.iter().filter(|k| in_range(k)) {
-        let r = &rows[k];
+    let with_ids = checked_as.is_some();
+    for (k, r) in rows.iter().enumerate() {
+        if (r.frame as usize) > t || !keep(r) {
+            continue;
+        }
         let slot = &mut fill[r.frame as usize - 1];
-        items[*slot] = (dense.index(r.id), [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h], k);
+        // An unsigned difference: exact for any two i64 (id ≥ min_id).
+        let id = if with_ids { r.id.wrapping_sub(min_id) as u64 as usize } else { 0 };
+        items[*slot] = (id, [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h], k);
         *slot += 1;
     }
-    let ids = dense.ids;
+    // Unchecked rows (the distractor match's) need no ids.
     let Some(what) = checked_as else {
-        return Ok(Grouped { start, items, ids });
+        return Ok(Grouped { start, items, ids: Vec::new() });
     };
+    let ids = DenseIds::renumber(&mut items, min_id);
     // A second row of an id in a frame: the stamp holds the frame it was last seen in.
     let mut stamp = vec![usize::MAX; ids.len()];
     let mut first_twice: Option<usize> = None;
@@ -133,54 +144,35 @@ fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked
     }
 }
 
-/// Original ids numbered 0..N in ascending order, as TrackEval relabels them. Ids are small
-/// numbers in practice: over a span up to 4 M a table answers, else a binary search.
-struct DenseIds {
-    ids: Vec<i64>,
-    min: i64,
-    table: Vec<u32>,
-}
+/// Original ids numbered 0..N in ascending order, as TrackEval relabels them.
+struct DenseIds;
 
 impl DenseIds {
-    fn none() -> DenseIds {
-        DenseIds { ids: Vec::new(), min: 0, table: Vec::new() }
-    }
-
-    fn of(ids: impl Iterator<Item = i64> + Clone) -> DenseIds {
-        let (min, max) = ids.clone().fold((i64::MAX, i64::MIN), |(lo, hi), id| (lo.min(id), hi.max(id)));
-        if min > max {
-            return DenseIds::none();
-        }
-        match max.checked_sub(min).filter(|span| *span < 1 << 22) {
-            Some(span) => {
-                let mut table = vec![u32::MAX; span as usize + 1];
-                ids.for_each(|id| table[(id - min) as usize] = 0);
-                let mut sorted = Vec::new();
-                for (x, slot) in table.iter_mut().enumerate() {
-                    if *slot == 0 {
-                        *slot = sorted.len() as u32;
-                        sorted.push(min + x as i64);
-                    }
+    /// Items whose ids are offsets from `min_id` given their dense numbers; returns the
+    /// original ids, ascending. Ids are small numbers in practice: over a span up to 4 M a
+    /// table numbers them, else a sort.
+    fn renumber(items: &mut [(usize, [f64; 4], usize)], min_id: i64) -> Vec<i64> {
+        let span = items.iter().map(|i| i.0).max();
+        let Some(span) = span else { return Vec::new() };
+        let original = |offset: usize| min_id.wrapping_add(offset as u64 as i64);
+        if span < 1 << 22 {
+            let mut table = vec![u32::MAX; span + 1];
+            items.iter().for_each(|i| table[i.0] = 0);
+            let mut sorted = Vec::new();
+            for (x, slot) in table.iter_mut().enumerate() {
+                if *slot == 0 {
+                    *slot = sorted.len() as u32;
+                    sorted.push(original(x));
                 }
-                DenseIds { ids: sorted, min, table }
             }
-            None => {
-                let mut sorted: Vec<i64> = ids.collect();
-                sorted.sort_unstable();
-                sorted.dedup();
-                DenseIds { ids: sorted, min, table: Vec::new() }
-            }
-        }
-    }
-
-    /// The dense number of an id given to [`DenseIds::of`] (0 for [`DenseIds::none`]).
-    fn index(&self, id: i64) -> usize {
-        if self.ids.is_empty() {
-            0
-        } else if self.table.is_empty() {
-            self.ids.binary_search(&id).expect("collected above")
+            items.iter_mut().for_each(|i| i.0 = table[i.0] as usize);
+            sorted
         } else {
-            self.table[(id - self.min) as usize] as usize
+            let mut offsets: Vec<usize> = items.iter().map(|i| i.0).collect();
+            offsets.sort_unstable();
+            offsets.dedup();
+            items.iter_mut().for_each(|i| i.0 = offsets.binary_search(&i.0).expect("collected above"));
+            offsets.into_iter().map(original).collect()
         }
     }
 }
@@ -226,9 +218,11 @@ impl Overlaps {
             let right = a[0] + a[2];
             // A pixel and a part in 1e9 of slack cover the rounding of `left + width`.
             let reach = a[0] - widest - 1.0 - 1e-9 * (a[0].abs() + widest);
-            let (lo, hi) = (self.lefts.partition_point(|&x| x < reach), self.lefts.partition_point(|&x| x < right));
+            let lo = self.lefts.partition_point(|&x| x < reach);
+            // The right end by walking: a box overlaps few others.
+            let hi = lo + self.lefts[lo..].iter().take_while(|&&x| x < right).count();
             self.row_hits.clear();
-            for &j in &self.order[lo..hi.max(lo)] {
+            for &j in &self.order[lo..hi] {
                 let iou = iou_or_zero(a, box_box(&boxes[j]));
                 if iou > 0.0 {
                     self.row_hits.push((j, iou));
@@ -240,10 +234,10 @@ impl Overlaps {
     }
 }
 
-/// IoU as [`box_iou`], returning its exact 0 early for boxes apart in x (most pairs).
+/// IoU as [`box_iou`], returning its exact 0 early for boxes apart in x or in y (most pairs).
 #[inline]
 fn iou_or_zero(a: &[f64; 4], b: &[f64; 4]) -> f64 {
-    if (a[0] + a[2]).min(b[0] + b[2]) - a[0].max(b[0]) <= 0.0 {
+    if (a[0] + a[2]).min(b[0] + b[2]) - a[0].max(b[0]) <= 0.0 || (a[1] + a[3]).min(b[1] + b[3]) - a[1].max(b[1]) <= 0.0 {
         return 0.0;
     }
     box_iou(a, b)
@@ -293,7 +287,7 @@ pub struct GroundTruth {
     /// Whether frame `f` has a distractor row (only then is a match needed).
     has_distractor: Vec<bool>,
     /// Per frame, the dense ids of the kept rows, in file order.
-    ids: Vec<Vec<usize>>,
+    ids: std::sync::Arc<Vec<Vec<usize>>>,
     /// The original ids of the kept rows, ascending.
     original: Vec<i64>,
     kept: usize,
@@ -304,9 +298,11 @@ impl GroundTruth {
     /// ([`prepare_with`]); the error names the first row past the sequence or twice in a frame.
     pub fn new(gt: &[MotRow], num_timesteps: usize, benchmark: Option<MotBenchmark>) -> Result<GroundTruth, String> {
         let t = num_timesteps;
-        let zero_marked = |r: &MotRow| r.conf.trunc() == 0.0;
+        // `int(conf) == 0` and `int(class)` as TrackEval reads them: casts truncate toward zero
+        // as `trunc` does, without its libm call (x86-64's baseline has no rounding instruction).
+        let zero_marked = |r: &MotRow| r.conf > -1.0 && r.conf < 1.0;
         let classes = benchmark.filter(|b| b.has_classes());
-        let class_of = |r: &MotRow| r.class().map_or(-1, |c| c.trunc() as i64);
+        let class_of = |r: &MotRow| r.class().map_or(-1, |c| c as i64);
         let g = group_rows(gt, t, |r| !zero_marked(r) && classes.is_none_or(|_| class_of(r) == 1), Some("ground truth"))?;
         // With classes every GT row of the frame takes part in the distractor match (rows past
         // the sequence or twice in a frame are checked only among the kept rows, as TrackEval does).
@@ -315,6 +311,12 @@ impl GroundTruth {
             None => None,
         };
         let seen = all.as_ref().unwrap_or(&g);
+        // Read in file order: the frames' rows are in file order within a frame only, and a
+        // file sorted by id sends a frame's lookups all over it.
+        let distractor_row: Vec<bool> = match classes {
+            Some(b) => gt.iter().map(|r| b.is_distractor(class_of(r))).collect(),
+            None => Vec::new(),
+        };
         let mut boxes = Vec::with_capacity(seen.items.len());
         let mut has_distractor = vec![false; t];
         let mut ids = Vec::with_capacity(t);
@@ -329,13 +331,21 @@ impl GroundTruth {
                 } else {
                     u32::MAX
                 };
-                let distractor = classes.is_some_and(|b| b.is_distractor(class_of(&gt[r])));
+                let distractor = classes.is_some() && distractor_row[r];
                 has_distractor[f] |= distractor;
                 boxes.push(GtBox { bbox, kept, distractor });
             }
             ids.push(kept_gt.iter().map(|&(id, _, _)| id).collect());
         }
-        Ok(GroundTruth { num_timesteps: t, start: seen.start.clone(), boxes, has_distractor, ids, original: g.ids, kept: g.items.len() })
+        Ok(GroundTruth {
+            num_timesteps: t,
+            start: seen.start.clone(),
+            boxes,
+            has_distractor,
+            ids: std::sync::Arc::new(ids),
+            original: g.ids,
+            kept: g.items.len(),
+        })
     }
 
     fn frame(&self, f: usize) -> &[GtBox] {
@@ -449,13 +459,15 @@ mod tests {
     #[test]
     fn ids_are_numbered_in_ascending_order_by_table_or_search() {
         for ids in [vec![7, 3, 3, 12, -2], vec![i64::MIN, 5, i64::MAX, 5]] {
-            let d = DenseIds::of(ids.iter().copied());
+            let min = *ids.iter().min().unwrap();
+            let mut items: Vec<_> = ids.iter().map(|&id| (id.wrapping_sub(min) as u64 as usize, [0.0; 4], 0)).collect();
+            let original = DenseIds::renumber(&mut items, min);
             let mut sorted = ids.clone();
             sorted.sort_unstable();
             sorted.dedup();
-            assert_eq!(d.ids, sorted);
-            for id in ids {
-                assert_eq!(d.ids[d.index(id)], id);
+            assert_eq!(original, sorted);
+            for (id, item) in ids.iter().zip(&items) {
+                assert_eq!(original[item.0], *id);
             }
         }
     }

@@ -15,6 +15,18 @@ pub const ALPHAS: [f64; N_ALPHA] = {
     a
 };
 
+/// `alpha - EPS` for each alpha, as TrackEval compares a similarity with them: ascending, so
+/// the alphas a similarity passes are a prefix, found by a binary search.
+const THRESHOLDS: [f64; N_ALPHA] = {
+    let mut t = [0.0; N_ALPHA];
+    let mut i = 0;
+    while i < N_ALPHA {
+        t[i] = ALPHAS[i] - EPS;
+        i += 1;
+    }
+    t
+};
+
 type Arr = [f64; N_ALPHA];
 
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -78,7 +90,9 @@ impl Hota {
             .collect();
         // Per pair of ids, how many of its matches passed exactly 1, 2, … 19 alphas (a match
         // counts for every alpha up to the ones it passes: one write instead of up to 19).
-        let mut passed_counts = vec![[0u32; N_ALPHA]; g_n * k_n];
+        // Kept for the pairs that ever match only (most never do): `slot` points into `passed_counts`.
+        let mut slot = vec![u32::MAX; g_n * k_n];
+        let mut passed_counts: Vec<[u32; N_ALPHA]> = Vec::new();
         let mut assigner = super::Assigner::default();
         let (mut edges, mut edge_iou, mut chosen) = (Vec::new(), Vec::new(), Vec::new());
         for t in 0..d.num_timesteps {
@@ -111,13 +125,18 @@ impl Hota {
             for &e in &chosen {
                 let (i, j, _) = edges[e];
                 let sim = edge_iou[e];
-                let passed = ALPHAS.iter().take_while(|&&alpha| sim >= alpha - EPS).count();
+                let passed = THRESHOLDS.partition_point(|&t| sim >= t);
                 for a in 0..passed {
                     kept[a] += 1;
                     loc[a] += sim;
                 }
                 if passed > 0 {
-                    passed_counts[g[i] * k_n + k[j]][passed - 1] += 1;
+                    let x = g[i] * k_n + k[j];
+                    if slot[x] == u32::MAX {
+                        slot[x] = passed_counts.len() as u32;
+                        passed_counts.push([0; N_ALPHA]);
+                    }
+                    passed_counts[slot[x] as usize][passed - 1] += 1;
                 }
             }
             for a in 0..N_ALPHA {
@@ -132,10 +151,8 @@ impl Hota {
         }
         // TrackEval's sums over the pairs, each alpha's in ascending pair order as before.
         let (mut ass_a, mut ass_re, mut ass_pr) = ([0.0; N_ALPHA], [0.0; N_ALPHA], [0.0; N_ALPHA]);
-        for (x, counts) in passed_counts.iter().enumerate() {
-            if counts.iter().all(|&c| c == 0) {
-                continue;
-            }
+        for (x, &at) in slot.iter().enumerate() {
+            let Some(counts) = passed_counts.get(at as usize) else { continue };
             let (gi, kj) = (x / k_n, x % k_n);
             // The matches at alpha a: those that passed more than a alphas.
             let mut mc = 0u32;

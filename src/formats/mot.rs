@@ -325,13 +325,14 @@ fn row_of(values: &[f64], line: usize, path: &Path) -> Result<MotRow, FormatErro
         return Err(FormatError::at(path, line, None, format!("{} columns; a MOT row needs at least frame,id,left,top,width,height", values.len())));
     }
     let frame = values[0];
-    if frame < 1.0 || frame.fract() != 0.0 || frame > f64::from(u32::MAX) {
+    // Whole numbers tested by casts, not `fract` (a libm call on x86-64's baseline, per row).
+    if !(1.0..=f64::from(u32::MAX)).contains(&frame) || f64::from(frame as u32) != frame {
         return Err(FormatError::at(path, line, Some(1), format!("frame {frame} is not a whole number ≥ 1 (MOT frames start at 1)")));
     }
     if let Some(e) = crate::limits::frames_error(frame as u64) {
         return Err(FormatError::at(path, line, Some(1), format!("frame {frame}: {e}")));
     }
-    if values[1].fract() != 0.0 {
+    if !is_whole(values[1]) {
         return Err(FormatError::at(path, line, None, format!("id {} is not a whole number", values[1])));
     }
     Ok(MotRow {
@@ -342,6 +343,11 @@ fn row_of(values: &[f64], line: usize, path: &Path) -> Result<MotRow, FormatErro
         tail: values.get(7..).map(Tail::from_slice).unwrap_or_default(),
         line,
     })
+}
+
+/// `v.fract() == 0.0` without the libm call: from 2^52 on every double is whole.
+fn is_whole(v: f64) -> bool {
+    v.is_finite() && (v.abs() >= 4_503_599_627_370_496.0 || (v as i64) as f64 == v)
 }
 
 pub fn read(path: &Path) -> Result<Vec<MotRow>, FormatError> {
@@ -763,6 +769,16 @@ mod fast_path_tests {
                     prop_assert_eq!(s.len(), display.len(), "{} vs {}", s, display);
                     prop_assert!(!s.contains('e'));
                 }
+            }
+        }
+
+        /// The casts that replace `fract`/`trunc` decide as they do, for any double.
+        #[test]
+        fn whole_number_tests_by_cast_equal_fract(bits in any::<u64>(), small in -1.0e7f64..1.0e7) {
+            for v in [f64::from_bits(bits), small, small.round(), small / 1e9, -0.0, 2f64.powi(52) - 0.5, 2f64.powi(63), f64::INFINITY, f64::NAN] {
+                prop_assert_eq!(is_whole(v), v.fract() == 0.0, "{}", v);
+                prop_assert_eq!(v > -1.0 && v < 1.0, v.trunc() == 0.0, "{}", v);
+                prop_assert_eq!(v as i64, v.trunc() as i64, "{}", v);
             }
         }
     }
