@@ -10,7 +10,9 @@ For each image this writes one JSON file with:
 
 Every preprocessing step is written out here in plain numpy so that the Rust side can reproduce it
 exactly; each stage also records the SHA-256 of its float32 input tensor (C order, little endian),
-so a Rust port can check its preprocessing bit for bit before comparing detections.
+so a Rust port can check its preprocessing bit for bit before comparing detections. (YOLOX's
+`raw_output_sha256` records the model output on the machine that wrote the file: onnxruntime picks its
+SIMD kernels per CPU, so on another machine its last bits, and this hash, may differ.)
 
 Usage:
   python scripts/detector_golden.py --models ../shared/models --out DIR IMAGE [IMAGE ...]

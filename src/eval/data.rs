@@ -209,9 +209,15 @@ impl Overlaps {
         }
         self.order.clear();
         self.order.extend(0..boxes.len());
-        self.order.sort_unstable_by(|&x, &y| box_box(&boxes[x])[0].total_cmp(&box_box(&boxes[y])[0]));
+        // A NaN edge overlaps nothing: sorted last whatever its sign, so that both searches
+        // below see ascending numbers.
+        let left = |b: &B| {
+            let x = box_box(b)[0];
+            if x.is_nan() { f64::INFINITY } else { x }
+        };
+        self.order.sort_unstable_by(|&x, &y| left(&boxes[x]).total_cmp(&left(&boxes[y])));
         self.lefts.clear();
-        self.lefts.extend(self.order.iter().map(|&j| box_box(&boxes[j])[0]));
+        self.lefts.extend(self.order.iter().map(|&j| left(&boxes[j])));
         let widest = boxes.iter().fold(0.0f64, |w, b| w.max(box_box(b)[2]));
         for (i, a) in rows.iter().enumerate() {
             let a = row_box(a);
@@ -453,6 +459,20 @@ mod tests {
             let mut found = Vec::new();
             Overlaps::new().find(&a, &b, |r| &r.1, |r| &r.1, &mut found);
             prop_assert_eq!(found, all);
+        }
+    }
+
+    /// Boxes with a NaN left edge (either sign) hide no overlap of the others.
+    #[test]
+    fn a_nan_edge_hides_no_overlap() {
+        let row = [(0usize, [0.0, 0.0, 100.0, 100.0], 0usize)];
+        for nan in [f64::NAN, -f64::NAN] {
+            let mut cols: Vec<(usize, [f64; 4], usize)> = (0..9).map(|x| (0, [f64::from(x), 0.0, 10.0, 10.0], 0)).collect();
+            cols.insert(4, (0, [nan, 0.0, 10.0, 10.0], 0));
+            let mut found = Vec::new();
+            Overlaps::new().find(&row, &cols, |r| &r.1, |r| &r.1, &mut found);
+            let want: Vec<usize> = (0..10).filter(|&j| j != 4).collect();
+            assert_eq!(found.iter().map(|o| o.1).collect::<Vec<_>>(), want, "{nan}");
         }
     }
 
