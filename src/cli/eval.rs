@@ -184,15 +184,20 @@ fn parallel_map<T: Sync, R: Send, W: Ord>(
 /// sequence's `gt.txt` once per public detector (MOT17-02-DPM, -FRCNN and -SDP hold the same
 /// bytes), and every tracker is scored against the same ones.
 struct Truths {
-    /// For each sequence, its distinct ground truth (an index into the vectors below).
+    /// For each sequence, its distinct ground truth (an index into `distinct`).
     of_seq: Vec<usize>,
-    files: Vec<PathBuf>,
-    lengths: Vec<usize>,
+    distinct: Vec<Truth>,
+}
+
+/// One distinct ground truth.
+struct Truth {
+    file: PathBuf,
+    length: usize,
     /// The file's bytes until parsed; `None` where it could not be read.
-    bytes: Vec<std::sync::Mutex<Option<Vec<u8>>>>,
+    bytes: std::sync::Mutex<Option<Vec<u8>>>,
     /// `None` where the file could not be read or parsed: [`evaluate_sequence`] reads it again
     /// to report that in its turn.
-    prepared: Vec<std::sync::OnceLock<Option<Result<eval::GroundTruth, String>>>>,
+    prepared: std::sync::OnceLock<Option<Result<eval::GroundTruth, String>>>,
 }
 
 impl Truths {
@@ -210,41 +215,40 @@ impl Truths {
         let clock = std::time::Instant::now();
         let (first, unique) = first_alike(files.len(), |i, j| lengths[i] == lengths[j] && bytes[j].is_some() && bytes[j] == bytes[i]);
         times.lock().expect("times").read += clock.elapsed();
-        Truths {
-            of_seq: first.iter().map(|f| unique.binary_search(f).expect("a unique one")).collect(),
-            files: unique.iter().map(|&i| files[i].clone()).collect(),
-            lengths: unique.iter().map(|&i| lengths[i]).collect(),
-            bytes: unique.iter().map(|&i| std::sync::Mutex::new(bytes[i].take())).collect(),
-            prepared: unique.iter().map(|_| std::sync::OnceLock::new()).collect(),
-        }
+        let distinct = unique
+            .iter()
+            .map(|&i| Truth { file: files[i].clone(), length: lengths[i], bytes: std::sync::Mutex::new(bytes[i].take()), prepared: std::sync::OnceLock::new() })
+            .collect();
+        Truths { of_seq: first.iter().map(|f| unique.binary_search(f).expect("a unique one")).collect(), distinct }
     }
 
     /// The distinct ground truths not prepared yet.
     fn pending(&self) -> impl Iterator<Item = usize> + '_ {
-        (0..self.prepared.len()).filter(|&k| self.prepared[k].get().is_none())
+        (0..self.distinct.len()).filter(|&k| self.distinct[k].prepared.get().is_none())
     }
 
     fn size(&self, k: usize) -> u64 {
-        self.bytes[k].lock().expect("bytes").as_ref().map_or(0, |b| b.len() as u64)
+        self.distinct[k].bytes.lock().expect("bytes").as_ref().map_or(0, |b| b.len() as u64)
     }
 
     /// Parse and preprocess distinct ground truth `k` (once; its bytes are dropped after).
     fn prepare(&self, k: usize, rule: MotBenchmark, times: &mut StageTimes) {
-        let bytes = self.bytes[k].lock().expect("bytes").take();
+        let truth = &self.distinct[k];
+        let bytes = truth.bytes.lock().expect("bytes").take();
         // Set even if this panics, so that no evaluation waits for it forever.
         let prepared = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             let clock = std::time::Instant::now();
-            let rows = bytes.and_then(|b| mot::parse_bytes(&b, &self.files[k]).ok());
+            let rows = bytes.and_then(|b| mot::parse_bytes(&b, &truth.file).ok());
             times.read += clock.elapsed();
             let clock = std::time::Instant::now();
-            let gt = rows.map(|r| eval::GroundTruth::new(&r, self.lengths[k], Some(rule)));
+            let gt = rows.map(|r| eval::GroundTruth::new(&r, truth.length, Some(rule)));
             times.prepare += clock.elapsed();
             gt
         }));
         match prepared {
-            Ok(gt) => _ = self.prepared[k].set(gt),
+            Ok(gt) => _ = truth.prepared.set(gt),
             Err(panic) => {
-                _ = self.prepared[k].set(None);
+                _ = truth.prepared.set(None);
                 std::panic::resume_unwind(panic);
             }
         }
@@ -252,7 +256,7 @@ impl Truths {
 
     /// Sequence `seq`'s ground truth, waiting for whoever prepares it.
     fn of(&self, seq: usize) -> Option<&Result<eval::GroundTruth, String>> {
-        self.prepared[self.of_seq[seq]].wait().as_ref()
+        self.distinct[self.of_seq[seq]].prepared.wait().as_ref()
     }
 }
 

@@ -125,7 +125,7 @@ fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked
     let Some(what) = checked_as else {
         return Ok(Grouped { start, items, ids: Vec::new() });
     };
-    let ids = DenseIds::renumber(&mut items, min_id);
+    let ids = renumber_ids(&mut items, min_id);
     // A second row of an id in a frame: the stamp holds the frame it was last seen in.
     let mut stamp = vec![usize::MAX; ids.len()];
     let mut first_twice: Option<usize> = None;
@@ -144,36 +144,32 @@ fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked
     }
 }
 
-/// Original ids numbered 0..N in ascending order, as TrackEval relabels them.
-struct DenseIds;
-
-impl DenseIds {
-    /// Items whose ids are offsets from `min_id` given their dense numbers; returns the
-    /// original ids, ascending. Ids are small numbers in practice: over a span up to 4 M a
-    /// table numbers them, else a sort.
-    fn renumber(items: &mut [(usize, [f64; 4], usize)], min_id: i64) -> Vec<i64> {
-        let span = items.iter().map(|i| i.0).max();
-        let Some(span) = span else { return Vec::new() };
-        let original = |offset: usize| min_id.wrapping_add(offset as u64 as i64);
-        if span < 1 << 22 {
-            let mut table = vec![u32::MAX; span + 1];
-            items.iter().for_each(|i| table[i.0] = 0);
-            let mut sorted = Vec::new();
-            for (x, slot) in table.iter_mut().enumerate() {
-                if *slot == 0 {
-                    *slot = sorted.len() as u32;
-                    sorted.push(original(x));
-                }
+/// Original ids numbered 0..N in ascending order, as TrackEval relabels them: items whose ids
+/// are offsets from `min_id` are given their dense numbers; returns the original ids,
+/// ascending. Ids are small numbers in practice: over a span up to 4 M a table numbers them,
+/// else a sort.
+fn renumber_ids(items: &mut [(usize, [f64; 4], usize)], min_id: i64) -> Vec<i64> {
+    let span = items.iter().map(|i| i.0).max();
+    let Some(span) = span else { return Vec::new() };
+    let original = |offset: usize| min_id.wrapping_add(offset as u64 as i64);
+    if span < 1 << 22 {
+        let mut table = vec![u32::MAX; span + 1];
+        items.iter().for_each(|i| table[i.0] = 0);
+        let mut sorted = Vec::new();
+        for (x, slot) in table.iter_mut().enumerate() {
+            if *slot == 0 {
+                *slot = sorted.len() as u32;
+                sorted.push(original(x));
             }
-            items.iter_mut().for_each(|i| i.0 = table[i.0] as usize);
-            sorted
-        } else {
-            let mut offsets: Vec<usize> = items.iter().map(|i| i.0).collect();
-            offsets.sort_unstable();
-            offsets.dedup();
-            items.iter_mut().for_each(|i| i.0 = offsets.binary_search(&i.0).expect("collected above"));
-            offsets.into_iter().map(original).collect()
         }
+        items.iter_mut().for_each(|i| i.0 = table[i.0] as usize);
+        sorted
+    } else {
+        let mut offsets: Vec<usize> = items.iter().map(|i| i.0).collect();
+        offsets.sort_unstable();
+        offsets.dedup();
+        items.iter_mut().for_each(|i| i.0 = offsets.binary_search(&i.0).expect("collected above"));
+        offsets.into_iter().map(original).collect()
     }
 }
 
@@ -481,7 +477,7 @@ mod tests {
         for ids in [vec![7, 3, 3, 12, -2], vec![i64::MIN, 5, i64::MAX, 5]] {
             let min = *ids.iter().min().unwrap();
             let mut items: Vec<_> = ids.iter().map(|&id| (id.wrapping_sub(min) as u64 as usize, [0.0; 4], 0)).collect();
-            let original = DenseIds::renumber(&mut items, min);
+            let original = renumber_ids(&mut items, min);
             let mut sorted = ids.clone();
             sorted.sort_unstable();
             sorted.dedup();
