@@ -6,10 +6,9 @@
 //! The simulated annotator starts each visible run of a track (consecutive frames with a box)
 //! with keyframes at its two ends, then repeatedly adds a keyframe — the true box — at the
 //! frame where the filled box is furthest from the truth (lowest IoU; the earliest on a tie),
-//! until no frame is below the threshold. Adding a keyframe only changes the gap it splits,
-//! so each gap is filled once.
+//! until no frame is below the threshold.
 
-use crate::fill::{FillParams, Filled, ProposalIndex, fill_gap, linear_gap};
+use crate::fill::{FillParams, Filled, ProposalIndex, fill_gap, keyframe_gain, linear_gap, proposal_gaps};
 use crate::model::{BBox, Sequence, Target};
 
 /// Keyframes one method needed.
@@ -25,6 +24,8 @@ pub struct Effort {
     pub boxes: u64,
     pub tracks: u64,
     pub iou: f64,
+    /// What no method can go below: the two ends of every visible run.
+    pub floor: Count,
     pub linear: Count,
     pub proposals: Count,
     /// Linear keyframes over proposal keyframes: how many times fewer clicks.
@@ -55,47 +56,67 @@ pub fn runs(seq: &Sequence, target: Target) -> Vec<Vec<(u32, BBox)>> {
 }
 
 /// Keyframes the simulated annotator sets on one run; `fill` None: linear interpolation.
+/// With the proposals, each track's keyframes decide whether its gaps are filled from them or
+/// linearly (`fill::proposal_gaps`, as `footing fill` and the app decide), so a keyframe can
+/// change every gap of the run: the worst frame is sought over the whole run each time. Gaps
+/// and keyframe votes are remembered, each computed once.
 pub fn keyframes_for(run: &[(u32, BBox)], iou: f64, proposals: &ProposalIndex, fill: Option<&FillParams>) -> u64 {
+    use std::collections::HashMap;
     if run.len() <= 2 {
         return run.len() as u64;
     }
-    let filled = |i: usize, j: usize| -> Vec<Filled> {
+    // The worst frame of gap (i, j) (indices into the run) filled one way, if below the threshold.
+    let worst_of = |i: usize, j: usize, from_proposals: bool| -> Option<(usize, f64)> {
         let ((a, sa), (b, sb)) = (run[i], run[j]);
-        match fill {
-            Some(p) => fill_gap(a, sa, b, sb, proposals, p),
-            None => linear_gap(a, sa, b, sb),
-        }
-    };
-    let mut keys = 2u64;
-    let mut gaps = vec![(0usize, run.len() - 1)];
-    while let Some((i, j)) = gaps.pop() {
-        if j <= i + 1 {
-            continue;
-        }
-        // The worst frame of the gap (index into the run), if below the threshold.
-        let worst = filled(i, j)
+        let filled: Vec<Filled> = match fill {
+            Some(p) if from_proposals => fill_gap(a, sa, b, sb, proposals, p),
+            _ => linear_gap(a, sa, b, sb),
+        };
+        filled
             .iter()
             .enumerate()
             .map(|(k, f)| (i + 1 + k, f.bbox.iou(&run[i + 1 + k].1)))
             .filter(|&(_, v)| v < iou)
+            .min_by(|x, y| x.1.total_cmp(&y.1).then(x.0.cmp(&y.0)))
+    };
+    let mut keys = vec![0usize, run.len() - 1];
+    let mut worst: HashMap<(usize, usize, bool), Option<(usize, f64)>> = HashMap::new();
+    let mut gains: HashMap<(usize, usize, usize), f64> = HashMap::new();
+    loop {
+        let modes = match fill {
+            Some(p) => {
+                let gains: Vec<Option<f64>> = (0..keys.len())
+                    .map(|k| {
+                        let w = keys.get(k.checked_sub(1)?..k + 2)?;
+                        Some(*gains.entry((w[0], w[1], w[2])).or_insert_with(|| keyframe_gain(run[w[0]], run[w[1]], run[w[2]], proposals, p)))
+                    })
+                    .collect();
+                proposal_gaps(&gains)
+            }
+            None => vec![false; keys.len() - 1],
+        };
+        let next = keys
+            .windows(2)
+            .zip(modes)
+            .filter(|(w, _)| w[1] > w[0] + 1)
+            .filter_map(|(w, m)| *worst.entry((w[0], w[1], m)).or_insert_with(|| worst_of(w[0], w[1], m)))
             .min_by(|x, y| x.1.total_cmp(&y.1).then(x.0.cmp(&y.0)));
-        if let Some((m, _)) = worst {
-            keys += 1;
-            gaps.push((i, m));
-            gaps.push((m, j));
-        }
+        let Some((m, _)) = next else { break };
+        let at = keys.partition_point(|&k| k < m);
+        keys.insert(at, m);
     }
-    keys
+    keys.len() as u64
 }
 
 /// The effort for the ground truth of `target` in `seq` against `proposals` (of the same
 /// sequence and target; ids ignored).
 pub fn measure(seqs: &[(&Sequence, ProposalIndex)], target: Target, iou: f64, params: &FillParams) -> Effort {
-    let (mut boxes, mut tracks, mut linear, mut filled) = (0u64, 0u64, 0u64, 0u64);
+    let (mut boxes, mut tracks, mut floor, mut linear, mut filled) = (0u64, 0u64, 0u64, 0u64, 0u64);
     for (seq, proposals) in seqs {
         for run in runs(seq, target) {
             boxes += run.len() as u64;
             tracks += 1;
+            floor += run.len().min(2) as u64;
             linear += keyframes_for(&run, iou, proposals, None);
             filled += keyframes_for(&run, iou, proposals, Some(params));
         }
@@ -105,6 +126,7 @@ pub fn measure(seqs: &[(&Sequence, ProposalIndex)], target: Target, iou: f64, pa
         boxes,
         tracks,
         iou,
+        floor: Count { keyframes: floor, per_100: per_100(floor) },
         linear: Count { keyframes: linear, per_100: per_100(linear) },
         proposals: Count { keyframes: filled, per_100: per_100(filled) },
         ratio: if filled == 0 { 0.0 } else { linear as f64 / filled as f64 },

@@ -389,6 +389,28 @@ pub fn linear_gap(a: u32, start: BBox, b: u32, end: BBox) -> Vec<Filled> {
     (a + 1..b).map(|f| Filled { frame: f, bbox: start.lerp(&end, f64::from(f - a) / f64::from(b - a)), confidence: 0.0 }).collect()
 }
 
+/// How much better the proposals predict the keyframe `mid` than the straight line does, when
+/// it is left out: the fill from `prev` to `next` against the line, IoU with `mid`'s box at its
+/// frame (negative: the line was closer). `prev.0 < mid.0 < next.0`.
+pub fn keyframe_gain(prev: (u32, BBox), mid: (u32, BBox), next: (u32, BBox), proposals: &ProposalIndex, p: &FillParams) -> f64 {
+    let filled = fill_gap(prev.0, prev.1, next.0, next.1, proposals, p);
+    let line = prev.1.lerp(&next.1, f64::from(mid.0 - prev.0) / f64::from(next.0 - prev.0));
+    let fill = filled.get((mid.0 - prev.0 - 1) as usize).map_or(line, |f| f.bbox);
+    fill.iou(&mid.1) - line.iou(&mid.1)
+}
+
+/// Which gaps of a track are filled from the proposals (else linearly): the track's own
+/// keyframes decide. `gains[k]` is [`keyframe_gain`] of anchor `k` predicted from its two
+/// neighbours with it left out (None where it has no two visible neighbours); gap `k` joins
+/// anchors `k` and `k + 1`.
+pub fn proposal_gaps(gains: &[Option<f64>]) -> Vec<bool> {
+    // One vote for the whole track, not per gap: a gap's own two ends say little (measured on
+    // MOT17, TUD-Campus and the sample, a per-gap rule and a mixed one chose no better), and
+    // one wrong step on a gap costs a keyframe where the line needed none.
+    let from_proposals = gains.iter().flatten().sum::<f64>() >= 0.0;
+    vec![from_proposals; gains.len().saturating_sub(1)]
+}
+
 /// What filling a track did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FillStats {
@@ -398,6 +420,9 @@ pub struct FillStats {
     pub frames: usize,
     /// Of those, frames a proposal supports (confidence > 0).
     pub supported: usize,
+    /// Of the gaps, those filled linearly: there the line predicted the track's own keyframes
+    /// better than the proposals did ([`proposal_gaps`]).
+    pub linear: usize,
 }
 
 /// Fill a track from proposals: every gap between two consecutive keyframes that are not
@@ -409,23 +434,33 @@ pub struct FillStats {
 pub fn fill_track(track: &Track, proposals: &ProposalIndex, frames: Option<(u32, u32)>, p: &FillParams) -> Option<(Track, FillStats)> {
     let anchors: Vec<&Keyframe> = track.keyframes.iter().filter(|k| !k.source.is_filled()).collect();
     let mut stats = FillStats::default();
+    // Each anchor between two visible neighbours votes for or against the proposals.
+    let gains: Vec<Option<f64>> = (0..anchors.len())
+        .map(|k| {
+            let w = anchors.get(k.checked_sub(1)?..k + 2)?;
+            w.iter().all(|k| !k.outside).then(|| keyframe_gain((w[0].frame, w[0].bbox), (w[1].frame, w[1].bbox), (w[2].frame, w[2].bbox), proposals, p))
+        })
+        .collect();
+    let from_proposals = proposal_gaps(&gains);
     let mut gaps = Vec::new();
-    for w in anchors.windows(2) {
+    for (k, w) in anchors.windows(2).enumerate() {
         let (a, b) = (w[0], w[1]);
         let inner = (a.frame + 1, b.frame.saturating_sub(1));
         let wanted = frames.is_none_or(|(lo, hi)| inner.0 <= hi && lo <= inner.1);
         if !a.outside && !b.outside && b.frame > a.frame + 1 && wanted {
-            gaps.push((a, b));
+            gaps.push((a, b, from_proposals[k]));
         }
     }
     if gaps.is_empty() {
         return None;
     }
-    let refilled = |f: u32| gaps.iter().any(|(a, b)| a.frame < f && f < b.frame);
+    let refilled = |f: u32| gaps.iter().any(|(a, b, _)| a.frame < f && f < b.frame);
     let mut keyframes: Vec<Keyframe> = track.keyframes.iter().filter(|k| !(k.source.is_filled() && refilled(k.frame))).cloned().collect();
-    for (a, b) in &gaps {
+    for &(a, b, from_proposals) in &gaps {
         stats.gaps += 1;
-        for f in fill_gap(a.frame, a.bbox, b.frame, b.bbox, proposals, p) {
+        stats.linear += usize::from(!from_proposals);
+        let filled = if !from_proposals { linear_gap(a.frame, a.bbox, b.frame, b.bbox) } else { fill_gap(a.frame, a.bbox, b.frame, b.bbox, proposals, p) };
+        for f in filled {
             stats.frames += 1;
             stats.supported += usize::from(f.confidence > 0.0);
             let confidence = (f.confidence * 1000.0).round() / 1000.0;
@@ -571,6 +606,41 @@ mod tests {
                 assert!(supported >= 29, "one side at least: {supported}");
             }
         }
+    }
+
+    /// The track's own keyframes decide between the proposals and the line: where the detector
+    /// bulges off a straight walk, the left-out middle keyframe votes for the line and the
+    /// track is filled linearly; where the person bulges and the detector follows, the fill.
+    #[test]
+    fn a_tracks_keyframes_vote_for_the_proposals_or_the_line() {
+        let b = |x: f64| BBox::new(x, 100.0, 60.0, 150.0);
+        fn line(f: u32) -> f64 {
+            100.0 + 3.0 * f64::from(f)
+        }
+        fn bulge(f: u32) -> f64 {
+            line(f) + 10.0 * (std::f64::consts::PI * f64::from(f) / 120.0).sin()
+        }
+        type Walk = fn(u32) -> f64;
+        // (the person, what the detector sees, whether the fill should win)
+        let cases: [(Walk, Walk, bool); 2] = [(line, bulge, false), (bulge, bulge, true)];
+        for (truth, detector, proposals_win) in cases {
+            let props: Vec<Proposal> = (0..=120).map(|f| prop(f, detector(f), 0.9)).collect();
+            let idx = ProposalIndex::new(&props, Target::Body, 32);
+            let key = |f: u32| (f, b(truth(f)));
+            let gain = keyframe_gain(key(0), key(60), key(120), &idx, &FillParams::default());
+            assert_eq!(gain > 0.05, proposals_win, "gain {gain}");
+            assert_eq!(gain < -0.05, !proposals_win, "gain {gain}");
+            assert_eq!(proposal_gaps(&[None, Some(gain), None]), vec![proposals_win; 2]);
+
+            let track = Track::new([0, 60, 120].map(|f| Keyframe::new(f, b(truth(f)))).to_vec());
+            let (filled, stats) = fill_track(&track, &idx, None, &FillParams::default()).unwrap();
+            assert_eq!((stats.gaps, stats.linear), (2, if proposals_win { 0 } else { 2 }));
+            let worst = (0..=120).map(|f| filled.box_at(f).unwrap().bbox.iou(&b(truth(f)))).fold(1.0, f64::min);
+            assert!(worst > 0.95, "every frame near the truth: worst IoU {worst}");
+        }
+        // No votes (two keyframes only): the proposals are tried.
+        assert_eq!(proposal_gaps(&[None, None]), vec![true]);
+        assert!(proposal_gaps(&[None]).is_empty());
     }
 
     #[test]

@@ -72,6 +72,8 @@ fn effort_counts_fewer_keyframes_with_proposals_on_a_swaying_walk() {
     assert!(filled * 2 <= linear, "{filled} vs {linear}");
     assert!((v["ratio"].as_f64().unwrap() - linear as f64 / filled as f64).abs() < 1e-12);
     assert!((v["linear"]["per_100"].as_f64().unwrap() - linear as f64 / 2.0).abs() < 1e-12);
+    // One visible run: its two ends are the floor.
+    assert_eq!(v["floor"]["keyframes"], 2);
     // Without proposals there is nothing to compare: a clear error.
     let (code, _, err) = footing(&["effort", gt.to_str().unwrap()]);
     assert_eq!(code, 2);

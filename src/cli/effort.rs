@@ -64,9 +64,14 @@ pub fn run(a: Args) -> super::CliResult {
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         println!("effort at IoU {:.2} ({}): {} ground-truth boxes in {} visible runs", e.iou, target.name(), e.boxes, e.tracks);
+        println!("  floor (run ends)      {:>8} keyframes  {:>7.2} per 100 boxes", e.floor.keyframes, e.floor.per_100);
         println!("  linear interpolation  {:>8} keyframes  {:>7.2} per 100 boxes", e.linear.keyframes, e.linear.per_100);
         println!("  proposal fill         {:>8} keyframes  {:>7.2} per 100 boxes", e.proposals.keyframes, e.proposals.per_100);
-        println!("  {:.2}x fewer keyframes with the proposals", e.ratio);
+        println!(
+            "  {:.2}x fewer keyframes with the proposals (at most {:.2}x: linear over the floor)",
+            e.ratio,
+            e.linear.keyframes as f64 / e.floor.keyframes.max(1) as f64
+        );
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -42,7 +42,7 @@ pub fn run(a: Args) -> super::CliResult {
         anyhow::ensure!(ds.sequences.iter().any(|s| &s.name == name), "{}: no sequence named {name}", a.project.display());
     }
     let params = FillParams::default();
-    let (mut gaps, mut frames, mut supported, mut without_proposals) = (0usize, 0usize, 0usize, 0usize);
+    let (mut gaps, mut frames, mut supported, mut linear, mut without_proposals) = (0usize, 0usize, 0usize, 0usize, 0usize);
     for si in 0..ds.sequences.len() {
         let seq = &ds.sequences[si];
         if a.sequence.as_ref().is_some_and(|n| n != &seq.name) {
@@ -63,7 +63,7 @@ pub fn run(a: Args) -> super::CliResult {
             let mut filled = p.clone();
             for (target, idx) in indexes.iter().filter(|(_, idx)| !idx.is_empty()) {
                 let Some((t, s)) = p.track(*target).and_then(|track| fill_track(track, idx, range, &params)) else { continue };
-                (gaps, frames, supported) = (gaps + s.gaps, frames + s.frames, supported + s.supported);
+                (gaps, frames, supported, linear) = (gaps + s.gaps, frames + s.frames, supported + s.supported, linear + s.linear);
                 *filled.track_mut(*target) = t;
             }
             if &filled != p {
@@ -79,6 +79,9 @@ pub fn run(a: Args) -> super::CliResult {
     }
     let share = if frames == 0 { 0.0 } else { 100.0 * supported as f64 / frames as f64 };
     eprintln!("filled {frames} frame(s) in {gaps} gap(s) between keyframes; {supported} ({share:.1} %) supported by a proposal, the rest interpolated");
+    if linear > 0 {
+        eprintln!("  {linear} gap(s) filled linearly: there the line predicted the track's own keyframes better than the proposals");
+    }
     if !a.dry_run && gaps > 0 {
         if out == a.project {
             super::save_project(&ds, &out, Some(&loaded))?;

@@ -250,8 +250,12 @@ impl App {
                 match actions::fill_from_proposals(s, seq, person, target, range) {
                     Some((cmd, st)) => {
                         self.edit(cmd);
-                        self.status =
-                            format!("P{person} {target}: filled {} frames in {} gaps, {} on a proposal (G: least confident)", st.frames, st.gaps, st.supported);
+                        let linear =
+                            if st.linear > 0 { format!(", {} gaps linear (the line fits this track's keyframes better)", st.linear) } else { String::new() };
+                        self.status = format!(
+                            "P{person} {target}: filled {} frames in {} gaps, {} on a proposal{linear} (G: least confident)",
+                            st.frames, st.gaps, st.supported
+                        );
                     }
                     None => self.status = format!("P{person} {target}: no gap between keyframes to fill, or no proposals (run pre-fill)"),
                 }
