@@ -78,4 +78,10 @@ fn effort_counts_fewer_keyframes_with_proposals_on_a_swaying_walk() {
     let (code, _, err) = footing(&["effort", gt.to_str().unwrap()]);
     assert_eq!(code, 2);
     assert!(err.contains("no body proposals"), "{err}");
+    // An empty proposals file is named, not the ground truth.
+    let empty = dir.path().join("empty.txt");
+    std::fs::write(&empty, "").unwrap();
+    let (code, _, err) = footing(&["effort", gt.to_str().unwrap(), "--proposals", empty.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("empty.txt: no boxes to fill from"), "{err}");
 }

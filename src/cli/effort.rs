@@ -54,6 +54,9 @@ pub fn run(a: Args) -> super::CliResult {
     let params = FillParams::default();
     let indexed: Vec<_> = ds.sequences.iter().map(|s| (s, ProposalIndex::new(&s.proposals, target, params.per_frame))).collect();
     if indexed.iter().all(|(_, i)| i.is_empty()) {
+        if let Some(path) = &a.proposals {
+            anyhow::bail!("{}: no boxes to fill from (a MOT file: frame ≥ 1, width and height > 0)", path.display());
+        }
         anyhow::bail!("{}: no {} proposals to fill from (pre-fill the project, or give --proposals FILE)", a.input.display(), target.name());
     }
     let e = crate::effort::measure(&indexed, target, a.iou, &params);
