@@ -29,7 +29,9 @@
 //! Three corrections make the detector's boxes the annotator's (docs/benchmarks.md has what each
 //! was worth): proposals are moved into the keyframes' box convention (`Convention`); a gap
 //! whose keyframes the detector does not find at both ends stays linear; the chosen path's
-//! offsets from the line are smoothed with a width chosen per gap (`refine`).
+//! offsets from the line are smoothed with a width chosen per gap (`refine`). And a whole track
+//! chooses between the fill and the line by its own keyframes ([`proposal_gaps`]): each keyframe
+//! between two others is predicted both ways with itself left out, as cross-validation would.
 //!
 //! Frames jumped over are interpolated linearly between the two nodes. Between proposals an
 //! edge jumps at most `max_skip` frames; from the start keyframe and into the end keyframe any
