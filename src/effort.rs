@@ -8,7 +8,7 @@
 //! frame where the filled box is furthest from the truth (lowest IoU; the earliest on a tie),
 //! until no frame is below the threshold.
 
-use crate::fill::{FillParams, Filled, ProposalIndex, fill_gap, keyframe_gain, linear_gap, proposal_gaps};
+use crate::fill::{FillParams, Filled, ProposalIndex, fill_gap, keyframe_gain, linear_gap, proposals_win};
 use crate::model::{BBox, Sequence, Target};
 
 /// Keyframes one method needed.
@@ -57,7 +57,7 @@ pub fn runs(seq: &Sequence, target: Target) -> Vec<Vec<(u32, BBox)>> {
 
 /// Keyframes the simulated annotator sets on one run; `fill` None: linear interpolation.
 /// With the proposals, each track's keyframes decide whether its gaps are filled from them or
-/// linearly (`fill::proposal_gaps`, as `footing fill` and the app decide), so a keyframe can
+/// linearly (`fill::proposals_win`, as `footing fill` and the app decide), so a keyframe can
 /// change every gap of the run: the worst frame is sought over the whole run each time. Gaps
 /// and keyframe votes are remembered, each computed once.
 pub fn keyframes_for(run: &[(u32, BBox)], iou: f64, proposals: &ProposalIndex, fill: Option<&FillParams>) -> u64 {
@@ -83,23 +83,15 @@ pub fn keyframes_for(run: &[(u32, BBox)], iou: f64, proposals: &ProposalIndex, f
     let mut worst: HashMap<(usize, usize, bool), Option<(usize, f64)>> = HashMap::new();
     let mut gains: HashMap<(usize, usize, usize), f64> = HashMap::new();
     loop {
-        let modes = match fill {
-            Some(p) => {
-                let gains: Vec<Option<f64>> = (0..keys.len())
-                    .map(|k| {
-                        let w = keys.get(k.checked_sub(1)?..k + 2)?;
-                        Some(*gains.entry((w[0], w[1], w[2])).or_insert_with(|| keyframe_gain(run[w[0]], run[w[1]], run[w[2]], proposals, p)))
-                    })
-                    .collect();
-                proposal_gaps(&gains)
-            }
-            None => vec![false; keys.len() - 1],
-        };
+        let from_proposals = fill.is_some_and(|p| {
+            proposals_win(
+                keys.windows(3).map(|w| *gains.entry((w[0], w[1], w[2])).or_insert_with(|| keyframe_gain(run[w[0]], run[w[1]], run[w[2]], proposals, p))),
+            )
+        });
         let next = keys
             .windows(2)
-            .zip(modes)
-            .filter(|(w, _)| w[1] > w[0] + 1)
-            .filter_map(|(w, m)| *worst.entry((w[0], w[1], m)).or_insert_with(|| worst_of(w[0], w[1], m)))
+            .filter(|w| w[1] > w[0] + 1)
+            .filter_map(|w| *worst.entry((w[0], w[1], from_proposals)).or_insert_with(|| worst_of(w[0], w[1], from_proposals)))
             .min_by(|x, y| x.1.total_cmp(&y.1).then(x.0.cmp(&y.0)));
         let Some((m, _)) = next else { break };
         let at = keys.partition_point(|&k| k < m);

@@ -30,7 +30,7 @@
 //! was worth): proposals are moved into the keyframes' box convention (`Convention`); a gap
 //! whose keyframes the detector does not find at both ends stays linear; the chosen path's
 //! offsets from the line are smoothed with a width chosen per gap (`refine`). And a whole track
-//! chooses between the fill and the line by its own keyframes ([`proposal_gaps`]): each keyframe
+//! chooses between the fill and the line by its own keyframes ([`proposals_win`]): each keyframe
 //! between two others is predicted both ways with itself left out, as cross-validation would.
 //!
 //! Frames jumped over are interpolated linearly between the two nodes. Between proposals an
@@ -401,16 +401,14 @@ pub fn keyframe_gain(prev: (u32, BBox), mid: (u32, BBox), next: (u32, BBox), pro
     fill.iou(&mid.1) - line.iou(&mid.1)
 }
 
-/// Which gaps of a track are filled from the proposals (else linearly): the track's own
-/// keyframes decide. `gains[k]` is [`keyframe_gain`] of anchor `k` predicted from its two
-/// neighbours with it left out (None where it has no two visible neighbours); gap `k` joins
-/// anchors `k` and `k + 1`.
-pub fn proposal_gaps(gains: &[Option<f64>]) -> Vec<bool> {
+/// Whether a track's gaps are filled from the proposals (else linearly): the track's own
+/// keyframes decide, each between two visible neighbours voting with its [`keyframe_gain`].
+/// No votes (two keyframes only): the proposals are tried.
+pub fn proposals_win(gains: impl IntoIterator<Item = f64>) -> bool {
     // One vote for the whole track, not per gap: a gap's own two ends say little (measured on
     // MOT17, TUD-Campus and the sample, a per-gap rule and a mixed one chose no better), and
     // one wrong step on a gap costs a keyframe where the line needed none.
-    let from_proposals = gains.iter().flatten().sum::<f64>() >= 0.0;
-    vec![from_proposals; gains.len().saturating_sub(1)]
+    gains.into_iter().sum::<f64>() >= 0.0
 }
 
 /// What filling a track did.
@@ -423,7 +421,7 @@ pub struct FillStats {
     /// Of those, frames a proposal supports (confidence > 0).
     pub supported: usize,
     /// Of the gaps, those filled linearly: there the line predicted the track's own keyframes
-    /// better than the proposals did ([`proposal_gaps`]).
+    /// better than the proposals did ([`proposals_win`]).
     pub linear: usize,
 }
 
@@ -437,31 +435,30 @@ pub fn fill_track(track: &Track, proposals: &ProposalIndex, frames: Option<(u32,
     let anchors: Vec<&Keyframe> = track.keyframes.iter().filter(|k| !k.source.is_filled()).collect();
     let mut stats = FillStats::default();
     // Each anchor between two visible neighbours votes for or against the proposals.
-    let gains: Vec<Option<f64>> = (0..anchors.len())
-        .map(|k| {
-            let w = anchors.get(k.checked_sub(1)?..k + 2)?;
-            w.iter().all(|k| !k.outside).then(|| keyframe_gain((w[0].frame, w[0].bbox), (w[1].frame, w[1].bbox), (w[2].frame, w[2].bbox), proposals, p))
-        })
-        .collect();
-    let from_proposals = proposal_gaps(&gains);
+    let from_proposals = proposals_win(
+        anchors
+            .windows(3)
+            .filter(|w| w.iter().all(|k| !k.outside))
+            .map(|w| keyframe_gain((w[0].frame, w[0].bbox), (w[1].frame, w[1].bbox), (w[2].frame, w[2].bbox), proposals, p)),
+    );
     let mut gaps = Vec::new();
-    for (k, w) in anchors.windows(2).enumerate() {
+    for w in anchors.windows(2) {
         let (a, b) = (w[0], w[1]);
         let inner = (a.frame + 1, b.frame.saturating_sub(1));
         let wanted = frames.is_none_or(|(lo, hi)| inner.0 <= hi && lo <= inner.1);
         if !a.outside && !b.outside && b.frame > a.frame + 1 && wanted {
-            gaps.push((a, b, from_proposals[k]));
+            gaps.push((a, b));
         }
     }
     if gaps.is_empty() {
         return None;
     }
-    let refilled = |f: u32| gaps.iter().any(|(a, b, _)| a.frame < f && f < b.frame);
+    let refilled = |f: u32| gaps.iter().any(|(a, b)| a.frame < f && f < b.frame);
     let mut keyframes: Vec<Keyframe> = track.keyframes.iter().filter(|k| !(k.source.is_filled() && refilled(k.frame))).cloned().collect();
-    for &(a, b, from_proposals) in &gaps {
+    for (a, b) in &gaps {
         stats.gaps += 1;
         stats.linear += usize::from(!from_proposals);
-        let filled = if !from_proposals { linear_gap(a.frame, a.bbox, b.frame, b.bbox) } else { fill_gap(a.frame, a.bbox, b.frame, b.bbox, proposals, p) };
+        let filled = if from_proposals { fill_gap(a.frame, a.bbox, b.frame, b.bbox, proposals, p) } else { linear_gap(a.frame, a.bbox, b.frame, b.bbox) };
         for f in filled {
             stats.frames += 1;
             stats.supported += usize::from(f.confidence > 0.0);
@@ -632,7 +629,7 @@ mod tests {
             let gain = keyframe_gain(key(0), key(60), key(120), &idx, &FillParams::default());
             assert_eq!(gain > 0.05, proposals_win, "gain {gain}");
             assert_eq!(gain < -0.05, !proposals_win, "gain {gain}");
-            assert_eq!(proposal_gaps(&[None, Some(gain), None]), vec![proposals_win; 2]);
+            assert_eq!(super::proposals_win([gain]), proposals_win);
 
             let track = Track::new([0, 60, 120].map(|f| Keyframe::new(f, b(truth(f)))).to_vec());
             let (filled, stats) = fill_track(&track, &idx, None, &FillParams::default()).unwrap();
@@ -641,8 +638,7 @@ mod tests {
             assert!(worst > 0.95, "every frame near the truth: worst IoU {worst}");
         }
         // No votes (two keyframes only): the proposals are tried.
-        assert_eq!(proposal_gaps(&[None, None]), vec![true]);
-        assert!(proposal_gaps(&[None]).is_empty());
+        assert!(super::proposals_win([]));
     }
 
     #[test]
