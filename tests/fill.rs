@@ -84,4 +84,33 @@ fn effort_counts_fewer_keyframes_with_proposals_on_a_swaying_walk() {
     let (code, _, err) = footing(&["effort", gt.to_str().unwrap(), "--proposals", empty.to_str().unwrap()]);
     assert_eq!(code, 2);
     assert!(err.contains("empty.txt: no boxes to fill from"), "{err}");
+    // A MOT sequence folder brings its public detections (`det/det.txt`): the default proposals,
+    // for the folder and for its `gt/gt.txt`.
+    let seq = dir.path().join("SEQ-01");
+    std::fs::create_dir_all(seq.join("gt")).unwrap();
+    std::fs::create_dir_all(seq.join("det")).unwrap();
+    std::fs::copy(&gt, seq.join("gt/gt.txt")).unwrap();
+    std::fs::copy(&det, seq.join("det/det.txt")).unwrap();
+    for input in [seq.clone(), seq.join("gt/gt.txt")] {
+        let (code, out, err) = footing(&["effort", input.to_str().unwrap(), "--iou", "0.9", "--json"]);
+        assert_eq!(code, 0, "{err}");
+        assert!(err.contains("det/det.txt (MOTChallenge's public detections"), "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["proposals"]["keyframes"].as_u64(), Some(filled), "{input:?}");
+    }
+    // A dataset folder: each sequence its own detections (here the same ones twice).
+    let other = dir.path().join("SEQ-02");
+    std::fs::create_dir_all(other.join("gt")).unwrap();
+    std::fs::create_dir_all(other.join("det")).unwrap();
+    std::fs::copy(&gt, other.join("gt/gt.txt")).unwrap();
+    std::fs::copy(&det, other.join("det/det.txt")).unwrap();
+    let data = dir.path().join("data");
+    std::fs::create_dir_all(&data).unwrap();
+    std::fs::rename(&seq, data.join("SEQ-01")).unwrap();
+    std::fs::rename(&other, data.join("SEQ-02")).unwrap();
+    let (code, out, err) = footing(&["effort", data.to_str().unwrap(), "--iou", "0.9", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("SEQ-01/det/det.txt") && err.contains("SEQ-02/det/det.txt"), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!((v["boxes"].as_u64(), v["proposals"]["keyframes"].as_u64()), (Some(400), Some(2 * filled)));
 }

@@ -1,7 +1,7 @@
 //! `footing effort`: keyframes a simulated annotator needs with linear interpolation and with
 //! the proposal fill (`crate::effort`).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use crate::fill::{FillParams, ProposalIndex};
@@ -9,9 +9,10 @@ use crate::model::{Dataset, Proposal, Target};
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// A project (its ground truth and stored proposals), or a MOT GT file / sequence folder with --proposals.
+    /// A project (its ground truth and stored proposals), or a MOT GT file / sequence folder / dataset folder (each sequence's `det/det.txt`, or --proposals).
     pub input: PathBuf,
-    /// Proposals from a MOT detection or tracker-results file (ids ignored) instead of the project's stored ones.
+    /// Proposals from a MOT detection or tracker-results file (ids ignored) instead of the project's stored ones
+    /// (default for a MOT sequence: MOTChallenge's public detections, `<seq>/det/det.txt`, where present).
     #[arg(long)]
     pub proposals: Option<PathBuf>,
     #[arg(long, default_value = "body", value_parser = ["body", "face"])]
@@ -24,23 +25,50 @@ pub struct Args {
     pub json: bool,
 }
 
+fn is_project(input: &Path) -> bool {
+    input.to_string_lossy().ends_with(".footing.json")
+}
+
 fn load(a: &Args, target: Target) -> anyhow::Result<Dataset> {
-    let name = a.input.to_string_lossy();
-    if name.ends_with(".footing.json") {
+    if is_project(&a.input) {
         return super::load_project(&a.input);
     }
     Ok(crate::open::import(&a.input, &crate::formats::ImportOptions::new(target))?.dataset)
+}
+
+/// MOTChallenge's public detections beside a sequence's ground truth (`<seq>/det/det.txt`, for
+/// the sequence folder or its `gt/gt.txt`): the proposals a MOT sequence brings with it.
+fn public_detections(input: &Path) -> Option<PathBuf> {
+    let seq = if input.is_dir() { input.to_path_buf() } else { input.parent().filter(|p| p.ends_with("gt"))?.parent()?.to_path_buf() };
+    Some(seq.join("det").join("det.txt")).filter(|d| d.is_file())
 }
 
 pub fn run(a: Args) -> super::CliResult {
     anyhow::ensure!(a.iou > 0.0 && a.iou <= 1.0, "--iou {}: a threshold in (0, 1]", a.iou);
     let target = Target::parse(&a.target).expect("clap checked the value");
     let mut ds = load(&a, target)?;
-    if let Some(path) = &a.proposals {
-        anyhow::ensure!(ds.sequences.len() == 1, "{}: {} sequences; --proposals gives one sequence's proposals", a.input.display(), ds.sequences.len());
+    // The file each sequence's proposals come from: --proposals (one sequence), else for MOT
+    // input each sequence's public detections (a sequence folder's, or in a dataset folder the
+    // sequence's own folder's), else a project's stored proposals.
+    let files: Vec<Option<PathBuf>> = match &a.proposals {
+        Some(path) => {
+            anyhow::ensure!(ds.sequences.len() == 1, "{}: {} sequences; --proposals gives one sequence's proposals", a.input.display(), ds.sequences.len());
+            vec![Some(path.clone())]
+        }
+        None if is_project(&a.input) => vec![None; ds.sequences.len()],
+        None if ds.sequences.len() == 1 => vec![public_detections(&a.input)],
+        None => ds.sequences.iter().map(|s| public_detections(&a.input.join(&s.name))).collect(),
+    };
+    if a.proposals.is_none() {
+        for path in files.iter().flatten() {
+            eprintln!("proposals: {} (MOTChallenge's public detections; --proposals FILE for others)", path.display());
+        }
+    }
+    for (seq, path) in ds.sequences.iter_mut().zip(&files) {
+        let Some(path) = path else { continue };
         let rows = crate::formats::mot::read(path)?;
         // MOT frames are 1-based; confidences of some detectors exceed 1 (DPM): clamped.
-        ds.sequences[0].proposals = rows
+        seq.proposals = rows
             .iter()
             .filter(|r| r.frame >= 1 && r.bbox.w > 0.0 && r.bbox.h > 0.0)
             .map(|r| {
@@ -54,10 +82,14 @@ pub fn run(a: Args) -> super::CliResult {
     let params = FillParams::default();
     let indexed: Vec<_> = ds.sequences.iter().map(|s| (s, ProposalIndex::new(&s.proposals, target, params.per_frame))).collect();
     if indexed.iter().all(|(_, i)| i.is_empty()) {
-        if let Some(path) = &a.proposals {
+        if let [Some(path)] = files.as_slice() {
             anyhow::bail!("{}: no boxes to fill from (a MOT file: frame ≥ 1, width and height > 0)", path.display());
         }
-        anyhow::bail!("{}: no {} proposals to fill from (pre-fill the project, or give --proposals FILE)", a.input.display(), target.name());
+        anyhow::bail!(
+            "{}: no {} proposals to fill from (pre-fill the project, give --proposals FILE, or keep MOTChallenge's det/det.txt in each sequence's folder)",
+            a.input.display(),
+            target.name()
+        );
     }
     let e = crate::effort::measure(&indexed, target, a.iou, &params);
     anyhow::ensure!(e.boxes > 0, "{}: no {} ground-truth boxes", a.input.display(), target.name());
