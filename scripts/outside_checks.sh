@@ -69,6 +69,9 @@ echo "outside: TUD-Stadtmitte (MOT15 columns, seqinfo with name and seqLength on
 mot17="$shared/outside/mot/MOT17-MPNTrack"
 "$bin" eval --gt-folder "$mot17/gt/mot_challenge" --trackers-folder "$mot17/trackers/mot_challenge" --benchmark MOT17 --split train --json > "$work/mot17.json"
 "$py" "$here/trackeval_json_compare.py" "$work/mot17.json" MPNTrack "$mot17/trackeval_1.3.0_MPNTrack.json"
+# And TrackEval itself on the same ground truth against trackers made here (negative and
+# fractional ids, IoU exactly 0.5, ties, every class copied): the rules, not one tracker's file.
+"$py" "$here/trackeval_mot17_compare.py" "$bin" "$mot17" "$work/mot17-compare" 2>&1 | grep -E "^(trackeval vs|  (MOT|COMBINED|TrackEval|footing)|FAIL)"
 
 # footing eval against TrackEval itself: py-motmetrics' TUD sequences and generated ones.
 "$py" "$here/trackeval_compare.py" "$bin" "$work/compare"

@@ -23,6 +23,7 @@ pub mod media;
 pub mod model;
 pub mod names;
 pub mod open;
+pub mod pages;
 pub mod paths;
 pub mod project;
 pub mod qa;

@@ -48,5 +48,11 @@ pub fn read_file(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
             format!("{len} bytes is past Footing's limit of {max} bytes for a file read into memory (raise it with FOOTING_MAX_FILE_BYTES)"),
         ));
     }
-    std::fs::read(path)
+    // As `std::fs::read`, with the buffer on huge pages: large files are read whole.
+    let mut file = std::fs::File::open(path)?;
+    let mut bytes = Vec::new();
+    bytes.try_reserve_exact(len as usize + 1).map_err(|e| std::io::Error::new(std::io::ErrorKind::OutOfMemory, e))?;
+    crate::pages::prefer_huge_pages_for(&mut bytes);
+    std::io::Read::read_to_end(&mut file, &mut bytes)?;
+    Ok(bytes)
 }

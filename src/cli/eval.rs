@@ -91,8 +91,8 @@ pub fn run(a: Args) -> super::CliResult {
     for pair in a.files.chunks(2) {
         let (gt_path, tr_path) = (&pair[0], &pair[1]);
         let read = std::time::Instant::now();
-        let gt = mot::read(gt_path)?;
-        let tr = mot::read(tr_path)?;
+        let gt = mot::read_by(gt_path, mot::Reading::TrackEval)?;
+        let tr = mot::read_by(tr_path, mot::Reading::TrackEval)?;
         times.read += read.elapsed();
         let info = gt_path.parent().and_then(|p| p.parent()).map(|p| p.join("seqinfo.ini")).filter(|p| p.exists());
         let info = info.map(|p| SeqInfo::read(&p)).transpose()?;
@@ -201,19 +201,44 @@ struct Truth {
 }
 
 impl Truths {
-    /// Every file's bytes (on all cores), and which are the same.
+    /// Every distinct file's bytes (on all cores), and which are the same. A file is read whole
+    /// unless an earlier one has its size and length; those are compared with the first of their
+    /// size while being read, in small pieces, and kept only if different — so MOT17's 14
+    /// duplicated ground truths cost reading but no memory (fresh memory costs page faults).
     fn read(files: &[PathBuf], lengths: &[usize], threads: usize, times: &std::sync::Mutex<StageTimes>) -> Truths {
-        let all: Vec<usize> = (0..files.len()).collect();
-        let size = |i: &usize| std::fs::metadata(&files[*i]).map_or(0, |m| m.len());
-        let mut bytes: Vec<Option<Vec<u8>>> = parallel_map(&all, threads, size, times, |&i, mine| {
+        let n = files.len();
+        let sizes: Vec<Option<u64>> = files.iter().map(|f| std::fs::metadata(f).ok().map(|m| m.len())).collect();
+        let leader: Vec<Option<usize>> =
+            (0..n).map(|i| sizes[i].and_then(|size| (0..i).find(|&j| sizes[j] == Some(size) && lengths[j] == lengths[i]))).collect();
+        let size = |i: &usize| sizes[*i].unwrap_or(0);
+        let leaders: Vec<usize> = (0..n).filter(|&i| leader[i].is_none()).collect();
+        let read = |i: usize, mine: &mut StageTimes| {
             let clock = std::time::Instant::now();
             let b = crate::limits::read_file(&files[i]).ok();
             mine.read += clock.elapsed();
             b
+        };
+        let mut bytes: Vec<Option<Vec<u8>>> = (0..n).map(|_| None).collect();
+        for (i, b) in leaders.iter().zip(parallel_map(&leaders, threads, size, times, |&i, mine| read(i, mine))) {
+            bytes[*i] = b;
+        }
+        let followers: Vec<usize> = (0..n).filter(|&i| leader[i].is_some()).collect();
+        // Each follower: `None` if it holds its leader's bytes, else its own (if readable).
+        let theirs = parallel_map(&followers, threads, size, times, |&i, mine| {
+            let clock = std::time::Instant::now();
+            let same = bytes[leader[i].expect("a follower")].as_deref().is_some_and(|b| same_bytes(&files[i], b));
+            mine.read += clock.elapsed();
+            if same { None } else { Some(read(i, mine)) }
         });
-        // Which earlier file has the same bytes and length (comparing bytes checks sizes first).
+        let mut same_as = vec![None; n];
+        for (&i, b) in followers.iter().zip(theirs) {
+            match b {
+                None => same_as[i] = leader[i],
+                Some(b) => bytes[i] = b,
+            }
+        }
         let clock = std::time::Instant::now();
-        let (first, unique) = first_alike(files.len(), |i, j| lengths[i] == lengths[j] && bytes[j].is_some() && bytes[j] == bytes[i]);
+        let (first, unique) = first_alike(n, |i, j| same_as[i] == Some(j) || (lengths[i] == lengths[j] && bytes[j].is_some() && bytes[j] == bytes[i]));
         times.lock().expect("times").read += clock.elapsed();
         let distinct = unique
             .iter()
@@ -238,7 +263,7 @@ impl Truths {
         // Set even if this panics, so that no evaluation waits for it forever.
         let prepared = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             let clock = std::time::Instant::now();
-            let rows = bytes.and_then(|b| mot::parse_bytes(&b, &truth.file).ok());
+            let rows = bytes.and_then(|b| mot::parse_bytes_by(&b, &truth.file, GT_READING).ok());
             times.read += clock.elapsed();
             let clock = std::time::Instant::now();
             let gt = rows.map(|r| eval::GroundTruth::new(&r, truth.length, Some(rule)));
@@ -260,6 +285,22 @@ impl Truths {
     }
 }
 
+/// Whether the file at `path` holds exactly `expected`, read in pieces (any error: no).
+fn same_bytes(path: &Path, expected: &[u8]) -> bool {
+    use std::io::Read;
+    let Ok(mut file) = std::fs::File::open(path) else { return false };
+    let mut piece = vec![0u8; 64 << 10];
+    let mut at = 0;
+    loop {
+        match file.read(&mut piece) {
+            Ok(0) => return at == expected.len(),
+            Ok(k) if expected.get(at..at + k) == Some(&piece[..k]) => at += k,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            _ => return false,
+        }
+    }
+}
+
 /// For each of `n` items the first one `same` as it (`same(i, j)`, j < i; itself if none), and
 /// the items that are their own first, ascending: the distinct ones, to be worked on once.
 fn first_alike(n: usize, same: impl Fn(usize, usize) -> bool) -> (Vec<usize>, Vec<usize>) {
@@ -267,6 +308,12 @@ fn first_alike(n: usize, same: impl Fn(usize, usize) -> bool) -> (Vec<usize>, Ve
     let unique = (0..n).filter(|&i| first[i] == i).collect();
     (first, unique)
 }
+
+/// How the folder mode reads ground truth and tracker files: as TrackEval's reader, refusing
+/// what stops it (a blank line; fewer columns than it indexes: the class in ground truth, the
+/// confidence in tracker files).
+const GT_READING: mot::Reading = mot::Reading::TrackEvalFolder { min_columns: 8 };
+const TRACKER_READING: mot::Reading = mot::Reading::TrackEvalFolder { min_columns: 7 };
 
 /// The frame count a sequence's `seqinfo.ini` gives, which TrackEval needs for every sequence
 /// of the seqmap (and checks for all of them before anything else).
@@ -297,7 +344,7 @@ fn evaluate_sequence<'g>(
     let read = std::time::Instant::now();
     let tracker_file = tracker_dir.join("data").join(format!("{seq}.txt"));
     let tr = if tracker_file.exists() {
-        mot::read(&tracker_file).map_err(anyhow::Error::from)
+        mot::read_by(&tracker_file, TRACKER_READING).map_err(anyhow::Error::from)
     } else {
         let name = tracker_dir.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
         Err(anyhow::anyhow!("Tracker file not found: {name}/data/{seq}.txt ({})", tracker_file.display()))
@@ -309,7 +356,7 @@ fn evaluate_sequence<'g>(
     let gt = match gt() {
         Some(prepared) => prepared,
         None => {
-            reread = eval::GroundTruth::new(&mot::read(&gt_file)?, length, Some(rule));
+            reread = eval::GroundTruth::new(&mot::read_by(&gt_file, GT_READING)?, length, Some(rule));
             &reread
         }
     };
@@ -399,8 +446,13 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
     Ok(ExitCode::SUCCESS)
 }
 
+/// The fields TrackEval's metrics print as integers (`integer_fields` of `clear.py`,
+/// `identity.py`, `count.py`): by name, as TrackEval does — Frag is held as a float (19.0)
+/// and must still print as 19, not as the 1900 a percentage would.
+const INTEGER_FIELDS: [&str; 15] = ["CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT", "PT", "ML", "Frag", "IDTP", "IDFN", "IDFP", "Dets", "GT_Dets", "IDs", "GT_IDs"];
+
 /// TrackEval's printed summary: HOTA, CLEAR, Identity and Count tables, sequences by name then
-/// COMBINED, floats as `{:1.5g}` of 100 × value, integers as they are.
+/// COMBINED, floats as `{:1.5g}` of 100 × value, integers ([`INTEGER_FIELDS`]) as `{:d}`.
 fn trackeval_tables(tracker: &str, results: &[SequenceResult], combined: &SequenceResult) -> String {
     const TABLES: [(&str, &[&str]); 4] = [
         ("HOTA", &["HOTA", "DetA", "AssA", "DetRe", "DetPr", "AssRe", "AssPr", "LocA", "OWTA", "HOTA(0)", "LocA(0)", "HOTALocA(0)"]),
@@ -425,7 +477,7 @@ fn trackeval_tables(tracker: &str, results: &[SequenceResult], combined: &Sequen
                 let v = &raw[metric][*f];
                 let cell = match v {
                     serde_json::Value::Array(xs) => g5(100.0 * xs.iter().filter_map(serde_json::Value::as_f64).sum::<f64>() / xs.len().max(1) as f64),
-                    serde_json::Value::Number(n) if n.is_i64() || n.is_u64() => n.to_string(),
+                    serde_json::Value::Number(n) if INTEGER_FIELDS.contains(f) => n.as_i64().unwrap_or_else(|| n.as_f64().unwrap_or(0.0) as i64).to_string(),
                     serde_json::Value::Number(n) => g5(100.0 * n.as_f64().unwrap_or(0.0)),
                     _ => String::new(),
                 };
@@ -467,6 +519,27 @@ fn g5(x: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::g5;
+
+    /// Files of one size are compared while read: equal ones share a ground truth, a file of the
+    /// same size with other bytes (or another sequence length) gets its own, an unreadable one too.
+    #[test]
+    fn ground_truths_with_the_same_bytes_and_length_are_read_once() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = |name: &str, text: &str| {
+            let p = dir.path().join(name);
+            std::fs::write(&p, text).unwrap();
+            p
+        };
+        let a = "1,1,1,2,3,4,1,1,1\n";
+        let files =
+            [file("a", a), file("b", a), file("c", "2,1,1,2,3,4,1,1,1\n"), file("d", "1,1,1,2,3,4,1,1\n"), file("e", a), dir.path().join("none"), file("f", a)];
+        let lengths = [10, 10, 10, 10, 10, 10, 11];
+        let truths = super::Truths::read(&files, &lengths, 2, &std::sync::Mutex::default());
+        assert_eq!(truths.of_seq, [0, 0, 1, 2, 0, 3, 4]);
+        let names: Vec<_> = truths.distinct.iter().map(|t| t.file.file_name().unwrap().to_string_lossy().into_owned()).collect();
+        assert_eq!(names, ["a", "c", "d", "none", "f"]);
+        assert!(truths.distinct[3].bytes.lock().unwrap().is_none());
+    }
 
     #[test]
     fn five_significant_digits_as_python_prints_them() {

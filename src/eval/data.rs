@@ -109,7 +109,9 @@ fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked
     }
     // Each kept row into its frame's place, its id as an offset from the smallest for now.
     let mut fill = start.clone();
-    let mut items = vec![(0, [0.0; 4], 0); start[t]];
+    let mut items = Vec::with_capacity(start[t]);
+    crate::pages::prefer_huge_pages_for(&mut items);
+    items.resize(start[t], (0, [0.0; 4], 0));
     let with_ids = checked_as.is_some();
     for (k, r) in rows.iter().enumerate() {
         if (r.frame as usize) > t || !keep(r) {
@@ -171,6 +173,53 @@ fn renumber_ids(items: &mut [(usize, [f64; 4], usize)], min_id: i64) -> Vec<i64>
         items.iter_mut().for_each(|i| i.0 = offsets.binary_search(&i.0).expect("collected above"));
         offsets.into_iter().map(original).collect()
     }
+}
+
+/// TrackEval's labels for a sequence's unique ids, given ascending (`mot_challenge_2d_box.py`:
+/// `id_map = nan * ones(max + 1); id_map[unique] = arange(len(unique))`, read back as
+/// `id_map[ids]`); `None` when every id is ≥ 0 and its label is its rank. NumPy counts a
+/// negative index from the end: id u < 0 writes slot u + max + 1, and a larger id of that value
+/// overwrites it later — both then read that id's rank (one identity to TrackEval), while u's
+/// own rank is counted among the ids but never used. Below −(max + 1), or with no id ≥ 0,
+/// NumPy raises an IndexError and TrackEval stops: an error here.
+fn trackeval_labels(ascending: &[i64], what: &str) -> Result<Option<Vec<usize>>, String> {
+    let (Some(&min), Some(&max)) = (ascending.first(), ascending.last()) else { return Ok(None) };
+    if min >= 0 {
+        return Ok(None);
+    }
+    let slots = i128::from(max) + 1;
+    if i128::from(min) + slots < 0 {
+        return Err(format!(
+            "{what} id {min}: TrackEval cannot relabel it (its NumPy table has {} slots, from the largest id {max}, and a negative id counts from the end: IndexError)",
+            slots.max(0)
+        ));
+    }
+    let labels = ascending
+        .iter()
+        .enumerate()
+        .map(|(rank, &u)| if u < 0 { ascending.binary_search(&((i128::from(u) + slots) as i64)).unwrap_or(rank) } else { rank })
+        .collect();
+    Ok(Some(labels))
+}
+
+/// The error TrackEval's check after preprocessing gives when its relabelling
+/// ([`trackeval_labels`]) made two ids of one frame one: `None` if no frame has a label twice.
+fn merged_twice(frames: &[Vec<usize>], original: &[i64], labels: &[usize], what: &str) -> Option<String> {
+    let mut seen = vec![usize::MAX; original.len()];
+    for (f, ids) in frames.iter().enumerate() {
+        for &id in ids {
+            if seen[id] == f {
+                let both: Vec<String> = (0..original.len()).filter(|&k| labels[k] == id).map(|k| original[k].to_string()).collect();
+                return Some(format!(
+                    "{what} ids {} are one id to TrackEval (NumPy reads a negative index from the end when it relabels ids) and appear together in frame {}",
+                    both.join(" and "),
+                    f + 1
+                ));
+            }
+            seen[id] = f;
+        }
+    }
+    None
 }
 
 /// Every pair of `rows` × `boxes` with a positive IoU, as (row, box, IoU) in row-major order.
@@ -293,6 +342,8 @@ pub struct GroundTruth {
     /// The original ids of the kept rows, ascending.
     original: Vec<i64>,
     kept: usize,
+    /// (frame, line, class) of the rows whose class is none of MOTChallenge's 1–13, in file order.
+    invalid_classes: Vec<(u32, usize, i64)>,
 }
 
 impl GroundTruth {
@@ -313,13 +364,23 @@ impl GroundTruth {
             None => None,
         };
         let seen = all.as_ref().unwrap_or(&g);
-        // Read in file order: the frames' rows are in file order within a frame only, and a
-        // file sorted by id sends a frame's lookups all over it.
-        let distractor_row: Vec<bool> = match classes {
-            Some(b) => gt.iter().map(|r| b.is_distractor(class_of(r))).collect(),
-            None => Vec::new(),
-        };
+        // Each row's class read once, in file order: the frames' rows are in file order within a
+        // frame only, and a file sorted by id sends a frame's lookups all over it. Classes outside
+        // MOTChallenge's 1–13 stop TrackEval's preprocessing, but only on a frame where the
+        // tracker has boxes too: kept until a tracker is met.
+        let (mut distractor_row, mut invalid_classes) = (Vec::new(), Vec::new());
+        if let Some(b) = classes {
+            distractor_row.reserve_exact(gt.len());
+            for r in gt {
+                let class = class_of(r);
+                distractor_row.push(b.is_distractor(class));
+                if (r.frame as usize) <= t && !(1..=13).contains(&class) {
+                    invalid_classes.push((r.frame, r.line, class));
+                }
+            }
+        }
         let mut boxes = Vec::with_capacity(seen.items.len());
+        crate::pages::prefer_huge_pages_for(&mut boxes);
         let mut has_distractor = vec![false; t];
         let mut ids = Vec::with_capacity(t);
         for f in 0..t {
@@ -337,7 +398,13 @@ impl GroundTruth {
                 has_distractor[f] |= distractor;
                 boxes.push(GtBox { bbox, kept, distractor });
             }
-            ids.push(kept_gt.iter().map(|&(id, _, _)| id).collect());
+            ids.push(kept_gt.iter().map(|&(id, _, _)| id).collect::<Vec<usize>>());
+        }
+        if let Some(labels) = trackeval_labels(&g.ids, "ground-truth")? {
+            ids.iter_mut().flatten().for_each(|id| *id = labels[*id]);
+            if let Some(e) = merged_twice(&ids, &g.ids, &labels, "ground-truth") {
+                return Err(e);
+            }
         }
         Ok(GroundTruth {
             num_timesteps: t,
@@ -347,6 +414,7 @@ impl GroundTruth {
             ids: std::sync::Arc::new(ids),
             original: g.ids,
             kept: g.items.len(),
+            invalid_classes,
         })
     }
 
@@ -357,7 +425,34 @@ impl GroundTruth {
     /// The evaluation data of `tracker`'s rows against this ground truth.
     pub fn against(&self, tracker: &[MotRow]) -> Result<SequenceData, String> {
         let t = self.num_timesteps;
-        let k = group_rows(tracker, t, |_| true, Some("tracker"))?;
+        // TrackEval evaluates the pedestrian class only, and stops at the first frame with a
+        // tracker row of a class above 1 (column 8, `astype(int)`), whatever the benchmark.
+        let other_class = std::cell::Cell::new(None::<(u32, usize, i64)>);
+        let k = group_rows(
+            tracker,
+            t,
+            |r| {
+                if let Some(c) = r.class().filter(|&c| c >= 2.0) {
+                    let here = (r.frame, r.line, c as i64);
+                    if other_class.get().is_none_or(|o| here < o) {
+                        other_class.set(Some(here));
+                    }
+                }
+                true
+            },
+            Some("tracker"),
+        )?;
+        if let Some((frame, line, class)) = other_class.get() {
+            return Err(format!(
+                "tracker line {line}: class {class} in column 8 (frame {frame}): TrackEval evaluates only the pedestrian class (1) and stops at a tracker row of another"
+            ));
+        }
+        let occupied = |f: u32| f >= 1 && k.start[f as usize] > k.start[f as usize - 1];
+        if let Some(&(frame, line, class)) = self.invalid_classes.iter().filter(|c| occupied(c.0)).min_by_key(|c| (c.0, c.1)) {
+            return Err(format!(
+                "ground truth line {line}: class {class} is none of MOTChallenge's classes 1–13 (TrackEval's preprocessing refuses it on frame {frame}, where the tracker has boxes)"
+            ));
+        }
         let mut assigner = super::Assigner::default();
         let mut finder = Overlaps::new();
         let (mut overlaps, mut edges, mut chosen) = (Vec::new(), Vec::new(), Vec::new());
@@ -410,6 +505,12 @@ impl GroundTruth {
             }
         }
         tracker_ids.iter_mut().flatten().for_each(|id| *id = dense[*id]);
+        if let Some(labels) = trackeval_labels(&tracker_original, "tracker")? {
+            tracker_ids.iter_mut().flatten().for_each(|id| *id = labels[*id]);
+            if let Some(e) = merged_twice(&tracker_ids, &tracker_original, &labels, "tracker") {
+                return Err(e);
+            }
+        }
         Ok(SequenceData {
             num_timesteps: t,
             num_gt_dets: self.kept,
@@ -470,6 +571,52 @@ mod tests {
             let want: Vec<usize> = (0..10).filter(|&j| j != 4).collect();
             assert_eq!(found.iter().map(|o| o.1).collect::<Vec<_>>(), want, "{nan}");
         }
+    }
+
+    /// TrackEval's `id_map[ids]`: a negative id reads the slot counted from the end of a table
+    /// sized by the largest id, which a larger id of that value overwrites (checked against
+    /// NumPy by hand: `m = nan * ones(5); m[[-1, 1, 2, 4]] = arange(4); m[[-1, 4]] == [3, 3]`).
+    #[test]
+    fn negative_ids_are_labelled_as_trackevals_numpy_table_reads_them() {
+        assert_eq!(trackeval_labels(&[1, 2, 9], "t").unwrap(), None);
+        // -2 writes slot 3, which no id overwrites: it keeps its own rank.
+        assert_eq!(trackeval_labels(&[-2, 1, 2, 4], "t").unwrap(), Some(vec![0, 1, 2, 3]));
+        // -1 writes slot 4, overwritten by id 4: one identity, rank 0 counted but unused.
+        assert_eq!(trackeval_labels(&[-1, 1, 2, 4], "t").unwrap(), Some(vec![3, 1, 2, 3]));
+        for beyond in [&[-6i64, 1, 4][..], &[-3, -1], &[-1]] {
+            assert!(trackeval_labels(beyond, "tracker").unwrap_err().contains("IndexError"), "{beyond:?}");
+        }
+    }
+
+    fn row(frame: u32, id: i64, x: f64) -> MotRow {
+        MotRow { frame, id, bbox: crate::model::BBox::new(x, 0.0, 50.0, 100.0), conf: 1.0, tail: Default::default(), line: frame as usize }
+    }
+
+    #[test]
+    fn merged_ids_count_among_the_ids_and_together_in_a_frame_are_an_error() {
+        let gt = [row(1, 1, 0.0), row(2, 2, 200.0)];
+        // -1 and 0: a table of one slot, which both read.
+        let d = prepare(&gt, &[row(1, -1, 0.0), row(2, 0, 200.0)], None).unwrap();
+        assert_eq!((d.tracker_ids.clone(), d.num_tracker_ids), (vec![vec![1], vec![1]], 2));
+        let err = prepare(&gt, &[row(1, -1, 0.0), row(1, 0, 200.0)], None).unwrap_err();
+        assert!(err.contains("tracker ids -1 and 0 are one id to TrackEval") && err.contains("frame 1"), "{err}");
+        let err = prepare(&[row(1, -1, 0.0), row(1, 0, 200.0)], &[], None).unwrap_err();
+        assert!(err.contains("ground-truth ids -1 and 0"), "{err}");
+    }
+
+    /// TrackEval stops at a tracker row of a class above 1 (any benchmark), and with MOT17's
+    /// preprocessing at a ground-truth class outside 1–13 — only on a frame the tracker has boxes in.
+    #[test]
+    fn classes_trackeval_refuses_are_errors_naming_the_line() {
+        let classed = |r: MotRow, class: f64| MotRow { tail: crate::formats::mot::Tail::from_slice(&[class, 1.0]), ..r };
+        let gt = [classed(row(1, 1, 0.0), 1.0), classed(row(2, 1, 0.0), 14.0)];
+        let car = [row(1, 1, 0.0), classed(row(1, 2, 90.0), 2.0)];
+        let err = prepare(&gt[..1], &car, None).unwrap_err();
+        assert!(err.contains("tracker line 1: class 2 in column 8"), "{err}");
+        let err = prepare_with(&gt, &[row(2, 1, 0.0)], None, Some(MotBenchmark::Mot17)).unwrap_err();
+        assert!(err.contains("ground truth line 2: class 14") && err.contains("frame 2"), "{err}");
+        assert!(prepare_with(&gt, &[row(1, 1, 0.0)], None, Some(MotBenchmark::Mot17)).is_ok());
+        assert!(prepare_with(&gt, &[row(2, 1, 0.0)], None, Some(MotBenchmark::Mot15)).is_ok());
     }
 
     #[test]

@@ -42,30 +42,45 @@ impl MotRow {
     }
 }
 
+/// Which reader's rules a file is read by.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reading {
+    /// Footing's own: a fractional frame or id is refused (a writer's bug, and an import must
+    /// not guess); blank lines and `#` comments carry no row.
+    Footing,
+    /// TrackEval's (`_load_simple_text_file`, `mot_challenge_2d_box.py`), as `footing eval`
+    /// reads file pairs: frames and ids truncated toward zero (`int(float(x))`, `astype(int)`).
+    TrackEval,
+    /// TrackEval's with its refusals, for its folder layout: a blank or `#` line, and a row of
+    /// fewer than `min_columns` columns, stop TrackEval (7 in a tracker file: it reads the
+    /// confidence; 8 in ground truth: the class) and are errors here too.
+    TrackEvalFolder { min_columns: usize },
+}
+
 /// Parse a MOT file. Every row needs at least the 6 box columns; a 7th (confidence) defaults to 1.
 pub fn parse(text: &str, path: &Path) -> Result<Vec<MotRow>, FormatError> {
-    parse_rows(text.as_bytes(), path)
+    parse_rows(text.as_bytes(), path, Reading::Footing)
 }
 
 /// [`parse`] over bytes: only lines the fast path declines need to be UTF-8 (the fast path
 /// reads ASCII alone), so a file is not validated as a whole first.
-fn parse_rows(bytes: &[u8], path: &Path) -> Result<Vec<MotRow>, FormatError> {
+fn parse_rows(bytes: &[u8], path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
     // Long files (detections with appearance vectors run to hundreds of MB) are parsed as two
     // halves on two threads, split after a newline; the first half's error wins, as it would
     // reading in order, and line numbers count on across the cut.
     const PARALLEL_MIN_BYTES: usize = 4 << 20;
     if bytes.len() < PARALLEL_MIN_BYTES {
-        return parse_lines(bytes, 0, path);
+        return parse_lines(bytes, 0, path, reading);
     }
     let mid = bytes.len() / 2;
     let Some(nl) = memchr::memchr(b'\n', &bytes[mid..]) else {
-        return parse_lines(bytes, 0, path);
+        return parse_lines(bytes, 0, path, reading);
     };
     let (first, second) = bytes.split_at(mid + nl + 1);
     let lines_before = memchr::memchr_iter(b'\n', first).count();
     let (a, b) = std::thread::scope(|s| {
-        let a = s.spawn(|| parse_lines(first, 0, path));
-        let b = parse_lines(second, lines_before, path);
+        let a = s.spawn(|| parse_lines(first, 0, path, reading));
+        let b = parse_lines(second, lines_before, path, reading);
         (a.join().unwrap_or_else(|e| std::panic::resume_unwind(e)), b)
     });
     let mut rows = a?;
@@ -75,7 +90,7 @@ fn parse_rows(bytes: &[u8], path: &Path) -> Result<Vec<MotRow>, FormatError> {
 
 /// Parse the lines of `text`, which starts after `lines_before` lines of the file. Lines end
 /// at `\n` (a `\r` before it dropped), as `str::lines` splits them.
-fn parse_lines(text: &[u8], lines_before: usize, path: &Path) -> Result<Vec<MotRow>, FormatError> {
+fn parse_lines(text: &[u8], lines_before: usize, path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
     // One allocation for the rows, of the right size (counting newlines is cheap next to
     // parsing), none per row. Blank and comment lines count too, so a file of newlines would
     // ask for ~96 bytes per byte: no more than the shortest rows (11 bytes) could fill, and
@@ -85,6 +100,7 @@ fn parse_lines(text: &[u8], lines_before: usize, path: &Path) -> Result<Vec<MotR
     if rows.try_reserve_exact(wanted).is_err() {
         rows = Vec::new();
     }
+    crate::pages::prefer_huge_pages_for(&mut rows);
     let mut values: Vec<f64> = Vec::with_capacity(16);
     let (mut at, mut line) = (0, lines_before);
     while at < text.len() {
@@ -98,11 +114,15 @@ fn parse_lines(text: &[u8], lines_before: usize, path: &Path) -> Result<Vec<MotR
             let raw = raw.strip_suffix(b"\r").unwrap_or(raw);
             at = end + 1;
             let raw = std::str::from_utf8(raw).map_err(|e| FormatError::at(path, line, None, format!("not UTF-8 text: {e}")))?;
-            if !fields_slowly(raw, line, path, &mut values)? {
+            if !fields_slowly(raw, line, path, reading, &mut values)? {
+                if let Reading::TrackEvalFolder { .. } = reading {
+                    let what = if raw.trim().is_empty() { "a blank line" } else { "a `#` comment line" };
+                    return Err(FormatError::at(path, line, None, format!("{what}: TrackEval's reader cannot read a file with one (it stops at the row)")));
+                }
                 continue;
             }
         }
-        rows.push(row_of(&values, line, path)?);
+        rows.push(row_of(&values, line, path, reading)?);
     }
     Ok(rows)
 }
@@ -288,7 +308,7 @@ fn quotient_rounded(mantissa: u64, decimals: usize) -> f64 {
 
 /// Any line [`number_fields`] does not take: blank lines and `#` comments (`Ok(false)`: no
 /// row), whitespace-separated columns, exponents, `nan`/`inf` (refused), and the errors.
-fn fields_slowly(raw: &str, line: usize, path: &Path, values: &mut Vec<f64>) -> Result<bool, FormatError> {
+fn fields_slowly(raw: &str, line: usize, path: &Path, reading: Reading, values: &mut Vec<f64>) -> Result<bool, FormatError> {
     values.clear();
     let content = raw.trim();
     // Blank lines and `#` comments (converters write a header) carry no row.
@@ -296,9 +316,16 @@ fn fields_slowly(raw: &str, line: usize, path: &Path, values: &mut Vec<f64>) -> 
         return Ok(false);
     }
     let mut col = 1;
-    // `,` (with or without spaces after it) as MOTChallenge writes, else whitespace.
-    let comma = content.contains(',');
-    let fields: Box<dyn Iterator<Item = &str>> = if comma { Box::new(content.split(',')) } else { Box::new(content.split_ascii_whitespace()) };
+    // `,` (with or without spaces after it) as MOTChallenge writes, else whitespace. TrackEval's
+    // `csv.Sniffer` also takes `;` (as spreadsheets in many locales write); Datumaro's MOT
+    // reader does not, nor does Footing's import.
+    let separators: &[char] = if reading == Reading::Footing { &[','] } else { &[',', ';'] };
+    let separator = separators.iter().copied().find(|&c| content.contains(c));
+    let comma = separator.is_some();
+    let fields: Box<dyn Iterator<Item = &str>> = match separator {
+        Some(c) => Box::new(content.split(c)),
+        None => Box::new(content.split_ascii_whitespace()),
+    };
     let mut fields = fields.peekable();
     while let Some(field) = fields.next() {
         let f = field.trim();
@@ -320,24 +347,32 @@ fn fields_slowly(raw: &str, line: usize, path: &Path, values: &mut Vec<f64>) -> 
 }
 
 /// One row from a line's numbers, checked.
-fn row_of(values: &[f64], line: usize, path: &Path) -> Result<MotRow, FormatError> {
+fn row_of(values: &[f64], line: usize, path: &Path, reading: Reading) -> Result<MotRow, FormatError> {
     if values.len() < 6 {
         return Err(FormatError::at(path, line, None, format!("{} columns; a MOT row needs at least frame,id,left,top,width,height", values.len())));
     }
-    let frame = values[0];
-    // Whole numbers tested by casts, not `fract` (a libm call on x86-64's baseline, per row).
+    if let Reading::TrackEvalFolder { min_columns } = reading
+        && values.len() < min_columns
+    {
+        let needs = if min_columns >= 8 { "8 in ground truth (…,conf,class)" } else { "7 in a tracker file (…,height,conf)" };
+        return Err(FormatError::at(path, line, None, format!("{} columns: TrackEval needs at least {needs}", values.len())));
+    }
+    // Truncated by casts (toward zero, as Python's `int` and NumPy's `astype(int)`), not `trunc`
+    // (a libm call on x86-64's baseline, per row).
+    let truncated = |v: f64| if v.abs() < 4_503_599_627_370_496.0 { (v as i64) as f64 } else { v };
+    let (frame, id) = if reading == Reading::Footing { (values[0], values[1]) } else { (truncated(values[0]), truncated(values[1])) };
     if !(1.0..=f64::from(u32::MAX)).contains(&frame) || f64::from(frame as u32) != frame {
         return Err(FormatError::at(path, line, Some(1), format!("frame {frame} is not a whole number ≥ 1 (MOT frames start at 1)")));
     }
     if let Some(e) = crate::limits::frames_error(frame as u64) {
         return Err(FormatError::at(path, line, Some(1), format!("frame {frame}: {e}")));
     }
-    if !is_whole(values[1]) {
+    if !is_whole(id) {
         return Err(FormatError::at(path, line, None, format!("id {} is not a whole number", values[1])));
     }
     Ok(MotRow {
         frame: frame as u32,
-        id: values[1] as i64,
+        id: id as i64,
         bbox: BBox::new(values[2], values[3], values[4], values[5]),
         conf: values.get(6).copied().unwrap_or(1.0),
         tail: values.get(7..).map(Tail::from_slice).unwrap_or_default(),
@@ -351,13 +386,23 @@ fn is_whole(v: f64) -> bool {
 }
 
 pub fn read(path: &Path) -> Result<Vec<MotRow>, FormatError> {
-    let bytes = crate::limits::read_file(path).map_err(|e| FormatError::io(path, e))?;
-    parse_bytes(&bytes, path)
+    read_by(path, Reading::Footing)
 }
 
 /// [`parse`] of a file's bytes: lines that are not UTF-8 text are errors naming their line.
 pub fn parse_bytes(bytes: &[u8], path: &Path) -> Result<Vec<MotRow>, FormatError> {
-    parse_rows(bytes, path)
+    parse_rows(bytes, path, Reading::Footing)
+}
+
+/// [`read`] by another reader's rules.
+pub fn read_by(path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
+    let bytes = crate::limits::read_file(path).map_err(|e| FormatError::io(path, e))?;
+    parse_bytes_by(&bytes, path, reading)
+}
+
+/// [`parse_bytes`] by another reader's rules.
+pub fn parse_bytes_by(bytes: &[u8], path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
+    parse_rows(bytes, path, reading)
 }
 
 /// Which MOTChallenge benchmark's rule reads a ground-truth file, as TrackEval's `BENCHMARK`:
@@ -731,7 +776,7 @@ mod parallel_tests {
         assert!(text.len() > 4 << 20);
         let p = Path::new("long.txt");
         let halves = parse(&text, p).unwrap();
-        let one = parse_lines(text.as_bytes(), 0, p).unwrap();
+        let one = parse_lines(text.as_bytes(), 0, p, Reading::Footing).unwrap();
         assert_eq!(halves, one);
         assert_eq!(halves.last().unwrap().line, 200_000);
     }
@@ -753,6 +798,47 @@ mod parallel_tests {
 #[cfg(test)]
 mod fast_path_tests {
     use super::*;
+
+    #[test]
+    fn trackevals_reading_truncates_fractional_frames_and_ids_footings_refuses_them() {
+        let text = "1.0,7.25,1,2,3,4\n2.9,-3.5,1,2,3,4\n";
+        let rows = parse_bytes_by(text.as_bytes(), Path::new("t.txt"), Reading::TrackEval).unwrap();
+        assert_eq!(rows.iter().map(|r| (r.frame, r.id)).collect::<Vec<_>>(), [(1, 7), (2, -3)]);
+        let err = parse(text, Path::new("t.txt")).unwrap_err().to_string();
+        assert!(err.contains("t.txt:1") && err.contains("id 7.25 is not a whole number"), "{err}");
+        // `int(float("0.5"))` is frame 0, which TrackEval refuses too.
+        assert!(parse_bytes_by(b"0.5,1,1,2,3,4\n", Path::new("t.txt"), Reading::TrackEval).is_err());
+    }
+
+    /// TrackEval's reader takes `;` as commas (its `csv.Sniffer`); Footing's, as Datumaro's, refuses it.
+    #[test]
+    fn semicolons_separate_columns_for_trackevals_reading_only() {
+        let p = Path::new("t.txt");
+        let semicolons = "1;2;3.5;4;5;6;0.9\n2; 3; 1; 2; 3; 4; 1;\n";
+        assert_eq!(parse_bytes_by(semicolons.as_bytes(), p, Reading::TrackEval).unwrap(), parse("1,2,3.5,4,5,6,0.9\n2,3,1,2,3,4,1\n", p).unwrap());
+        assert!(parse(semicolons, p).is_err());
+    }
+
+    /// What stops TrackEval's reader stops the folder mode's, naming the line; Footing's own
+    /// reading and the pair mode's skip blank and `#` lines and default the confidence.
+    #[test]
+    fn the_folder_reading_refuses_what_trackeval_cannot_read() {
+        let p = Path::new("t.txt");
+        let tracker = Reading::TrackEvalFolder { min_columns: 7 };
+        let cases = [
+            ("1,1,1,2,3,4,1\n\n2,1,1,2,3,4,1\n", "t.txt:2", "a blank line"),
+            ("# made by hand\n1,1,1,2,3,4,1\n", "t.txt:1", "comment"),
+            ("1,1,1,2,3,4,1\n2,1,1,2,3,4\n", "t.txt:2", "6 columns: TrackEval needs at least 7"),
+        ];
+        for (text, at, why) in cases {
+            let err = parse_bytes_by(text.as_bytes(), p, tracker).unwrap_err().to_string();
+            assert!(err.contains(at) && err.contains(why), "{err}");
+            assert!(parse_bytes_by(text.as_bytes(), p, Reading::TrackEval).is_ok());
+        }
+        let gt = Reading::TrackEvalFolder { min_columns: 8 };
+        let err = parse_bytes_by(b"1,1,1,2,3,4,1\n", p, gt).unwrap_err().to_string();
+        assert!(err.contains("needs at least 8 in ground truth"), "{err}");
+    }
     use proptest::prelude::*;
 
     proptest! {
@@ -795,7 +881,7 @@ mod fast_path_tests {
     /// What the general reader makes of a line (`None`: no row or an error).
     fn slowly(line: &str) -> Option<Vec<f64>> {
         let mut v = Vec::new();
-        match fields_slowly(line, 1, Path::new("t.txt"), &mut v) {
+        match fields_slowly(line, 1, Path::new("t.txt"), Reading::Footing, &mut v) {
             Ok(true) => Some(v),
             _ => None,
         }
@@ -906,7 +992,7 @@ mod fast_path_tests {
         let err = parse(&huge, Path::new("t.txt")).unwrap_err().to_string();
         assert!(err.contains("t.txt:1") && err.contains("not a finite number"), "{err}");
         let blank = "\n".repeat(100_000);
-        let rows = parse_lines(blank.as_bytes(), 0, Path::new("t.txt")).unwrap();
+        let rows = parse_lines(blank.as_bytes(), 0, Path::new("t.txt"), Reading::Footing).unwrap();
         assert!(rows.is_empty() && rows.capacity() <= blank.len() / 11 + 1, "{}", rows.capacity());
     }
 

@@ -1,0 +1,303 @@
+#!/usr/bin/env python3
+"""Outside check: `footing eval --gt-folder` against TrackEval itself on real MOT17 ground truth, with
+MOT17's preprocessing on (distractor matching, zero-marked and non-pedestrian rows), for trackers
+nobody tuned Footing on.
+
+Usage: trackeval_mot17_compare.py FOOTING_BIN SHARED/outside/mot/MOT17-MPNTrack WORKDIR
+
+The trackers are made here from the ground truth with a fixed seed, each stressing one part of
+TrackEval's rules (`mot_challenge_2d_box.py`):
+- bytetrack: `footing track` on jittered detections of every visible row (distractors and occluders
+  too), with misses and false positives: a realistic tracker, full-precision floats.
+- copies: every ground-truth row of every class and zero-marked ones, copied exactly (IoU 1 ties
+  where rows coincide), ids permuted and written as floats (`12.0`), id 0, ids up to 10^6.
+- half: boxes at IoU exactly 0.5 of a ground-truth row (half or double width), at the edge of the
+  distractor match's `0.5 - eps`, and boxes between two rows, overlapping both alike; seven columns.
+- sparse: every third frame, ids swapped at random between two people and tracks cut: IDSW, Frag.
+- negative: some people's ids negative, as trackers write tentative tracks. TrackEval relabels with
+  `id_map[ids]`, and NumPy reads a negative index from the end: id u < 0 becomes one identity with
+  id u + max + 1 where that exists (never in the same frame here: TrackEval would stop).
+- fractions: frames written `12.0`, ids `7.25`: TrackEval's `int(float(x))` and `astype(int)`;
+  semicolons between the columns, a space after each, CRLF line ends (its `csv.Sniffer` dialect).
+TrackEval runs in-process (MotChallenge2DBox, BENCHMARK MOT17, SEQMAP_FILE for a subset); every HOTA
+field at every alpha and every CLEAR/Identity/Count field of every sequence and COMBINED must agree
+to 1e-9, and the printed tables must be TrackEval's line for line. Then files TrackEval refuses must be refused by Footing too, saying why: a tracker row of
+class 2, a negative id beyond NumPy's table, two ids one to TrackEval in one frame, a blank line,
+rows of six columns, and a ground truth row of class 14 (in a copy of one sequence's ground truth, made in WORKDIR).
+"""
+import json
+import os
+import random
+import subprocess
+import sys
+
+import trackeval
+
+SEQS = ["MOT17-02-FRCNN", "MOT17-05-SDP", "MOT17-09-DPM", "MOT17-11-SDP", "MOT17-13-DPM"]
+
+
+def gt_rows(root, seq):
+    rows = []
+    for line in open(f"{root}/gt/mot_challenge/MOT17-train/{seq}/gt/gt.txt"):
+        c = line.strip().split(",")
+        if len(c) >= 9:
+            rows.append((int(c[0]), int(c[1]), *map(float, c[2:6]), int(c[6]), int(c[7]), float(c[8])))
+    return rows
+
+
+def write(path, lines):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.writelines(lines)
+
+
+def bytetrack(bin, work, rows, rng):
+    dets = []
+    for frame, _, x, y, w, h, _, _, vis in rows:
+        if vis < 0.1 or rng.random() < 0.12:
+            continue
+        s = 0.04 * (w + h) / 2
+        dets.append(f"{frame},-1,{x + rng.gauss(0, s)},{y + rng.gauss(0, s)},{w * rng.uniform(0.92, 1.08)},"
+                    f"{h * rng.uniform(0.92, 1.08)},{rng.uniform(0.2, 1.0)},-1,-1,-1\n")
+        if rng.random() < 0.03:
+            dets.append(f"{frame},-1,{rng.uniform(0, 1800)},{rng.uniform(0, 900)},{rng.uniform(20, 120)},"
+                        f"{rng.uniform(60, 300)},{rng.uniform(0.2, 0.9)},-1,-1,-1\n")
+    dets.sort(key=lambda l: int(l.split(",", 1)[0]))
+    write(f"{work}/dets.txt", dets)
+    out = f"{work}/bt.txt"
+    subprocess.run([bin, "track", f"{work}/dets.txt", "-o", out, "--quiet"], check=True)
+    return open(out).readlines()
+
+
+def copies(rows, rng):
+    ids = sorted({r[1] for r in rows})
+    new = list(range(len(ids)))
+    rng.shuffle(new)
+    perm = {old: (0 if n == 0 else n * 997 % 1_000_003) for old, n in zip(ids, new)}
+    return [f"{f},{perm[i]}.0,{x},{y},{w},{h},1,-1,-1,-1\n" for f, i, x, y, w, h, *_ in rows]
+
+
+def half(rows, rng):
+    out, by_frame = [], {}
+    for r in rows:
+        by_frame.setdefault(r[0], []).append(r)
+    for f, frame_rows in sorted(by_frame.items()):
+        for k, (_, i, x, y, w, h, _, cls, _) in enumerate(frame_rows):
+            choice = rng.random()
+            if choice < 0.35:
+                out.append(f"{f},{i},{x},{y},{w / 2},{h},0.9\n")  # IoU exactly 0.5
+            elif choice < 0.6:
+                out.append(f"{f},{i},{x},{y},{w * 2},{h},0.9\n")  # IoU exactly 0.5 too
+            elif choice < 0.7 and k + 1 < len(frame_rows):
+                # Between this row and the next, overlapping both: the match's ties and near-ties.
+                o = frame_rows[k + 1]
+                out.append(f"{f},{i},{(x + o[2]) / 2},{(y + o[3]) / 2},{(w + o[4]) / 2},{(h + o[5]) / 2},0.8\n")
+            elif choice < 0.9:
+                out.append(f"{f},{i},{x + rng.uniform(-3, 3)},{y},{w},{h + rng.uniform(-3, 3)},0.7\n")
+    return out
+
+
+def sparse(rows, rng):
+    swap = {}
+    out = []
+    for f, i, x, y, w, h, zero, cls, vis in rows:
+        if f % 3 or cls != 1:
+            continue
+        if rng.random() < 0.002:
+            swap[i] = rng.choice([r[1] for r in rows[:200]])
+        tid = swap.get(i, i) + (1000 if (f // 150) % 2 and i % 4 == 0 else 0)
+        out.append(f"{f},{tid},{x},{y},{w},{h},1,-1,-1,-1\n")
+    seen, unique = set(), []
+    for l in out:  # a swap may give two rows of a frame one id: keep the first, as a tracker would
+        key = tuple(l.split(",")[:2])
+        if key not in seen:
+            seen.add(key)
+            unique.append(l)
+    return unique
+
+
+def negative(rows, rng):
+    people = [r for r in rows if r[7] == 1]
+    flip = {i for i in {r[1] for r in people} if i % 7 == 3}
+    top = max(r[1] for r in people if r[1] not in flip)
+    frames = {}
+    for r in people:
+        frames.setdefault(r[0], set()).add(r[1])
+    out = []
+    for f, i, x, y, w, h, *_ in people:
+        if i in flip:
+            partner = top + 1 - i  # the id NumPy's table reads for -i
+            if partner in frames[f] and partner not in flip:
+                continue  # both in one frame: TrackEval refuses the file; a miss instead
+            i = -i
+        out.append(f"{f},{i},{x},{y},{w},{h},1,-1,-1,-1\n")
+    return out
+
+
+def fractions(rows, rng):
+    return [f"{f}.0; {i + 0.25}; {x}; {y}; {w}; {h}; {rng.uniform(0, 1)}\r\n" for f, i, x, y, w, h, z, cls, _ in rows if cls == 1 and f % 2]
+
+
+def refusals(bin, root, work):
+    """Files TrackEval stops at, each with TrackEval's words and Footing's."""
+    seq = SEQS[0]
+    rows = [r for r in gt_rows(root, seq) if r[7] == 1]
+    top = max(r[1] for r in rows)
+    line = lambda r, i=None, cls=-1: f"{r[0]},{r[1] if i is None else i},{r[2]},{r[3]},{r[4]},{r[5]},1,{cls},-1,-1\n"
+    first = [r for r in rows if r[0] == rows[0][0]]
+    cases = {
+        "car": ([line(r, cls=2 if k == 3 else -1) for k, r in enumerate(rows)], "only valid for pedestrian class", "only the pedestrian class"),
+        "beyond": ([line(r, -5 * top if k == 10 else None) for k, r in enumerate(rows)], "Unknown error", "IndexError"),
+        "together": ([line(r, first[1][1] - top - 1 if r is first[0] else None) for r in rows], "same ID more than once", "are one id to TrackEval"),
+        "blank": ([line(r) for r in rows[:40]] + ["\n"] + [line(r) for r in rows[40:]], "invalidly formatted", "a blank line"),
+        "six": ([",".join(line(r).split(",")[:6]) + "\n" for r in rows], "Unknown error", "needs at least 7"),
+    }
+    trackers = f"{work}/refused"
+    for name, (lines, _, _) in cases.items():
+        write(f"{trackers}/MOT17-train/{name}/data/{seq}.txt", lines)
+    seqmap = f"{work}/seqmap-one.txt"
+    write(seqmap, ["name\n", seq + "\n"])
+    # A ground-truth copy with one row of class 14, and a tracker with a box on its frame.
+    gt_root = f"{work}/gt14"
+    src = f"{root}/gt/mot_challenge/MOT17-train/{seq}"
+    gt_lines = open(f"{src}/gt/gt.txt").readlines()
+    c = gt_lines[5].split(",")
+    c[7] = "14"
+    gt_lines[5] = ",".join(c)
+    write(f"{gt_root}/MOT17-train/{seq}/gt/gt.txt", gt_lines)
+    write(f"{gt_root}/MOT17-train/{seq}/seqinfo.ini", open(f"{src}/seqinfo.ini").readlines())
+    write(f"{work}/refused14/MOT17-train/t/data/{seq}.txt", [line(r) for r in rows])
+    runs = [(root + "/gt/mot_challenge", trackers, name, te, ours) for name, (_, te, ours) in cases.items()]
+    runs.append((gt_root, f"{work}/refused14", "t", "invalid gt classes", "none of MOTChallenge's classes"))
+    for gt_folder, tr_folder, name, te_words, our_words in runs:
+        _, msgs = trackeval_results(gt_folder, tr_folder, [name], seqmap)
+        assert te_words in msgs[name], f"TrackEval on {name}: {msgs[name]}"
+        out = subprocess.run([bin, "eval", "--gt-folder", gt_folder, "--trackers-folder", tr_folder, "--benchmark", "MOT17",
+                              "--split", "train", "--seqmap", seqmap, "--tracker", name], capture_output=True, text=True)
+        if out.returncode == 0 or our_words not in out.stderr:
+            sys.exit(f"FAIL: TrackEval refuses {name} ({msgs[name].strip().splitlines()[-1]}); footing: rc {out.returncode}, {out.stderr.strip()}")
+        print(f"trackeval vs footing MOT17/{name}: both refuse it; footing: {out.stderr.strip().splitlines()[-1]}")
+
+
+def trackeval_results(gt_folder, trackers, names, seqmap=None, benchmark="MOT17", print_results=False):
+    """TrackEval in-process on one folder layout: (results, messages) per tracker."""
+    ec = trackeval.Evaluator.get_default_eval_config()
+    ec.update(PRINT_RESULTS=print_results, PRINT_CONFIG=False, TIME_PROGRESS=False, OUTPUT_SUMMARY=False, OUTPUT_DETAILED=False,
+              PLOT_CURVES=False, USE_PARALLEL=False, DISPLAY_LESS_PROGRESS=True, LOG_ON_ERROR=None, BREAK_ON_ERROR=False)
+    dc = trackeval.datasets.MotChallenge2DBox.get_default_dataset_config()
+    dc.update(GT_FOLDER=gt_folder, TRACKERS_FOLDER=trackers, BENCHMARK=benchmark, SPLIT_TO_EVAL="train",
+              TRACKERS_TO_EVAL=names, SEQMAP_FILE=seqmap, PRINT_CONFIG=False)
+    res, msg = trackeval.Evaluator(ec).evaluate([trackeval.datasets.MotChallenge2DBox(dc)],
+                                                [trackeval.metrics.HOTA(), trackeval.metrics.CLEAR(), trackeval.metrics.Identity()])
+    return res["MotChallenge2DBox"], msg["MotChallenge2DBox"]
+
+
+def field_diffs(te, raw):
+    """(metric.field, |footing − TrackEval|) for every field of one sequence's results, HOTA at every alpha."""
+    for metric in ("HOTA", "CLEAR", "Identity", "Count"):
+        for k, x in te[metric].items():
+            want = [float(a) for a in x] if getattr(x, "ndim", 0) > 0 else [float(x)]
+            mine = raw[metric][k] if isinstance(raw[metric][k], list) else [raw[metric][k]]
+            d = max(abs(float(a) - b) for a, b in zip(mine, want)) if len(mine) == len(want) else float("inf")
+            yield f"{metric}.{k}", d, mine, want
+
+
+def table_blocks(text):
+    """The metric tables of a printed summary: from each `HOTA: …`/`CLEAR: …` header to its blank line."""
+    blocks, current = [], None
+    for line in text.splitlines():
+        if any(line.startswith(m + ": ") for m in ("HOTA", "CLEAR", "Identity", "Count")):
+            current = [line.rstrip()]
+            blocks.append(current)
+        elif current is not None and line.strip():
+            current.append(line.rstrip())
+        else:
+            current = None
+    return blocks
+
+
+def same_tables(bin, root, trackers, seqmap, name):
+    """TrackEval's printed tables (PRINT_RESULTS) against `footing eval` without --json, line for line."""
+    import contextlib
+    import io
+    printed = io.StringIO()
+    with contextlib.redirect_stdout(printed):
+        trackeval_results(f"{root}/gt/mot_challenge", trackers, [name], seqmap, print_results=True)
+    theirs = table_blocks(printed.getvalue())
+    out = subprocess.run([bin, "eval", "--gt-folder", f"{root}/gt/mot_challenge", "--trackers-folder", trackers, "--benchmark", "MOT17",
+                          "--split", "train", "--seqmap", seqmap, "--tracker", name], capture_output=True, text=True, check=True)
+    ours = table_blocks(out.stdout)
+    assert len(theirs) == 4, printed.getvalue()
+    for a, b in zip(theirs, ours + [[]] * 4):
+        for k, (x, y) in enumerate(zip(a, b + [""] * len(a))):
+            if x != y:
+                sys.exit(f"FAIL: printed table {a[0].split(':')[0]} line {k + 1}:\n  TrackEval «{x}»\n  footing   «{y}»")
+    print(f"trackeval vs footing MOT17/{name}: the printed HOTA, CLEAR, Identity and Count tables are equal, {sum(map(len, theirs))} lines")
+
+
+def mot20_rule(bin, root, work):
+    """MOT20's rule (class 6, non-motorised vehicle, a distractor too) on MOT17-05's ground truth,
+    which has 11 class-6 rows: the sequence copied into WORKDIR under MOT20-train, every row
+    copied as a tracker box."""
+    seq = "MOT17-05-SDP"
+    src = f"{root}/gt/mot_challenge/MOT17-train/{seq}"
+    gt_root = f"{work}/gt20"
+    write(f"{gt_root}/MOT20-train/{seq}/gt/gt.txt", open(f"{src}/gt/gt.txt").readlines())
+    write(f"{gt_root}/MOT20-train/{seq}/seqinfo.ini", open(f"{src}/seqinfo.ini").readlines())
+    write(f"{gt_root}/seqmaps/MOT20-train.txt", ["name\n", seq + "\n"])
+    trackers = f"{work}/trackers20"
+    write(f"{trackers}/MOT20-train/copies/data/{seq}.txt", copies(gt_rows(root, seq), random.Random(20)))
+    res, _ = trackeval_results(gt_root, trackers, ["copies"], benchmark="MOT20")
+    out = subprocess.run([bin, "eval", "--gt-folder", gt_root, "--trackers-folder", trackers, "--benchmark", "MOT20", "--split", "train",
+                          "--json"], capture_output=True, text=True, check=True)
+    te = res["copies"][seq]["pedestrian"]
+    worst = max(d for _, d, _, _ in field_diffs(te, json.loads(out.stdout)["copies"][seq]["raw"]))
+    if worst > 1e-9:
+        sys.exit(f"FAIL: MOT20's rule: footing differs from TrackEval by {worst}")
+    print(f"trackeval vs footing MOT20 rule on {seq}: Dets {int(te['Count']['Dets'])} (class-6 boxes removed), max |diff| {worst:.1e}")
+
+
+def main():
+    bin, root, work = sys.argv[1], sys.argv[2], sys.argv[3]
+    os.makedirs(work, exist_ok=True)
+    seqmap = f"{work}/seqmap.txt"
+    write(seqmap, ["name\n"] + [s + "\n" for s in SEQS])
+    trackers = f"{work}/trackers"
+    makers = {"bytetrack": None, "copies": copies, "half": half, "sparse": sparse, "negative": negative, "fractions": fractions}
+    for seq in SEQS:
+        rows = gt_rows(root, seq)
+        for name, make in makers.items():
+            rng = random.Random(f"{name}/{seq}")
+            lines = bytetrack(bin, work, rows, rng) if make is None else make(rows, rng)
+            write(f"{trackers}/MOT17-train/{name}/data/{seq}.txt", lines)
+    names = list(makers)
+    theirs, msgs = trackeval_results(f"{root}/gt/mot_challenge", trackers, names, seqmap)
+    out = subprocess.run([bin, "eval", "--gt-folder", f"{root}/gt/mot_challenge", "--trackers-folder", trackers,
+                          "--benchmark", "MOT17", "--split", "train", "--seqmap", seqmap, "--json"],
+                         capture_output=True, text=True, check=True)
+    ours = json.loads(out.stdout)
+    failed = False
+    for name in names:
+        assert msgs[name] == "Success", f"TrackEval on {name}: {msgs[name]}"
+        worst, fields, bad = 0.0, 0, []
+        for seq, v in theirs[name].items():
+            raw = ours[name]["COMBINED" if seq == "COMBINED_SEQ" else seq]["raw"]
+            for field, d, mine, want in field_diffs(v["pedestrian"], raw):
+                worst, fields = max(worst, d), fields + 1
+                if d > 1e-9:
+                    bad.append(f"  {seq} {field}: footing {mine[:3]}… TrackEval {want[:3]}…")
+        comb = theirs[name]["COMBINED_SEQ"]["pedestrian"]
+        print(f"trackeval vs footing MOT17/{name} ({len(SEQS)} sequences + COMBINED): HOTA {comb['HOTA']['HOTA'].mean():.6f} "
+              f"MOTA {comb['CLEAR']['MOTA']:.6f} IDSW {int(comb['CLEAR']['IDSW'])}; {fields} fields, max |diff| {worst:.1e}")
+        if bad:
+            failed = True
+            print("\n".join(bad[:20]))
+    if failed:
+        sys.exit("FAIL: footing eval differs from TrackEval on MOT17 with preprocessing")
+    same_tables(bin, root, trackers, seqmap, "bytetrack")
+    mot20_rule(bin, root, work)
+    refusals(bin, root, work)
+
+
+if __name__ == "__main__":
+    main()
