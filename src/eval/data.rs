@@ -269,9 +269,17 @@ impl Overlaps {
             let right = a[0] + a[2];
             // A pixel and a part in 1e9 of slack cover the rounding of `left + width`.
             let reach = a[0] - widest - 1.0 - 1e-9 * (a[0].abs() + widest);
-            let lo = self.lefts.partition_point(|&x| x < reach);
-            // The right end by walking: a box overlaps few others.
-            let hi = lo + self.lefts[lo..].iter().take_while(|&&x| x < right).count();
+            let (lo, hi) = if self.lefts.len() <= 64 {
+                // A frame's few boxes counted without a branch (a binary search mispredicts
+                // about every step): in ascending order, the count below is the partition point.
+                let below = |edge: f64| self.lefts.iter().map(|&x| usize::from(x < edge)).sum::<usize>();
+                let lo = below(reach);
+                (lo, below(right).max(lo))
+            } else {
+                let lo = self.lefts.partition_point(|&x| x < reach);
+                // The right end by walking: a box overlaps few others.
+                (lo, lo + self.lefts[lo..].iter().take_while(|&&x| x < right).count())
+            };
             self.row_hits.clear();
             for &j in &self.order[lo..hi] {
                 let iou = iou_or_zero(a, box_box(&boxes[j]));
@@ -484,13 +492,17 @@ impl GroundTruth {
                 n += usize::from(!r);
                 if r { u32::MAX } else { n as u32 - 1 }
             }));
-            let sim: Vec<Overlap> = overlaps
-                .iter()
-                .filter(|&&(i, j, _)| rows[i].kept != u32::MAX && new_col[j] != u32::MAX)
-                .map(|&(i, j, iou)| Overlap { gt: rows[i].kept, tracker: new_col[j], iou })
-                .collect();
+            // Sized once (a filtered `collect` starts small and grows by reallocating).
+            let mut sim = Vec::with_capacity(overlaps.len());
+            sim.extend(overlaps.iter().filter(|&&(i, j, _)| rows[i].kept != u32::MAX && new_col[j] != u32::MAX).map(|&(i, j, iou)| Overlap {
+                gt: rows[i].kept,
+                tracker: new_col[j],
+                iou,
+            }));
             // Tracker ids as `k` numbers them for now; relabelled below.
-            tracker_ids.push(boxes.iter().zip(&removed).filter(|(_, r)| !**r).map(|(&(id, _, _), _)| id).collect());
+            let mut ids = Vec::with_capacity(n);
+            ids.extend(boxes.iter().zip(&removed).filter(|(_, r)| !**r).map(|(&(id, _, _), _)| id));
+            tracker_ids.push(ids);
             similarity.push(sim);
         }
         // Tracker ids seen only in removed boxes are gone: relabel over what is left.
@@ -536,10 +548,11 @@ mod tests {
     }
 
     proptest! {
-        /// The sorted search finds exactly the pairs (and IoUs, in order) that trying all finds.
+        /// The sorted search finds exactly the pairs (and IoUs, in order) that trying all finds,
+        /// with few boxes (counted) and many (searched).
         #[test]
         fn the_search_by_left_edge_misses_no_overlap(rows in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..30),
-                                                      cols in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..30),
+                                                      cols in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..100),
                                                       big in any::<bool>()) {
             // Also far from the origin, where `left + width` rounds.
             let scale = if big { 1.0e15 } else { 1.0 };
