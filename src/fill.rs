@@ -401,14 +401,25 @@ pub fn keyframe_gain(prev: (u32, BBox), mid: (u32, BBox), next: (u32, BBox), pro
     fill.iou(&mid.1) - line.iou(&mid.1)
 }
 
+/// IoU by which the proposals must beat the line per voting keyframe, on average, to fill a
+/// track ([`proposals_win`]): a near tie is weak evidence, and where the two predict the
+/// keyframes equally well the line is the safer guess (it cannot follow a wrong box). Measured
+/// on the 33 effort cases of docs/benchmarks.md: 0.005 keeps the line where ties had chosen a
+/// straying fill (the sample's bodies at IoU 0.7 31 keyframes instead of 33, as linear) for
+/// about 1 % of MOT17's gain; above 0.015 the line is kept where the fill was better
+/// (MOT17-04 at 0.9 past linear).
+pub const VOTE_MARGIN: f64 = 0.005;
+
 /// Whether a track's gaps are filled from the proposals (else linearly): the track's own
-/// keyframes decide, each between two visible neighbours voting with its [`keyframe_gain`].
-/// No votes (two keyframes only): the proposals are tried.
+/// keyframes decide, each between two visible neighbours voting with its [`keyframe_gain`],
+/// the proposals winning by [`VOTE_MARGIN`] per vote. No votes (two keyframes only): the
+/// proposals are tried.
 pub fn proposals_win(gains: impl IntoIterator<Item = f64>) -> bool {
     // One vote for the whole track, not per gap: a gap's own two ends say little (measured on
     // MOT17, TUD-Campus and the sample, a per-gap rule and a mixed one chose no better), and
     // one wrong step on a gap costs a keyframe where the line needed none.
-    gains.into_iter().sum::<f64>() >= 0.0
+    let (sum, votes) = gains.into_iter().fold((0.0, 0usize), |(s, n), g| (s + g, n + 1));
+    sum >= VOTE_MARGIN * votes as f64
 }
 
 /// What filling a track did.
@@ -637,8 +648,9 @@ mod tests {
             let worst = (0..=120).map(|f| filled.box_at(f).unwrap().bbox.iou(&b(truth(f)))).fold(1.0, f64::min);
             assert!(worst > 0.95, "every frame near the truth: worst IoU {worst}");
         }
-        // No votes (two keyframes only): the proposals are tried.
+        // No votes (two keyframes only): the proposals are tried; a near tie keeps the line.
         assert!(super::proposals_win([]));
+        assert!(!super::proposals_win([0.004, 0.005]) && super::proposals_win([0.004, 0.007]));
     }
 
     #[test]
