@@ -114,3 +114,46 @@ fn effort_counts_fewer_keyframes_with_proposals_on_a_swaying_walk() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!((v["boxes"].as_u64(), v["proposals"]["keyframes"].as_u64()), (Some(400), Some(2 * filled)));
 }
+
+/// Scores outside [0, 1] (MOTChallenge's DPM gives margins) weigh as their ranks: a file of
+/// margins measures exactly as the same boxes with the ranks written as scores, and the scores
+/// matter here — each frame holds the person and 40 boxes elsewhere in the image, and the fill
+/// keeps a frame's 32 best-scored proposals, so scoring the others above the person loses it (as
+/// a clamp to [0, 1] would: every margin above 1 tied, and the first 32 of the file kept).
+#[test]
+fn detector_margins_weigh_as_their_ranks() {
+    let dir = tempfile::tempdir().unwrap();
+    let row = |f: u32, b: BBox, conf: f64| format!("{},-1,{:.2},{:.2},{:.2},{:.2},{conf},-1,-1,-1\n", f + 1, b.x, b.y, b.w, b.h);
+    let gt: String = (0..200).map(|f| format!("{},1,{:.2},{:.2},{:.2},{:.2},1,1,1\n", f + 1, sway(f).x, sway(f).y, sway(f).w, sway(f).h)).collect();
+    let gt_path = dir.path().join("gt.txt");
+    std::fs::write(&gt_path, gt).unwrap();
+    // Others: a row of boxes below the walk, overlapping neither it nor the line.
+    let other = |k: u32| BBox::new(20.0 * f64::from(k), 400.0, 15.0, 30.0);
+    // Margins as DPM gives them, all above 1 (a clamp would make them equal): the person's
+    // 2.0–3.0, the others' 1.0–1.8, written before the person's in each frame.
+    let person = |f: u32| 2.0 + f64::from(f % 5) * 0.25;
+    let others = |f: u32, k: u32| 1.0 + f64::from((f + k) % 9) * 0.1;
+    let mut all: Vec<f64> = (0..200).flat_map(|f| std::iter::once(person(f)).chain((0..40).map(move |k| others(f, k)))).collect();
+    all.sort_by(f64::total_cmp);
+    all.dedup();
+    // Ranks as the rule states them: 0 the lowest score of the file, 1 the highest.
+    let rank = |m: f64| all.iter().position(|&x| x == m).unwrap() as f64 / (all.len() - 1) as f64;
+    let write = |name: &str, person_score: &dyn Fn(u32) -> f64, other_score: &dyn Fn(u32, u32) -> f64| {
+        let text: String =
+            (0..200).map(|f| (0..40).map(|k| row(f, other(k), other_score(f, k))).collect::<String>() + &row(f, sway(f), person_score(f))).collect();
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        path
+    };
+    let keyframes = |dets: &std::path::Path| {
+        let (code, out, err) = footing(&["effort", gt_path.to_str().unwrap(), "--proposals", dets.to_str().unwrap(), "--iou", "0.8", "--json"]);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str::<serde_json::Value>(&out).unwrap()["proposals"]["keyframes"].as_u64().unwrap()
+    };
+    let as_margins = keyframes(&write("margins.txt", &person, &others));
+    let as_ranks = keyframes(&write("ranks.txt", &|f| rank(person(f)), &|f, k| rank(others(f, k))));
+    assert_eq!(as_margins, as_ranks);
+    // The person scored below every other box: dropped from its frames, the fill is the line.
+    let person_last = keyframes(&write("last.txt", &|_| 0.0, &|f, k| 0.5 + rank(others(f, k)) / 2.0));
+    assert!(as_ranks < person_last, "the scores decide here: {as_ranks} vs {person_last} with the person scored last");
+}

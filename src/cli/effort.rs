@@ -43,6 +43,26 @@ fn public_detections(input: &Path) -> Option<PathBuf> {
     Some(seq.join("det").join("det.txt")).filter(|d| d.is_file())
 }
 
+/// A file's detector scores as the fill weighs them, in [0, 1]. Most detectors give
+/// probabilities and keep theirs; some give raw margins — MOTChallenge's DPM detections run
+/// from below 0 to about 3 — which a clamp would flatten into two values, so where any score
+/// lies outside [0, 1] every score becomes its rank among the file's (0 the lowest, 1 the
+/// highest, equal scores equal): the order, which is all such a score says. One value for
+/// every box (tracker results often write -1) says nothing: 1, as a file of 1s.
+fn unit_scores(scores: &[f64]) -> Vec<f64> {
+    if scores.iter().all(|s| (0.0..=1.0).contains(s)) {
+        return scores.to_vec();
+    }
+    let mut sorted = scores.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted.dedup();
+    if sorted.len() == 1 {
+        return vec![1.0; scores.len()];
+    }
+    let top = (sorted.len() - 1) as f64;
+    scores.iter().map(|s| sorted.partition_point(|x| x < s) as f64 / top).collect()
+}
+
 pub fn run(a: Args) -> super::CliResult {
     anyhow::ensure!(a.iou > 0.0 && a.iou <= 1.0, "--iou {}: a threshold in (0, 1]", a.iou);
     let target = Target::parse(&a.target).expect("clap checked the value");
@@ -67,15 +87,17 @@ pub fn run(a: Args) -> super::CliResult {
     for (seq, path) in ds.sequences.iter_mut().zip(&files) {
         let Some(path) = path else { continue };
         let rows = crate::formats::mot::read(path)?;
-        // MOT frames are 1-based; confidences of some detectors exceed 1 (DPM): clamped.
+        // MOT frames are 1-based.
+        let rows: Vec<_> = rows.iter().filter(|r| r.frame >= 1 && r.bbox.w > 0.0 && r.bbox.h > 0.0).collect();
+        let scores = unit_scores(&rows.iter().map(|r| r.conf).collect::<Vec<f64>>());
         seq.proposals = rows
             .iter()
-            .filter(|r| r.frame >= 1 && r.bbox.w > 0.0 && r.bbox.h > 0.0)
-            .map(|r| {
+            .zip(scores)
+            .map(|(r, score)| {
                 // Columns past MOT's three after the confidence are an appearance vector
                 // (`frame,-1,x,y,w,h,score,e0,…`, what `footing track --emb-file` reads).
                 let feature = (r.tail.len() > 3).then(|| r.tail.iter().map(|&x| x as f32).collect());
-                Proposal { target, frame: r.frame - 1, bbox: r.bbox, score: r.conf.clamp(0.0, 1.0), feature }
+                Proposal { target, frame: r.frame - 1, bbox: r.bbox, score, feature }
             })
             .collect();
     }
@@ -109,4 +131,18 @@ pub fn run(a: Args) -> super::CliResult {
         );
     }
     Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::unit_scores;
+
+    #[test]
+    fn probabilities_are_kept_and_margins_become_ranks() {
+        assert_eq!(unit_scores(&[0.2, 1.0, 0.0, 0.7]), [0.2, 1.0, 0.0, 0.7]);
+        // DPM-like margins: the order kept, ties equal, the ends at 0 and 1.
+        assert_eq!(unit_scores(&[-0.4, 2.5, 0.3, 2.5, 1.1]), [0.0, 1.0, 1.0 / 3.0, 1.0, 2.0 / 3.0]);
+        assert_eq!(unit_scores(&[-1.0, -1.0]), [1.0, 1.0]);
+        assert!(unit_scores(&[]).is_empty());
+    }
 }
