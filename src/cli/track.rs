@@ -111,6 +111,9 @@ pub fn run(a: Args) -> super::CliResult {
         );
     }
     let mut frames = track::group_by_frame(&rows, cfg.reid);
+    // Given back now: the results and their text reuse the memory (fresh pages cost a fault and
+    // zeroing each; the headless allocator keeps freed memory, `cli::main`).
+    drop(rows);
     for f in shot_change_frames(&a, frames.len())? {
         if let Some(fr) = frames.get_mut(f as usize - 1) {
             fr.shot_change = true;

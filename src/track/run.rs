@@ -28,7 +28,11 @@ pub struct FrameDetections {
 /// Group MOT rows by frame (file order inside a frame); rows with extra columns carry a feature.
 pub fn group_by_frame(rows: &[MotRow], with_features: bool) -> Vec<FrameDetections> {
     let last = rows.iter().map(|r| r.frame).max().unwrap_or(0);
-    let mut frames: Vec<FrameDetections> = (1..=last).map(|frame| FrameDetections { frame, detections: vec![], shot_change: false }).collect();
+    // Each frame's vector at its final size: one allocation a frame, none grown.
+    let mut counts = vec![0usize; last as usize];
+    rows.iter().for_each(|r| counts[(r.frame - 1) as usize] += 1);
+    let mut frames: Vec<FrameDetections> =
+        (1..=last).zip(counts).map(|(frame, n)| FrameDetections { frame, detections: Vec::with_capacity(n), shot_change: false }).collect();
     for r in rows {
         // Embedding files: frame,-1,x,y,w,h,score,e0,e1,… (the vector follows the score).
         let feature = (with_features && !r.tail.is_empty()).then(|| r.tail.to_vec());
