@@ -62,3 +62,35 @@ fn footing_import_takes_a_folder_of_sequences() {
     let err = footing::open::import(&bad, &footing::formats::ImportOptions::new(footing::model::Target::Body)).unwrap_err().to_string();
     assert!(err.contains("nothing") && err.contains("folder of sequences"), "{err}");
 }
+
+/// A benchmark's root as MOTChallenge ships it — split folders of sequences (`train/` with
+/// ground truth, `test/` without) — opens as one dataset of every split's sequences.
+#[test]
+fn a_benchmark_root_opens_with_the_sequences_of_its_splits() {
+    let root = tempfile::tempdir().unwrap();
+    let d = root.path().join("MOT17");
+    frames(&d.join("train/MOT17-02-DPM/img1"), 3);
+    std::fs::create_dir_all(d.join("train/MOT17-02-DPM/gt")).unwrap();
+    std::fs::write(d.join("train/MOT17-02-DPM/gt/gt.txt"), "1,4,10,10,20,30,1,1,1\n2,4,12,10,20,30,1,1,1\n").unwrap();
+    std::fs::write(
+        d.join("train/MOT17-02-DPM/seqinfo.ini"),
+        "[Sequence]\nname=MOT17-02-DPM\nimDir=img1\nframeRate=30\nseqLength=3\nimWidth=64\nimHeight=48\nimExt=.png\n",
+    )
+    .unwrap();
+    frames(&d.join("test/MOT17-01-DPM/img1"), 2);
+    std::fs::write(d.join("README.txt"), "not a sequence").unwrap();
+    let imp = footing::open::import(&d, &footing::formats::ImportOptions::new(footing::model::Target::Body)).unwrap();
+    let seqs: Vec<(&str, u32, usize)> = imp.dataset.sequences.iter().map(|s| (s.name.as_str(), s.frame_count, s.persons.len())).collect();
+    assert_eq!(seqs, [("MOT17-01-DPM", 2, 0), ("MOT17-02-DPM", 3, 1)]);
+    assert_eq!(imp.dataset.name, "MOT17");
+    // A folder with a sequence of its own is not read deeper: the split folder is not one.
+    frames(&d.join("loose"), 2);
+    let names: Vec<String> = folder_of_sequences(&d, &footing::formats::ImportOptions::new(footing::model::Target::Body))
+        .unwrap()
+        .unwrap()
+        .sequences
+        .into_iter()
+        .map(|s| s.name)
+        .collect();
+    assert_eq!(names, ["loose"]);
+}

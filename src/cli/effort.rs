@@ -63,6 +63,13 @@ fn unit_scores(scores: &[f64]) -> Vec<f64> {
     scores.iter().map(|s| sorted.partition_point(|x| x < s) as f64 / top).collect()
 }
 
+/// Where a dataset folder's sequence `name` may lie: `<dataset>/<name>`, then
+/// `<dataset>/<split>/<name>` for each split folder.
+fn sequence_folders<'a>(dataset: &'a Path, name: &'a str) -> impl Iterator<Item = PathBuf> + 'a {
+    let splits = std::fs::read_dir(dataset).into_iter().flatten().flatten().map(|e| e.path()).filter(|p| p.is_dir());
+    std::iter::once(dataset.join(name)).chain(splits.map(move |split| split.join(name)))
+}
+
 pub fn run(a: Args) -> super::CliResult {
     anyhow::ensure!(a.iou > 0.0 && a.iou <= 1.0, "--iou {}: a threshold in (0, 1]", a.iou);
     let target = Target::parse(&a.target).expect("clap checked the value");
@@ -77,7 +84,9 @@ pub fn run(a: Args) -> super::CliResult {
         }
         None if is_project(&a.input) => vec![None; ds.sequences.len()],
         None if ds.sequences.len() == 1 => vec![public_detections(&a.input)],
-        None => ds.sequences.iter().map(|s| public_detections(&a.input.join(&s.name))).collect(),
+        // A dataset folder: each sequence's folder below it, or below one of its split folders
+        // (`MOT17/train/<seq>`), as the folder was read.
+        None => ds.sequences.iter().map(|s| sequence_folders(&a.input, &s.name).find_map(|f| public_detections(&f))).collect(),
     };
     if a.proposals.is_none() {
         for path in files.iter().flatten() {

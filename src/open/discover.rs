@@ -1,6 +1,7 @@
 //! A folder of sequences as one dataset: MOT sequence folders (`<seq>/img1/` with or without
 //! `gt/gt.txt`), folders of frames, and video files side by side — the layout of MOT17's
-//! `train/` or of a robot's recordings. Ground truth found is imported; the rest open empty.
+//! `train/` or of a robot's recordings — or a benchmark's root whose split folders hold them
+//! (MOT17's download: `train/`, `test/`). Ground truth found is imported; the rest open empty.
 
 use std::path::{Path, PathBuf};
 
@@ -34,21 +35,24 @@ fn sequence_of(entry: &Path, opts: &ImportOptions) -> Result<Option<Sequence>, F
     Ok(Some(seq))
 }
 
-/// The sequences of `dir`, in name order; `None` when it holds none.
+/// The sequences of `dir`, in name order; `None` when it holds none. A folder holding no
+/// sequence itself is read one level down, so that a benchmark's root opens with its splits
+/// (`MOT17/train/MOT17-02-DPM`, …, then `MOT17/test/…`).
 pub fn folder_of_sequences(dir: &Path, opts: &ImportOptions) -> Result<Option<Dataset>, FormatError> {
-    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir).map_err(|e| FormatError::io(dir, e))?.flatten().map(|e| e.path()).collect();
-    entries.sort();
+    let entries = sorted_entries(dir)?;
     let mut sequences = Vec::new();
     for e in &entries {
-        if let Some(mut seq) = sequence_of(e, opts)? {
-            // Sequence names must be unique in a dataset (exports use them as folder names).
-            let base = seq.name.clone();
-            let mut k = 2;
-            while sequences.iter().any(|s: &Sequence| s.name == seq.name) {
-                seq.name = format!("{base}-{k}");
-                k += 1;
+        if let Some(seq) = sequence_of(e, opts)? {
+            push_unique(&mut sequences, seq);
+        }
+    }
+    if sequences.is_empty() {
+        for split in entries.iter().filter(|e| e.is_dir()) {
+            for e in &sorted_entries(split)? {
+                if let Some(seq) = sequence_of(e, opts)? {
+                    push_unique(&mut sequences, seq);
+                }
             }
-            sequences.push(seq);
         }
     }
     if sequences.is_empty() {
@@ -56,4 +60,22 @@ pub fn folder_of_sequences(dir: &Path, opts: &ImportOptions) -> Result<Option<Da
     }
     let name = dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "dataset".into());
     Ok(Some(Dataset { name, sequences }))
+}
+
+fn sorted_entries(dir: &Path) -> Result<Vec<PathBuf>, FormatError> {
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir).map_err(|e| FormatError::io(dir, e))?.flatten().map(|e| e.path()).collect();
+    entries.sort();
+    Ok(entries)
+}
+
+/// Sequence names must be unique in a dataset (exports use them as folder names): a repeated
+/// one gets `-2`, `-3`, ….
+fn push_unique(sequences: &mut Vec<Sequence>, mut seq: Sequence) {
+    let base = seq.name.clone();
+    let mut k = 2;
+    while sequences.iter().any(|s| s.name == seq.name) {
+        seq.name = format!("{base}-{k}");
+        k += 1;
+    }
+    sequences.push(seq);
 }
