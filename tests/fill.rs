@@ -108,20 +108,20 @@ fn effort_counts_fewer_keyframes_with_proposals_on_a_swaying_walk() {
     std::fs::create_dir_all(&data).unwrap();
     std::fs::rename(&seq, data.join("SEQ-01")).unwrap();
     std::fs::rename(&other, data.join("SEQ-02")).unwrap();
-    let (code, out, err) = footing(&["effort", data.to_str().unwrap(), "--iou", "0.9", "--json"]);
-    assert_eq!(code, 0, "{err}");
-    assert!(err.contains("SEQ-01/det/det.txt") && err.contains("SEQ-02/det/det.txt"), "{err}");
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    assert_eq!((v["boxes"].as_u64(), v["proposals"]["keyframes"].as_u64()), (Some(400), Some(2 * filled)));
+    // The detections each sequence's folder brings are named, and both sequences are measured.
+    let both_measured = |input: &std::path::Path, det_of: [&str; 2]| {
+        let (code, out, err) = footing(&["effort", input.to_str().unwrap(), "--iou", "0.9", "--json"]);
+        assert_eq!(code, 0, "{err}");
+        assert!(det_of.iter().all(|d| err.contains(d)), "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!((v["boxes"].as_u64(), v["proposals"]["keyframes"].as_u64()), (Some(400), Some(2 * filled)));
+    };
+    both_measured(&data, ["SEQ-01/det/det.txt", "SEQ-02/det/det.txt"]);
     // A benchmark's root (`<bench>/<split>/<seq>`, as MOTChallenge ships it): the same, one level down.
     let bench = dir.path().join("BENCH");
     std::fs::create_dir_all(&bench).unwrap();
     std::fs::rename(&data, bench.join("train")).unwrap();
-    let (code, out, err) = footing(&["effort", bench.to_str().unwrap(), "--iou", "0.9", "--json"]);
-    assert_eq!(code, 0, "{err}");
-    assert!(err.contains("train/SEQ-01/det/det.txt") && err.contains("train/SEQ-02/det/det.txt"), "{err}");
-    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    assert_eq!((v["boxes"].as_u64(), v["proposals"]["keyframes"].as_u64()), (Some(400), Some(2 * filled)));
+    both_measured(&bench, ["train/SEQ-01/det/det.txt", "train/SEQ-02/det/det.txt"]);
 }
 
 /// Scores outside [0, 1] (MOTChallenge's DPM gives margins) weigh as their ranks: a file of
