@@ -25,6 +25,8 @@ to 1e-9, and the printed tables must be TrackEval's line for line. Then files Tr
 class 2, a negative id beyond NumPy's table, two ids one to TrackEval in one frame, a blank line,
 rows of six columns, and a ground truth row of class 14 (in a copy of one sequence's ground truth, made in WORKDIR).
 """
+import csv
+import io
 import json
 import os
 import random
@@ -179,14 +181,16 @@ def refusals(bin, root, work):
         print(f"trackeval vs footing MOT17/{name}: both refuse it; footing: {out.stderr.strip().splitlines()[-1]}")
 
 
-def trackeval_results(gt_folder, trackers, names, seqmap=None, benchmark="MOT17", print_results=False):
-    """TrackEval in-process on one folder layout: (results, messages) per tracker."""
+def trackeval_results(gt_folder, trackers, names, seqmap=None, benchmark="MOT17", print_results=False, output_folder=None):
+    """TrackEval in-process on one folder layout: (results, messages) per tracker; with
+    output_folder, its pedestrian_summary.txt and pedestrian_detailed.csv per tracker there."""
     ec = trackeval.Evaluator.get_default_eval_config()
-    ec.update(PRINT_RESULTS=print_results, PRINT_CONFIG=False, TIME_PROGRESS=False, OUTPUT_SUMMARY=False, OUTPUT_DETAILED=False,
+    files = output_folder is not None
+    ec.update(PRINT_RESULTS=print_results, PRINT_CONFIG=False, TIME_PROGRESS=False, OUTPUT_SUMMARY=files, OUTPUT_DETAILED=files,
               PLOT_CURVES=False, USE_PARALLEL=False, DISPLAY_LESS_PROGRESS=True, LOG_ON_ERROR=None, BREAK_ON_ERROR=False)
     dc = trackeval.datasets.MotChallenge2DBox.get_default_dataset_config()
     dc.update(GT_FOLDER=gt_folder, TRACKERS_FOLDER=trackers, BENCHMARK=benchmark, SPLIT_TO_EVAL="train",
-              TRACKERS_TO_EVAL=names, SEQMAP_FILE=seqmap, PRINT_CONFIG=False)
+              TRACKERS_TO_EVAL=names, SEQMAP_FILE=seqmap, PRINT_CONFIG=False, OUTPUT_FOLDER=output_folder)
     res, msg = trackeval.Evaluator(ec).evaluate([trackeval.datasets.MotChallenge2DBox(dc)],
                                                 [trackeval.metrics.HOTA(), trackeval.metrics.CLEAR(), trackeval.metrics.Identity()])
     return res["MotChallenge2DBox"], msg["MotChallenge2DBox"]
@@ -200,6 +204,36 @@ def field_diffs(te, raw):
             mine = raw[metric][k] if isinstance(raw[metric][k], list) else [raw[metric][k]]
             d = max(abs(float(a) - b) for a, b in zip(mine, want)) if len(mine) == len(want) else float("inf")
             yield f"{metric}.{k}", d, mine, want
+
+
+def same_files(work, names):
+    """TrackEval's result files against `footing eval --output-folder`'s: the summaries byte for
+    byte; the detailed CSVs with the same bytes but for the last digits of floats (summation
+    order): same header, rows, integer-or-float form of every field, values within 1e-12."""
+    worst, fields = 0.0, 0
+    for name in names:
+        te, ft = f"{work}/te-files/{name}", f"{work}/footing-files/{name}"
+        with open(f"{te}/pedestrian_summary.txt", "rb") as a, open(f"{ft}/pedestrian_summary.txt", "rb") as b:
+            if a.read() != b.read():
+                sys.exit(f"FAIL: {name}: pedestrian_summary.txt differs from TrackEval's")
+        with open(f"{te}/pedestrian_detailed.csv", "rb") as a, open(f"{ft}/pedestrian_detailed.csv", "rb") as b:
+            theirs, ours = a.read().decode(), b.read().decode()
+        if theirs.count("\r\n") != ours.count("\r\n"):
+            sys.exit(f"FAIL: {name}: pedestrian_detailed.csv has other lines than TrackEval's")
+        t_rows, o_rows = list(csv.reader(io.StringIO(theirs))), list(csv.reader(io.StringIO(ours)))
+        if t_rows[0] != o_rows[0] or [r[0] for r in t_rows] != [r[0] for r in o_rows]:
+            sys.exit(f"FAIL: {name}: pedestrian_detailed.csv header or sequences differ from TrackEval's")
+        for tr, orow in zip(t_rows[1:], o_rows[1:]):
+            for field, x, y in zip(t_rows[0][1:], tr[1:], orow[1:]):
+                fields += 1
+                if ("." in x or "e" in x) != ("." in y or "e" in y):
+                    sys.exit(f"FAIL: {name} {tr[0]} {field}: TrackEval writes {x}, footing {y}")
+                d = abs(float(x) - float(y)) / max(1.0, abs(float(x)))
+                worst = max(worst, d)
+                if d > 1e-12:
+                    sys.exit(f"FAIL: {name} {tr[0]} {field}: TrackEval {x}, footing {y}")
+    print(f"trackeval vs footing MOT17 result files ({len(names)} trackers): pedestrian_summary.txt byte-identical, "
+          f"pedestrian_detailed.csv same header, rows and number forms, {fields} fields, max rel diff {worst:.1e}")
 
 
 def table_blocks(text):
@@ -271,9 +305,10 @@ def main():
             lines = bytetrack(bin, work, rows, rng) if make is None else make(rows, rng)
             write(f"{trackers}/MOT17-train/{name}/data/{seq}.txt", lines)
     names = list(makers)
-    theirs, msgs = trackeval_results(f"{root}/gt/mot_challenge", trackers, names, seqmap)
+    theirs, msgs = trackeval_results(f"{root}/gt/mot_challenge", trackers, names, seqmap, output_folder=f"{work}/te-files")
     out = subprocess.run([bin, "eval", "--gt-folder", f"{root}/gt/mot_challenge", "--trackers-folder", trackers,
-                          "--benchmark", "MOT17", "--split", "train", "--seqmap", seqmap, "--json"],
+                          "--benchmark", "MOT17", "--split", "train", "--seqmap", seqmap, "--json",
+                          "--output-folder", f"{work}/footing-files"],
                          capture_output=True, text=True, check=True)
     ours = json.loads(out.stdout)
     failed = False
@@ -294,6 +329,7 @@ def main():
             print("\n".join(bad[:20]))
     if failed:
         sys.exit("FAIL: footing eval differs from TrackEval on MOT17 with preprocessing")
+    same_files(work, names)
     same_tables(bin, root, trackers, seqmap, "bytetrack")
     mot20_rule(bin, root, work)
     refusals(bin, root, work)

@@ -157,3 +157,47 @@ fn track_runs_botfacesort_as_the_official_code_with_shot_changes_from_the_media(
     assert_eq!(code, 2);
     assert!(err.contains("BoT-FaceSORT"), "{err}");
 }
+
+/// The folder mode writes TrackEval's two result files per tracker with `--output-folder`
+/// (their contents are compared with TrackEval's own in the outside checks), and never outside
+/// that folder whatever `--tracker` says.
+#[test]
+fn eval_writes_trackevals_result_files_only_below_the_output_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path();
+    let seq = root.join("gt/MOT17-train/SEQ-01");
+    std::fs::create_dir_all(seq.join("gt")).unwrap();
+    std::fs::write(seq.join("seqinfo.ini"), "[Sequence]\nname=SEQ-01\nseqLength=3\n").unwrap();
+    std::fs::write(seq.join("gt/gt.txt"), "1,1,10,10,20,40,1,1,1\n2,1,12,10,20,40,1,1,1\n3,1,14,10,20,40,1,1,1\n").unwrap();
+    std::fs::create_dir_all(root.join("gt/seqmaps")).unwrap();
+    std::fs::write(root.join("gt/seqmaps/MOT17-train.txt"), "name\nSEQ-01\n").unwrap();
+    let results = "1,5,10,10,20,40,1,-1,-1,-1\n2,5,12,10,20,40,1,-1,-1,-1\n3,6,14,10,20,40,1,-1,-1,-1\n";
+    for data in ["trackers/MOT17-train/T/data", "trackers/x/data"] {
+        std::fs::create_dir_all(root.join(data)).unwrap();
+        std::fs::write(root.join(data).join("SEQ-01.txt"), results).unwrap();
+    }
+    let s = |p: &str| root.join(p).to_string_lossy().into_owned();
+    let args = |tracker: &str| {
+        let (gt, trackers, out) = (s("gt"), s("trackers"), s("out"));
+        footing(&["eval", "--gt-folder", &gt, "--trackers-folder", &trackers, "--tracker", tracker, "--output-folder", &out, "--json"])
+    };
+    let (code, _, err) = args("T");
+    assert_eq!(code, 0, "{err}");
+    let summary = std::fs::read_to_string(root.join("out/T/pedestrian_summary.txt")).unwrap();
+    let lines: Vec<&str> = summary.split_terminator("\r\n").collect();
+    assert_eq!(lines.len(), 2, "{summary:?}");
+    assert!(lines[0].starts_with("HOTA DetA AssA") && lines[0].ends_with("Dets GT_Dets IDs GT_IDs"), "{}", lines[0]);
+    // One switch (5 → 6), all boxes matched: MOTA 66.667 %, IDSW 1, 3 GT boxes.
+    let value = |name: &str| lines[1].split(' ').nth(lines[0].split(' ').position(|f| f == name).unwrap()).unwrap();
+    assert_eq!((value("MOTA"), value("IDSW"), value("GT_Dets")), ("66.667", "1", "3"));
+    let detailed = std::fs::read_to_string(root.join("out/T/pedestrian_detailed.csv")).unwrap();
+    let rows: Vec<&str> = detailed.split_terminator("\r\n").collect();
+    assert_eq!(rows.len(), 3);
+    assert_eq!(rows[0].split(',').count(), 276);
+    assert!(rows[0].starts_with("seq,HOTA(0),LocA(0),HOTALocA(0),HOTA___5,") && rows[1].starts_with("SEQ-01,") && rows[2].starts_with("COMBINED,"));
+    // A name that evaluates (T/../../x is trackers/x) but would write outside the output folder.
+    let (code, _, err) = args("T/../../x");
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("leaves") && err.contains("no result files are written"), "{err}");
+    assert!(!root.join("x").exists() && !root.join("out/../x").exists());
+}

@@ -1,6 +1,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use crate::eval::trackeval_files::{self, g5, np_mean};
 use crate::eval::{self, SequenceResult};
 use crate::formats::mot::{self, MotBenchmark};
 use crate::formats::seqinfo::SeqInfo;
@@ -45,6 +46,11 @@ pub struct Args {
     /// over the threads) to stderr.
     #[arg(long)]
     pub timings: bool,
+    /// Folder mode: also write TrackEval's `pedestrian_summary.txt` and `pedestrian_detailed.csv`
+    /// to DIR/<tracker>/, as its OUTPUT_FOLDER (TrackEval's default is the trackers' split folder,
+    /// `<trackers>/<bench>-<split>`).
+    #[arg(long, value_name = "DIR", requires = "gt_folder")]
+    pub output_folder: Option<PathBuf>,
 }
 
 /// Time per stage, summed over sequences (and so over threads in folder mode).
@@ -429,6 +435,9 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
         // The sequences' results in seqmap order; the first error in that order wins.
         let results = done.into_iter().flatten().collect::<anyhow::Result<Vec<SequenceResult>>>()?;
         let combined = eval::combine(&results);
+        if let Some(dir) = &a.output_folder {
+            write_trackeval_files(dir, name, &results, &combined)?;
+        }
         if a.json {
             all.insert(name.clone(), results_json(&results, &combined));
         } else {
@@ -444,6 +453,24 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
         times.into_inner().expect("times").print(clock.elapsed());
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// TrackEval's two result files for `tracker` in `dir/<tracker>/` (written whole or not at all).
+/// The tracker's name is a folder name of the trackers folder, or `--tracker`'s, which may say
+/// more (`a/../../b`): only names that stay below `dir` are written.
+fn write_trackeval_files(dir: &Path, tracker: &str, results: &[SequenceResult], combined: &SequenceResult) -> anyhow::Result<()> {
+    use std::path::Component;
+    let below = Path::new(tracker).components().all(|c| matches!(c, Component::Normal(_) | Component::CurDir));
+    anyhow::ensure!(below, "tracker {tracker:?}: a name that leaves {}, so no result files are written for it", dir.display());
+    let out = dir.join(tracker);
+    std::fs::create_dir_all(&out).map_err(|e| anyhow::anyhow!("{}: {e}", out.display()))?;
+    for (file, text) in
+        [("pedestrian_summary.txt", trackeval_files::summary_txt(combined)), ("pedestrian_detailed.csv", trackeval_files::detailed_csv(results, combined))]
+    {
+        let path = out.join(file);
+        crate::project::write_atomic(&path, text.as_bytes()).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    }
+    Ok(())
 }
 
 /// The fields TrackEval's metrics print as integers (`integer_fields` of `clear.py`,
@@ -476,7 +503,8 @@ fn trackeval_tables(tracker: &str, results: &[SequenceResult], combined: &Sequen
             for f in fields {
                 let v = &raw[metric][*f];
                 let cell = match v {
-                    serde_json::Value::Array(xs) => g5(100.0 * xs.iter().filter_map(serde_json::Value::as_f64).sum::<f64>() / xs.len().max(1) as f64),
+                    // TrackEval prints 100 × `np.mean` of the per-alpha values.
+                    serde_json::Value::Array(xs) => g5(100.0 * np_mean(&xs.iter().filter_map(serde_json::Value::as_f64).collect::<Vec<f64>>())),
                     serde_json::Value::Number(n) if INTEGER_FIELDS.contains(f) => n.as_i64().unwrap_or_else(|| n.as_f64().unwrap_or(0.0) as i64).to_string(),
                     serde_json::Value::Number(n) => g5(100.0 * n.as_f64().unwrap_or(0.0)),
                     _ => String::new(),
@@ -489,36 +517,9 @@ fn trackeval_tables(tracker: &str, results: &[SequenceResult], combined: &Sequen
     out
 }
 
-/// Python's `'{:1.5g}'.format(x)`: 5 significant digits, trailing zeros dropped, exponent form
-/// outside 1e-4 ≤ |x| < 1e5.
-fn g5(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return if x.is_nan() {
-            "nan".into()
-        } else if x == 0.0 {
-            "0".into()
-        } else {
-            format!("{x}")
-        };
-    }
-    let exp = x.abs().log10().floor() as i32;
-    let rounded: f64 = format!("{x:.4e}").parse().unwrap_or(x);
-    let exp = if rounded.abs() >= 10f64.powi(exp + 1) { exp + 1 } else { exp };
-    if !(-4..5).contains(&exp) {
-        let s = format!("{x:.4e}");
-        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
-        let m = if m.contains('.') { m.trim_end_matches('0').trim_end_matches('.') } else { m };
-        let e: i32 = e.parse().unwrap_or(0);
-        return format!("{m}e{}{:02}", if e < 0 { '-' } else { '+' }, e.abs());
-    }
-    let decimals = (4 - exp).max(0) as usize;
-    let s = format!("{x:.decimals$}");
-    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
-}
-
 #[cfg(test)]
 mod tests {
-    use super::g5;
+    use crate::eval::trackeval_files::g5;
 
     /// Files of one size are compared while read: equal ones share a ground truth, a file of the
     /// same size with other bytes (or another sequence length) gets its own, an unreadable one too.

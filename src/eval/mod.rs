@@ -8,6 +8,7 @@ mod data;
 mod hota;
 mod identity;
 mod report;
+pub mod trackeval_files;
 
 pub use assign::Assigner;
 pub use clear::{Clear, IdSwitch};
