@@ -207,33 +207,26 @@ def field_diffs(te, raw):
 
 
 def same_files(work, names):
-    """TrackEval's result files against `footing eval --output-folder`'s: the summaries byte for
-    byte; the detailed CSVs with the same bytes but for the last digits of floats (summation
-    order): same header, rows, integer-or-float form of every field, values within 1e-12."""
-    worst, fields = 0.0, 0
+    """TrackEval's result files against `footing eval --output-folder`'s, byte for byte (on a
+    difference, the first field that differs is named)."""
+    fields = 0
     for name in names:
         te, ft = f"{work}/te-files/{name}", f"{work}/footing-files/{name}"
-        with open(f"{te}/pedestrian_summary.txt", "rb") as a, open(f"{ft}/pedestrian_summary.txt", "rb") as b:
-            if a.read() != b.read():
-                sys.exit(f"FAIL: {name}: pedestrian_summary.txt differs from TrackEval's")
-        with open(f"{te}/pedestrian_detailed.csv", "rb") as a, open(f"{ft}/pedestrian_detailed.csv", "rb") as b:
-            theirs, ours = a.read().decode(), b.read().decode()
-        if theirs.count("\r\n") != ours.count("\r\n"):
-            sys.exit(f"FAIL: {name}: pedestrian_detailed.csv has other lines than TrackEval's")
-        t_rows, o_rows = list(csv.reader(io.StringIO(theirs))), list(csv.reader(io.StringIO(ours)))
-        if t_rows[0] != o_rows[0] or [r[0] for r in t_rows] != [r[0] for r in o_rows]:
-            sys.exit(f"FAIL: {name}: pedestrian_detailed.csv header or sequences differ from TrackEval's")
-        for tr, orow in zip(t_rows[1:], o_rows[1:]):
-            for field, x, y in zip(t_rows[0][1:], tr[1:], orow[1:]):
-                fields += 1
-                if ("." in x or "e" in x) != ("." in y or "e" in y):
-                    sys.exit(f"FAIL: {name} {tr[0]} {field}: TrackEval writes {x}, footing {y}")
-                d = abs(float(x) - float(y)) / max(1.0, abs(float(x)))
-                worst = max(worst, d)
-                if d > 1e-12:
-                    sys.exit(f"FAIL: {name} {tr[0]} {field}: TrackEval {x}, footing {y}")
-    print(f"trackeval vs footing MOT17 result files ({len(names)} trackers): pedestrian_summary.txt byte-identical, "
-          f"pedestrian_detailed.csv same header, rows and number forms, {fields} fields, max rel diff {worst:.1e}")
+        for file in ["pedestrian_summary.txt", "pedestrian_detailed.csv"]:
+            with open(f"{te}/{file}", "rb") as a, open(f"{ft}/{file}", "rb") as b:
+                theirs, ours = a.read().decode(), b.read().decode()
+            t_rows = list(csv.reader(io.StringIO(theirs), delimiter="," if file.endswith("csv") else " "))
+            o_rows = list(csv.reader(io.StringIO(ours), delimiter="," if file.endswith("csv") else " "))
+            fields += sum(len(r) for r in t_rows[1:])
+            if theirs == ours:
+                continue
+            for i, (tr, orow) in enumerate(zip(t_rows, o_rows)):
+                for j, (x, y) in enumerate(zip(tr, orow)):
+                    if x != y:
+                        sys.exit(f"FAIL: {name} {file} line {i + 1} field {t_rows[0][j]}: TrackEval writes {x}, footing {y}")
+            sys.exit(f"FAIL: {name} {file}: {len(t_rows)} lines from TrackEval, {len(o_rows)} from footing (or line ends differ)")
+    print(f"trackeval vs footing MOT17 result files ({len(names)} trackers): pedestrian_summary.txt and pedestrian_detailed.csv "
+          f"byte-identical ({fields} fields)")
 
 
 def table_blocks(text):

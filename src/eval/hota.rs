@@ -149,8 +149,9 @@ impl Hota {
                 }
             }
         }
-        // TrackEval's sums over the pairs, each alpha's in ascending pair order as before.
-        let (mut ass_a, mut ass_re, mut ass_pr) = ([0.0; N_ALPHA], [0.0; N_ALPHA], [0.0; N_ALPHA]);
+        // TrackEval's `np.sum` over the dense `gt × tracker` matrices of each alpha: the nonzero
+        // terms at their places in the flattened matrix, added in numpy's pairwise order.
+        let mut terms: [[Vec<(usize, f64)>; 3]; N_ALPHA] = std::array::from_fn(|_| Default::default());
         for (x, &at) in slot.iter().enumerate() {
             let Some(counts) = passed_counts.get(at as usize) else { continue };
             let (gi, kj) = (x / k_n, x % k_n);
@@ -162,11 +163,15 @@ impl Hota {
                     continue;
                 }
                 let m = f64::from(mc);
-                ass_a[a] += m * (m / (gt_count[gi] + tr_count[kj] - m).max(1.0));
-                ass_re[a] += m * (m / gt_count[gi].max(1.0));
-                ass_pr[a] += m * (m / tr_count[kj].max(1.0));
+                terms[a][0].push((x, m * (m / (gt_count[gi] + tr_count[kj] - m).max(1.0))));
+                terms[a][1].push((x, m * (m / gt_count[gi].max(1.0))));
+                terms[a][2].push((x, m * (m / tr_count[kj].max(1.0))));
             }
         }
+        let sum = |a: usize, f: usize| super::numpy::sparse_sum(g_n * k_n, &terms[a][f]);
+        let ass_a: Arr = std::array::from_fn(|a| sum(a, 0));
+        let ass_re: Arr = std::array::from_fn(|a| sum(a, 1));
+        let ass_pr: Arr = std::array::from_fn(|a| sum(a, 2));
         for a in 0..N_ALPHA {
             let tp = r.tp[a].max(1.0);
             r.ass_a[a] = ass_a[a] / tp;

@@ -7,6 +7,7 @@ mod clear;
 mod data;
 mod hota;
 mod identity;
+pub mod numpy;
 mod report;
 pub mod trackeval_files;
 

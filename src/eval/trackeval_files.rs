@@ -199,31 +199,7 @@ pub fn python_float(x: f64) -> String {
     }
 }
 
-/// `np.mean` of a float64 array: numpy's pairwise summation (eight running sums, combined as a
-/// tree, blocks of 128 split in halves), then one division.
-pub fn np_mean(xs: &[f64]) -> f64 {
-    pairwise_sum(xs) / xs.len() as f64
-}
-
-fn pairwise_sum(a: &[f64]) -> f64 {
-    let n = a.len();
-    if n < 8 {
-        return a.iter().fold(0.0, |s, &x| s + x);
-    }
-    if n <= 128 {
-        let mut r: [f64; 8] = a[..8].try_into().expect("eight");
-        let whole = n - n % 8;
-        for block in a[8..whole].chunks_exact(8) {
-            r.iter_mut().zip(block).for_each(|(s, &x)| *s += x);
-        }
-        let mut res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
-        a[whole..].iter().for_each(|&x| res += x);
-        return res;
-    }
-    let half = n / 2;
-    let half = half - half % 8;
-    pairwise_sum(&a[..half]) + pairwise_sum(&a[half..])
-}
+pub use super::numpy::mean as np_mean;
 
 /// Python's `'{:1.5g}'.format(x)`: 5 significant digits, trailing zeros dropped, exponent form
 /// outside 1e-4 ≤ |x| < 1e5.
@@ -254,7 +230,7 @@ pub fn g5(x: f64) -> String {
 
 #[cfg(test)]
 mod tests {
-    use super::{np_mean, python_float};
+    use super::python_float;
 
     /// Python's `repr` (checked in CPython 3.11: `repr(x)` of each).
     #[test]
@@ -277,18 +253,5 @@ mod tests {
         for (x, want) in cases {
             assert_eq!(python_float(x), want, "{x}");
         }
-    }
-
-    /// numpy's pairwise order, not a left-to-right sum: these differ in the last bit.
-    #[test]
-    fn the_mean_adds_as_numpy_does() {
-        let xs: Vec<f64> = (0..19).map(|i| 0.1 * f64::from(i) + 1e-3 / f64::from(i + 1)).collect();
-        let pairwise = {
-            let mut r: [f64; 8] = xs[..8].try_into().unwrap();
-            (0..8).for_each(|j| r[j] += xs[8 + j]);
-            (((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7])) + xs[16] + xs[17] + xs[18]) / 19.0
-        };
-        assert_eq!(np_mean(&xs), pairwise);
-        assert_eq!(np_mean(&[1.0, 2.0, 4.0]), 7.0 / 3.0);
     }
 }
