@@ -3,10 +3,13 @@
 
 usage: trackeval_json_compare.py FOOTING.json TRACKER TRACKEVAL.json
 Every HOTA/CLEAR/Identity field of every sequence and COMBINED must agree to 1e-9 (HOTA arrays as
-their mean over the 19 alphas, as trackeval_run.py writes them).
+their mean over the 19 alphas, as trackeval_run.py writes them: numpy's, so that equal arrays give
+equal means to the last bit).
 """
 import json
 import sys
+
+import numpy
 
 ours_all, tracker, theirs_path = json.load(open(sys.argv[1])), sys.argv[2], sys.argv[3]
 ours = ours_all[tracker]
@@ -17,7 +20,7 @@ for seq, want in theirs.items():
     flat = {}
     for metric in ("HOTA", "CLEAR", "Identity"):
         for k, v in raw[metric].items():
-            flat[k] = sum(v) / len(v) if isinstance(v, list) else v
+            flat[k] = float(numpy.mean(v)) if isinstance(v, list) else v
     for k, v in want.items():
         assert k in flat, f"{seq}: footing has no field {k}"
         d = abs(flat[k] - v)

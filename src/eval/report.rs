@@ -83,8 +83,9 @@ pub fn combine(results: &[SequenceResult]) -> SequenceResult {
     }
 }
 
+/// `np.mean`, as TrackEval averages over the alphas (numpy's pairwise order, to the last bit).
 fn mean(a: &[f64]) -> f64 {
-    a.iter().sum::<f64>() / a.len() as f64
+    super::numpy::mean(a)
 }
 
 impl SequenceResult {
