@@ -44,11 +44,12 @@ fn public_detections(input: &Path) -> Option<PathBuf> {
 }
 
 /// A file's detector scores as the fill weighs them, in [0, 1]. Most detectors give
-/// probabilities and keep theirs; some give raw margins — MOTChallenge's DPM detections run
-/// from below 0 to about 3 — which a clamp would flatten into two values, so where any score
-/// lies outside [0, 1] every score becomes its rank among the file's (0 the lowest, 1 the
-/// highest, equal scores equal): the order, which is all such a score says. One value for
-/// every box (tracker results often write -1) says nothing: 1, as a file of 1s.
+/// probabilities and keep theirs; some give raw margins — MOTChallenge's DPM detections are
+/// SVM scores, negative for some boxes and above 1 for others — which a clamp would flatten
+/// into ties at 0 and 1, so where any score lies outside [0, 1] every score becomes its rank
+/// among the file's (0 the lowest, 1 the highest, equal scores equal): the order, which is all
+/// such a score says. One value for every box (tracker results often write -1) says nothing:
+/// 1, as a file of 1s.
 fn unit_scores(scores: &[f64]) -> Vec<f64> {
     if scores.iter().all(|s| (0.0..=1.0).contains(s)) {
         return scores.to_vec();
