@@ -13,19 +13,22 @@ fn frames(dir: &Path, n: u32) {
     }
 }
 
+/// A MOT sequence folder `dir` (named `name`) with `n` 64×48 frames in `img1/`, `gt/gt.txt` and a
+/// full `seqinfo.ini` at 30 fps.
+fn mot_sequence(dir: &Path, name: &str, n: u32, gt: &str) {
+    frames(&dir.join("img1"), n);
+    std::fs::create_dir_all(dir.join("gt")).unwrap();
+    std::fs::write(dir.join("gt/gt.txt"), gt).unwrap();
+    let info = format!("[Sequence]\nname={name}\nimDir=img1\nframeRate=30\nseqLength={n}\nimWidth=64\nimHeight=48\nimExt=.png\n");
+    std::fs::write(dir.join("seqinfo.ini"), info).unwrap();
+}
+
 #[test]
 fn mot_sequences_frame_folders_and_videos_become_one_dataset() {
     footing::setup::ensure_ffmpeg(false).unwrap();
     let root = tempfile::tempdir().unwrap();
     let d = root.path().join("recordings");
-    frames(&d.join("a-corridor/img1"), 3);
-    std::fs::create_dir_all(d.join("a-corridor/gt")).unwrap();
-    std::fs::write(d.join("a-corridor/gt/gt.txt"), "1,7,10,10,20,30,1,1,1\n2,7,12,10,20,30,1,1,1\n3,7,14,10,20,30,1,1,1\n").unwrap();
-    std::fs::write(
-        d.join("a-corridor/seqinfo.ini"),
-        "[Sequence]\nname=a-corridor\nimDir=img1\nframeRate=30\nseqLength=3\nimWidth=64\nimHeight=48\nimExt=.png\n",
-    )
-    .unwrap();
+    mot_sequence(&d.join("a-corridor"), "a-corridor", 3, "1,7,10,10,20,30,1,1,1\n2,7,12,10,20,30,1,1,1\n3,7,14,10,20,30,1,1,1\n");
     frames(&d.join("b-hall"), 2);
     std::fs::copy(Path::new(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4"), d.join("c-lab.mp4")).unwrap();
     std::fs::write(d.join("notes.txt"), "not a sequence").unwrap();
@@ -69,14 +72,7 @@ fn footing_import_takes_a_folder_of_sequences() {
 fn a_benchmark_root_opens_with_the_sequences_of_its_splits() {
     let root = tempfile::tempdir().unwrap();
     let d = root.path().join("MOT17");
-    frames(&d.join("train/MOT17-02-DPM/img1"), 3);
-    std::fs::create_dir_all(d.join("train/MOT17-02-DPM/gt")).unwrap();
-    std::fs::write(d.join("train/MOT17-02-DPM/gt/gt.txt"), "1,4,10,10,20,30,1,1,1\n2,4,12,10,20,30,1,1,1\n").unwrap();
-    std::fs::write(
-        d.join("train/MOT17-02-DPM/seqinfo.ini"),
-        "[Sequence]\nname=MOT17-02-DPM\nimDir=img1\nframeRate=30\nseqLength=3\nimWidth=64\nimHeight=48\nimExt=.png\n",
-    )
-    .unwrap();
+    mot_sequence(&d.join("train/MOT17-02-DPM"), "MOT17-02-DPM", 3, "1,4,10,10,20,30,1,1,1\n2,4,12,10,20,30,1,1,1\n");
     frames(&d.join("test/MOT17-01-DPM/img1"), 2);
     std::fs::write(d.join("README.txt"), "not a sequence").unwrap();
     let imp = footing::open::import(&d, &footing::formats::ImportOptions::new(footing::model::Target::Body)).unwrap();

@@ -1,7 +1,7 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use crate::eval::trackeval_files::{self, g5, np_mean};
+use crate::eval::trackeval_files;
 use crate::eval::{self, SequenceResult};
 use crate::formats::mot::{self, MotBenchmark};
 use crate::formats::seqinfo::SeqInfo;
@@ -473,13 +473,8 @@ fn write_trackeval_files(dir: &Path, tracker: &str, results: &[SequenceResult], 
     Ok(())
 }
 
-/// The fields TrackEval's metrics print as integers (`integer_fields` of `clear.py`,
-/// `identity.py`, `count.py`): by name, as TrackEval does — Frag is held as a float (19.0)
-/// and must still print as 19, not as the 1900 a percentage would.
-const INTEGER_FIELDS: [&str; 15] = ["CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT", "PT", "ML", "Frag", "IDTP", "IDFN", "IDFP", "Dets", "GT_Dets", "IDs", "GT_IDs"];
-
 /// TrackEval's printed summary: HOTA, CLEAR, Identity and Count tables, sequences by name then
-/// COMBINED, floats as `{:1.5g}` of 100 × value, integers ([`INTEGER_FIELDS`]) as `{:d}`.
+/// COMBINED, each cell as [`trackeval_files::summary_cell`] shows it.
 fn trackeval_tables(tracker: &str, results: &[SequenceResult], combined: &SequenceResult) -> String {
     const TABLES: [(&str, &[&str]); 4] = [
         ("HOTA", &["HOTA", "DetA", "AssA", "DetRe", "DetPr", "AssRe", "AssPr", "LocA", "OWTA", "HOTA(0)", "LocA(0)", "HOTALocA(0)"]),
@@ -501,14 +496,7 @@ fn trackeval_tables(tracker: &str, results: &[SequenceResult], combined: &Sequen
             let raw = r.raw();
             out.push_str(&format!("{:<35}", r.name));
             for f in fields {
-                let v = &raw[metric][*f];
-                let cell = match v {
-                    // TrackEval prints 100 × `np.mean` of the per-alpha values.
-                    serde_json::Value::Array(xs) => g5(100.0 * np_mean(&xs.iter().filter_map(serde_json::Value::as_f64).collect::<Vec<f64>>())),
-                    serde_json::Value::Number(n) if INTEGER_FIELDS.contains(f) => n.as_i64().unwrap_or_else(|| n.as_f64().unwrap_or(0.0) as i64).to_string(),
-                    serde_json::Value::Number(n) => g5(100.0 * n.as_f64().unwrap_or(0.0)),
-                    _ => String::new(),
-                };
+                let cell = trackeval_files::summary_cell(&raw[metric][*f], f);
                 out.push_str(&format!("{cell:<10}"));
             }
             out.push('\n');

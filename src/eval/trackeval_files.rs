@@ -48,67 +48,39 @@ const DETAILED: [(&str, &[&str], &[&str]); 4] = [
     ("Count", &["Dets", "GT_Dets", "IDs", "GT_IDs"], &[]),
 ];
 
-/// The summary's fields (`default_order` of `write_summary_results`, which is also the order the
-/// metrics' `summary_fields` come in) and whether each prints as an integer.
-const SUMMARY: [(&str, &str, bool); 39] = [
-    ("HOTA", "HOTA", false),
-    ("HOTA", "DetA", false),
-    ("HOTA", "AssA", false),
-    ("HOTA", "DetRe", false),
-    ("HOTA", "DetPr", false),
-    ("HOTA", "AssRe", false),
-    ("HOTA", "AssPr", false),
-    ("HOTA", "LocA", false),
-    ("HOTA", "OWTA", false),
-    ("HOTA", "HOTA(0)", false),
-    ("HOTA", "LocA(0)", false),
-    ("HOTA", "HOTALocA(0)", false),
-    ("CLEAR", "MOTA", false),
-    ("CLEAR", "MOTP", false),
-    ("CLEAR", "MODA", false),
-    ("CLEAR", "CLR_Re", false),
-    ("CLEAR", "CLR_Pr", false),
-    ("CLEAR", "MTR", false),
-    ("CLEAR", "PTR", false),
-    ("CLEAR", "MLR", false),
-    ("CLEAR", "CLR_TP", true),
-    ("CLEAR", "CLR_FN", true),
-    ("CLEAR", "CLR_FP", true),
-    ("CLEAR", "IDSW", true),
-    ("CLEAR", "MT", true),
-    ("CLEAR", "PT", true),
-    ("CLEAR", "ML", true),
-    ("CLEAR", "Frag", true),
-    ("CLEAR", "sMOTA", false),
-    ("Identity", "IDF1", false),
-    ("Identity", "IDR", false),
-    ("Identity", "IDP", false),
-    ("Identity", "IDTP", true),
-    ("Identity", "IDFN", true),
-    ("Identity", "IDFP", true),
-    ("Count", "Dets", true),
-    ("Count", "GT_Dets", true),
-    ("Count", "IDs", true),
-    ("Count", "GT_IDs", true),
+/// The summary's fields by metric, in `write_summary_results`' `default_order` (each metric's
+/// `summary_fields`, one metric after another).
+const SUMMARY: [(&str, &[&str]); 4] = [
+    ("HOTA", &["HOTA", "DetA", "AssA", "DetRe", "DetPr", "AssRe", "AssPr", "LocA", "OWTA", "HOTA(0)", "LocA(0)", "HOTALocA(0)"]),
+    ("CLEAR", &["MOTA", "MOTP", "MODA", "CLR_Re", "CLR_Pr", "MTR", "PTR", "MLR", "CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT", "PT", "ML", "Frag", "sMOTA"]),
+    ("Identity", &["IDF1", "IDR", "IDP", "IDTP", "IDFN", "IDFP"]),
+    ("Count", &["Dets", "GT_Dets", "IDs", "GT_IDs"]),
 ];
 
-/// `pedestrian_summary.txt`: the field names and the combined sequences' values, space-separated
-/// (`csv.writer(delimiter=' ')`, lines ending in CR LF); floats as `{0:1.5g}` of 100 × the value
-/// (arrays: of their `np.mean`), integers as `{0:d}`.
+/// The fields TrackEval's metrics print as integers (`integer_fields` of `clear.py`,
+/// `identity.py`, `count.py`): by name, as TrackEval does — Frag is held as a float (19.0)
+/// and must still print as 19, not as the 1900 a percentage would.
+const INTEGER_FIELDS: [&str; 15] = ["CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT", "PT", "ML", "Frag", "IDTP", "IDFN", "IDFP", "Dets", "GT_Dets", "IDs", "GT_IDs"];
+
+/// One field as TrackEval's summaries show it (`_summary_row`: the printed tables and
+/// `pedestrian_summary.txt`): floats as `{0:1.5g}` of 100 × the value (arrays: of their
+/// `np.mean`), integers ([`INTEGER_FIELDS`]) as `{0:d}`.
+pub fn summary_cell(value: &Value, field: &str) -> String {
+    match value {
+        Value::Array(xs) => g5(100.0 * np_mean(&floats(xs))),
+        Value::Number(n) if INTEGER_FIELDS.contains(&field) => n.as_i64().unwrap_or_else(|| n.as_f64().unwrap_or(0.0) as i64).to_string(),
+        Value::Number(n) => g5(100.0 * n.as_f64().unwrap_or(0.0)),
+        _ => String::new(),
+    }
+}
+
+/// `pedestrian_summary.txt`: the field names and the combined sequences' values
+/// ([`summary_cell`]), space-separated (`csv.writer(delimiter=' ')`, lines ending in CR LF).
 pub fn summary_txt(combined: &SequenceResult) -> String {
     let raw = combined.raw();
-    let names: Vec<&str> = SUMMARY.iter().map(|f| f.1).collect();
-    let values: Vec<String> = SUMMARY
-        .iter()
-        .map(|&(metric, field, integer)| {
-            let v = &raw[metric][field];
-            match v {
-                Value::Array(xs) => g5(100.0 * np_mean(&floats(xs))),
-                _ if integer => format!("{}", v.as_f64().unwrap_or(0.0) as i64),
-                _ => g5(100.0 * v.as_f64().unwrap_or(0.0)),
-            }
-        })
-        .collect();
+    let fields = || SUMMARY.iter().flat_map(|&(metric, fields)| fields.iter().map(move |&f| (metric, f)));
+    let names: Vec<&str> = fields().map(|(_, f)| f).collect();
+    let values: Vec<String> = fields().map(|(metric, f)| summary_cell(&raw[metric][f], f)).collect();
     format!("{}\r\n{}\r\n", names.join(" "), values.join(" "))
 }
 

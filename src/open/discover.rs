@@ -39,20 +39,12 @@ fn sequence_of(entry: &Path, opts: &ImportOptions) -> Result<Option<Sequence>, F
 /// sequence itself is read one level down, so that a benchmark's root opens with its splits
 /// (`MOT17/train/MOT17-02-DPM`, …, then `MOT17/test/…`).
 pub fn folder_of_sequences(dir: &Path, opts: &ImportOptions) -> Result<Option<Dataset>, FormatError> {
-    let entries = sorted_entries(dir)?;
     let mut sequences = Vec::new();
-    for e in &entries {
-        if let Some(seq) = sequence_of(e, opts)? {
-            push_unique(&mut sequences, seq);
-        }
-    }
+    let entries = sorted_entries(dir)?;
+    take_sequences(&entries, opts, &mut sequences)?;
     if sequences.is_empty() {
         for split in entries.iter().filter(|e| e.is_dir()) {
-            for e in &sorted_entries(split)? {
-                if let Some(seq) = sequence_of(e, opts)? {
-                    push_unique(&mut sequences, seq);
-                }
-            }
+            take_sequences(&sorted_entries(split)?, opts, &mut sequences)?;
         }
     }
     if sequences.is_empty() {
@@ -60,6 +52,16 @@ pub fn folder_of_sequences(dir: &Path, opts: &ImportOptions) -> Result<Option<Da
     }
     let name = dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "dataset".into());
     Ok(Some(Dataset { name, sequences }))
+}
+
+/// The entries that are sequences, appended under unique names.
+fn take_sequences(entries: &[PathBuf], opts: &ImportOptions, sequences: &mut Vec<Sequence>) -> Result<(), FormatError> {
+    for e in entries {
+        if let Some(seq) = sequence_of(e, opts)? {
+            push_unique(sequences, seq);
+        }
+    }
+    Ok(())
 }
 
 fn sorted_entries(dir: &Path) -> Result<Vec<PathBuf>, FormatError> {
