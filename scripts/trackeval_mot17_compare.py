@@ -24,6 +24,9 @@ field at every alpha and every CLEAR/Identity/Count field of every sequence and 
 to 1e-9, and the printed tables must be TrackEval's line for line. Then files TrackEval refuses must be refused by Footing too, saying why: a tracker row of
 class 2, a negative id beyond NumPy's table, two ids one to TrackEval in one frame, a blank line,
 rows of six columns, and a ground truth row of class 14 (in a copy of one sequence's ground truth, made in WORKDIR).
+And TrackEval's own command line (`run_mot_challenge.py`'s options, parsed by TrackEval's parser) given
+to both as it is, on a flat copy of five sequences (SKIP_SPLIT_FOL, TRACKER_SUB_FOLDER '', METRICS
+subsets, OUTPUT_SUB_FOLDER, TRACKER_DISPLAY_NAMES, DO_PREPROC False): the same files and tables.
 """
 import csv
 import io
@@ -284,6 +287,77 @@ def mot20_rule(bin, root, work):
     print(f"trackeval vs footing MOT20 rule on {seq}: Dets {int(te['Count']['Dets'])} (class-6 boxes removed), max |diff| {worst:.1e}")
 
 
+def run_mot_challenge(args):
+    """TrackEval's `scripts/run_mot_challenge.py` on the command line `args`, in-process: its
+    default configs, its parser (`trackeval.cli.modify_with_cmd_line`, argparse as the script's),
+    its metric choice by name. Prints what the script prints."""
+    from trackeval.cli.modify_with_cmd_line import modify_with_cmd_line
+    eval_config = trackeval.Evaluator.get_default_eval_config()
+    eval_config["DISPLAY_LESS_PROGRESS"] = False
+    dataset_config = trackeval.datasets.MotChallenge2DBox.get_default_dataset_config()
+    metrics_config = {"METRICS": ["HOTA", "CLEAR", "Identity"], "THRESHOLD": 0.5}
+    config = {**eval_config, **dataset_config, **metrics_config}
+    modify_with_cmd_line(config, args)
+    # argparse gives the settings whose default is None a list (nargs='+'); the dataset wants one
+    # path and crashes on the list (TrackEval issue #80). The workaround of that issue, as users run it.
+    for setting in ("SEQMAP_FILE", "SEQMAP_FOLDER", "OUTPUT_FOLDER"):
+        if isinstance(config[setting], list):
+            assert len(config[setting]) == 1, setting
+            config[setting] = config[setting][0]
+    pick = lambda defaults: {k: v for k, v in config.items() if k in defaults}
+    eval_config, dataset_config, metrics_config = pick(eval_config), pick(dataset_config), pick(metrics_config)
+    metrics = [m(metrics_config) for m in (trackeval.metrics.HOTA, trackeval.metrics.CLEAR, trackeval.metrics.Identity, trackeval.metrics.VACE)
+               if m.get_name() in metrics_config["METRICS"]]
+    return trackeval.Evaluator(eval_config).evaluate([trackeval.datasets.MotChallenge2DBox(dataset_config)], metrics)
+
+
+def pasted_command_lines(bin, root, work):
+    """TrackEval's command line given as it is to both: a flat layout as DanceTrack's and
+    SportsMOT's (SKIP_SPLIT_FOL, TRACKER_SUB_FOLDER ''), METRICS subsets, OUTPUT_SUB_FOLDER, display
+    names, DO_PREPROC False; the result files byte for byte and the printed tables line for line."""
+    import contextlib
+    flat = f"{work}/flat"
+    names = ["copies", "sparse"]
+    for seq in SEQS:
+        src = f"{root}/gt/mot_challenge/MOT17-train/{seq}"
+        write(f"{flat}/gt/{seq}/gt/gt.txt", open(f"{src}/gt/gt.txt").readlines())
+        write(f"{flat}/gt/{seq}/seqinfo.ini", open(f"{src}/seqinfo.ini").readlines())
+        for name in names:
+            write(f"{flat}/trackers/{name}/{seq}.txt", open(f"{work}/trackers/MOT17-train/{name}/data/{seq}.txt").readlines())
+        # DanceTrack's shape: one tracker's files straight in TRACKERS_FOLDER (TRACKERS_TO_EVAL '').
+        write(f"{flat}/one/{seq}.txt", open(f"{work}/trackers/MOT17-train/bytetrack/data/{seq}.txt").readlines())
+    write(f"{flat}/val_seqmap.txt", ["name\n"] + [s + "\n" for s in SEQS])
+    common = ["--GT_FOLDER", f"{flat}/gt", "--TRACKERS_FOLDER", f"{flat}/trackers", "--SPLIT_TO_EVAL", "val", "--SKIP_SPLIT_FOL", "True",
+              "--TRACKER_SUB_FOLDER", "", "--SEQMAP_FILE", f"{flat}/val_seqmap.txt", "--TRACKERS_TO_EVAL", *names,
+              "--USE_PARALLEL", "False", "--PLOT_CURVES", "False", "--PRINT_CONFIG", "False", "--TIME_PROGRESS", "False"]
+    cases = {
+        "flat-hota-identity": ["--METRICS", "HOTA", "Identity", "--TRACKER_DISPLAY_NAMES", "Copies", "Sparse", "--OUTPUT_SUB_FOLDER", "eval"],
+        "flat-no-preproc": ["--DO_PREPROC", "False", "--METRICS", "CLEAR"],
+    }
+    dancetrack = ["--GT_FOLDER", f"{flat}/gt", "--TRACKERS_FOLDER", f"{flat}/one", "--SPLIT_TO_EVAL", "val", "--SKIP_SPLIT_FOL", "True",
+                  "--TRACKER_SUB_FOLDER", "", "--SEQMAP_FILE", f"{flat}/val_seqmap.txt", "--TRACKERS_TO_EVAL", "",
+                  "--METRICS", "HOTA", "CLEAR", "Identity", "--USE_PARALLEL", "True", "--NUM_PARALLEL_CORES", "8", "--PLOT_CURVES", "False"]
+    runs = [(case, common + extra, names) for case, extra in cases.items()] + [("flat-dancetrack", dancetrack, [""])]
+    for case, line, trackers in runs:
+        sub = "eval" if "--OUTPUT_SUB_FOLDER" in line else ""
+        printed = io.StringIO()
+        with contextlib.redirect_stdout(printed):
+            run_mot_challenge(line + ["--OUTPUT_FOLDER", f"{work}/{case}/te"])
+        out = subprocess.run([bin, "eval", *line, "--OUTPUT_FOLDER", f"{work}/{case}/footing"], capture_output=True, text=True)
+        if out.returncode != 0:
+            sys.exit(f"FAIL: footing refuses TrackEval's command line ({case}): {out.stderr.strip()}")
+        for name in trackers:
+            for file in ["pedestrian_summary.txt", "pedestrian_detailed.csv"]:
+                te, ft = (open(os.path.join(work, case, who, name, sub, file), "rb").read() for who in ("te", "footing"))
+                if te != ft:
+                    sys.exit(f"FAIL: {case}: {name}/{sub}/{file} differs from TrackEval's")
+        theirs, ours = table_blocks(printed.getvalue()), table_blocks(out.stdout)
+        if theirs != ours or not theirs:
+            sys.exit(f"FAIL: {case}: printed tables differ:\n{theirs[:1]}\n{ours[:1]}")
+        print(f"trackeval vs footing, TrackEval's command line pasted ({case}): result files byte-identical, "
+              f"{len(theirs)} printed tables equal")
+
+
 def main():
     bin, root, work = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(work, exist_ok=True)
@@ -325,6 +399,7 @@ def main():
     same_files(work, names)
     same_tables(bin, root, trackers, seqmap, "bytetrack")
     mot20_rule(bin, root, work)
+    pasted_command_lines(bin, root, work)
     refusals(bin, root, work)
 
 

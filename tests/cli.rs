@@ -201,3 +201,84 @@ fn eval_writes_trackevals_result_files_only_below_the_output_folder() {
     assert!(err.contains("leaves") && err.contains("no result files are written"), "{err}");
     assert!(!root.join("x").exists() && !root.join("out/../x").exists());
 }
+
+/// TrackEval's own command line, pasted: its option names, a flat layout (DanceTrack's
+/// `--SKIP_SPLIT_FOL True --TRACKER_SUB_FOLDER ''`), METRICS choosing the tables and the result
+/// files' columns, OUTPUT_SUB_FOLDER, display names and the settings that change only its
+/// console. The same numbers as the MOTChallenge layout read the usual way.
+#[test]
+fn eval_takes_trackevals_command_line_and_flat_layouts() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path();
+    let w = |p: &str, text: &str| {
+        let path = root.join(p);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, text).unwrap();
+    };
+    let gt = "1,1,10,10,20,40,1,1,1\n2,1,12,10,20,40,1,1,1\n3,1,14,10,20,40,1,1,1\n1,2,50,10,20,40,1,7,1\n";
+    let results = "1,5,10,10,20,40,1,-1,-1,-1\n2,5,12,10,20,40,1,-1,-1,-1\n3,6,14,10,20,40,1,-1,-1,-1\n1,9,50,10,20,40,1,-1,-1,-1\n";
+    let ini = "[Sequence]\nname=S1\nseqLength=3\n";
+    for (gt_dir, tracker_file) in [("std/gt/MOT17-train/S1", "std/trackers/MOT17-train/T/data/S1.txt"), ("flat/val/S1", "flat/out/T/S1.txt")] {
+        w(&format!("{gt_dir}/gt/gt.txt"), gt);
+        w(&format!("{gt_dir}/seqinfo.ini"), ini);
+        w(tracker_file, results);
+    }
+    w("std/gt/seqmaps/MOT17-train.txt", "name\nS1\n");
+    w("flat/val_seqmap.txt", "name\nS1\n");
+    let s = |p: &str| root.join(p).to_string_lossy().into_owned();
+    let (code, usual, err) = footing(&["eval", "--gt-folder", &s("std/gt"), "--trackers-folder", &s("std/trackers"), "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let (flat_gt, flat_tr, seqmap, out) = (s("flat/val"), s("flat/out"), s("flat/val_seqmap.txt"), s("flat/results"));
+    let pasted = |extra: &[&str]| {
+        let mut args = vec!["eval", "--GT_FOLDER", &flat_gt, "--TRACKERS_FOLDER", &flat_tr, "--BENCHMARK", "MOT17", "--SPLIT_TO_EVAL", "val"];
+        args.extend_from_slice(&["--SKIP_SPLIT_FOL", "True", "--TRACKER_SUB_FOLDER", "", "--SEQMAP_FILE", &seqmap, "--TRACKERS_TO_EVAL", "T"]);
+        args.extend_from_slice(&["--USE_PARALLEL", "False", "--NUM_PARALLEL_CORES", "1", "--PLOT_CURVES", "False", "--CLASSES_TO_EVAL", "pedestrian"]);
+        args.extend_from_slice(extra);
+        footing(&args)
+    };
+    let (code, json, err) = pasted(&["--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(json, usual, "the flat layout reads the same files");
+    // The class-7 row is a distractor: its match is removed (Dets 3, not 4); without TrackEval's
+    // preprocessing it is a person to find like any other.
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["T"]["COMBINED"]["raw"]["Count"]["Dets"], 3);
+    let (_, raw, err) = pasted(&["--DO_PREPROC", "False", "--json"]);
+    let v: serde_json::Value = serde_json::from_str(&raw).unwrap_or_else(|e| panic!("{e}: {err}"));
+    assert_eq!((v["T"]["COMBINED"]["raw"]["Count"]["Dets"].clone(), v["T"]["COMBINED"]["raw"]["Count"]["GT_Dets"].clone()), (4.into(), 4.into()));
+    // METRICS picks the tables and the result files' columns (Count always), in TrackEval's order.
+    let (code, tables, err) = pasted(&[
+        "--METRICS",
+        "Identity",
+        "HOTA",
+        "--TRACKER_DISPLAY_NAMES",
+        "Ours",
+        "--OUTPUT_FOLDER",
+        &out,
+        "--OUTPUT_SUB_FOLDER",
+        "eval",
+        "--OUTPUT_DETAILED",
+        "False",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let heads: Vec<&str> = tables.lines().filter(|l| l.contains("-pedestrian")).map(|l| l.split_whitespace().next().unwrap()).collect();
+    assert_eq!(heads, ["HOTA:", "Identity:", "Count:"], "{tables}");
+    assert!(tables.contains("HOTA: Ours-pedestrian"), "{tables}");
+    let summary = std::fs::read_to_string(root.join("flat/results/T/eval/pedestrian_summary.txt")).unwrap();
+    assert!(summary.starts_with("HOTA DetA") && summary.contains("HOTALocA(0) IDF1 IDR") && !summary.contains("MOTA"), "{summary}");
+    assert!(!root.join("flat/results/T/eval/pedestrian_detailed.csv").exists(), "OUTPUT_DETAILED False");
+    // What TrackEval refuses, refused with its reason.
+    for (extra, words) in [
+        (&["--METRICS", "VACE"][..], "VACE is not computed"),
+        (&["--METRICS", "Foo"][..], "no metrics selected"),
+        (&["--CLASSES_TO_EVAL", "car"][..], "only the pedestrian class"),
+        (&["--THRESHOLD", "0.6"][..], "0.5, only"),
+        (&["--SKIP_SPLIT_FOL", "yes"][..], "must be True or False"),
+        (&["--TRACKER_DISPLAY_NAMES", "A", "B"][..], "do not match"),
+        (&["--GT_LOC_FORMAT", "{gt_folder}/{name}.txt"][..], "\"{name}\""),
+    ] {
+        let (code, _, err) = pasted(extra);
+        assert_eq!(code, 2, "{extra:?}: {err}");
+        assert!(err.contains(words), "{extra:?}: {err}");
+    }
+}

@@ -2,36 +2,94 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use crate::eval::trackeval_files;
+
+use super::trackeval_layout::{self, Layout, LayoutConfig};
 use crate::eval::{self, SequenceResult};
 use crate::formats::mot::{self, MotBenchmark};
 use crate::formats::seqinfo::SeqInfo;
 
 #[derive(clap::Args, Debug)]
 #[command(group(clap::ArgGroup::new("mode").required(true).args(["files", "gt_folder"])))]
+// A setting given twice: the last one counts, as in TrackEval's argparse (`--tracker` adds up).
+#[command(args_override_self = true)]
 pub struct Args {
     /// Pairs of files: GT RESULTS [GT RESULTS …], each in MOT layout.
     #[arg(num_args = 2..)]
     pub files: Vec<PathBuf>,
     /// TrackEval's GT_FOLDER: `<gt>/<benchmark>-<split>/<seq>/{gt/gt.txt,seqinfo.ini}` and
-    /// `<gt>/seqmaps/<benchmark>-<split>.txt`, as `run_mot_challenge.py` reads it.
-    #[arg(long, requires = "trackers_folder")]
+    /// `<gt>/seqmaps/<benchmark>-<split>.txt`, as `run_mot_challenge.py` reads it. Folder mode
+    /// takes TrackEval's own option names too (`--GT_FOLDER`, `--SPLIT_TO_EVAL`, …), so that its
+    /// command lines paste as they are.
+    #[arg(long, visible_alias = "GT_FOLDER", requires = "trackers_folder")]
     pub gt_folder: Option<PathBuf>,
     /// TrackEval's TRACKERS_FOLDER: `<trackers>/<benchmark>-<split>/<tracker>/data/<seq>.txt`.
-    #[arg(long, requires = "gt_folder")]
+    #[arg(long, visible_alias = "TRACKERS_FOLDER", requires = "gt_folder")]
     pub trackers_folder: Option<PathBuf>,
     /// TrackEval's BENCHMARK (MOT15, MOT16, MOT17, MOT20, or another name such as Footing's
-    /// own exports' `footing`, read by the MOT17 rule).
-    #[arg(long, default_value = "MOT17")]
+    /// own exports' `footing`, read by the MOT17 rule; compared as given, as TrackEval does).
+    #[arg(long, visible_alias = "BENCHMARK", default_value = "MOT17")]
     pub benchmark: String,
     /// TrackEval's SPLIT_TO_EVAL (Footing's exports: `body` or `face`).
-    #[arg(long, default_value = "train")]
+    #[arg(long, visible_alias = "SPLIT_TO_EVAL", default_value = "train")]
     pub split: String,
-    /// TrackEval's TRACKERS_TO_EVAL (repeatable; default: every tracker folder).
-    #[arg(long = "tracker")]
+    /// TrackEval's TRACKERS_TO_EVAL (one or more, repeatable; default: every tracker folder).
+    #[arg(long = "tracker", visible_alias = "TRACKERS_TO_EVAL", num_args = 1.., action = clap::ArgAction::Append, requires = "gt_folder")]
     pub trackers: Vec<String>,
     /// TrackEval's SEQMAP_FILE (default: `<gt>/seqmaps/<benchmark>-<split>.txt`).
-    #[arg(long)]
+    #[arg(long, visible_alias = "SEQMAP_FILE", requires = "gt_folder")]
     pub seqmap: Option<PathBuf>,
+    /// TrackEval's SEQ_INFO on its command line: the sequences to evaluate instead of a
+    /// seqmap's, each one's length from its `seqinfo.ini`.
+    #[arg(long, visible_alias = "SEQ_INFO", num_args = 1.., value_name = "SEQ", requires = "gt_folder")]
+    pub seq_info: Vec<String>,
+    /// TrackEval's SEQMAP_FOLDER: where `<benchmark>-<split>.txt` is, if not `<gt>/seqmaps`.
+    #[arg(long, visible_alias = "SEQMAP_FOLDER", value_name = "DIR", requires = "gt_folder")]
+    pub seqmap_folder: Option<PathBuf>,
+    /// TrackEval's SKIP_SPLIT_FOL: no `<benchmark>-<split>` folder below GT_FOLDER and
+    /// TRACKERS_FOLDER (DanceTrack's and SportsMOT's layouts).
+    #[arg(long, visible_alias = "SKIP_SPLIT_FOL", num_args = 0..=1, default_missing_value = "True", value_name = "True|False",
+          value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    pub skip_split_folder: Option<bool>,
+    /// TrackEval's TRACKER_SUB_FOLDER: the folder below each tracker's that holds `<seq>.txt`
+    /// (default `data`; `''`: the tracker's folder itself).
+    #[arg(long, visible_alias = "TRACKER_SUB_FOLDER", value_name = "SUB", requires = "gt_folder")]
+    pub tracker_sub_folder: Option<String>,
+    /// TrackEval's GT_LOC_FORMAT: where a sequence's ground truth is, with `{gt_folder}` and
+    /// `{seq}` (default `{gt_folder}/{seq}/gt/gt.txt`).
+    #[arg(long, visible_alias = "GT_LOC_FORMAT", value_name = "FORMAT", requires = "gt_folder")]
+    pub gt_loc_format: Option<String>,
+    /// TrackEval's DO_PREPROC: `False` keeps every ground-truth class and no tracker box is
+    /// removed for matching a distractor (zero-marked rows still go), as MOT15's rule.
+    #[arg(long, visible_alias = "DO_PREPROC", value_name = "True|False", value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    pub do_preproc: Option<bool>,
+    /// TrackEval's METRICS: which of HOTA, CLEAR and Identity the printed tables and result
+    /// files show (Count always; default all three). `--json` has every field whatever this says.
+    #[arg(long, visible_alias = "METRICS", num_args = 1.., value_name = "METRIC", requires = "gt_folder")]
+    pub metrics: Vec<String>,
+    /// TrackEval's CLASSES_TO_EVAL: `pedestrian`, the only class it evaluates on MOTChallenge.
+    #[arg(long, visible_alias = "CLASSES_TO_EVAL", num_args = 1.., value_name = "CLASS", requires = "gt_folder")]
+    pub classes: Vec<String>,
+    /// TrackEval's TRACKER_DISPLAY_NAMES: the names the printed tables give the trackers of
+    /// `--tracker`, one each.
+    #[arg(long, visible_alias = "TRACKER_DISPLAY_NAMES", num_args = 1.., value_name = "NAME", requires = "gt_folder")]
+    pub tracker_display_names: Vec<String>,
+    /// TrackEval's THRESHOLD for CLEAR and Identity: only its default, 0.5, is evaluated.
+    #[arg(long, visible_alias = "THRESHOLD", hide = true, requires = "gt_folder")]
+    pub threshold: Option<String>,
+    /// TrackEval's INPUT_AS_ZIP: zipped results are not read (unzip them first).
+    #[arg(long = "INPUT_AS_ZIP", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    pub input_as_zip: Option<bool>,
+    /// TrackEval's OUTPUT_SUMMARY / OUTPUT_DETAILED: `False` leaves that result file out.
+    #[arg(long = "OUTPUT_SUMMARY", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    pub output_summary: Option<bool>,
+    #[arg(long = "OUTPUT_DETAILED", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    pub output_detailed: Option<bool>,
+    /// TrackEval settings that change only its console output, plots and parallelism: accepted
+    /// so that its command lines paste as they are, and without effect here.
+    #[arg(long = "USE_PARALLEL", hide = true, action = clap::ArgAction::Append, requires = "gt_folder",
+          aliases = ["NUM_PARALLEL_CORES", "BREAK_ON_ERROR", "RETURN_ON_ERROR", "LOG_ON_ERROR", "PRINT_RESULTS", "PRINT_ONLY_COMBINED",
+                     "PRINT_CONFIG", "TIME_PROGRESS", "DISPLAY_LESS_PROGRESS", "OUTPUT_EMPTY_CLASSES", "PLOT_CURVES"])]
+    pub trackeval_console: Vec<String>,
     /// The ground-truth rule (default: the benchmark's in folder mode; none for file pairs,
     /// which only drop zero-marked GT rows).
     #[arg(long, value_name = "MOT15|MOT16|MOT17|MOT20", value_parser = super::import::parse_benchmark)]
@@ -47,10 +105,13 @@ pub struct Args {
     #[arg(long)]
     pub timings: bool,
     /// Folder mode: also write TrackEval's `pedestrian_summary.txt` and `pedestrian_detailed.csv`
-    /// to DIR/<tracker>/, as its OUTPUT_FOLDER (TrackEval's default is the trackers' split folder,
-    /// `<trackers>/<bench>-<split>`).
-    #[arg(long, value_name = "DIR", requires = "gt_folder")]
+    /// to DIR/<tracker>/, as its OUTPUT_FOLDER (TrackEval writes them to the trackers' split
+    /// folder when not told; Footing writes only where told).
+    #[arg(long, visible_alias = "OUTPUT_FOLDER", value_name = "DIR", requires = "gt_folder")]
     pub output_folder: Option<PathBuf>,
+    /// TrackEval's OUTPUT_SUB_FOLDER: the result files go to DIR/<tracker>/<SUB>/.
+    #[arg(long, visible_alias = "OUTPUT_SUB_FOLDER", value_name = "SUB", requires = "output_folder")]
+    pub output_sub_folder: Option<String>,
 }
 
 /// Time per stage, summed over sequences (and so over threads in folder mode).
@@ -323,8 +384,8 @@ const TRACKER_READING: mot::Reading = mot::Reading::TrackEvalFolder { min_column
 
 /// The frame count a sequence's `seqinfo.ini` gives, which TrackEval needs for every sequence
 /// of the seqmap (and checks for all of them before anything else).
-fn sequence_length(split_dir: &Path, seq: &str) -> anyhow::Result<usize> {
-    let ini = split_dir.join(seq).join("seqinfo.ini");
+fn sequence_length(layout: &Layout, seq: &str) -> anyhow::Result<usize> {
+    let ini = layout.seqinfo(seq);
     if !ini.exists() {
         anyhow::bail!("{}: ini file does not exist (TrackEval needs seqLength for every sequence of the seqmap)", ini.display());
     }
@@ -339,8 +400,8 @@ fn sequence_length(split_dir: &Path, seq: &str) -> anyhow::Result<usize> {
 /// sequence's ground truth prepared, if its file could be read — asked for once the tracker's
 /// file is read, as another thread may be preparing it meanwhile.
 fn evaluate_sequence<'g>(
-    split_dir: &Path,
-    tracker_dir: &Path,
+    layout: &Layout,
+    tracker: &str,
     seq: &str,
     length: usize,
     gt: impl FnOnce() -> Option<&'g Result<eval::GroundTruth, String>>,
@@ -348,16 +409,15 @@ fn evaluate_sequence<'g>(
     times: &mut StageTimes,
 ) -> anyhow::Result<SequenceResult> {
     let read = std::time::Instant::now();
-    let tracker_file = tracker_dir.join("data").join(format!("{seq}.txt"));
+    let tracker_file = layout.tracker_file(tracker, seq);
     let tr = if tracker_file.exists() {
         mot::read_by(&tracker_file, TRACKER_READING).map_err(anyhow::Error::from)
     } else {
-        let name = tracker_dir.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-        Err(anyhow::anyhow!("Tracker file not found: {name}/data/{seq}.txt ({})", tracker_file.display()))
+        Err(anyhow::anyhow!("Tracker file not found: {} ({})", layout.tracker_file_name(tracker, seq), tracker_file.display()))
     };
     times.read += read.elapsed();
     // The ground truth's errors first, as TrackEval reads it first.
-    let gt_file = split_dir.join(seq).join("gt").join("gt.txt");
+    let gt_file = layout.gt_file(seq);
     let reread;
     let gt = match gt() {
         Some(prepared) => prepared,
@@ -387,15 +447,27 @@ enum Job {
 
 /// TrackEval's `run_mot_challenge.py` layout, every tracker, sequences on all cores.
 fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) -> super::CliResult {
-    let split = format!("{}-{}", a.benchmark, a.split);
-    let split_dir = gt.join(&split);
-    let seqmap = a.seqmap.clone().unwrap_or_else(|| gt.join("seqmaps").join(format!("{split}.txt")));
-    let seqs = read_seqmap(&seqmap)?;
-    let rule = a.mot_benchmark.or_else(|| MotBenchmark::parse(&a.benchmark)).unwrap_or(MotBenchmark::Mot17);
-    let tracker_root = trackers.join(&split);
+    let layout = Layout::new(&LayoutConfig {
+        skip_split_folder: a.skip_split_folder.unwrap_or(false),
+        seqmap_file: a.seqmap.as_deref(),
+        seqmap_folder: a.seqmap_folder.as_deref(),
+        gt_loc_format: a.gt_loc_format.as_deref(),
+        tracker_sub_folder: a.tracker_sub_folder.as_deref(),
+        output_folder: a.output_folder.as_deref(),
+        output_sub_folder: a.output_sub_folder.as_deref(),
+        ..LayoutConfig::defaults(gt, trackers, &a.benchmark, &a.split)
+    })?;
+    let settings = Settings::check(a)?;
+    let seqs = if a.seq_info.is_empty() { read_seqmap(&layout.seqmap)? } else { a.seq_info.clone() };
+    // DO_PREPROC False is no preprocessing, whatever the benchmark or `--mot-benchmark` says.
+    let rule = match (a.do_preproc, a.mot_benchmark) {
+        (Some(false), _) => MotBenchmark::Mot15,
+        (_, Some(rule)) => rule,
+        (_, None) => trackeval_layout::trackeval_rule(&a.benchmark, true),
+    };
     let names: Vec<String> = if a.trackers.is_empty() {
-        let mut n: Vec<String> = std::fs::read_dir(&tracker_root)
-            .map_err(|e| anyhow::anyhow!("{}: {e}", tracker_root.display()))?
+        let mut n: Vec<String> = std::fs::read_dir(&layout.trackers_dir)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", layout.trackers_dir.display()))?
             .flatten()
             .filter(|e| e.path().is_dir())
             .map(|e| e.file_name().to_string_lossy().into_owned())
@@ -406,42 +478,42 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
         a.trackers.clone()
     };
     if names.is_empty() {
-        anyhow::bail!("{}: no tracker folders", tracker_root.display());
+        anyhow::bail!("{}: no tracker folders", layout.trackers_dir.display());
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(seqs.len().max(1));
     let mut all = serde_json::Map::new();
     let mut tables = String::new();
     let times = std::sync::Mutex::new(StageTimes::default());
-    let lengths = seqs.iter().map(|seq| sequence_length(&split_dir, seq)).collect::<anyhow::Result<Vec<usize>>>()?;
-    let gt_files: Vec<PathBuf> = seqs.iter().map(|seq| split_dir.join(seq).join("gt").join("gt.txt")).collect();
+    let lengths = seqs.iter().map(|seq| sequence_length(&layout, seq)).collect::<anyhow::Result<Vec<usize>>>()?;
+    let gt_files: Vec<PathBuf> = seqs.iter().map(|seq| layout.gt_file(seq)).collect();
     let truths = Truths::read(&gt_files, &lengths, threads, &times);
-    for name in &names {
-        let tracker_dir = tracker_root.join(name);
+    for (t, name) in names.iter().enumerate() {
         // One pool and no barrier: the ground truths still to prepare (on the first tracker's
         // turn), then the sequences, each kind largest first so that the last to start is short.
         let mut jobs: Vec<Job> = truths.pending().map(Job::Prepare).collect();
         jobs.extend((0..seqs.len()).map(Job::Evaluate));
         let weight = |j: &Job| match *j {
             Job::Prepare(k) => (1, truths.size(k)),
-            Job::Evaluate(i) => (0, std::fs::metadata(tracker_dir.join("data").join(format!("{}.txt", seqs[i]))).map_or(0, |m| m.len())),
+            Job::Evaluate(i) => (0, std::fs::metadata(layout.tracker_file(name, &seqs[i])).map_or(0, |m| m.len())),
         };
         let done = parallel_map(&jobs, threads, weight, &times, |job, mine| match *job {
             Job::Prepare(k) => {
                 truths.prepare(k, rule, mine);
                 None
             }
-            Job::Evaluate(i) => Some(evaluate_sequence(&split_dir, &tracker_dir, &seqs[i], lengths[i], || truths.of(i), rule, mine)),
+            Job::Evaluate(i) => Some(evaluate_sequence(&layout, name, &seqs[i], lengths[i], || truths.of(i), rule, mine)),
         });
         // The sequences' results in seqmap order; the first error in that order wins.
         let results = done.into_iter().flatten().collect::<anyhow::Result<Vec<SequenceResult>>>()?;
         let combined = eval::combine(&results);
-        if let Some(dir) = &a.output_folder {
-            write_trackeval_files(dir, name, &results, &combined)?;
+        if let Some(dir) = layout.output_dir(name) {
+            write_trackeval_files(&dir?, &settings, &results, &combined)?;
         }
         if a.json {
             all.insert(name.clone(), results_json(&results, &combined));
         } else {
-            tables.push_str(&trackeval_tables(name, &results, &combined));
+            let shown = settings.display_names.get(t).unwrap_or(name);
+            tables.push_str(&trackeval_tables(shown, &settings.metrics, &results, &combined));
         }
     }
     if a.json {
@@ -455,27 +527,75 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
     Ok(ExitCode::SUCCESS)
 }
 
-/// TrackEval's two result files for `tracker` in `dir/<tracker>/` (written whole or not at all).
-/// The tracker's name is a folder name of the trackers folder, or `--tracker`'s, which may say
-/// more (`a/../../b`): only names that stay below `dir` are written.
-fn write_trackeval_files(dir: &Path, tracker: &str, results: &[SequenceResult], combined: &SequenceResult) -> anyhow::Result<()> {
-    use std::path::Component;
-    let below = Path::new(tracker).components().all(|c| matches!(c, Component::Normal(_) | Component::CurDir));
-    anyhow::ensure!(below, "tracker {tracker:?}: a name that leaves {}, so no result files are written for it", dir.display());
-    let out = dir.join(tracker);
-    std::fs::create_dir_all(&out).map_err(|e| anyhow::anyhow!("{}: {e}", out.display()))?;
-    for (file, text) in
-        [("pedestrian_summary.txt", trackeval_files::summary_txt(combined)), ("pedestrian_detailed.csv", trackeval_files::detailed_csv(results, combined))]
-    {
+/// TrackEval's evaluation and metric settings, checked as TrackEval checks them.
+struct Settings {
+    /// Of HOTA, CLEAR and Identity the ones asked for, in TrackEval's order.
+    metrics: Vec<&'static str>,
+    display_names: Vec<String>,
+    summary: bool,
+    detailed: bool,
+}
+
+impl Settings {
+    fn check(a: &Args) -> anyhow::Result<Settings> {
+        // `run_mot_challenge.py` picks its metric classes by name, in its own order; a name it
+        // has no class for selects nothing.
+        let metrics: Vec<&'static str> = if a.metrics.is_empty() {
+            trackeval_files::METRICS.to_vec()
+        } else {
+            if a.metrics.iter().any(|m| m == "VACE") {
+                anyhow::bail!("METRICS: VACE is not computed by footing (HOTA, CLEAR and Identity are)");
+            }
+            for m in a.metrics.iter().filter(|m| !trackeval_files::METRICS.contains(&m.as_str())) {
+                eprintln!("warning: METRICS: {m:?} is none of HOTA, CLEAR, Identity (names as TrackEval spells them); TrackEval ignores it too");
+            }
+            trackeval_files::METRICS.into_iter().filter(|m| a.metrics.iter().any(|x| x == m)).collect()
+        };
+        anyhow::ensure!(!metrics.is_empty(), "METRICS: no metrics selected for evaluation (HOTA, CLEAR, Identity)");
+        if let Some(c) = a.classes.iter().find(|c| !c.eq_ignore_ascii_case("pedestrian")) {
+            anyhow::bail!("CLASSES_TO_EVAL: {c:?}: only the pedestrian class is valid on MOTChallenge (as TrackEval)");
+        }
+        if let Some(t) = &a.threshold {
+            let ok = t.trim().parse::<f64>().is_ok_and(|x| x == 0.5);
+            anyhow::ensure!(ok, "THRESHOLD {t}: footing evaluates CLEAR and Identity at TrackEval's default, 0.5, only");
+        }
+        anyhow::ensure!(a.input_as_zip != Some(true), "INPUT_AS_ZIP True: zipped ground truth and results are not read; unzip them first");
+        if !a.tracker_display_names.is_empty() && a.tracker_display_names.len() != a.trackers.len() {
+            anyhow::bail!(
+                "TRACKER_DISPLAY_NAMES: {} names for {} trackers to evaluate: List of tracker files and tracker display names do not match (TrackEval's words)",
+                a.tracker_display_names.len(),
+                a.trackers.len()
+            );
+        }
+        Ok(Settings {
+            metrics,
+            display_names: a.tracker_display_names.clone(),
+            summary: a.output_summary.unwrap_or(true),
+            detailed: a.output_detailed.unwrap_or(true),
+        })
+    }
+}
+
+/// TrackEval's two result files (those `settings` asks for) in `out`, each written whole or
+/// not at all.
+fn write_trackeval_files(out: &Path, settings: &Settings, results: &[SequenceResult], combined: &SequenceResult) -> anyhow::Result<()> {
+    std::fs::create_dir_all(out).map_err(|e| anyhow::anyhow!("{}: {e}", out.display()))?;
+    let m = &settings.metrics;
+    let files = [
+        ("pedestrian_summary.txt", settings.summary.then(|| trackeval_files::summary_txt(combined, m))),
+        ("pedestrian_detailed.csv", settings.detailed.then(|| trackeval_files::detailed_csv(results, combined, m))),
+    ];
+    for (file, text) in files {
+        let Some(text) = text else { continue };
         let path = out.join(file);
         crate::project::write_atomic(&path, text.as_bytes()).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
     }
     Ok(())
 }
 
-/// TrackEval's printed summary: HOTA, CLEAR, Identity and Count tables, sequences by name then
+/// TrackEval's printed summary: the tables of `metrics` and Count, sequences by name then
 /// COMBINED, each cell as [`trackeval_files::summary_cell`] shows it.
-fn trackeval_tables(tracker: &str, results: &[SequenceResult], combined: &SequenceResult) -> String {
+fn trackeval_tables(tracker: &str, metrics: &[&str], results: &[SequenceResult], combined: &SequenceResult) -> String {
     const TABLES: [(&str, &[&str]); 4] = [
         ("HOTA", &["HOTA", "DetA", "AssA", "DetRe", "DetPr", "AssRe", "AssPr", "LocA", "OWTA", "HOTA(0)", "LocA(0)", "HOTALocA(0)"]),
         ("CLEAR", &["MOTA", "MOTP", "MODA", "CLR_Re", "CLR_Pr", "MTR", "PTR", "MLR", "sMOTA", "CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT", "PT", "ML", "Frag"]),
@@ -485,7 +605,7 @@ fn trackeval_tables(tracker: &str, results: &[SequenceResult], combined: &Sequen
     let mut sorted: Vec<&SequenceResult> = results.iter().collect();
     sorted.sort_by(|a, b| a.name.cmp(&b.name));
     let mut out = String::new();
-    for (metric, fields) in TABLES {
+    for (metric, fields) in TABLES.into_iter().filter(|(m, _)| *m == "Count" || metrics.contains(m)) {
         out.push('\n');
         out.push_str(&format!("{:<35}", format!("{metric}: {tracker}-pedestrian")));
         for f in fields {

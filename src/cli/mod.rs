@@ -19,6 +19,7 @@ mod setup;
 mod suggest;
 mod synth;
 mod track;
+mod trackeval_layout;
 mod validate;
 
 use std::path::PathBuf;

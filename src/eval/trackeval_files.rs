@@ -7,6 +7,15 @@ use serde_json::Value;
 
 use super::SequenceResult;
 
+/// The metrics `run_mot_challenge.py` may be asked for (its METRICS), in the order it runs them;
+/// Count always runs after them.
+pub const METRICS: [&str; 3] = ["HOTA", "CLEAR", "Identity"];
+
+/// Whether `metric`'s fields are written when `metrics` were asked for.
+fn shown(metric: &str, metrics: &[&str]) -> bool {
+    metric == "Count" || metrics.contains(&metric)
+}
+
 /// Each metric's fields in TrackEval's order: (metric, scalar fields, per-alpha array fields).
 /// The scalars are a metric's `float_fields + integer_fields`, the arrays its
 /// `float_array_fields + integer_array_fields`; Count runs always (TrackEval's `Evaluator` adds it).
@@ -76,9 +85,9 @@ pub fn summary_cell(value: &Value, field: &str) -> String {
 
 /// `pedestrian_summary.txt`: the field names and the combined sequences' values
 /// ([`summary_cell`]), space-separated (`csv.writer(delimiter=' ')`, lines ending in CR LF).
-pub fn summary_txt(combined: &SequenceResult) -> String {
+pub fn summary_txt(combined: &SequenceResult, metrics: &[&str]) -> String {
     let raw = combined.raw();
-    let fields = || SUMMARY.iter().flat_map(|&(metric, fields)| fields.iter().map(move |&f| (metric, f)));
+    let fields = || SUMMARY.iter().filter(|(m, _)| shown(m, metrics)).flat_map(|&(metric, fields)| fields.iter().map(move |&f| (metric, f)));
     let names: Vec<&str> = fields().map(|(_, f)| f).collect();
     let values: Vec<String> = fields().map(|(metric, f)| summary_cell(&raw[metric][f], f)).collect();
     format!("{}\r\n{}\r\n", names.join(" "), values.join(" "))
@@ -87,9 +96,10 @@ pub fn summary_txt(combined: &SequenceResult) -> String {
 /// `pedestrian_detailed.csv`: a header, each sequence in name order, then `COMBINED`; every field
 /// as Python's `str` writes it (integers as integers, floats as `repr`), each alpha of an array
 /// (`HOTA___5` … `HOTA___95`) and its `np.mean` (`HOTA___AUC`); lines ending in CR LF.
-pub fn detailed_csv(results: &[SequenceResult], combined: &SequenceResult) -> String {
+pub fn detailed_csv(results: &[SequenceResult], combined: &SequenceResult, metrics: &[&str]) -> String {
+    let detailed = || DETAILED.into_iter().filter(|(m, _, _)| shown(m, metrics));
     let mut header = vec!["seq".to_string()];
-    for (_, scalars, arrays) in DETAILED {
+    for (_, scalars, arrays) in detailed() {
         header.extend(scalars.iter().map(|s| s.to_string()));
         for a in arrays {
             // `int(100 * x)` of `np.arange(0.05, 0.99, 0.05)`, as TrackEval labels them.
@@ -103,7 +113,7 @@ pub fn detailed_csv(results: &[SequenceResult], combined: &SequenceResult) -> St
     for (name, r) in sorted.iter().map(|r| (r.name.as_str(), *r)).chain(std::iter::once(("COMBINED", combined))) {
         let raw = r.raw();
         let mut row = vec![csv_field(name)];
-        for (metric, scalars, arrays) in DETAILED {
+        for (metric, scalars, arrays) in detailed() {
             row.extend(scalars.iter().map(|s| python_str(&raw[metric][*s])));
             for a in arrays {
                 let xs = floats(raw[metric][*a].as_array().map_or(&[][..], Vec::as_slice));
