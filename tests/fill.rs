@@ -122,6 +122,10 @@ fn effort_counts_fewer_keyframes_with_proposals_on_a_swaying_walk() {
     std::fs::create_dir_all(&bench).unwrap();
     std::fs::rename(&data, bench.join("train")).unwrap();
     both_measured(&bench, ["train/SEQ-01/det/det.txt", "train/SEQ-02/det/det.txt"]);
+    // Namesakes in two splits: the second is renamed SEQ-01-2 and still brings its own detections.
+    std::fs::create_dir_all(bench.join("test")).unwrap();
+    std::fs::rename(bench.join("train/SEQ-02"), bench.join("test/SEQ-01")).unwrap();
+    both_measured(&bench, ["train/SEQ-01/det/det.txt", "test/SEQ-01/det/det.txt"]);
 }
 
 /// Scores outside [0, 1] (MOTChallenge's DPM gives margins) weigh as their ranks: a file of

@@ -29,11 +29,13 @@ fn is_project(input: &Path) -> bool {
     input.to_string_lossy().ends_with(".footing.json")
 }
 
-fn load(a: &Args, target: Target) -> anyhow::Result<Dataset> {
+/// The dataset, and for a folder of sequences each sequence's folder (else empty).
+fn load(a: &Args, target: Target) -> anyhow::Result<(Dataset, Vec<PathBuf>)> {
     if is_project(&a.input) {
-        return super::load_project(&a.input);
+        return Ok((super::load_project(&a.input)?, Vec::new()));
     }
-    Ok(crate::open::import(&a.input, &crate::formats::ImportOptions::new(target))?.dataset)
+    let (imported, sources) = crate::open::import_with_sources(&a.input, &crate::formats::ImportOptions::new(target))?;
+    Ok((imported.dataset, sources))
 }
 
 /// MOTChallenge's public detections beside a sequence's ground truth (`<seq>/det/det.txt`, for
@@ -64,17 +66,10 @@ fn unit_scores(scores: &[f64]) -> Vec<f64> {
     scores.iter().map(|s| sorted.partition_point(|x| x < s) as f64 / top).collect()
 }
 
-/// Where a dataset folder's sequence `name` may lie: `<dataset>/<name>`, then
-/// `<dataset>/<split>/<name>` for each split folder.
-fn sequence_folders<'a>(dataset: &'a Path, name: &'a str) -> impl Iterator<Item = PathBuf> + 'a {
-    let splits = std::fs::read_dir(dataset).into_iter().flatten().flatten().map(|e| e.path()).filter(|p| p.is_dir());
-    std::iter::once(dataset.join(name)).chain(splits.map(move |split| split.join(name)))
-}
-
 pub fn run(a: Args) -> super::CliResult {
     anyhow::ensure!(a.iou > 0.0 && a.iou <= 1.0, "--iou {}: a threshold in (0, 1]", a.iou);
     let target = Target::parse(&a.target).expect("clap checked the value");
-    let mut ds = load(&a, target)?;
+    let (mut ds, sources) = load(&a, target)?;
     // The file each sequence's proposals come from: --proposals (one sequence), else for MOT
     // input each sequence's public detections (a sequence folder's, or in a dataset folder the
     // sequence's own folder's), else a project's stored proposals.
@@ -84,10 +79,12 @@ pub fn run(a: Args) -> super::CliResult {
             vec![Some(path.clone())]
         }
         None if is_project(&a.input) => vec![None; ds.sequences.len()],
+        // A dataset folder: each sequence's own folder, wherever it was found (below a split
+        // folder, `MOT17/train/<seq>`; renamed `<seq>-2` beside a namesake of another split).
+        None if !sources.is_empty() => sources.iter().map(|s| public_detections(s)).collect(),
         None if ds.sequences.len() == 1 => vec![public_detections(&a.input)],
-        // A dataset folder: each sequence's folder below it, or below one of its split folders
-        // (`MOT17/train/<seq>`), as the folder was read.
-        None => ds.sequences.iter().map(|s| sequence_folders(&a.input, &s.name).find_map(|f| public_detections(&f))).collect(),
+        // Footing's own export layout (`<bench>-body/<seq>/`) brings no detections.
+        None => vec![None; ds.sequences.len()],
     };
     if a.proposals.is_none() {
         for path in files.iter().flatten() {

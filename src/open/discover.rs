@@ -39,26 +39,33 @@ fn sequence_of(entry: &Path, opts: &ImportOptions) -> Result<Option<Sequence>, F
 /// sequence itself is read one level down, so that a benchmark's root opens with its splits
 /// (`MOT17/train/MOT17-02-DPM`, …, then `MOT17/test/…`).
 pub fn folder_of_sequences(dir: &Path, opts: &ImportOptions) -> Result<Option<Dataset>, FormatError> {
-    let mut sequences = Vec::new();
+    Ok(sequences_with_sources(dir, opts)?.map(|(dataset, _)| dataset))
+}
+
+/// [`folder_of_sequences`], and beside each sequence the entry it was read from (its folder or
+/// video file): a sequence's name may have been made unique (`-2`), its entry says where it is.
+pub fn sequences_with_sources(dir: &Path, opts: &ImportOptions) -> Result<Option<(Dataset, Vec<PathBuf>)>, FormatError> {
+    let (mut sequences, mut sources) = (Vec::new(), Vec::new());
     let entries = sorted_entries(dir)?;
-    take_sequences(&entries, opts, &mut sequences)?;
+    take_sequences(&entries, opts, &mut sequences, &mut sources)?;
     if sequences.is_empty() {
         for split in entries.iter().filter(|e| e.is_dir()) {
-            take_sequences(&sorted_entries(split)?, opts, &mut sequences)?;
+            take_sequences(&sorted_entries(split)?, opts, &mut sequences, &mut sources)?;
         }
     }
     if sequences.is_empty() {
         return Ok(None);
     }
     let name = dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "dataset".into());
-    Ok(Some(Dataset { name, sequences }))
+    Ok(Some((Dataset { name, sequences }, sources)))
 }
 
-/// The entries that are sequences, appended under unique names.
-fn take_sequences(entries: &[PathBuf], opts: &ImportOptions, sequences: &mut Vec<Sequence>) -> Result<(), FormatError> {
+/// The entries that are sequences, appended under unique names, each with its entry.
+fn take_sequences(entries: &[PathBuf], opts: &ImportOptions, sequences: &mut Vec<Sequence>, sources: &mut Vec<PathBuf>) -> Result<(), FormatError> {
     for e in entries {
         if let Some(seq) = sequence_of(e, opts)? {
             push_unique(sequences, seq);
+            sources.push(e.clone());
         }
     }
     Ok(())

@@ -36,9 +36,15 @@ fn has_images(dir: &Path) -> bool {
 /// Import annotations from a file or folder: what `formats` reads, plus folders of sequences
 /// (whose media must be probed) and the frames beside a MOT sequence's ground truth.
 pub fn import(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatError> {
+    import_with_sources(input, opts).map(|(imported, _)| imported)
+}
+
+/// [`import`], and for a folder of sequences the entry each sequence was read from (empty for
+/// any other input: its sequences come from `input` itself).
+pub fn import_with_sources(input: &Path, opts: &ImportOptions) -> Result<(Imported, Vec<PathBuf>), FormatError> {
     if input.is_dir() && !formats::is_annotation_folder(input) {
-        return match discover::folder_of_sequences(input, opts)? {
-            Some(dataset) => Ok(Imported { dataset, kind: InputKind::SequenceFolder, notes: Vec::new() }),
+        return match discover::sequences_with_sources(input, opts)? {
+            Some((dataset, sources)) => Ok((Imported { dataset, kind: InputKind::SequenceFolder, notes: Vec::new() }, sources)),
             None => Err(FormatError::file(
                 input,
                 "neither a MOT sequence folder (gt/gt.txt + seqinfo.ini), a TrackEval GT folder (<bench>-body/, <bench>-face/) nor a folder of sequences (MOT sequence folders, frame folders, videos)",
@@ -52,7 +58,7 @@ pub fn import(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatErro
             s.media = MediaRef::ImageFolder { path: abs(&img1) };
         }
     }
-    Ok(imported)
+    Ok((imported, Vec::new()))
 }
 
 /// Why a path did not open: a message, or labels the user must map first.
