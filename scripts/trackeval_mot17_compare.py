@@ -26,7 +26,7 @@ class 2, a negative id beyond NumPy's table, two ids one to TrackEval in one fra
 rows of six columns, and a ground truth row of class 14 (in a copy of one sequence's ground truth, made in WORKDIR).
 And TrackEval's own command line (`run_mot_challenge.py`'s options, parsed by TrackEval's parser) given
 to both as it is, on a flat copy of five sequences (SKIP_SPLIT_FOL, TRACKER_SUB_FOLDER '', METRICS
-subsets, OUTPUT_SUB_FOLDER, TRACKER_DISPLAY_NAMES, DO_PREPROC False): the same files and tables.
+subsets, VACE, OUTPUT_SUB_FOLDER, TRACKER_DISPLAY_NAMES, DO_PREPROC False): the same files and tables.
 """
 import csv
 import io
@@ -317,7 +317,7 @@ def pasted_command_lines(bin, root, work):
     names, DO_PREPROC False; the result files byte for byte and the printed tables line for line."""
     import contextlib
     flat = f"{work}/flat"
-    names = ["copies", "sparse"]
+    names = ["bytetrack", "copies", "sparse"]
     for seq in SEQS:
         src = f"{root}/gt/mot_challenge/MOT17-train/{seq}"
         write(f"{flat}/gt/{seq}/gt/gt.txt", open(f"{src}/gt/gt.txt").readlines())
@@ -331,8 +331,10 @@ def pasted_command_lines(bin, root, work):
               "--TRACKER_SUB_FOLDER", "", "--SEQMAP_FILE", f"{flat}/val_seqmap.txt", "--TRACKERS_TO_EVAL", *names,
               "--USE_PARALLEL", "False", "--PLOT_CURVES", "False", "--PRINT_CONFIG", "False", "--TIME_PROGRESS", "False"]
     cases = {
-        "flat-hota-identity": ["--METRICS", "HOTA", "Identity", "--TRACKER_DISPLAY_NAMES", "Copies", "Sparse", "--OUTPUT_SUB_FOLDER", "eval"],
+        "flat-hota-identity": ["--METRICS", "HOTA", "Identity", "--TRACKER_DISPLAY_NAMES", "ByteTrack", "Copies", "Sparse", "--OUTPUT_SUB_FOLDER", "eval"],
         "flat-no-preproc": ["--DO_PREPROC", "False", "--METRICS", "CLEAR"],
+        # TrackEval's README example asks for VACE too.
+        "flat-vace": ["--METRICS", "HOTA", "CLEAR", "Identity", "VACE"],
     }
     dancetrack = ["--GT_FOLDER", f"{flat}/gt", "--TRACKERS_FOLDER", f"{flat}/one", "--SPLIT_TO_EVAL", "val", "--SKIP_SPLIT_FOL", "True",
                   "--TRACKER_SUB_FOLDER", "", "--SEQMAP_FILE", f"{flat}/val_seqmap.txt", "--TRACKERS_TO_EVAL", "",

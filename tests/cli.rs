@@ -267,9 +267,20 @@ fn eval_takes_trackevals_command_line_and_flat_layouts() {
     let summary = std::fs::read_to_string(root.join("flat/results/T/eval/pedestrian_summary.txt")).unwrap();
     assert!(summary.starts_with("HOTA DetA") && summary.contains("HOTALocA(0) IDF1 IDR") && !summary.contains("MOTA"), "{summary}");
     assert!(!root.join("flat/results/T/eval/pedestrian_detailed.csv").exists(), "OUTPUT_DETAILED False");
+    // VACE by name: its table (SFDA, ATA) and its fields in the JSON. One GT track on 3 frames,
+    // tracker ids 5 (frames 1–2) and 6 (frame 3) over it; ids 9 and 2 on the distractor-free
+    // second person's frame 1: STDA = max temporal IoU matching = 2/3 + 1/1 (GT 2 with id 9).
+    let (code, tables, err) = pasted(&["--METRICS", "VACE"]);
+    assert_eq!(code, 0, "{err}");
+    let heads: Vec<&str> = tables.lines().filter(|l| l.contains("-pedestrian")).map(|l| l.split_whitespace().next().unwrap()).collect();
+    assert_eq!(heads, ["VACE:", "Count:"], "{tables}");
+    let (_, raw, _) = pasted(&["--METRICS", "VACE", "--DO_PREPROC", "False", "--json"]);
+    let v: serde_json::Value = serde_json::from_str(&raw).unwrap();
+    let vace = &v["T"]["COMBINED"]["raw"]["VACE"];
+    assert_eq!((vace["VACE_IDs"].as_i64(), vace["VACE_GT_IDs"].as_i64(), vace["num_non_empty_timesteps"].as_i64()), (Some(3), Some(2), Some(3)));
+    assert!((vace["STDA"].as_f64().unwrap() - (2.0 / 3.0 + 1.0)).abs() < 1e-12, "{vace}");
     // What TrackEval refuses, refused with its reason.
     for (extra, words) in [
-        (&["--METRICS", "VACE"][..], "VACE is not computed"),
         (&["--METRICS", "Foo"][..], "no metrics selected"),
         (&["--CLASSES_TO_EVAL", "car"][..], "only the pedestrian class"),
         (&["--THRESHOLD", "0.6"][..], "0.5, only"),

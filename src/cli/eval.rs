@@ -62,8 +62,9 @@ pub struct Args {
     /// removed for matching a distractor (zero-marked rows still go), as MOT15's rule.
     #[arg(long, visible_alias = "DO_PREPROC", value_name = "True|False", value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
     pub do_preproc: Option<bool>,
-    /// TrackEval's METRICS: which of HOTA, CLEAR and Identity the printed tables and result
-    /// files show (Count always; default all three). `--json` has every field whatever this says.
+    /// TrackEval's METRICS: which of HOTA, CLEAR, Identity and VACE the printed tables and result
+    /// files show (Count always; default the first three). `--json` has HOTA, CLEAR and Identity
+    /// whatever this says, and VACE when it is named.
     #[arg(long, visible_alias = "METRICS", num_args = 1.., value_name = "METRIC", requires = "gt_folder")]
     pub metrics: Vec<String>,
     /// TrackEval's CLASSES_TO_EVAL: `pedestrian`, the only class it evaluates on MOTChallenge.
@@ -405,9 +406,10 @@ fn evaluate_sequence<'g>(
     seq: &str,
     length: usize,
     gt: impl FnOnce() -> Option<&'g Result<eval::GroundTruth, String>>,
-    rule: MotBenchmark,
+    scoring: Scoring,
     times: &mut StageTimes,
 ) -> anyhow::Result<SequenceResult> {
+    let Scoring { rule, vace } = scoring;
     let read = std::time::Instant::now();
     let tracker_file = layout.tracker_file(tracker, seq);
     let tr = if tracker_file.exists() {
@@ -435,7 +437,15 @@ fn evaluate_sequence<'g>(
         .map_err(|e| anyhow::anyhow!("{} vs {}: {e}", gt_file.display(), tracker_file.display()))?;
     drop(tr);
     times.prepare += prepare.elapsed();
-    Ok(eval::evaluate_timed(seq, &data, &mut times.metrics))
+    let result = eval::evaluate_timed(seq, &data, &mut times.metrics);
+    Ok(if vace { result.with_vace(&data) } else { result })
+}
+
+/// How a sequence is scored: the ground truth's preprocessing rule, and whether VACE runs too.
+#[derive(Clone, Copy)]
+struct Scoring {
+    rule: MotBenchmark,
+    vace: bool,
 }
 
 /// Work for the threads of [`run_folders`]: ground truths to prepare (first, so that no
@@ -458,6 +468,7 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
         ..LayoutConfig::defaults(gt, trackers, &a.benchmark, &a.split)
     })?;
     let settings = Settings::check(a)?;
+    let vace = settings.metrics.contains(&"VACE");
     let seqs = if a.seq_info.is_empty() { read_seqmap(&layout.seqmap)? } else { a.seq_info.clone() };
     // DO_PREPROC False is no preprocessing, whatever the benchmark or `--mot-benchmark` says.
     let rule = match (a.do_preproc, a.mot_benchmark) {
@@ -501,7 +512,7 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
                 truths.prepare(k, rule, mine);
                 None
             }
-            Job::Evaluate(i) => Some(evaluate_sequence(&layout, name, &seqs[i], lengths[i], || truths.of(i), rule, mine)),
+            Job::Evaluate(i) => Some(evaluate_sequence(&layout, name, &seqs[i], lengths[i], || truths.of(i), Scoring { rule, vace }, mine)),
         });
         // The sequences' results in seqmap order; the first error in that order wins.
         let results = done.into_iter().flatten().collect::<anyhow::Result<Vec<SequenceResult>>>()?;
@@ -541,17 +552,14 @@ impl Settings {
         // `run_mot_challenge.py` picks its metric classes by name, in its own order; a name it
         // has no class for selects nothing.
         let metrics: Vec<&'static str> = if a.metrics.is_empty() {
-            trackeval_files::METRICS.to_vec()
+            trackeval_files::DEFAULT_METRICS.to_vec()
         } else {
-            if a.metrics.iter().any(|m| m == "VACE") {
-                anyhow::bail!("METRICS: VACE is not computed by footing (HOTA, CLEAR and Identity are)");
-            }
             for m in a.metrics.iter().filter(|m| !trackeval_files::METRICS.contains(&m.as_str())) {
-                eprintln!("warning: METRICS: {m:?} is none of HOTA, CLEAR, Identity (names as TrackEval spells them); TrackEval ignores it too");
+                eprintln!("warning: METRICS: {m:?} is none of HOTA, CLEAR, Identity, VACE (names as TrackEval spells them); TrackEval ignores it too");
             }
             trackeval_files::METRICS.into_iter().filter(|m| a.metrics.iter().any(|x| x == m)).collect()
         };
-        anyhow::ensure!(!metrics.is_empty(), "METRICS: no metrics selected for evaluation (HOTA, CLEAR, Identity)");
+        anyhow::ensure!(!metrics.is_empty(), "METRICS: no metrics selected for evaluation (HOTA, CLEAR, Identity, VACE)");
         if let Some(c) = a.classes.iter().find(|c| !c.eq_ignore_ascii_case("pedestrian")) {
             anyhow::bail!("CLASSES_TO_EVAL: {c:?}: only the pedestrian class is valid on MOTChallenge (as TrackEval)");
         }
@@ -596,10 +604,12 @@ fn write_trackeval_files(out: &Path, settings: &Settings, results: &[SequenceRes
 /// TrackEval's printed summary: the tables of `metrics` and Count, sequences by name then
 /// COMBINED, each cell as [`trackeval_files::summary_cell`] shows it.
 fn trackeval_tables(tracker: &str, metrics: &[&str], results: &[SequenceResult], combined: &SequenceResult) -> String {
-    const TABLES: [(&str, &[&str]); 4] = [
+    // The printed tables are the summaries' fields (CLEAR's sMOTA before its integers there).
+    const TABLES: [(&str, &[&str]); 5] = [
         ("HOTA", &["HOTA", "DetA", "AssA", "DetRe", "DetPr", "AssRe", "AssPr", "LocA", "OWTA", "HOTA(0)", "LocA(0)", "HOTALocA(0)"]),
         ("CLEAR", &["MOTA", "MOTP", "MODA", "CLR_Re", "CLR_Pr", "MTR", "PTR", "MLR", "sMOTA", "CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT", "PT", "ML", "Frag"]),
         ("Identity", &["IDF1", "IDR", "IDP", "IDTP", "IDFN", "IDFP"]),
+        ("VACE", &["SFDA", "ATA"]),
         ("Count", &["Dets", "GT_Dets", "IDs", "GT_IDs"]),
     ];
     let mut sorted: Vec<&SequenceResult> = results.iter().collect();

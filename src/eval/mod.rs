@@ -10,6 +10,7 @@ mod identity;
 pub mod numpy;
 mod report;
 pub mod trackeval_files;
+mod vace;
 
 pub use assign::Assigner;
 pub use clear::{Clear, IdSwitch};
@@ -17,6 +18,7 @@ pub use data::{GroundTruth, Overlap, SequenceData, prepare, prepare_with};
 pub use hota::{ALPHAS, Hota};
 pub use identity::Identity;
 pub use report::{Count, MetricTimes, SequenceResult, combine, evaluate, evaluate_timed};
+pub use vace::Vace;
 
 /// `np.finfo(float).eps`, the tolerance TrackEval puts on its thresholds.
 pub(crate) const EPS: f64 = f64::EPSILON;

@@ -2,7 +2,7 @@
 
 use serde_json::{Map, Value, json};
 
-use super::{Clear, Hota, IdSwitch, Identity, SequenceData};
+use super::{Clear, Hota, IdSwitch, Identity, SequenceData, Vace};
 
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Count {
@@ -22,6 +22,8 @@ pub struct SequenceResult {
     pub identity: Identity,
     pub count: Count,
     pub idsw_events: Vec<IdSwitch>,
+    /// Only where asked for ([`SequenceResult::with_vace`]; TrackEval runs it only by name).
+    pub vace: Option<Vace>,
 }
 
 pub fn evaluate(name: &str, d: &SequenceData) -> SequenceResult {
@@ -60,6 +62,7 @@ pub fn evaluate_timed(name: &str, d: &SequenceData, times: &mut MetricTimes) -> 
             frames: Some(d.num_timesteps as i64),
         },
         idsw_events,
+        vace: None,
     }
 }
 
@@ -80,6 +83,7 @@ pub fn combine(results: &[SequenceResult]) -> SequenceResult {
             frames: None,
         },
         idsw_events: sorted.iter().flat_map(|r| r.idsw_events.iter().cloned()).collect(),
+        vace: sorted.iter().map(|r| r.vace.as_ref()).collect::<Option<Vec<&Vace>>>().map(|v| Vace::combine(&v)),
     }
 }
 
@@ -89,6 +93,12 @@ fn mean(a: &[f64]) -> f64 {
 }
 
 impl SequenceResult {
+    /// The result with VACE computed on the same data too.
+    pub fn with_vace(mut self, d: &SequenceData) -> Self {
+        self.vace = Some(Vace::eval(d));
+        self
+    }
+
     /// The headline numbers under TrackEval's names; HOTA-family values are means over the 19 α.
     pub fn summary(&self) -> Map<String, Value> {
         let (h, c, i, n) = (&self.hota, &self.clear, &self.identity, &self.count);
@@ -143,7 +153,7 @@ impl SequenceResult {
         if let Some(f) = n.frames {
             count["Frames"] = json!(f);
         }
-        json!({
+        let mut raw = json!({
             "HOTA": {
                 "HOTA": h.hota, "DetA": h.det_a, "AssA": h.ass_a, "DetRe": h.det_re, "DetPr": h.det_pr,
                 "AssRe": h.ass_re, "AssPr": h.ass_pr, "LocA": h.loc_a, "OWTA": h.owta,
@@ -159,7 +169,11 @@ impl SequenceResult {
             },
             "Identity": {"IDF1": i.idf1, "IDR": i.idr, "IDP": i.idp, "IDTP": i.idtp, "IDFN": i.idfn, "IDFP": i.idfp},
             "Count": count,
-        })
+        });
+        if let Some(v) = &self.vace {
+            raw["VACE"] = v.raw();
+        }
+        raw
     }
 
     pub fn to_json(&self) -> Value {

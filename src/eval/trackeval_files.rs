@@ -9,7 +9,10 @@ use super::SequenceResult;
 
 /// The metrics `run_mot_challenge.py` may be asked for (its METRICS), in the order it runs them;
 /// Count always runs after them.
-pub const METRICS: [&str; 3] = ["HOTA", "CLEAR", "Identity"];
+pub const METRICS: [&str; 4] = ["HOTA", "CLEAR", "Identity", "VACE"];
+
+/// The metrics it runs when not told (`default_metrics_config`).
+pub const DEFAULT_METRICS: [&str; 3] = ["HOTA", "CLEAR", "Identity"];
 
 /// Whether `metric`'s fields are written when `metrics` were asked for.
 fn shown(metric: &str, metrics: &[&str]) -> bool {
@@ -19,7 +22,7 @@ fn shown(metric: &str, metrics: &[&str]) -> bool {
 /// Each metric's fields in TrackEval's order: (metric, scalar fields, per-alpha array fields).
 /// The scalars are a metric's `float_fields + integer_fields`, the arrays its
 /// `float_array_fields + integer_array_fields`; Count runs always (TrackEval's `Evaluator` adds it).
-const DETAILED: [(&str, &[&str], &[&str]); 4] = [
+const DETAILED: [(&str, &[&str], &[&str]); 5] = [
     (
         "HOTA",
         &["HOTA(0)", "LocA(0)", "HOTALocA(0)"],
@@ -54,16 +57,19 @@ const DETAILED: [(&str, &[&str], &[&str]); 4] = [
         &[],
     ),
     ("Identity", &["IDF1", "IDR", "IDP", "IDTP", "IDFN", "IDFP"], &[]),
+    ("VACE", &["STDA", "ATA", "FDA", "SFDA", "VACE_IDs", "VACE_GT_IDs", "num_non_empty_timesteps"], &[]),
     ("Count", &["Dets", "GT_Dets", "IDs", "GT_IDs"], &[]),
 ];
 
 /// The summary's fields by metric, in `write_summary_results`' `default_order` (each metric's
-/// `summary_fields`, one metric after another).
-const SUMMARY: [(&str, &[&str]); 4] = [
+/// `summary_fields`, one metric after another), then the fields that list lacks.
+const SUMMARY: [(&str, &[&str]); 5] = [
     ("HOTA", &["HOTA", "DetA", "AssA", "DetRe", "DetPr", "AssRe", "AssPr", "LocA", "OWTA", "HOTA(0)", "LocA(0)", "HOTALocA(0)"]),
     ("CLEAR", &["MOTA", "MOTP", "MODA", "CLR_Re", "CLR_Pr", "MTR", "PTR", "MLR", "CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT", "PT", "ML", "Frag", "sMOTA"]),
     ("Identity", &["IDF1", "IDR", "IDP", "IDTP", "IDFN", "IDFP"]),
     ("Count", &["Dets", "GT_Dets", "IDs", "GT_IDs"]),
+    // Not in `default_order`: after all of it, whatever order the metrics ran in.
+    ("VACE", &["SFDA", "ATA"]),
 ];
 
 /// The fields TrackEval's metrics print as integers (`integer_fields` of `clear.py`,
