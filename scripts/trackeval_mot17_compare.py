@@ -26,7 +26,8 @@ class 2, a negative id beyond NumPy's table, two ids one to TrackEval in one fra
 rows of six columns, and a ground truth row of class 14 (in a copy of one sequence's ground truth, made in WORKDIR).
 And TrackEval's own command line (`run_mot_challenge.py`'s options, parsed by TrackEval's parser) given
 to both as it is, on a flat copy of five sequences (SKIP_SPLIT_FOL, TRACKER_SUB_FOLDER '', METRICS
-subsets, VACE, OUTPUT_SUB_FOLDER, TRACKER_DISPLAY_NAMES, DO_PREPROC False): the same files and tables.
+subsets, VACE, OUTPUT_SUB_FOLDER, TRACKER_DISPLAY_NAMES, DO_PREPROC False, PRINT_ONLY_COMBINED): the same files
+and tables.
 """
 import csv
 import io
@@ -332,7 +333,7 @@ def pasted_command_lines(bin, root, work):
               "--USE_PARALLEL", "False", "--PLOT_CURVES", "False", "--PRINT_CONFIG", "False", "--TIME_PROGRESS", "False"]
     cases = {
         "flat-hota-identity": ["--METRICS", "HOTA", "Identity", "--TRACKER_DISPLAY_NAMES", "ByteTrack", "Copies", "Sparse", "--OUTPUT_SUB_FOLDER", "eval"],
-        "flat-no-preproc": ["--DO_PREPROC", "False", "--METRICS", "CLEAR"],
+        "flat-no-preproc": ["--DO_PREPROC", "False", "--METRICS", "CLEAR", "--PRINT_ONLY_COMBINED", "True"],
         # TrackEval's README example asks for VACE too.
         "flat-vace": ["--METRICS", "HOTA", "CLEAR", "Identity", "VACE"],
     }

@@ -279,6 +279,24 @@ fn eval_takes_trackevals_command_line_and_flat_layouts() {
     let vace = &v["T"]["COMBINED"]["raw"]["VACE"];
     assert_eq!((vace["VACE_IDs"].as_i64(), vace["VACE_GT_IDs"].as_i64(), vace["num_non_empty_timesteps"].as_i64()), (Some(3), Some(2), Some(3)));
     assert!((vace["STDA"].as_f64().unwrap() - (2.0 / 3.0 + 1.0)).abs() < 1e-12, "{vace}");
+    // PRINT_ONLY_COMBINED: each table's COMBINED row alone; PRINT_RESULTS False: no table.
+    let (_, only, _) = pasted(&["--PRINT_ONLY_COMBINED", "True"]);
+    assert!(only.contains("COMBINED") && !only.lines().any(|l| l.starts_with("S1 ")), "{only}");
+    let (code, none, _) = pasted(&["--PRINT_RESULTS", "False"]);
+    assert_eq!((code, none.trim()), (0, ""));
+    // OUTPUT_EMPTY_CLASSES False: a tracker without a box gets no tables and no files.
+    w("flat/out/E/S1.txt", "");
+    let (empty_out, t_arg) = (s("flat/empty-results"), "E");
+    let mut args = vec!["eval", "--GT_FOLDER", &flat_gt, "--TRACKERS_FOLDER", &flat_tr, "--SKIP_SPLIT_FOL", "True", "--TRACKER_SUB_FOLDER", ""];
+    args.extend_from_slice(&["--SEQMAP_FILE", &seqmap, "--SPLIT_TO_EVAL", "val", "--TRACKERS_TO_EVAL", t_arg, "--OUTPUT_FOLDER", &empty_out]);
+    let (code, shown, err) = footing(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(shown.contains("HOTA: E-pedestrian") && root.join("flat/empty-results/E/pedestrian_summary.txt").exists(), "{shown}");
+    std::fs::remove_dir_all(root.join("flat/empty-results")).unwrap();
+    args.extend_from_slice(&["--OUTPUT_EMPTY_CLASSES", "False"]);
+    let (code, shown, err) = footing(&args);
+    assert_eq!((code, shown.trim()), (0, ""), "{err}");
+    assert!(!root.join("flat/empty-results/E").exists());
     // What TrackEval refuses, refused with its reason.
     for (extra, words) in [
         (&["--METRICS", "Foo"][..], "no metrics selected"),

@@ -85,11 +85,20 @@ pub struct Args {
     pub output_summary: Option<bool>,
     #[arg(long = "OUTPUT_DETAILED", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
     pub output_detailed: Option<bool>,
-    /// TrackEval settings that change only its console output, plots and parallelism: accepted
-    /// so that its command lines paste as they are, and without effect here.
+    /// TrackEval's PRINT_RESULTS / PRINT_ONLY_COMBINED: `False` prints no tables; `True` prints
+    /// only each table's COMBINED row.
+    #[arg(long = "PRINT_RESULTS", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    pub print_results: Option<bool>,
+    #[arg(long = "PRINT_ONLY_COMBINED", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    pub print_only_combined: Option<bool>,
+    /// TrackEval's OUTPUT_EMPTY_CLASSES: `False` prints and writes nothing for a tracker without boxes.
+    #[arg(long = "OUTPUT_EMPTY_CLASSES", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    pub output_empty_classes: Option<bool>,
+    /// TrackEval settings that change only its progress messages, plots and parallelism:
+    /// accepted so that its command lines paste as they are, and without effect here.
     #[arg(long = "USE_PARALLEL", hide = true, action = clap::ArgAction::Append, requires = "gt_folder",
-          aliases = ["NUM_PARALLEL_CORES", "BREAK_ON_ERROR", "RETURN_ON_ERROR", "LOG_ON_ERROR", "PRINT_RESULTS", "PRINT_ONLY_COMBINED",
-                     "PRINT_CONFIG", "TIME_PROGRESS", "DISPLAY_LESS_PROGRESS", "OUTPUT_EMPTY_CLASSES", "PLOT_CURVES"])]
+          aliases = ["NUM_PARALLEL_CORES", "BREAK_ON_ERROR", "RETURN_ON_ERROR", "LOG_ON_ERROR", "PRINT_CONFIG", "TIME_PROGRESS",
+                     "DISPLAY_LESS_PROGRESS", "PLOT_CURVES"])]
     pub trackeval_console: Vec<String>,
     /// The ground-truth rule (default: the benchmark's in folder mode; none for file pairs,
     /// which only drop zero-marked GT rows).
@@ -517,14 +526,20 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
         // The sequences' results in seqmap order; the first error in that order wins.
         let results = done.into_iter().flatten().collect::<anyhow::Result<Vec<SequenceResult>>>()?;
         let combined = eval::combine(&results);
+        if a.json {
+            all.insert(name.clone(), results_json(&results, &combined));
+        }
+        // OUTPUT_EMPTY_CLASSES False: nothing printed or written for a tracker without boxes.
+        if !settings.output_empty && combined.count.dets == 0 {
+            continue;
+        }
         if let Some(dir) = layout.output_dir(name) {
             write_trackeval_files(&dir?, &settings, &results, &combined)?;
         }
-        if a.json {
-            all.insert(name.clone(), results_json(&results, &combined));
-        } else {
+        if !a.json && settings.print {
             let shown = settings.display_names.get(t).unwrap_or(name);
-            tables.push_str(&trackeval_tables(shown, &settings.metrics, &results, &combined));
+            let rows: &[SequenceResult] = if settings.only_combined { &[] } else { &results };
+            tables.push_str(&trackeval_tables(shown, &settings.metrics, rows, &combined));
         }
     }
     if a.json {
@@ -545,6 +560,10 @@ struct Settings {
     display_names: Vec<String>,
     summary: bool,
     detailed: bool,
+    /// Print the tables at all; only their COMBINED rows.
+    print: bool,
+    only_combined: bool,
+    output_empty: bool,
 }
 
 impl Settings {
@@ -580,6 +599,9 @@ impl Settings {
             display_names: a.tracker_display_names.clone(),
             summary: a.output_summary.unwrap_or(true),
             detailed: a.output_detailed.unwrap_or(true),
+            print: a.print_results.unwrap_or(true),
+            only_combined: a.print_only_combined.unwrap_or(false),
+            output_empty: a.output_empty_classes.unwrap_or(true),
         })
     }
 }
