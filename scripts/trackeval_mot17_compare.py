@@ -26,8 +26,8 @@ class 2, a negative id beyond NumPy's table, two ids one to TrackEval in one fra
 rows of six columns, and a ground truth row of class 14 (in a copy of one sequence's ground truth, made in WORKDIR).
 And TrackEval's own command line (`run_mot_challenge.py`'s options, parsed by TrackEval's parser) given
 to both as it is, on a flat copy of five sequences (SKIP_SPLIT_FOL, TRACKER_SUB_FOLDER '', METRICS
-subsets, VACE, OUTPUT_SUB_FOLDER, TRACKER_DISPLAY_NAMES, DO_PREPROC False, PRINT_ONLY_COMBINED): the same files
-and tables.
+subsets, VACE, OUTPUT_SUB_FOLDER, TRACKER_DISPLAY_NAMES, DO_PREPROC False, PRINT_ONLY_COMBINED, GT_LOC_FORMAT):
+the same files and tables.
 """
 import csv
 import io
@@ -323,6 +323,9 @@ def pasted_command_lines(bin, root, work):
         src = f"{root}/gt/mot_challenge/MOT17-train/{seq}"
         write(f"{flat}/gt/{seq}/gt/gt.txt", open(f"{src}/gt/gt.txt").readlines())
         write(f"{flat}/gt/{seq}/seqinfo.ini", open(f"{src}/seqinfo.ini").readlines())
+        # Where a GT_LOC_FORMAT of `{gt_folder}/{seq}.txt` looks: the ground truth less every tenth
+        # row, so that reading the default place instead shows.
+        write(f"{flat}/gt/{seq}.txt", [line for k, line in enumerate(open(f"{src}/gt/gt.txt")) if k % 10])
         for name in names:
             write(f"{flat}/trackers/{name}/{seq}.txt", open(f"{work}/trackers/MOT17-train/{name}/data/{seq}.txt").readlines())
         # DanceTrack's shape: one tracker's files straight in TRACKERS_FOLDER (TRACKERS_TO_EVAL '').
@@ -336,6 +339,7 @@ def pasted_command_lines(bin, root, work):
         "flat-no-preproc": ["--DO_PREPROC", "False", "--METRICS", "CLEAR", "--PRINT_ONLY_COMBINED", "True"],
         # TrackEval's README example asks for VACE too.
         "flat-vace": ["--METRICS", "HOTA", "CLEAR", "Identity", "VACE"],
+        "flat-gt-loc-format": ["--GT_LOC_FORMAT", "{gt_folder}/{seq}.txt"],
     }
     dancetrack = ["--GT_FOLDER", f"{flat}/gt", "--TRACKERS_FOLDER", f"{flat}/one", "--SPLIT_TO_EVAL", "val", "--SKIP_SPLIT_FOL", "True",
                   "--TRACKER_SUB_FOLDER", "", "--SEQMAP_FILE", f"{flat}/val_seqmap.txt", "--TRACKERS_TO_EVAL", "",

@@ -239,6 +239,24 @@ fn eval_takes_trackevals_command_line_and_flat_layouts() {
     let (code, json, err) = pasted(&["--json"]);
     assert_eq!(code, 0, "{err}");
     assert_eq!(json, usual, "the flat layout reads the same files");
+    // SEQ_INFO names the sequences instead of a seqmap (lengths from their seqinfo.ini).
+    let (code, by_name, err) = footing(&[
+        "eval",
+        "--GT_FOLDER",
+        &flat_gt,
+        "--TRACKERS_FOLDER",
+        &flat_tr,
+        "--SKIP_SPLIT_FOL",
+        "True",
+        "--TRACKER_SUB_FOLDER",
+        "",
+        "--SEQ_INFO",
+        "S1",
+        "--TRACKERS_TO_EVAL",
+        "T",
+        "--json",
+    ]);
+    assert_eq!((code, by_name), (0, usual.clone()), "{err}");
     // The class-7 row is a distractor: its match is removed (Dets 3, not 4); without TrackEval's
     // preprocessing it is a person to find like any other.
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
