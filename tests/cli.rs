@@ -329,3 +329,53 @@ fn eval_takes_trackevals_command_line_and_flat_layouts() {
         assert!(err.contains(words), "{extra:?}: {err}");
     }
 }
+
+/// TrackEval's README example, run where TrackEval's `data/` is: no folders given, its defaults
+/// (`data/gt/mot_challenge`, `data/trackers/mot_challenge`) below the current folder. Elsewhere
+/// the command says what it wants.
+#[test]
+fn eval_reads_trackevals_default_folders_from_where_it_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = dir.path();
+    let w = |p: &str, text: &str| {
+        let path = root.join(p);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, text).unwrap();
+    };
+    w("data/gt/mot_challenge/MOT17-train/S1/gt/gt.txt", "1,1,10,10,20,40,1,1,1\n2,1,12,10,20,40,1,1,1\n");
+    w("data/gt/mot_challenge/MOT17-train/S1/seqinfo.ini", "[Sequence]\nname=S1\nseqLength=2\n");
+    w("data/gt/mot_challenge/seqmaps/MOT17-train.txt", "name\nS1\n");
+    w("data/trackers/mot_challenge/MOT17-train/MPNTrack/data/S1.txt", "1,3,10,10,20,40,1,-1,-1,-1\n2,3,12,10,20,40,1,-1,-1,-1\n");
+    let readme = [
+        "eval",
+        "--BENCHMARK",
+        "MOT17",
+        "--SPLIT_TO_EVAL",
+        "train",
+        "--TRACKERS_TO_EVAL",
+        "MPNTrack",
+        "--METRICS",
+        "HOTA",
+        "CLEAR",
+        "Identity",
+        "VACE",
+        "--USE_PARALLEL",
+        "False",
+        "--NUM_PARALLEL_CORES",
+        "1",
+    ];
+    let run = |cwd: &std::path::Path| Command::new(env!("CARGO_BIN_EXE_footing")).args(readme).current_dir(cwd).output().unwrap();
+    let out = run(root);
+    let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "{stderr}");
+    for table in
+        ["HOTA: MPNTrack-pedestrian", "CLEAR: MPNTrack-pedestrian", "Identity: MPNTrack-pedestrian", "VACE: MPNTrack-pedestrian", "Count: MPNTrack-pedestrian"]
+    {
+        assert!(stdout.contains(table), "{table}: {stdout}");
+    }
+    let elsewhere = tempfile::tempdir().unwrap();
+    let out = run(elsewhere.path());
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr.contains("data/gt/mot_challenge") && stderr.contains("--gt-folder"), "{stderr}");
+}

@@ -9,7 +9,6 @@ use crate::formats::mot::{self, MotBenchmark};
 use crate::formats::seqinfo::SeqInfo;
 
 #[derive(clap::Args, Debug)]
-#[command(group(clap::ArgGroup::new("mode").required(true).args(["files", "gt_folder"])))]
 // A setting given twice: the last one counts, as in TrackEval's argparse (`--tracker` adds up).
 #[command(args_override_self = true)]
 pub struct Args {
@@ -17,13 +16,15 @@ pub struct Args {
     #[arg(num_args = 2..)]
     pub files: Vec<PathBuf>,
     /// TrackEval's GT_FOLDER: `<gt>/<benchmark>-<split>/<seq>/{gt/gt.txt,seqinfo.ini}` and
-    /// `<gt>/seqmaps/<benchmark>-<split>.txt`, as `run_mot_challenge.py` reads it. Folder mode
-    /// takes TrackEval's own option names too (`--GT_FOLDER`, `--SPLIT_TO_EVAL`, …), so that its
-    /// command lines paste as they are.
-    #[arg(long, visible_alias = "GT_FOLDER", requires = "trackers_folder")]
+    /// `<gt>/seqmaps/<benchmark>-<split>.txt`, as `run_mot_challenge.py` reads it (default, as
+    /// TrackEval's, `data/gt/mot_challenge`, here below the current folder). Without file pairs
+    /// `eval` reads folders; it takes TrackEval's own option names too (`--GT_FOLDER`,
+    /// `--SPLIT_TO_EVAL`, …), so that its command lines paste as they are.
+    #[arg(long, visible_alias = "GT_FOLDER", conflicts_with = "files")]
     pub gt_folder: Option<PathBuf>,
-    /// TrackEval's TRACKERS_FOLDER: `<trackers>/<benchmark>-<split>/<tracker>/data/<seq>.txt`.
-    #[arg(long, visible_alias = "TRACKERS_FOLDER", requires = "gt_folder")]
+    /// TrackEval's TRACKERS_FOLDER: `<trackers>/<benchmark>-<split>/<tracker>/data/<seq>.txt`
+    /// (default `data/trackers/mot_challenge`).
+    #[arg(long, visible_alias = "TRACKERS_FOLDER", conflicts_with = "files")]
     pub trackers_folder: Option<PathBuf>,
     /// TrackEval's BENCHMARK (MOT15, MOT16, MOT17, MOT20, or another name such as Footing's
     /// own exports' `footing`, read by the MOT17 rule; compared as given, as TrackEval does).
@@ -33,70 +34,70 @@ pub struct Args {
     #[arg(long, visible_alias = "SPLIT_TO_EVAL", default_value = "train")]
     pub split: String,
     /// TrackEval's TRACKERS_TO_EVAL (one or more, repeatable; default: every tracker folder).
-    #[arg(long = "tracker", visible_alias = "TRACKERS_TO_EVAL", num_args = 1.., action = clap::ArgAction::Append, requires = "gt_folder")]
+    #[arg(long = "tracker", visible_alias = "TRACKERS_TO_EVAL", num_args = 1.., action = clap::ArgAction::Append, conflicts_with = "files")]
     pub trackers: Vec<String>,
     /// TrackEval's SEQMAP_FILE (default: `<gt>/seqmaps/<benchmark>-<split>.txt`).
-    #[arg(long, visible_alias = "SEQMAP_FILE", requires = "gt_folder")]
+    #[arg(long, visible_alias = "SEQMAP_FILE", conflicts_with = "files")]
     pub seqmap: Option<PathBuf>,
     /// TrackEval's SEQ_INFO on its command line: the sequences to evaluate instead of a
     /// seqmap's, each one's length from its `seqinfo.ini`.
-    #[arg(long, visible_alias = "SEQ_INFO", num_args = 1.., value_name = "SEQ", requires = "gt_folder")]
+    #[arg(long, visible_alias = "SEQ_INFO", num_args = 1.., value_name = "SEQ", conflicts_with = "files")]
     pub seq_info: Vec<String>,
     /// TrackEval's SEQMAP_FOLDER: where `<benchmark>-<split>.txt` is, if not `<gt>/seqmaps`.
-    #[arg(long, visible_alias = "SEQMAP_FOLDER", value_name = "DIR", requires = "gt_folder")]
+    #[arg(long, visible_alias = "SEQMAP_FOLDER", value_name = "DIR", conflicts_with = "files")]
     pub seqmap_folder: Option<PathBuf>,
     /// TrackEval's SKIP_SPLIT_FOL: no `<benchmark>-<split>` folder below GT_FOLDER and
     /// TRACKERS_FOLDER (DanceTrack's and SportsMOT's layouts).
     #[arg(long, visible_alias = "SKIP_SPLIT_FOL", num_args = 0..=1, default_missing_value = "True", value_name = "True|False",
-          value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+          value_parser = trackeval_layout::parse_bool, conflicts_with = "files")]
     pub skip_split_folder: Option<bool>,
     /// TrackEval's TRACKER_SUB_FOLDER: the folder below each tracker's that holds `<seq>.txt`
     /// (default `data`; `''`: the tracker's folder itself).
-    #[arg(long, visible_alias = "TRACKER_SUB_FOLDER", value_name = "SUB", requires = "gt_folder")]
+    #[arg(long, visible_alias = "TRACKER_SUB_FOLDER", value_name = "SUB", conflicts_with = "files")]
     pub tracker_sub_folder: Option<String>,
     /// TrackEval's GT_LOC_FORMAT: where a sequence's ground truth is, with `{gt_folder}` and
     /// `{seq}` (default `{gt_folder}/{seq}/gt/gt.txt`).
-    #[arg(long, visible_alias = "GT_LOC_FORMAT", value_name = "FORMAT", requires = "gt_folder")]
+    #[arg(long, visible_alias = "GT_LOC_FORMAT", value_name = "FORMAT", conflicts_with = "files")]
     pub gt_loc_format: Option<String>,
     /// TrackEval's DO_PREPROC: `False` keeps every ground-truth class and no tracker box is
     /// removed for matching a distractor (zero-marked rows still go), as MOT15's rule.
-    #[arg(long, visible_alias = "DO_PREPROC", value_name = "True|False", value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    #[arg(long, visible_alias = "DO_PREPROC", value_name = "True|False", value_parser = trackeval_layout::parse_bool, conflicts_with = "files")]
     pub do_preproc: Option<bool>,
     /// TrackEval's METRICS: which of HOTA, CLEAR, Identity and VACE the printed tables and result
     /// files show (Count always; default the first three). `--json` has HOTA, CLEAR and Identity
     /// whatever this says, and VACE when it is named.
-    #[arg(long, visible_alias = "METRICS", num_args = 1.., value_name = "METRIC", requires = "gt_folder")]
+    #[arg(long, visible_alias = "METRICS", num_args = 1.., value_name = "METRIC", conflicts_with = "files")]
     pub metrics: Vec<String>,
     /// TrackEval's CLASSES_TO_EVAL: `pedestrian`, the only class it evaluates on MOTChallenge.
-    #[arg(long, visible_alias = "CLASSES_TO_EVAL", num_args = 1.., value_name = "CLASS", requires = "gt_folder")]
+    #[arg(long, visible_alias = "CLASSES_TO_EVAL", num_args = 1.., value_name = "CLASS", conflicts_with = "files")]
     pub classes: Vec<String>,
     /// TrackEval's TRACKER_DISPLAY_NAMES: the names the printed tables give the trackers of
     /// `--tracker`, one each.
-    #[arg(long, visible_alias = "TRACKER_DISPLAY_NAMES", num_args = 1.., value_name = "NAME", requires = "gt_folder")]
+    #[arg(long, visible_alias = "TRACKER_DISPLAY_NAMES", num_args = 1.., value_name = "NAME", conflicts_with = "files")]
     pub tracker_display_names: Vec<String>,
     /// TrackEval's THRESHOLD for CLEAR and Identity: only its default, 0.5, is evaluated.
-    #[arg(long, visible_alias = "THRESHOLD", hide = true, requires = "gt_folder")]
+    #[arg(long, visible_alias = "THRESHOLD", hide = true, conflicts_with = "files")]
     pub threshold: Option<String>,
     /// TrackEval's INPUT_AS_ZIP: zipped results are not read (unzip them first).
-    #[arg(long = "INPUT_AS_ZIP", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    #[arg(long = "INPUT_AS_ZIP", hide = true, value_parser = trackeval_layout::parse_bool, conflicts_with = "files")]
     pub input_as_zip: Option<bool>,
     /// TrackEval's OUTPUT_SUMMARY / OUTPUT_DETAILED: `False` leaves that result file out.
-    #[arg(long = "OUTPUT_SUMMARY", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    #[arg(long = "OUTPUT_SUMMARY", hide = true, value_parser = trackeval_layout::parse_bool, conflicts_with = "files")]
     pub output_summary: Option<bool>,
-    #[arg(long = "OUTPUT_DETAILED", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    #[arg(long = "OUTPUT_DETAILED", hide = true, value_parser = trackeval_layout::parse_bool, conflicts_with = "files")]
     pub output_detailed: Option<bool>,
     /// TrackEval's PRINT_RESULTS / PRINT_ONLY_COMBINED: `False` prints no tables; `True` prints
     /// only each table's COMBINED row.
-    #[arg(long = "PRINT_RESULTS", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    #[arg(long = "PRINT_RESULTS", hide = true, value_parser = trackeval_layout::parse_bool, conflicts_with = "files")]
     pub print_results: Option<bool>,
-    #[arg(long = "PRINT_ONLY_COMBINED", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    #[arg(long = "PRINT_ONLY_COMBINED", hide = true, value_parser = trackeval_layout::parse_bool, conflicts_with = "files")]
     pub print_only_combined: Option<bool>,
     /// TrackEval's OUTPUT_EMPTY_CLASSES: `False` prints and writes nothing for a tracker without boxes.
-    #[arg(long = "OUTPUT_EMPTY_CLASSES", hide = true, value_parser = trackeval_layout::parse_bool, requires = "gt_folder")]
+    #[arg(long = "OUTPUT_EMPTY_CLASSES", hide = true, value_parser = trackeval_layout::parse_bool, conflicts_with = "files")]
     pub output_empty_classes: Option<bool>,
     /// TrackEval settings that change only its progress messages, plots and parallelism:
     /// accepted so that its command lines paste as they are, and without effect here.
-    #[arg(long = "USE_PARALLEL", hide = true, action = clap::ArgAction::Append, requires = "gt_folder",
+    #[arg(long = "USE_PARALLEL", hide = true, action = clap::ArgAction::Append, conflicts_with = "files",
           aliases = ["NUM_PARALLEL_CORES", "BREAK_ON_ERROR", "RETURN_ON_ERROR", "LOG_ON_ERROR", "PRINT_CONFIG", "TIME_PROGRESS",
                      "DISPLAY_LESS_PROGRESS", "PLOT_CURVES"])]
     pub trackeval_console: Vec<String>,
@@ -117,7 +118,7 @@ pub struct Args {
     /// Folder mode: also write TrackEval's `pedestrian_summary.txt` and `pedestrian_detailed.csv`
     /// to DIR/<tracker>/, as its OUTPUT_FOLDER (TrackEval writes them to the trackers' split
     /// folder when not told; Footing writes only where told).
-    #[arg(long, visible_alias = "OUTPUT_FOLDER", value_name = "DIR", requires = "gt_folder")]
+    #[arg(long, visible_alias = "OUTPUT_FOLDER", value_name = "DIR", conflicts_with = "files")]
     pub output_folder: Option<PathBuf>,
     /// TrackEval's OUTPUT_SUB_FOLDER: the result files go to DIR/<tracker>/<SUB>/.
     #[arg(long, visible_alias = "OUTPUT_SUB_FOLDER", value_name = "SUB", requires = "output_folder")]
@@ -157,8 +158,17 @@ impl StageTimes {
 
 pub fn run(a: Args) -> super::CliResult {
     let clock = std::time::Instant::now();
-    if let Some(gt) = &a.gt_folder {
-        return run_folders(&a, gt, a.trackers_folder.as_deref().expect("clap requires it"), clock);
+    if a.files.is_empty() {
+        // TrackEval's defaults, relative to where it runs: its own checkout's `data/`.
+        let gt = a.gt_folder.clone().unwrap_or_else(|| PathBuf::from("data/gt/mot_challenge"));
+        let trackers = a.trackers_folder.clone().unwrap_or_else(|| PathBuf::from("data/trackers/mot_challenge"));
+        if a.gt_folder.is_none() && !gt.is_dir() {
+            anyhow::bail!(
+                "give pairs of files (GT RESULTS …) or TrackEval's folders (--gt-folder DIR --trackers-folder DIR); its default GT_FOLDER, {}, is not here",
+                gt.display()
+            );
+        }
+        return run_folders(&a, &gt, &trackers, clock);
     }
     if !a.files.len().is_multiple_of(2) {
         anyhow::bail!("eval takes pairs GT RESULTS; got {} paths", a.files.len());
