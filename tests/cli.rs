@@ -4,6 +4,13 @@ mod common;
 
 use std::process::Command;
 
+/// `text` as the file `p` below `root`, its folders made.
+fn write_below(root: &std::path::Path, p: &str, text: &str) {
+    let path = root.join(p);
+    std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+    std::fs::write(path, text).unwrap();
+}
+
 fn footing(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_footing")).args(args).arg("--quiet").output().unwrap();
     (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
@@ -210,11 +217,7 @@ fn eval_writes_trackevals_result_files_only_below_the_output_folder() {
 fn eval_takes_trackevals_command_line_and_flat_layouts() {
     let dir = tempfile::tempdir().unwrap();
     let root = dir.path();
-    let w = |p: &str, text: &str| {
-        let path = root.join(p);
-        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-        std::fs::write(path, text).unwrap();
-    };
+    let w = |p: &str, text: &str| write_below(root, p, text);
     let gt = "1,1,10,10,20,40,1,1,1\n2,1,12,10,20,40,1,1,1\n3,1,14,10,20,40,1,1,1\n1,2,50,10,20,40,1,7,1\n";
     let results = "1,5,10,10,20,40,1,-1,-1,-1\n2,5,12,10,20,40,1,-1,-1,-1\n3,6,14,10,20,40,1,-1,-1,-1\n1,9,50,10,20,40,1,-1,-1,-1\n";
     let ini = "[Sequence]\nname=S1\nseqLength=3\n";
@@ -337,11 +340,7 @@ fn eval_takes_trackevals_command_line_and_flat_layouts() {
 fn eval_reads_trackevals_default_folders_from_where_it_runs() {
     let dir = tempfile::tempdir().unwrap();
     let root = dir.path();
-    let w = |p: &str, text: &str| {
-        let path = root.join(p);
-        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-        std::fs::write(path, text).unwrap();
-    };
+    let w = |p: &str, text: &str| write_below(root, p, text);
     w("data/gt/mot_challenge/MOT17-train/S1/gt/gt.txt", "1,1,10,10,20,40,1,1,1\n2,1,12,10,20,40,1,1,1\n");
     w("data/gt/mot_challenge/MOT17-train/S1/seqinfo.ini", "[Sequence]\nname=S1\nseqLength=2\n");
     w("data/gt/mot_challenge/seqmaps/MOT17-train.txt", "name\nS1\n");
