@@ -490,11 +490,8 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
     let vace = settings.metrics.contains(&"VACE");
     let seqs = if a.seq_info.is_empty() { read_seqmap(&layout.seqmap)? } else { a.seq_info.clone() };
     // DO_PREPROC False is no preprocessing, whatever the benchmark or `--mot-benchmark` says.
-    let rule = match (a.do_preproc, a.mot_benchmark) {
-        (Some(false), _) => MotBenchmark::Mot15,
-        (_, Some(rule)) => rule,
-        (_, None) => trackeval_layout::trackeval_rule(&a.benchmark, true),
-    };
+    let do_preproc = a.do_preproc.unwrap_or(true);
+    let rule = a.mot_benchmark.filter(|_| do_preproc).unwrap_or_else(|| trackeval_layout::trackeval_rule(&a.benchmark, do_preproc));
     let names: Vec<String> = if a.trackers.is_empty() {
         let mut n: Vec<String> = std::fs::read_dir(&layout.trackers_dir)
             .map_err(|e| anyhow::anyhow!("{}: {e}", layout.trackers_dir.display()))?
@@ -565,7 +562,7 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
 
 /// TrackEval's evaluation and metric settings, checked as TrackEval checks them.
 struct Settings {
-    /// Of HOTA, CLEAR and Identity the ones asked for, in TrackEval's order.
+    /// Of HOTA, CLEAR, Identity and VACE the ones asked for, in TrackEval's order.
     metrics: Vec<&'static str>,
     display_names: Vec<String>,
     summary: bool,
@@ -636,18 +633,10 @@ fn write_trackeval_files(out: &Path, settings: &Settings, results: &[SequenceRes
 /// TrackEval's printed summary: the tables of `metrics` and Count, sequences by name then
 /// COMBINED, each cell as [`trackeval_files::summary_cell`] shows it.
 fn trackeval_tables(tracker: &str, metrics: &[&str], results: &[SequenceResult], combined: &SequenceResult) -> String {
-    // The printed tables are the summaries' fields (CLEAR's sMOTA before its integers there).
-    const TABLES: [(&str, &[&str]); 5] = [
-        ("HOTA", &["HOTA", "DetA", "AssA", "DetRe", "DetPr", "AssRe", "AssPr", "LocA", "OWTA", "HOTA(0)", "LocA(0)", "HOTALocA(0)"]),
-        ("CLEAR", &["MOTA", "MOTP", "MODA", "CLR_Re", "CLR_Pr", "MTR", "PTR", "MLR", "sMOTA", "CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT", "PT", "ML", "Frag"]),
-        ("Identity", &["IDF1", "IDR", "IDP", "IDTP", "IDFN", "IDFP"]),
-        ("VACE", &["SFDA", "ATA"]),
-        ("Count", &["Dets", "GT_Dets", "IDs", "GT_IDs"]),
-    ];
     let mut sorted: Vec<&SequenceResult> = results.iter().collect();
     sorted.sort_by(|a, b| a.name.cmp(&b.name));
     let mut out = String::new();
-    for (metric, fields) in TABLES.into_iter().filter(|(m, _)| *m == "Count" || metrics.contains(m)) {
+    for (metric, fields) in trackeval_files::SUMMARY_FIELDS.into_iter().filter(|(m, _)| trackeval_files::shown(m, metrics)) {
         out.push('\n');
         out.push_str(&format!("{:<35}", format!("{metric}: {tracker}-pedestrian")));
         for f in fields {

@@ -106,13 +106,9 @@ impl Layout {
         self.gt_dir.join(seq).join("seqinfo.ini")
     }
 
-    pub fn tracker_dir(&self, tracker: &str) -> PathBuf {
-        self.trackers_dir.join(tracker)
-    }
-
     /// `TRACKERS_FOLDER[/<bench>-<split>]/<tracker>/<TRACKER_SUB_FOLDER>/<seq>.txt`.
     pub fn tracker_file(&self, tracker: &str, seq: &str) -> PathBuf {
-        let dir = self.tracker_dir(tracker);
+        let dir = self.trackers_dir.join(tracker);
         let dir = if self.tracker_sub_folder.is_empty() { dir } else { dir.join(&self.tracker_sub_folder) };
         dir.join(format!("{seq}.txt"))
     }

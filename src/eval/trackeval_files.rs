@@ -15,7 +15,7 @@ pub const METRICS: [&str; 4] = ["HOTA", "CLEAR", "Identity", "VACE"];
 pub const DEFAULT_METRICS: [&str; 3] = ["HOTA", "CLEAR", "Identity"];
 
 /// Whether `metric`'s fields are written when `metrics` were asked for.
-fn shown(metric: &str, metrics: &[&str]) -> bool {
+pub fn shown(metric: &str, metrics: &[&str]) -> bool {
     metric == "Count" || metrics.contains(&metric)
 }
 
@@ -61,15 +61,58 @@ const DETAILED: [(&str, &[&str], &[&str]); 5] = [
     ("Count", &["Dets", "GT_Dets", "IDs", "GT_IDs"], &[]),
 ];
 
-/// The summary's fields by metric, in `write_summary_results`' `default_order` (each metric's
-/// `summary_fields`, one metric after another), then the fields that list lacks.
-const SUMMARY: [(&str, &[&str]); 5] = [
+/// Each metric's `summary_fields`, in the order TrackEval runs the metrics (Count last): the
+/// columns of the printed tables, and of `pedestrian_summary.txt` once [`DEFAULT_ORDER`] sorts them.
+pub const SUMMARY_FIELDS: [(&str, &[&str]); 5] = [
     ("HOTA", &["HOTA", "DetA", "AssA", "DetRe", "DetPr", "AssRe", "AssPr", "LocA", "OWTA", "HOTA(0)", "LocA(0)", "HOTALocA(0)"]),
-    ("CLEAR", &["MOTA", "MOTP", "MODA", "CLR_Re", "CLR_Pr", "MTR", "PTR", "MLR", "CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT", "PT", "ML", "Frag", "sMOTA"]),
+    ("CLEAR", &["MOTA", "MOTP", "MODA", "CLR_Re", "CLR_Pr", "MTR", "PTR", "MLR", "sMOTA", "CLR_TP", "CLR_FN", "CLR_FP", "IDSW", "MT", "PT", "ML", "Frag"]),
     ("Identity", &["IDF1", "IDR", "IDP", "IDTP", "IDFN", "IDFP"]),
-    ("Count", &["Dets", "GT_Dets", "IDs", "GT_IDs"]),
-    // Not in `default_order`: after all of it, whatever order the metrics ran in.
     ("VACE", &["SFDA", "ATA"]),
+    ("Count", &["Dets", "GT_Dets", "IDs", "GT_IDs"]),
+];
+
+/// `write_summary_results`' `default_order`: these fields first, in this order; any other (VACE's)
+/// after them, in the order the metrics ran.
+const DEFAULT_ORDER: [&str; 39] = [
+    "HOTA",
+    "DetA",
+    "AssA",
+    "DetRe",
+    "DetPr",
+    "AssRe",
+    "AssPr",
+    "LocA",
+    "OWTA",
+    "HOTA(0)",
+    "LocA(0)",
+    "HOTALocA(0)",
+    "MOTA",
+    "MOTP",
+    "MODA",
+    "CLR_Re",
+    "CLR_Pr",
+    "MTR",
+    "PTR",
+    "MLR",
+    "CLR_TP",
+    "CLR_FN",
+    "CLR_FP",
+    "IDSW",
+    "MT",
+    "PT",
+    "ML",
+    "Frag",
+    "sMOTA",
+    "IDF1",
+    "IDR",
+    "IDP",
+    "IDTP",
+    "IDFN",
+    "IDFP",
+    "Dets",
+    "GT_Dets",
+    "IDs",
+    "GT_IDs",
 ];
 
 /// The fields TrackEval's metrics print as integers (`integer_fields` of `clear.py`,
@@ -93,9 +136,12 @@ pub fn summary_cell(value: &Value, field: &str) -> String {
 /// ([`summary_cell`]), space-separated (`csv.writer(delimiter=' ')`, lines ending in CR LF).
 pub fn summary_txt(combined: &SequenceResult, metrics: &[&str]) -> String {
     let raw = combined.raw();
-    let fields = || SUMMARY.iter().filter(|(m, _)| shown(m, metrics)).flat_map(|&(metric, fields)| fields.iter().map(move |&f| (metric, f)));
-    let names: Vec<&str> = fields().map(|(_, f)| f).collect();
-    let values: Vec<String> = fields().map(|(metric, f)| summary_cell(&raw[metric][f], f)).collect();
+    let mut fields: Vec<(&str, &str)> =
+        SUMMARY_FIELDS.iter().filter(|(m, _)| shown(m, metrics)).flat_map(|&(metric, fields)| fields.iter().map(move |&f| (metric, f))).collect();
+    // A stable sort: fields outside `default_order` keep the metrics' order after it.
+    fields.sort_by_key(|(_, f)| DEFAULT_ORDER.iter().position(|d| d == f).unwrap_or(DEFAULT_ORDER.len()));
+    let names: Vec<&str> = fields.iter().map(|(_, f)| *f).collect();
+    let values: Vec<String> = fields.iter().map(|&(metric, f)| summary_cell(&raw[metric][f], f)).collect();
     format!("{}\r\n{}\r\n", names.join(" "), values.join(" "))
 }
 
