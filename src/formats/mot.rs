@@ -12,6 +12,8 @@ use crate::model::{BBox, Dataset, Keyframe, MediaRef, PersonId, Sequence, Source
 use super::FormatError;
 use super::seqinfo::SeqInfo;
 
+mod scan;
+
 /// The columns after the confidence: up to three (class, visibility, MOT15's world
 /// coordinates) held inline, so ground-truth rows need no allocation each; embeddings spill.
 pub type Tail = smallvec::SmallVec<[f64; 3]>;
@@ -105,8 +107,12 @@ fn parse_lines(text: &[u8], lines_before: usize, path: &Path, reading: Reading) 
     let (mut at, mut line) = (0, lines_before);
     while at < text.len() {
         line += 1;
-        values.clear();
-        if let Some(next) = number_fields(text, at, &mut values) {
+        // The plain shape, else the wider one byte by byte, else the general reader.
+        let fast = scan::plain_line(text, at, &mut values).or_else(|| {
+            values.clear();
+            number_fields(text, at, &mut values)
+        });
+        if let Some(next) = fast {
             at = next;
         } else {
             let end = memchr::memchr(b'\n', &text[at..]).map_or(text.len(), |k| at + k);
@@ -135,7 +141,6 @@ fn parse_lines(text: &[u8], lines_before: usize, path: &Path, reading: Reading) 
 /// 10^22 is exact in both operands, and one IEEE division rounds correctly, as std does;
 /// longer numbers go to std's parser itself.
 fn number_fields(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Option<usize> {
-    const POW10: [f64; 23] = [1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22];
     let n = buf.len();
     let skip_blanks = |mut at: usize| {
         while at < n && (buf[at] == b' ' || buf[at] == b'\t') {
@@ -205,6 +210,9 @@ fn number_fields(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Option<usi
         }
     }
 }
+
+/// The powers of ten a double holds exactly.
+const POW10: [f64; 23] = [1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22];
 
 /// The decimal digits from `at` appended to `mantissa` (wrapping: past 19 digits the caller
 /// reads the field again); where they stop. Eight bytes at a time: the first non-digit found
@@ -1011,7 +1019,54 @@ mod fast_path_tests {
         assert!(err.contains("t.txt:3") && err.contains("not UTF-8"), "{err}");
     }
 
+    /// Whether the plain-shape reader reads `line` (followed by other lines, so that it has
+    /// the slack it loads into) as the byte scanner does; `None` if it leaves the line to it.
+    fn plain_as_bytes(line: &[u8]) -> Option<Vec<f64>> {
+        let mut text = line.to_vec();
+        text.extend(b"1,2,3,4,5,6\n".repeat(4));
+        let (mut plain, mut bytes) = (Vec::new(), Vec::new());
+        let next = scan::plain_line(&text, 0, &mut plain)?;
+        assert_eq!(Some(next), number_fields(&text, 0, &mut bytes), "{}", String::from_utf8_lossy(line));
+        assert!(same_bits(&plain, &bytes), "{}: {plain:?} vs {bytes:?}", String::from_utf8_lossy(line));
+        Some(plain)
+    }
+
+    #[test]
+    fn the_plain_reader_takes_the_lines_trackers_write() {
+        for line in [
+            "1,0.0,1098.0538330078123,437.7935485839844,38.2166748046875,110.68978881835938,1,-1,-1,-1\n",
+            "1,1,912,484,97,109,0,7,1\r\n",
+            "1,2,-3.5,4,5,6,\n",
+            "7,-0,1234567.123456789012,0.000000000000001,5,6\n",
+        ] {
+            assert!(plain_as_bytes(line.as_bytes()).is_some(), "{line}");
+        }
+        // Left to the byte scanner: spaces, 8 digits before a dot, 16 after it, exponents,
+        // a lone value, a blank line, a CR without LF.
+        for line in ["1, 2,3,4,5,6\n", "1,12345678,3,4,5,6\n", "1,2,0.1234567890123456,4\n", "1,2e3,3\n", "5\n", "\n", "1,2\r3,4\n"] {
+            assert_eq!(plain_as_bytes(line.as_bytes()), None, "{line}");
+        }
+        // The last lines of a text, within the slack, too.
+        let mut v = Vec::new();
+        assert_eq!(scan::plain_line(b"1,2,3,4,5,6\n", 0, &mut v), None);
+    }
+
     proptest! {
+        /// Lines of the plain shape and near it, one byte perhaps replaced: the plain reader
+        /// gives the byte scanner's values and end, or leaves the line to it.
+        #[test]
+        fn plain_lines_read_as_the_byte_scanner_reads_them(
+            line in "(-?[0-9]{1,9}(\\.[0-9]{1,18})?,){1,11}-?[0-9]{1,9}(\\.[0-9]{1,18})?,?\r?\n",
+            junk in prop::option::of((any::<prop::sample::Index>(), prop::sample::select(vec![b' ', b'e', b'+', b'.', b'-', b',', b'\r', b'\t', b'x', 0xe9, b'\n']))),
+        ) {
+            let mut line = line.into_bytes();
+            if let Some((at, byte)) = junk {
+                let k = at.index(line.len());
+                line[k] = byte;
+            }
+            plain_as_bytes(&line);
+        }
+
         /// Any line of decimal numbers: the fast path either declines or gives std's bits.
         #[test]
         fn fast_numbers_equal_std(nums in prop::collection::vec((any::<bool>(), prop_oneof![0u64..100_000, 0u64..(1u64 << 54), 0u64..u64::MAX], 0usize..25, 0usize..4), 6..12), trailing in any::<bool>()) {

@@ -1,0 +1,99 @@
+//! The first reader MOT lines meet: the plain shape `-?d+(.d+)?` between commas, then `\n` or
+//! `\r\n`, with fewer than 8 digits before a dot and 16 after it — nearly every line any tool
+//! writes — read with as few instructions and branches as the shape allows. A line of any
+//! other shape (spaces, exponents, long numbers, blank lines, the last lines of the text) is
+//! left to [`super::number_fields`], which takes a wider shape byte by byte or declines.
+
+/// Bytes past a field's start that its reading may load (it loads eight at a time).
+const SLACK: usize = 32;
+
+/// The fields of the line starting at `at`, and the next line's start; `None` (with `values`
+/// in any state) for a line of any other shape.
+#[inline]
+pub(super) fn plain_line(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Option<usize> {
+    let limit = buf.len().checked_sub(SLACK)?;
+    values.clear();
+    loop {
+        if at > limit {
+            return None;
+        }
+        let negative = buf[at] == b'-';
+        at += usize::from(negative);
+        let w = digit_values(buf, at);
+        let whole = digits_in(w);
+        // No digit, or eight or more before the dot: the wider reader's.
+        if whole == 0 || whole == 8 {
+            return None;
+        }
+        let mut mantissa = low_digits_value(w, whole);
+        at += whole;
+        let mut decimals = 0;
+        if buf[at] == b'.' {
+            let (w1, w2) = (digit_values(buf, at + 1), digit_values(buf, at + 9));
+            let first = digits_in(w1);
+            // The second word counts only after eight digits in the first.
+            let second = if first == 8 { digits_in(w2) } else { 0 };
+            if first == 0 || second == 8 {
+                return None;
+            }
+            decimals = first + second;
+            if whole + decimals > 19 {
+                return None;
+            }
+            let fraction = low_digits_value(w1, first) * POW10_U64[second] + low_digits_value(w2, second);
+            mantissa = mantissa * POW10_U64[decimals] + fraction;
+            at += 1 + decimals;
+        }
+        // At most 19 digits: the mantissa may pass 2^53 (then rounded by hand), never a u64.
+        let v = if mantissa > 1 << 53 { super::quotient_rounded(mantissa, decimals) } else { mantissa as f64 / super::POW10[decimals] };
+        values.push(if negative { -v } else { v });
+        match buf[at] {
+            b',' => {
+                at += 1;
+                // One trailing comma before the line's end.
+                match buf[at] {
+                    b'\n' => return Some(at + 1),
+                    b'\r' if buf[at + 1] == b'\n' => return Some(at + 2),
+                    _ => {}
+                }
+            }
+            b'\n' => return (values.len() > 1).then_some(at + 1),
+            b'\r' if buf[at + 1] == b'\n' => return (values.len() > 1).then_some(at + 2),
+            _ => return None,
+        }
+    }
+}
+
+/// 10^k for k ≤ 19, all exact in a u64.
+const POW10_U64: [u64; 20] = {
+    let mut p = [1u64; 20];
+    let mut i = 1;
+    while i < 20 {
+        p[i] = p[i - 1] * 10;
+        i += 1;
+    }
+    p
+};
+
+/// Eight bytes from `at` as digit values (the first in the low byte): a digit's byte holds
+/// 0..=9, and borrows from bytes below '0' run only upward, past the first non-digit.
+#[inline(always)]
+fn digit_values(buf: &[u8], at: usize) -> u64 {
+    u64::from_le_bytes(buf[at..at + 8].try_into().expect("eight bytes")).wrapping_sub(0x3030_3030_3030_3030)
+}
+
+/// How many of the word's bytes, from the low one, are digits (0..=8).
+#[inline(always)]
+fn digits_in(t: u64) -> usize {
+    // A byte's high bit is set from the first non-digit on (below '0' borrows, above '9'
+    // overflows 0x76).
+    let non_digit = (t.wrapping_add(0x7676_7676_7676_7676) | t) & 0x8080_8080_8080_8080;
+    (non_digit.trailing_zeros() / 8) as usize
+}
+
+/// The value of the word's low `n ≤ 8` digits (moved to the top bytes, leading zeros below
+/// them; through a u128 so that n = 0 shifts everything out).
+#[inline(always)]
+fn low_digits_value(t: u64, n: usize) -> u64 {
+    u64::from(super::digit_bytes_value((u128::from(t) << (64 - 8 * n)) as u64))
+}
