@@ -127,7 +127,7 @@ fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked
     let Some(what) = checked_as else {
         return Ok(Grouped { start, items, ids: Vec::new() });
     };
-    let ids = renumber_ids(&mut items, min_id);
+    let ids = renumber_ids(&mut items, |i| &mut i.0, min_id);
     // A second row of an id in a frame: the stamp holds the frame it was last seen in.
     let mut stamp = vec![usize::MAX; ids.len()];
     let mut first_twice: Option<usize> = None;
@@ -150,13 +150,12 @@ fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked
 /// are offsets from `min_id` are given their dense numbers; returns the original ids,
 /// ascending. Ids are small numbers in practice: over a span up to 4 M a table numbers them,
 /// else a sort.
-fn renumber_ids(items: &mut [(usize, [f64; 4], usize)], min_id: i64) -> Vec<i64> {
-    let span = items.iter().map(|i| i.0).max();
-    let Some(span) = span else { return Vec::new() };
+fn renumber_ids<T>(items: &mut [T], id: impl Fn(&mut T) -> &mut usize, min_id: i64) -> Vec<i64> {
+    let Some(span) = items.iter_mut().map(|i| *id(i)).max() else { return Vec::new() };
     let original = |offset: usize| min_id.wrapping_add(offset as u64 as i64);
     if span < 1 << 22 {
         let mut table = vec![u32::MAX; span + 1];
-        items.iter().for_each(|i| table[i.0] = 0);
+        items.iter_mut().for_each(|i| table[*id(i)] = 0);
         let mut sorted = Vec::new();
         for (x, slot) in table.iter_mut().enumerate() {
             if *slot == 0 {
@@ -164,13 +163,13 @@ fn renumber_ids(items: &mut [(usize, [f64; 4], usize)], min_id: i64) -> Vec<i64>
                 sorted.push(original(x));
             }
         }
-        items.iter_mut().for_each(|i| i.0 = table[i.0] as usize);
+        items.iter_mut().for_each(|i| *id(i) = table[*id(i)] as usize);
         sorted
     } else {
-        let mut offsets: Vec<usize> = items.iter().map(|i| i.0).collect();
+        let mut offsets: Vec<usize> = items.iter_mut().map(|i| *id(i)).collect();
         offsets.sort_unstable();
         offsets.dedup();
-        items.iter_mut().for_each(|i| i.0 = offsets.binary_search(&i.0).expect("collected above"));
+        items.iter_mut().for_each(|i| *id(i) = offsets.binary_search(id(i)).expect("collected above"));
         offsets.into_iter().map(original).collect()
     }
 }
@@ -364,66 +363,100 @@ impl GroundTruth {
         let zero_marked = |r: &MotRow| r.conf > -1.0 && r.conf < 1.0;
         let classes = benchmark.filter(|b| b.has_classes());
         let class_of = |r: &MotRow| r.class().map_or(-1, |c| c as i64);
-        let g = group_rows(gt, t, |r| !zero_marked(r) && classes.is_none_or(|_| class_of(r) == 1), Some("ground truth"))?;
-        // With classes every GT row of the frame takes part in the distractor match (rows past
-        // the sequence or twice in a frame are checked only among the kept rows, as TrackEval does).
-        let all = match classes {
-            Some(_) => Some(group_rows(gt, t, |r| r.frame as usize <= t, None)?),
-            None => None,
-        };
-        let seen = all.as_ref().unwrap_or(&g);
-        // Each row's class read once, in file order: the frames' rows are in file order within a
-        // frame only, and a file sorted by id sends a frame's lookups all over it. Classes outside
-        // MOTChallenge's 1–13 stop TrackEval's preprocessing, but only on a frame where the
-        // tracker has boxes too: kept until a tracker is met.
-        let (mut distractor_row, mut invalid_classes) = (Vec::new(), Vec::new());
-        if let Some(b) = classes {
-            distractor_row.reserve_exact(gt.len());
-            for r in gt {
-                let class = class_of(r);
-                distractor_row.push(b.is_distractor(class));
-                if (r.frame as usize) <= t && !(1..=13).contains(&class) {
-                    invalid_classes.push((r.frame, r.line, class));
+        let kept = |r: &MotRow| !zero_marked(r) && classes.is_none_or(|_| class_of(r) == 1);
+        // With classes every row of a frame takes part in the distractor match; without, the
+        // kept ones only. Both are grouped by frame in one counting sort straight into their
+        // final places (the rows are many: each pass and each copy is a pass over fresh memory).
+        let seen = |kept: bool| kept || classes.is_some();
+        // Per frame, the rows it holds and the kept ones; the first kept row past the sequence
+        // and the smallest kept id (rows past the sequence are checked among the kept rows
+        // only, as TrackEval does).
+        let (mut start, mut kept_start) = (vec![0usize; t + 1], vec![0usize; t + 1]);
+        let mut first_past = None;
+        let mut min_id = i64::MAX;
+        for (k, r) in gt.iter().enumerate() {
+            let (f, keep) = (r.frame as usize, kept(r));
+            if keep {
+                min_id = min_id.min(r.id);
+                if f > t {
+                    first_past.get_or_insert(k);
                 }
             }
-        }
-        let mut boxes = Vec::with_capacity(seen.items.len());
-        crate::pages::prefer_huge_pages_for(&mut boxes);
-        let mut has_distractor = vec![false; t];
-        let mut ids = Vec::with_capacity(t);
-        for f in 0..t {
-            let kept_gt = g.frame(f);
-            // The kept rows are a subsequence of the frame's rows, both in file order.
-            let mut next = 0;
-            for &(_, bbox, r) in seen.frame(f) {
-                let kept = if next < kept_gt.len() && kept_gt[next].2 == r {
-                    next += 1;
-                    next as u32 - 1
-                } else {
-                    u32::MAX
-                };
-                let distractor = classes.is_some() && distractor_row[r];
-                has_distractor[f] |= distractor;
-                boxes.push(GtBox { bbox, kept, distractor });
+            if f <= t {
+                start[f] += usize::from(seen(keep));
+                kept_start[f] += usize::from(keep);
             }
-            ids.push(kept_gt.iter().map(|&(id, _, _)| id).collect::<Vec<usize>>());
         }
-        if let Some(labels) = trackeval_labels(&g.ids, "ground-truth")? {
+        for f in 1..=t {
+            start[f] += start[f - 1];
+            kept_start[f] += kept_start[f - 1];
+        }
+        let mut boxes = Vec::with_capacity(start[t]);
+        crate::pages::prefer_huge_pages_for(&mut boxes);
+        boxes.resize(start[t], GtBox { bbox: [0.0; 4], kept: u32::MAX, distractor: false });
+        // The kept rows' ids (as offsets from the smallest for now) and row indices, by frame.
+        let (mut kept_ids, mut kept_rows) = (vec![0usize; kept_start[t]], vec![0usize; kept_start[t]]);
+        let (mut fill, mut kept_fill) = (start.clone(), kept_start.clone());
+        let mut has_distractor = vec![false; t];
+        // Classes outside MOTChallenge's 1–13 stop TrackEval's preprocessing, but only on a
+        // frame where the tracker has boxes too: kept, in file order, until a tracker is met.
+        let mut invalid_classes = Vec::new();
+        for (k, r) in gt.iter().enumerate() {
+            let (f, keep) = (r.frame as usize, kept(r));
+            if f > t || !seen(keep) {
+                continue;
+            }
+            let place = if keep {
+                let slot = kept_fill[f - 1];
+                kept_fill[f - 1] += 1;
+                // An unsigned difference: exact for any two i64 (id ≥ min_id).
+                kept_ids[slot] = r.id.wrapping_sub(min_id) as u64 as usize;
+                kept_rows[slot] = k;
+                (slot - kept_start[f - 1]) as u32
+            } else {
+                u32::MAX
+            };
+            let distractor = match classes {
+                Some(b) => {
+                    let class = class_of(r);
+                    if !(1..=13).contains(&class) {
+                        invalid_classes.push((r.frame, r.line, class));
+                    }
+                    b.is_distractor(class)
+                }
+                None => false,
+            };
+            has_distractor[f - 1] |= distractor;
+            boxes[fill[f - 1]] = GtBox { bbox: [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h], kept: place, distractor };
+            fill[f - 1] += 1;
+        }
+        let original = renumber_ids(&mut kept_ids, |i| i, min_id);
+        // A second row of an id in a frame: the stamp holds the frame it was last seen in.
+        let mut stamp = vec![usize::MAX; original.len()];
+        let mut first_twice: Option<usize> = None;
+        for f in 0..t {
+            for x in kept_start[f]..kept_start[f + 1] {
+                if stamp[kept_ids[x]] == f {
+                    first_twice = Some(first_twice.map_or(kept_rows[x], |m| m.min(kept_rows[x])));
+                }
+                stamp[kept_ids[x]] = f;
+            }
+        }
+        match (first_past, first_twice) {
+            (Some(p), d) if d.is_none_or(|d| p < d) => {
+                return Err(format!("ground truth line {}: frame {} is past the sequence's {t} frames", gt[p].line, gt[p].frame));
+            }
+            (_, Some(d)) => return Err(format!("ground truth line {}: id {} appears twice in frame {}", gt[d].line, gt[d].id, gt[d].frame)),
+            _ => {}
+        }
+        let mut ids: Vec<Vec<usize>> = (0..t).map(|f| kept_ids[kept_start[f]..kept_start[f + 1]].to_vec()).collect();
+        if let Some(labels) = trackeval_labels(&original, "ground-truth")? {
             ids.iter_mut().flatten().for_each(|id| *id = labels[*id]);
-            if let Some(e) = merged_twice(&ids, &g.ids, &labels, "ground-truth") {
+            if let Some(e) = merged_twice(&ids, &original, &labels, "ground-truth") {
                 return Err(e);
             }
         }
-        Ok(GroundTruth {
-            num_timesteps: t,
-            start: seen.start.clone(),
-            boxes,
-            has_distractor,
-            ids: std::sync::Arc::new(ids),
-            original: g.ids,
-            kept: g.items.len(),
-            invalid_classes,
-        })
+        Ok(GroundTruth { num_timesteps: t, start, boxes, has_distractor, ids: std::sync::Arc::new(ids), original, kept: kept_start[t], invalid_classes })
     }
 
     fn frame(&self, f: usize) -> &[GtBox] {
@@ -637,7 +670,7 @@ mod tests {
         for ids in [vec![7, 3, 3, 12, -2], vec![i64::MIN, 5, i64::MAX, 5]] {
             let min = *ids.iter().min().unwrap();
             let mut items: Vec<_> = ids.iter().map(|&id| (id.wrapping_sub(min) as u64 as usize, [0.0; 4], 0)).collect();
-            let original = renumber_ids(&mut items, min);
+            let original = renumber_ids(&mut items, |i| &mut i.0, min);
             let mut sorted = ids.clone();
             sorted.sort_unstable();
             sorted.dedup();
