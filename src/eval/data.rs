@@ -89,6 +89,7 @@ impl Grouped {
 /// with (when `checked_as` names the file) the error the reading stops at first in file
 /// order: a frame past the sequence, or an id twice in one frame. The rows are read twice
 /// only (they are large and many: each pass over them is a pass over memory).
+#[inline(never)]
 fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked_as: Option<&str>) -> Result<Grouped, String> {
     // Rows per frame, the first past the sequence, the smallest id.
     let mut start = vec![0usize; t + 1];
@@ -222,9 +223,12 @@ fn merged_twice(frames: &[Vec<usize>], original: &[i64], labels: &[usize], what:
 }
 
 /// Every pair of `rows` × `boxes` with a positive IoU, as (row, box, IoU) in row-major order.
-/// Boxes sorted by left edge bound the search: a box overlaps a row only if it starts left of
+/// Up to 64 boxes (every MOT17 frame) are all tried, their edges compared as bits; more are
+/// sorted by left edge to bound the search: a box overlaps a row only if it starts left of
 /// the row's right edge and no further left than the widest box reaches.
 struct Overlaps {
+    /// Left, right, top and bottom edges of a frame's boxes.
+    edges: Vec<[f64; 4]>,
     order: Vec<usize>,
     lefts: Vec<f64>,
     row_hits: Vec<(usize, f64)>,
@@ -232,9 +236,10 @@ struct Overlaps {
 
 impl Overlaps {
     fn new() -> Overlaps {
-        Overlaps { order: Vec::new(), lefts: Vec::new(), row_hits: Vec::new() }
+        Overlaps { edges: Vec::new(), order: Vec::new(), lefts: Vec::new(), row_hits: Vec::new() }
     }
 
+    #[inline(never)]
     fn find<R, B>(
         &mut self,
         rows: &[R],
@@ -244,10 +249,30 @@ impl Overlaps {
         out: &mut Vec<(usize, usize, f64)>,
     ) {
         out.clear();
-        if boxes.len() <= 8 {
+        if boxes.len() <= 64 {
+            // A frame's few boxes tried against each row without a branch per pair: the pairs
+            // whose edges overlap on both axes as bits, then the IoU of those alone. Positive
+            // IoUs need finite boxes overlapping on both axes, so no such pair is missed.
+            self.edges.clear();
+            self.edges.extend(boxes.iter().map(|b| {
+                let b = box_box(b);
+                [b[0], b[0] + b[2], b[1], b[1] + b[3]]
+            }));
             for (i, a) in rows.iter().enumerate() {
                 let a = row_box(a);
-                out.extend(boxes.iter().enumerate().map(|(j, b)| (i, j, iou_or_zero(a, box_box(b)))).filter(|o| o.2 > 0.0));
+                let (left, right, top, bottom) = (a[0], a[0] + a[2], a[1], a[1] + a[3]);
+                let mut near = 0u64;
+                for (j, e) in self.edges.iter().enumerate() {
+                    near |= u64::from((e[0] < right) & (left < e[1]) & (e[2] < bottom) & (top < e[3])) << j;
+                }
+                while near != 0 {
+                    let j = near.trailing_zeros() as usize;
+                    near &= near - 1;
+                    let iou = iou_or_zero(a, box_box(&boxes[j]));
+                    if iou > 0.0 {
+                        out.push((i, j, iou));
+                    }
+                }
             }
             return;
         }
@@ -268,17 +293,9 @@ impl Overlaps {
             let right = a[0] + a[2];
             // A pixel and a part in 1e9 of slack cover the rounding of `left + width`.
             let reach = a[0] - widest - 1.0 - 1e-9 * (a[0].abs() + widest);
-            let (lo, hi) = if self.lefts.len() <= 64 {
-                // A frame's few boxes counted without a branch (a binary search mispredicts
-                // about every step): in ascending order, the count below is the partition point.
-                let below = |edge: f64| self.lefts.iter().map(|&x| usize::from(x < edge)).sum::<usize>();
-                let lo = below(reach);
-                (lo, below(right).max(lo))
-            } else {
-                let lo = self.lefts.partition_point(|&x| x < reach);
-                // The right end by walking: a box overlaps few others.
-                (lo, lo + self.lefts[lo..].iter().take_while(|&&x| x < right).count())
-            };
+            let lo = self.lefts.partition_point(|&x| x < reach);
+            // The right end by walking: a box overlaps few others.
+            let hi = lo + self.lefts[lo..].iter().take_while(|&&x| x < right).count();
             self.row_hits.clear();
             for &j in &self.order[lo..hi] {
                 let iou = iou_or_zero(a, box_box(&boxes[j]));
@@ -582,7 +599,7 @@ mod tests {
 
     proptest! {
         /// The sorted search finds exactly the pairs (and IoUs, in order) that trying all finds,
-        /// with few boxes (counted) and many (searched).
+        /// with few boxes (tried as bits) and many (searched).
         #[test]
         fn the_search_by_left_edge_misses_no_overlap(rows in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..30),
                                                       cols in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..100),
