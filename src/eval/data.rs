@@ -89,7 +89,6 @@ impl Grouped {
 /// with (when `checked_as` names the file) the error the reading stops at first in file
 /// order: a frame past the sequence, or an id twice in one frame. The rows are read twice
 /// only (they are large and many: each pass over them is a pass over memory).
-#[inline(never)]
 fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked_as: Option<&str>) -> Result<Grouped, String> {
     // Rows per frame, the first past the sequence, the smallest id.
     let mut start = vec![0usize; t + 1];
@@ -239,7 +238,6 @@ impl Overlaps {
         Overlaps { edges: Vec::new(), order: Vec::new(), lefts: Vec::new(), row_hits: Vec::new() }
     }
 
-    #[inline(never)]
     fn find<R, B>(
         &mut self,
         rows: &[R],
