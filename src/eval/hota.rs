@@ -16,7 +16,7 @@ pub const ALPHAS: [f64; N_ALPHA] = {
 };
 
 /// `alpha - EPS` for each alpha, as TrackEval compares a similarity with them: ascending, so
-/// the alphas a similarity passes are a prefix, found by a binary search.
+/// the alphas a similarity passes are a prefix.
 const THRESHOLDS: [f64; N_ALPHA] = {
     let mut t = [0.0; N_ALPHA];
     let mut i = 0;
@@ -125,10 +125,14 @@ impl Hota {
             for &e in &chosen {
                 let (i, j, _) = edges[e];
                 let sim = edge_iou[e];
-                let passed = THRESHOLDS.partition_point(|&t| sim >= t);
-                for a in 0..passed {
-                    kept[a] += 1;
-                    loc[a] += sim;
+                // Counted and added without a branch (a search or a loop to `passed` mispredicts
+                // about once a match): adding 0.0 leaves a sum of positive terms as it was.
+                let mut passed = 0;
+                for a in 0..N_ALPHA {
+                    let pass = sim >= THRESHOLDS[a];
+                    passed += usize::from(pass);
+                    kept[a] += usize::from(pass);
+                    loc[a] += if pass { sim } else { 0.0 };
                 }
                 if passed > 0 {
                     let x = g[i] * k_n + k[j];
