@@ -45,7 +45,14 @@ pub(super) fn plain_line(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Op
             at += 1 + decimals;
         }
         // At most 19 digits: the mantissa may pass 2^53 (then rounded by hand), never a u64.
-        let v = if mantissa > 1 << 53 { super::quotient_rounded(mantissa, decimals) } else { mantissa as f64 / super::POW10[decimals] };
+        // A whole number converts exactly rounded as it is; a decimal below 2^53 divides once.
+        let v = if decimals == 0 {
+            mantissa as f64
+        } else if mantissa > 1 << 53 {
+            super::quotient_rounded(mantissa, decimals)
+        } else {
+            mantissa as f64 / super::POW10[decimals]
+        };
         values.push(if negative { -v } else { v });
         match buf[at] {
             b',' => {
