@@ -226,8 +226,7 @@ fn merged_twice(frames: &[Vec<usize>], original: &[i64], labels: &[usize], what:
 /// sorted by left edge to bound the search: a box overlaps a row only if it starts left of
 /// the row's right edge and no further left than the widest box reaches.
 struct Overlaps {
-    /// Left, right, top and bottom edges of a frame's boxes.
-    edges: Vec<[f64; 4]>,
+    edges: Edges,
     order: Vec<usize>,
     lefts: Vec<f64>,
     row_hits: Vec<(usize, f64)>,
@@ -235,7 +234,7 @@ struct Overlaps {
 
 impl Overlaps {
     fn new() -> Overlaps {
-        Overlaps { edges: Vec::new(), order: Vec::new(), lefts: Vec::new(), row_hits: Vec::new() }
+        Overlaps { edges: Edges::default(), order: Vec::new(), lefts: Vec::new(), row_hits: Vec::new() }
     }
 
     fn find<R, B>(
@@ -251,18 +250,13 @@ impl Overlaps {
             // A frame's few boxes tried against each row without a branch per pair: the pairs
             // whose edges overlap on both axes as bits, then the IoU of those alone. Positive
             // IoUs need finite boxes overlapping on both axes, so no such pair is missed.
-            self.edges.clear();
-            self.edges.extend(boxes.iter().map(|b| {
+            self.edges.load(boxes.iter().map(|b| {
                 let b = box_box(b);
                 [b[0], b[0] + b[2], b[1], b[1] + b[3]]
             }));
             for (i, a) in rows.iter().enumerate() {
                 let a = row_box(a);
-                let (left, right, top, bottom) = (a[0], a[0] + a[2], a[1], a[1] + a[3]);
-                let mut near = 0u64;
-                for (j, e) in self.edges.iter().enumerate() {
-                    near |= u64::from((e[0] < right) & (left < e[1]) & (e[2] < bottom) & (top < e[3])) << j;
-                }
+                let mut near = self.edges.near([a[0], a[0] + a[2], a[1], a[1] + a[3]]);
                 while near != 0 {
                     let j = near.trailing_zeros() as usize;
                     near &= near - 1;
@@ -304,6 +298,69 @@ impl Overlaps {
             self.row_hits.sort_unstable_by_key(|h| h.0);
             out.extend(self.row_hits.iter().map(|&(j, iou)| (i, j, iou)));
         }
+    }
+}
+
+/// The left, right, top and bottom edges of up to 64 boxes, one array each (padded with NaN,
+/// which overlaps nothing, to a multiple of four).
+#[derive(Default)]
+struct Edges {
+    sides: [Vec<f64>; 4],
+    /// Whether this CPU compares four doubles at once (AVX), looked up once.
+    wide: bool,
+}
+
+impl Edges {
+    fn load(&mut self, boxes: impl ExactSizeIterator<Item = [f64; 4]>) {
+        #[cfg(target_arch = "x86_64")]
+        {
+            self.wide = std::arch::is_x86_feature_detected!("avx");
+        }
+        let padded = boxes.len().next_multiple_of(4);
+        self.sides.iter_mut().for_each(|s| s.clear());
+        for b in boxes {
+            for (side, v) in self.sides.iter_mut().zip(b) {
+                side.push(v);
+            }
+        }
+        self.sides.iter_mut().for_each(|s| s.resize(padded, f64::NAN));
+    }
+
+    /// Bit `j` set where box `j` and the box of edges `[left, right, top, bottom]` overlap on
+    /// both axes (edges strictly crossing).
+    #[inline]
+    fn near(&self, row: [f64; 4]) -> u64 {
+        #[cfg(target_arch = "x86_64")]
+        if self.wide {
+            // SAFETY: `wide` is set only where the CPU has AVX.
+            return unsafe { self.near_avx(row) };
+        }
+        let [l, r, t, b] = &self.sides;
+        let mut near = 0u64;
+        for j in 0..l.len() {
+            near |= u64::from((l[j] < row[1]) & (row[0] < r[j]) & (t[j] < row[3]) & (row[2] < b[j])) << j;
+        }
+        near
+    }
+
+    /// [`Self::near`], four boxes a step.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    fn near_avx(&self, row: [f64; 4]) -> u64 {
+        use std::arch::x86_64::*;
+        let [l, r, t, b] = &self.sides;
+        let (left, right, top, bottom) = (_mm256_set1_pd(row[0]), _mm256_set1_pd(row[1]), _mm256_set1_pd(row[2]), _mm256_set1_pd(row[3]));
+        let mut near = 0u64;
+        for k in (0..l.len()).step_by(4) {
+            // SAFETY: each side holds a multiple of four values, so `k..k + 4` is inside it.
+            let load = |side: &[f64]| unsafe { _mm256_loadu_pd(side[k..k + 4].as_ptr()) };
+            let crossing = _mm256_and_pd(
+                _mm256_and_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(load(l), right), _mm256_cmp_pd::<_CMP_LT_OQ>(left, load(r))),
+                _mm256_and_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(load(t), bottom), _mm256_cmp_pd::<_CMP_LT_OQ>(top, load(b))),
+            );
+            near |= (_mm256_movemask_pd(crossing) as u64) << k;
+        }
+        near
     }
 }
 
@@ -617,6 +674,20 @@ mod tests {
             let mut found = Vec::new();
             Overlaps::new().find(&a, &b, |r| &r.1, |r| &r.1, &mut found);
             prop_assert_eq!(found, all);
+        }
+    }
+
+    proptest! {
+        /// Four boxes a step (AVX, where the CPU has it) and one a step mark the same pairs.
+        #[test]
+        fn edges_compared_four_at_a_time_or_one_agree(cols in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..=64),
+                                                      row in (-50i32..300, -50i32..300, -5i32..120, -5i32..120)) {
+            let edges = |(x, y, w, h): (i32, i32, i32, i32)| [f64::from(x), f64::from(x + w), f64::from(y), f64::from(y + h)];
+            let mut e = Edges::default();
+            e.load(cols.iter().map(|&c| edges(c)));
+            let wide = e.near(edges(row));
+            e.wide = false;
+            prop_assert_eq!(wide, e.near(edges(row)));
         }
     }
 
