@@ -38,9 +38,8 @@ pub fn frames_error(frames: u64) -> Option<String> {
     (frames > u64::from(max)).then(|| format!("{frames} frames is past Footing's limit of {max} frames per sequence (raise it with FOOTING_MAX_FRAMES)"))
 }
 
-/// Read a whole file, refusing one larger than the limit before reading it.
-pub fn read_file(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
-    let len = std::fs::metadata(path)?.len();
+/// The error for a file of `len` bytes past the limit of a file read into memory.
+pub fn check_file_len(len: u64) -> std::io::Result<()> {
     let max = max_file_bytes();
     if len > max {
         return Err(std::io::Error::new(
@@ -48,6 +47,13 @@ pub fn read_file(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
             format!("{len} bytes is past Footing's limit of {max} bytes for a file read into memory (raise it with FOOTING_MAX_FILE_BYTES)"),
         ));
     }
+    Ok(())
+}
+
+/// Read a whole file, refusing one larger than the limit before reading it.
+pub fn read_file(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
+    let len = std::fs::metadata(path)?.len();
+    check_file_len(len)?;
     // As `std::fs::read`, with the buffer on huge pages: large files are read whole.
     let mut file = std::fs::File::open(path)?;
     let mut bytes = Vec::new();

@@ -432,7 +432,7 @@ fn evaluate_sequence<'g>(
     let read = std::time::Instant::now();
     let tracker_file = layout.tracker_file(tracker, seq);
     let tr = if tracker_file.exists() {
-        mot::read_by(&tracker_file, TRACKER_READING).map_err(anyhow::Error::from)
+        mot::read_pieces_by(&tracker_file, TRACKER_READING).map_err(anyhow::Error::from)
     } else {
         Err(anyhow::anyhow!("Tracker file not found: {} ({})", layout.tracker_file_name(tracker, seq), tracker_file.display()))
     };

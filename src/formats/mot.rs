@@ -95,14 +95,25 @@ fn parse_rows(bytes: &[u8], path: &Path, reading: Reading) -> Result<Vec<MotRow>
 fn parse_lines(text: &[u8], lines_before: usize, path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
     // One allocation for the rows, of the right size (counting newlines is cheap next to
     // parsing), none per row. Blank and comment lines count too, so a file of newlines would
-    // ask for ~96 bytes per byte: no more than the shortest rows (11 bytes) could fill, and
-    // where even that is refused the rows grow as they come (a refused reservation aborts).
+    // ask for ~96 bytes per byte: no more than the shortest rows (11 bytes) could fill.
+    let mut rows = rows_for((memchr::memchr_iter(b'\n', text).count() + 1).min(text.len() / 11 + 1));
+    parse_lines_into(text, lines_before, path, reading, &mut rows)?;
+    Ok(rows)
+}
+
+/// Room for `wanted` rows, on huge pages where the kernel gives them; where even that is
+/// refused the rows grow as they come (a refused reservation would abort).
+fn rows_for(wanted: usize) -> Vec<MotRow> {
     let mut rows = Vec::new();
-    let wanted = (memchr::memchr_iter(b'\n', text).count() + 1).min(text.len() / 11 + 1);
     if rows.try_reserve_exact(wanted).is_err() {
         rows = Vec::new();
     }
     crate::pages::prefer_huge_pages_for(&mut rows);
+    rows
+}
+
+/// [`parse_lines`] appending to `rows`; how many lines `text` held.
+fn parse_lines_into(text: &[u8], lines_before: usize, path: &Path, reading: Reading, rows: &mut Vec<MotRow>) -> Result<usize, FormatError> {
     let mut values: Vec<f64> = Vec::with_capacity(16);
     let (mut at, mut line) = (0, lines_before);
     while at < text.len() {
@@ -130,7 +141,52 @@ fn parse_lines(text: &[u8], lines_before: usize, path: &Path, reading: Reading) 
         }
         rows.push(row_of(&values, line, path, reading)?);
     }
-    Ok(rows)
+    Ok(line - lines_before)
+}
+
+/// [`read_by`] in pieces: each piece's whole lines parsed as soon as it is read into one
+/// small buffer, never a buffer the size of the file — fresh memory costs a page fault per
+/// 4 KiB (microseconds each on a virtual machine), and a piece is parsed while in cache.
+/// The rows, line numbers and errors are [`read_by`]'s (both parse with [`parse_lines_into`]).
+pub fn read_pieces_by(path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
+    use std::io::Read;
+    const PIECE: usize = 256 << 10;
+    let io = |e| FormatError::io(path, e);
+    let mut file = std::fs::File::open(path).map_err(io)?;
+    let len = file.metadata().map_err(io)?.len();
+    crate::limits::check_file_len(len).map_err(io)?;
+    let mut rows = Vec::new();
+    let mut buf = vec![0u8; PIECE];
+    let (mut filled, mut lines) = (0, 0);
+    loop {
+        let n = match file.read(&mut buf[filled..]) {
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(io(e)),
+        };
+        filled += n;
+        // Whole lines only, until the end: a line goes on into the next piece.
+        let whole = if n == 0 { filled } else { memchr::memrchr(b'\n', &buf[..filled]).map_or(0, |k| k + 1) };
+        if whole > 0 {
+            if lines == 0 {
+                // Room for the rows the file holds if its lines are as long as the first
+                // piece's, a tenth more: room reserved and not written is never touched.
+                let per_piece = memchr::memchr_iter(b'\n', &buf[..whole]).count() + 1;
+                let estimate = (len as f64 / whole as f64 * per_piece as f64 * 1.1) as usize + 16;
+                rows = rows_for(estimate.min(len as usize / 11 + 1));
+            }
+            lines += parse_lines_into(&buf[..whole], lines, path, reading, &mut rows)?;
+        }
+        if n == 0 {
+            return Ok(rows);
+        }
+        buf.copy_within(whole..filled, 0);
+        filled -= whole;
+        // A line longer than the buffer: room for more of it.
+        if filled == buf.len() {
+            buf.resize(2 * buf.len(), 0);
+        }
+    }
 }
 
 /// The fields of the line starting at `at`, in the one shape nearly every MOT file has:
@@ -799,6 +855,31 @@ mod parallel_tests {
             let text = lines.join("\n");
             let err = parse(&text, p).unwrap_err().to_string();
             assert!(err.contains(&format!("long.txt:{bad_line}:")) && err.contains("'x' is not a number"), "{err}");
+        }
+    }
+
+    /// A file read in pieces gives the rows, line numbers and errors of the whole file read
+    /// at once: lines cross the pieces' ends, CR LF ends split nowhere, a line longer than a
+    /// piece, no newline at the end, and errors in the first and in a later piece.
+    #[test]
+    fn pieces_give_the_rows_and_errors_of_the_whole_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let long: String = (0..40_000).map(|k| format!(",{k}.5")).collect();
+        let mut text: String = (0..30_000).map(|i| format!("{},{},10.5,20.25,30,40,0.9,1,1\r\n", i / 4 + 1, i % 4 + 1)).collect();
+        text.push_str(&format!("7,1,1,2,3,4,1{long}\n"));
+        text.push_str("8,2,1,2,3,4,1");
+        let path = dir.path().join("pieces.txt");
+        std::fs::write(&path, &text).unwrap();
+        let reading = Reading::TrackEvalFolder { min_columns: 7 };
+        let pieces = read_pieces_by(&path, reading).unwrap();
+        assert_eq!(pieces, parse_bytes_by(text.as_bytes(), &path, reading).unwrap());
+        assert_eq!((pieces.len(), pieces.last().unwrap().line, pieces[30_000].tail.len()), (30_002, 30_002, 40_000));
+        for bad_line in [2usize, 29_999] {
+            let mut lines: Vec<&str> = text.split_inclusive('\n').collect();
+            lines[bad_line - 1] = "1,1,x,2,3,4,1\n";
+            std::fs::write(&path, lines.concat()).unwrap();
+            let err = read_pieces_by(&path, reading).unwrap_err().to_string();
+            assert!(err.contains(&format!("pieces.txt:{bad_line}:")) && err.contains("'x' is not a number"), "{err}");
         }
     }
 }
