@@ -582,7 +582,12 @@ impl GroundTruth {
             if self.has_distractor[f] {
                 edges.clear();
                 edges.extend(overlaps.iter().filter(|o| o.2 >= 0.5 - super::EPS));
-                assigner.assign_positive(&edges, rows.len(), boxes.len(), &mut chosen);
+                // Only a match with a distractor removes a box: with none among the pairs, no
+                // matching can remove one.
+                chosen.clear();
+                if edges.iter().any(|e: &(usize, usize, f64)| rows[e.0].distractor) {
+                    assigner.assign_positive(&edges, rows.len(), boxes.len(), &mut chosen);
+                }
                 for &e in &chosen {
                     let (i, j, iou) = edges[e];
                     if iou > 0.0 + super::EPS && rows[i].distractor {

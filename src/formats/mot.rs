@@ -411,6 +411,7 @@ fn fields_slowly(raw: &str, line: usize, path: &Path, reading: Reading, values: 
 }
 
 /// One row from a line's numbers, checked.
+#[inline(always)]
 fn row_of(values: &[f64], line: usize, path: &Path, reading: Reading) -> Result<MotRow, FormatError> {
     if values.len() < 6 {
         return Err(FormatError::at(path, line, None, format!("{} columns; a MOT row needs at least frame,id,left,top,width,height", values.len())));
