@@ -267,112 +267,108 @@ fn parallel_map<T: Sync, R: Send, W: Ord>(
 }
 
 /// The sequences' ground truths, each distinct one (the same bytes, the same length) parsed and
-/// preprocessed once: MOT16/17 ship a sequence's `gt.txt` once per public detector (MOT17-02-DPM,
-/// -FRCNN and -SDP hold the same bytes), and every tracker is scored against the same ones.
-/// Files of one size and sequence length form a group, prepared as one job of the evaluation's
-/// pool (so no phase waits for all files to be read): its first file is read, the others are
-/// compared with it while being read in small pieces, then it is parsed and its bytes dropped —
-/// fresh memory costs page faults, and a thread holds one file's bytes at a time.
+/// preprocessed once, by whichever thread of the evaluation's pool takes it: MOT16/17 ship a
+/// sequence's `gt.txt` once per public detector (MOT17-02-DPM, -FRCNN and -SDP hold the same
+/// bytes), and every tracker is scored against the same ones.
 struct Truths {
-    files: Vec<PathBuf>,
-    lengths: Vec<usize>,
-    /// The sequences of each group, in seqmap order.
-    groups: Vec<Vec<usize>>,
-    /// For each sequence, its group and its place in the group.
-    place: Vec<(usize, usize)>,
-    /// The size of each group's first file.
-    sizes: Vec<u64>,
-    prepared: Vec<std::sync::OnceLock<Prepared>>,
+    /// For each sequence, its distinct ground truth (an index into `distinct`).
+    of_seq: Vec<usize>,
+    distinct: Vec<Truth>,
 }
 
-/// One group's ground truths.
-struct Prepared {
-    /// The distinct ones: `None` where a file could not be read or parsed ([`evaluate_sequence`]
-    /// reads it again to report that in its turn).
-    distinct: Vec<Option<Result<eval::GroundTruth, String>>>,
-    /// For each sequence of the group, its index into `distinct`.
-    of_member: Vec<usize>,
+/// One distinct ground truth.
+struct Truth {
+    file: PathBuf,
+    length: usize,
+    /// The file's bytes until parsed; `None` where it could not be read.
+    bytes: std::sync::Mutex<Option<Vec<u8>>>,
+    /// `None` where the file could not be read or parsed: [`evaluate_sequence`] reads it again
+    /// to report that in its turn.
+    prepared: std::sync::OnceLock<Option<Result<eval::GroundTruth, String>>>,
 }
 
 impl Truths {
-    /// The groups, from the files' sizes alone (an unreadable file is a group of its own).
-    fn new(files: &[PathBuf], lengths: &[usize]) -> Truths {
+    /// Every distinct file's bytes (on all cores), and which are the same. A file is read whole
+    /// unless an earlier one has its size and length; those are compared with the first of their
+    /// size while being read, in small pieces, and kept only if different — so MOT17's 14
+    /// duplicated ground truths cost reading but no memory (fresh memory costs page faults).
+    fn read(files: &[PathBuf], lengths: &[usize], threads: usize, times: &std::sync::Mutex<StageTimes>) -> Truths {
+        let n = files.len();
         let sizes: Vec<Option<u64>> = files.iter().map(|f| std::fs::metadata(f).ok().map(|m| m.len())).collect();
-        let (mut groups, mut place): (Vec<Vec<usize>>, Vec<(usize, usize)>) = (Vec::new(), Vec::new());
-        for i in 0..files.len() {
-            let alike = sizes[i].and_then(|size| groups.iter().position(|g| sizes[g[0]] == Some(size) && lengths[g[0]] == lengths[i]));
-            let g = alike.unwrap_or_else(|| {
-                groups.push(Vec::new());
-                groups.len() - 1
-            });
-            place.push((g, groups[g].len()));
-            groups[g].push(i);
+        let leader: Vec<Option<usize>> =
+            (0..n).map(|i| sizes[i].and_then(|size| (0..i).find(|&j| sizes[j] == Some(size) && lengths[j] == lengths[i]))).collect();
+        let size = |i: &usize| sizes[*i].unwrap_or(0);
+        let leaders: Vec<usize> = (0..n).filter(|&i| leader[i].is_none()).collect();
+        let read = |i: usize, mine: &mut StageTimes| {
+            let clock = std::time::Instant::now();
+            let b = crate::limits::read_file(&files[i]).ok();
+            mine.read += clock.elapsed();
+            b
+        };
+        let mut bytes: Vec<Option<Vec<u8>>> = (0..n).map(|_| None).collect();
+        for (i, b) in leaders.iter().zip(parallel_map(&leaders, threads, size, times, |&i, mine| read(i, mine))) {
+            bytes[*i] = b;
         }
-        Truths {
-            files: files.to_vec(),
-            lengths: lengths.to_vec(),
-            sizes: groups.iter().map(|g| sizes[g[0]].unwrap_or(0)).collect(),
-            prepared: groups.iter().map(|_| std::sync::OnceLock::new()).collect(),
-            groups,
-            place,
+        let followers: Vec<usize> = (0..n).filter(|&i| leader[i].is_some()).collect();
+        // Each follower: `None` if it holds its leader's bytes, else its own (if readable).
+        let theirs = parallel_map(&followers, threads, size, times, |&i, mine| {
+            let clock = std::time::Instant::now();
+            let same = bytes[leader[i].expect("a follower")].as_deref().is_some_and(|b| same_bytes(&files[i], b));
+            mine.read += clock.elapsed();
+            if same { None } else { Some(read(i, mine)) }
+        });
+        let mut same_as = vec![None; n];
+        for (&i, b) in followers.iter().zip(theirs) {
+            match b {
+                None => same_as[i] = leader[i],
+                Some(b) => bytes[i] = b,
+            }
         }
+        let clock = std::time::Instant::now();
+        let (first, unique) = first_alike(n, |i, j| same_as[i] == Some(j) || (lengths[i] == lengths[j] && bytes[j].is_some() && bytes[j] == bytes[i]));
+        times.lock().expect("times").read += clock.elapsed();
+        let distinct = unique
+            .iter()
+            .map(|&i| Truth { file: files[i].clone(), length: lengths[i], bytes: std::sync::Mutex::new(bytes[i].take()), prepared: std::sync::OnceLock::new() })
+            .collect();
+        Truths { of_seq: first.iter().map(|f| unique.binary_search(f).expect("a unique one")).collect(), distinct }
     }
 
-    /// The groups not prepared yet.
+    /// The distinct ground truths not prepared yet.
     fn pending(&self) -> impl Iterator<Item = usize> + '_ {
-        (0..self.groups.len()).filter(|&g| self.prepared[g].get().is_none())
+        (0..self.distinct.len()).filter(|&k| self.distinct[k].prepared.get().is_none())
     }
 
-    /// The bytes preparing group `g` reads.
-    fn work(&self, g: usize) -> u64 {
-        self.sizes[g] * self.groups[g].len() as u64
+    fn size(&self, k: usize) -> u64 {
+        self.distinct[k].bytes.lock().expect("bytes").as_ref().map_or(0, |b| b.len() as u64)
     }
 
-    /// Read, compare, parse and preprocess group `g` (once).
-    fn prepare(&self, g: usize, rule: MotBenchmark, times: &mut StageTimes) {
-        let members = &self.groups[g];
+    /// Parse and preprocess distinct ground truth `k` (once; its bytes are dropped after).
+    fn prepare(&self, k: usize, rule: MotBenchmark, times: &mut StageTimes) {
+        let truth = &self.distinct[k];
+        let bytes = truth.bytes.lock().expect("bytes").take();
         // Set even if this panics, so that no evaluation waits for it forever.
         let prepared = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             let clock = std::time::Instant::now();
-            let first = crate::limits::read_file(&self.files[members[0]]).ok();
-            let same: Vec<bool> = members.iter().map(|&i| i == members[0] || first.as_deref().is_some_and(|b| same_bytes(&self.files[i], b))).collect();
+            let rows = bytes.and_then(|b| mot::parse_bytes_by(&b, &truth.file, GT_READING).ok());
             times.read += clock.elapsed();
-            let mut distinct = vec![self.parse(members[0], first, rule, times)];
-            let mut of_member = vec![0; members.len()];
-            for (m, &i) in members.iter().enumerate().filter(|&(m, _)| !same[m]) {
-                let clock = std::time::Instant::now();
-                let bytes = crate::limits::read_file(&self.files[i]).ok();
-                times.read += clock.elapsed();
-                distinct.push(self.parse(i, bytes, rule, times));
-                of_member[m] = distinct.len() - 1;
-            }
-            Prepared { distinct, of_member }
+            let clock = std::time::Instant::now();
+            let gt = rows.map(|r| eval::GroundTruth::new(&r, truth.length, Some(rule)));
+            times.prepare += clock.elapsed();
+            gt
         }));
         match prepared {
-            Ok(p) => _ = self.prepared[g].set(p),
+            Ok(gt) => _ = truth.prepared.set(gt),
             Err(panic) => {
-                _ = self.prepared[g].set(Prepared { distinct: vec![None], of_member: vec![0; members.len()] });
+                _ = truth.prepared.set(None);
                 std::panic::resume_unwind(panic);
             }
         }
     }
 
-    /// Sequence `i`'s ground truth from its file's bytes.
-    fn parse(&self, i: usize, bytes: Option<Vec<u8>>, rule: MotBenchmark, times: &mut StageTimes) -> Option<Result<eval::GroundTruth, String>> {
-        let clock = std::time::Instant::now();
-        let rows = bytes.and_then(|b| mot::parse_bytes_by(&b, &self.files[i], GT_READING).ok());
-        times.read += clock.elapsed();
-        let clock = std::time::Instant::now();
-        let gt = rows.map(|r| eval::GroundTruth::new(&r, self.lengths[i], Some(rule)));
-        times.prepare += clock.elapsed();
-        gt
-    }
-
     /// Sequence `seq`'s ground truth, waiting for whoever prepares it.
     fn of(&self, seq: usize) -> Option<&Result<eval::GroundTruth, String>> {
-        let (g, m) = self.place[seq];
-        let p = self.prepared[g].wait();
-        p.distinct[p.of_member[m]].as_ref()
+        self.distinct[self.of_seq[seq]].prepared.wait().as_ref()
     }
 }
 
@@ -390,6 +386,14 @@ fn same_bytes(path: &Path, expected: &[u8]) -> bool {
             _ => return false,
         }
     }
+}
+
+/// For each of `n` items the first one `same` as it (`same(i, j)`, j < i; itself if none), and
+/// the items that are their own first, ascending: the distinct ones, to be worked on once.
+fn first_alike(n: usize, same: impl Fn(usize, usize) -> bool) -> (Vec<usize>, Vec<usize>) {
+    let first: Vec<usize> = (0..n).map(|i| (0..i).find(|&j| same(i, j)).unwrap_or(i)).collect();
+    let unique = (0..n).filter(|&i| first[i] == i).collect();
+    (first, unique)
 }
 
 /// How the folder mode reads ground truth and tracker files: as TrackEval's reader, refusing
@@ -509,19 +513,19 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
     let times = std::sync::Mutex::new(StageTimes::default());
     let lengths = seqs.iter().map(|seq| sequence_length(&layout, seq)).collect::<anyhow::Result<Vec<usize>>>()?;
     let gt_files: Vec<PathBuf> = seqs.iter().map(|seq| layout.gt_file(seq)).collect();
-    let truths = Truths::new(&gt_files, &lengths);
+    let truths = Truths::read(&gt_files, &lengths, threads, &times);
     for (t, name) in names.iter().enumerate() {
         // One pool and no barrier: the ground truths still to prepare (on the first tracker's
         // turn), then the sequences, each kind largest first so that the last to start is short.
         let mut jobs: Vec<Job> = truths.pending().map(Job::Prepare).collect();
         jobs.extend((0..seqs.len()).map(Job::Evaluate));
         let weight = |j: &Job| match *j {
-            Job::Prepare(g) => (1, truths.work(g)),
+            Job::Prepare(k) => (1, truths.size(k)),
             Job::Evaluate(i) => (0, std::fs::metadata(layout.tracker_file(name, &seqs[i])).map_or(0, |m| m.len())),
         };
         let done = parallel_map(&jobs, threads, weight, &times, |job, mine| match *job {
-            Job::Prepare(g) => {
-                truths.prepare(g, rule, mine);
+            Job::Prepare(k) => {
+                truths.prepare(k, rule, mine);
                 None
             }
             Job::Evaluate(i) => Some(evaluate_sequence(&layout, name, &seqs[i], lengths[i], || truths.of(i), Scoring { rule, vace }, mine)),
@@ -670,17 +674,11 @@ mod tests {
         let files =
             [file("a", a), file("b", a), file("c", "2,1,1,2,3,4,1,1,1\n"), file("d", "1,1,1,2,3,4,1,1\n"), file("e", a), dir.path().join("none"), file("f", a)];
         let lengths = [10, 10, 10, 10, 10, 10, 11];
-        let truths = super::Truths::new(&files, &lengths);
-        assert_eq!(truths.groups, [vec![0, 1, 2, 4], vec![3], vec![5], vec![6]]);
-        let mut times = super::StageTimes::default();
-        for g in truths.pending().collect::<Vec<_>>() {
-            truths.prepare(g, crate::formats::MotBenchmark::Mot17, &mut times);
-        }
-        let at = |i: usize| truths.of(i).map(|t| t as *const _);
-        assert!(at(0).is_some() && at(0) == at(1) && at(0) == at(4));
-        assert!(at(2).is_some() && at(2) != at(0) && at(6).is_some() && at(6) != at(0));
-        assert_eq!(at(5), None);
-        assert_eq!(truths.prepared[0].get().unwrap().distinct.len(), 2);
+        let truths = super::Truths::read(&files, &lengths, 2, &std::sync::Mutex::default());
+        assert_eq!(truths.of_seq, [0, 0, 1, 2, 0, 3, 4]);
+        let names: Vec<_> = truths.distinct.iter().map(|t| t.file.file_name().unwrap().to_string_lossy().into_owned()).collect();
+        assert_eq!(names, ["a", "c", "d", "none", "f"]);
+        assert!(truths.distinct[3].bytes.lock().unwrap().is_none());
     }
 
     #[test]
