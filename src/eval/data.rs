@@ -86,10 +86,10 @@ impl Grouped {
 }
 
 /// The rows `keep` accepts, grouped by frame (counting sort: stable, no per-frame vectors),
-/// with (when `checked_as` names the file) the error the reading stops at first in file
-/// order: a frame past the sequence, or an id twice in one frame. The rows are read twice
-/// only (they are large and many: each pass over them is a pass over memory).
-fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked_as: Option<&str>) -> Result<Grouped, String> {
+/// with the error the reading of file `what` stops at first in file order ([`first_error`]).
+/// The rows are read twice only (they are large and many: each pass over them is a pass over
+/// memory).
+fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, what: &str) -> Result<Grouped, String> {
     // Rows per frame, the first past the sequence, the smallest id.
     let mut start = vec![0usize; t + 1];
     let mut first_past = None;
@@ -112,37 +112,45 @@ fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, checked
     let mut items = Vec::with_capacity(start[t]);
     crate::pages::prefer_huge_pages_for(&mut items);
     items.resize(start[t], (0, [0.0; 4], 0));
-    let with_ids = checked_as.is_some();
     for (k, r) in rows.iter().enumerate() {
         if (r.frame as usize) > t || !keep(r) {
             continue;
         }
         let slot = &mut fill[r.frame as usize - 1];
         // An unsigned difference: exact for any two i64 (id ≥ min_id).
-        let id = if with_ids { r.id.wrapping_sub(min_id) as u64 as usize } else { 0 };
-        items[*slot] = (id, [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h], k);
+        items[*slot] = (r.id.wrapping_sub(min_id) as u64 as usize, [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h], k);
         *slot += 1;
     }
-    // Unchecked rows (the distractor match's) need no ids.
-    let Some(what) = checked_as else {
-        return Ok(Grouped { start, items, ids: Vec::new() });
-    };
     let ids = renumber_ids(&mut items, |i| &mut i.0, min_id);
-    // A second row of an id in a frame: the stamp holds the frame it was last seen in.
-    let mut stamp = vec![usize::MAX; ids.len()];
-    let mut first_twice: Option<usize> = None;
-    for f in 0..t {
-        for &(id, _, k) in &items[start[f]..start[f + 1]] {
+    first_error(rows, t, first_past, first_twice(&start, ids.len(), |x| (items[x].0, items[x].2)), what)?;
+    Ok(Grouped { start, items, ids })
+}
+
+/// Of the items grouped by frame (frame `f`'s are `start[f]..start[f + 1]`; `item(x)` gives
+/// item `x`'s dense id and row), the first row in file order whose id its frame already had.
+fn first_twice(start: &[usize], num_ids: usize, item: impl Fn(usize) -> (usize, usize)) -> Option<usize> {
+    // The stamp holds the frame an id was last seen in.
+    let mut stamp = vec![usize::MAX; num_ids];
+    let mut first: Option<usize> = None;
+    for f in 0..start.len() - 1 {
+        for x in start[f]..start[f + 1] {
+            let (id, row) = item(x);
             if stamp[id] == f {
-                first_twice = Some(first_twice.map_or(k, |m| m.min(k)));
+                first = Some(first.map_or(row, |m| m.min(row)));
             }
             stamp[id] = f;
         }
     }
+    first
+}
+
+/// The error the reading of file `what` stops at first in file order: the row `first_past`
+/// past the sequence's `t` frames, or the row `first_twice` of an id twice in one frame.
+fn first_error(rows: &[MotRow], t: usize, first_past: Option<usize>, first_twice: Option<usize>, what: &str) -> Result<(), String> {
     match (first_past, first_twice) {
         (Some(p), d) if d.is_none_or(|d| p < d) => Err(format!("{what} line {}: frame {} is past the sequence's {t} frames", rows[p].line, rows[p].frame)),
         (_, Some(d)) => Err(format!("{what} line {}: id {} appears twice in frame {}", rows[d].line, rows[d].id, rows[d].frame)),
-        _ => Ok(Grouped { start, items, ids }),
+        _ => Ok(()),
     }
 }
 
@@ -234,7 +242,7 @@ struct Overlaps {
 
 impl Overlaps {
     fn new() -> Overlaps {
-        Overlaps { edges: Edges::default(), order: Vec::new(), lefts: Vec::new(), row_hits: Vec::new() }
+        Overlaps { edges: Edges::new(), order: Vec::new(), lefts: Vec::new(), row_hits: Vec::new() }
     }
 
     fn find<R, B>(
@@ -303,7 +311,6 @@ impl Overlaps {
 
 /// The left, right, top and bottom edges of up to 64 boxes, one array each (padded with NaN,
 /// which overlaps nothing, to a multiple of four).
-#[derive(Default)]
 struct Edges {
     sides: [Vec<f64>; 4],
     /// Whether this CPU compares four doubles at once (AVX), looked up once.
@@ -311,11 +318,15 @@ struct Edges {
 }
 
 impl Edges {
-    fn load(&mut self, boxes: impl ExactSizeIterator<Item = [f64; 4]>) {
+    fn new() -> Edges {
         #[cfg(target_arch = "x86_64")]
-        {
-            self.wide = std::arch::is_x86_feature_detected!("avx");
-        }
+        let wide = std::arch::is_x86_feature_detected!("avx");
+        #[cfg(not(target_arch = "x86_64"))]
+        let wide = false;
+        Edges { sides: Default::default(), wide }
+    }
+
+    fn load(&mut self, boxes: impl ExactSizeIterator<Item = [f64; 4]>) {
         let padded = boxes.len().next_multiple_of(4);
         self.sides.iter_mut().for_each(|s| s.clear());
         for b in boxes {
@@ -503,24 +514,7 @@ impl GroundTruth {
             fill[f - 1] += 1;
         }
         let original = renumber_ids(&mut kept_ids, |i| i, min_id);
-        // A second row of an id in a frame: the stamp holds the frame it was last seen in.
-        let mut stamp = vec![usize::MAX; original.len()];
-        let mut first_twice: Option<usize> = None;
-        for f in 0..t {
-            for x in kept_start[f]..kept_start[f + 1] {
-                if stamp[kept_ids[x]] == f {
-                    first_twice = Some(first_twice.map_or(kept_rows[x], |m| m.min(kept_rows[x])));
-                }
-                stamp[kept_ids[x]] = f;
-            }
-        }
-        match (first_past, first_twice) {
-            (Some(p), d) if d.is_none_or(|d| p < d) => {
-                return Err(format!("ground truth line {}: frame {} is past the sequence's {t} frames", gt[p].line, gt[p].frame));
-            }
-            (_, Some(d)) => return Err(format!("ground truth line {}: id {} appears twice in frame {}", gt[d].line, gt[d].id, gt[d].frame)),
-            _ => {}
-        }
+        first_error(gt, t, first_past, first_twice(&kept_start, original.len(), |x| (kept_ids[x], kept_rows[x])), "ground truth")?;
         let mut ids: Vec<Vec<usize>> = (0..t).map(|f| kept_ids[kept_start[f]..kept_start[f + 1]].to_vec()).collect();
         if let Some(labels) = trackeval_labels(&original, "ground-truth")? {
             ids.iter_mut().flatten().for_each(|id| *id = labels[*id]);
@@ -553,7 +547,7 @@ impl GroundTruth {
                 }
                 true
             },
-            Some("tracker"),
+            "tracker",
         )?;
         if let Some((frame, line, class)) = other_class.get() {
             return Err(format!(
@@ -688,7 +682,7 @@ mod tests {
         fn edges_compared_four_at_a_time_or_one_agree(cols in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..=64),
                                                       row in (-50i32..300, -50i32..300, -5i32..120, -5i32..120)) {
             let edges = |(x, y, w, h): (i32, i32, i32, i32)| [f64::from(x), f64::from(x + w), f64::from(y), f64::from(y + h)];
-            let mut e = Edges::default();
+            let mut e = Edges::new();
             e.load(cols.iter().map(|&c| edges(c)));
             let wide = e.near(edges(row));
             e.wide = false;

@@ -276,18 +276,13 @@ const POW10: [f64; 23] = [1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10
 /// digit (mispredicted loop exits were most of the parse time).
 #[inline(always)]
 fn read_digits(buf: &[u8], mut at: usize, mantissa: &mut u64, digits: &mut usize) -> usize {
-    const POW10_U64: [u64; 9] = [1, 10, 100, 1_000, 10_000, 100_000, 1_000_000, 10_000_000, 100_000_000];
     while let Some(chunk) = buf.get(at..at + 8) {
         let t = u64::from_le_bytes(chunk.try_into().expect("eight bytes")).wrapping_sub(0x3030_3030_3030_3030);
-        // A byte's high bit is set from the first non-digit on (a byte below '0' borrows,
-        // one above '9' overflows 0x76; carries and borrows only run to higher bytes).
-        let non_digit = (t.wrapping_add(0x7676_7676_7676_7676) | t) & 0x8080_8080_8080_8080;
-        let len = (non_digit.trailing_zeros() / 8) as usize;
+        let len = digits_in(t);
         if len == 0 {
             return at;
         }
-        // The `len` digits moved to the top bytes: below them, leading zeros.
-        *mantissa = mantissa.wrapping_mul(POW10_U64[len]).wrapping_add(u64::from(digit_bytes_value(t << (64 - 8 * len))));
+        *mantissa = mantissa.wrapping_mul(POW10_U64[len]).wrapping_add(low_digits_value(t, len));
         *digits += len;
         at += len;
         if len < 8 {
@@ -313,21 +308,44 @@ fn digit_bytes_value(t: u64) -> u32 {
     ((((v & MASK).wrapping_mul(MUL1)).wrapping_add(((v >> 16) & MASK).wrapping_mul(MUL2))) >> 32) as u32
 }
 
+/// How many of the word's bytes, from the low one, are digits (0..=8), for a word of eight
+/// bytes less `'0'` each.
+#[inline(always)]
+fn digits_in(t: u64) -> usize {
+    // A byte's high bit is set from the first non-digit on (a byte below '0' borrows, one
+    // above '9' overflows 0x76; carries and borrows only run to higher bytes).
+    let non_digit = (t.wrapping_add(0x7676_7676_7676_7676) | t) & 0x8080_8080_8080_8080;
+    (non_digit.trailing_zeros() / 8) as usize
+}
+
+/// The value of the word's low `n ≤ 8` digits (moved to the top bytes, leading zeros below
+/// them; through a u128 so that n = 0 shifts everything out).
+#[inline(always)]
+fn low_digits_value(t: u64, n: usize) -> u64 {
+    u64::from(digit_bytes_value((u128::from(t) << (64 - 8 * n)) as u64))
+}
+
+/// `base^k` for k < N (all exact in a u64 for the tables below).
+const fn powers<const N: usize>(base: u64) -> [u64; N] {
+    let mut p = [1u64; N];
+    let mut i = 1;
+    while i < N {
+        p[i] = p[i - 1] * base;
+        i += 1;
+    }
+    p
+}
+
+/// 10^k for k ≤ 19.
+const POW10_U64: [u64; 20] = powers(10);
+
 /// `mantissa / 10^decimals` rounded to nearest, ties to even (what std's parser gives the
 /// decimal), for a mantissa of 64 bits and `decimals ≤ 22`, where one division of doubles
 /// could round twice. m / 10^k = (m / 5^k) · 2^-k and 5^k is exact: a first quotient lies
 /// within an ulp or two of the answer, and exact 128-bit integer arithmetic picks the
 /// correctly rounded neighbour.
 fn quotient_rounded(mantissa: u64, decimals: usize) -> f64 {
-    const POW5: [u64; 23] = {
-        let mut p = [1u64; 23];
-        let mut i = 1;
-        while i < 23 {
-            p[i] = p[i - 1] * 5;
-            i += 1;
-        }
-        p
-    };
+    const POW5: [u64; 23] = powers(5);
     let d = POW5[decimals];
     if mantissa == 0 {
         return 0.0;

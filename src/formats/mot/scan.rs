@@ -4,6 +4,8 @@
 //! other shape (spaces, exponents, long numbers, blank lines, the last lines of the text) is
 //! left to [`super::number_fields`], which takes a wider shape byte by byte or declines.
 
+use super::{POW10_U64, digits_in, low_digits_value};
+
 /// Bytes past a field's start that its reading may load (it loads eight at a time).
 const SLACK: usize = 32;
 
@@ -71,36 +73,9 @@ pub(super) fn plain_line(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Op
     }
 }
 
-/// 10^k for k ≤ 19, all exact in a u64.
-const POW10_U64: [u64; 20] = {
-    let mut p = [1u64; 20];
-    let mut i = 1;
-    while i < 20 {
-        p[i] = p[i - 1] * 10;
-        i += 1;
-    }
-    p
-};
-
 /// Eight bytes from `at` as digit values (the first in the low byte): a digit's byte holds
 /// 0..=9, and borrows from bytes below '0' run only upward, past the first non-digit.
 #[inline(always)]
 fn digit_values(buf: &[u8], at: usize) -> u64 {
     u64::from_le_bytes(buf[at..at + 8].try_into().expect("eight bytes")).wrapping_sub(0x3030_3030_3030_3030)
-}
-
-/// How many of the word's bytes, from the low one, are digits (0..=8).
-#[inline(always)]
-fn digits_in(t: u64) -> usize {
-    // A byte's high bit is set from the first non-digit on (below '0' borrows, above '9'
-    // overflows 0x76).
-    let non_digit = (t.wrapping_add(0x7676_7676_7676_7676) | t) & 0x8080_8080_8080_8080;
-    (non_digit.trailing_zeros() / 8) as usize
-}
-
-/// The value of the word's low `n ≤ 8` digits (moved to the top bytes, leading zeros below
-/// them; through a u128 so that n = 0 shifts everything out).
-#[inline(always)]
-fn low_digits_value(t: u64, n: usize) -> u64 {
-    u64::from(super::digit_bytes_value((u128::from(t) << (64 - 8 * n)) as u64))
 }
