@@ -178,8 +178,8 @@ pub fn run(a: Args) -> super::CliResult {
     for pair in a.files.chunks(2) {
         let (gt_path, tr_path) = (&pair[0], &pair[1]);
         let read = std::time::Instant::now();
-        let gt = mot::read_by(gt_path, mot::Reading::TrackEval)?;
-        let tr = mot::read_by(tr_path, mot::Reading::TrackEval)?;
+        let gt = mot::read_as::<mot::BoxRow>(gt_path, mot::Reading::TrackEval)?;
+        let tr = mot::read_as::<mot::BoxRow>(tr_path, mot::Reading::TrackEval)?;
         times.read += read.elapsed();
         let info = gt_path.parent().and_then(|p| p.parent()).map(|p| p.join("seqinfo.ini")).filter(|p| p.exists());
         let info = info.map(|p| SeqInfo::read(&p)).transpose()?;
@@ -266,134 +266,113 @@ fn parallel_map<T: Sync, R: Send, W: Ord>(
     slots.into_iter().map(|s| s.into_inner().expect("slot").expect("every item ran")).collect()
 }
 
-/// The sequences' ground truths, each distinct one (the same bytes, the same length) parsed and
-/// preprocessed once, by whichever thread of the evaluation's pool takes it: MOT16/17 ship a
-/// sequence's `gt.txt` once per public detector (MOT17-02-DPM, -FRCNN and -SDP hold the same
-/// bytes), and every tracker is scored against the same ones.
+/// The sequences' ground truths, each distinct one parsed and preprocessed once, by whichever
+/// thread of the evaluation's pool meets it first: MOT16/17 ship a sequence's `gt.txt` once per
+/// public detector (MOT17-02-DPM, -FRCNN and -SDP hold the same bytes), and every tracker is
+/// scored against the same ones. Files are read in pieces, never whole (fresh memory costs a
+/// page fault per 4 KiB), and there is no reading phase before the pool: a file of the size and
+/// length of an earlier one (its leader) is compared with it by the first evaluation that needs
+/// it, in pieces, and then shares the leader's preparation or is prepared itself.
 struct Truths {
-    /// For each sequence, its distinct ground truth (an index into `distinct`).
-    of_seq: Vec<usize>,
-    distinct: Vec<Truth>,
-}
-
-/// One distinct ground truth.
-struct Truth {
-    file: PathBuf,
-    length: usize,
-    /// The file's bytes until parsed; `None` where it could not be read.
-    bytes: std::sync::Mutex<Option<Vec<u8>>>,
-    /// `None` where the file could not be read or parsed: [`evaluate_sequence`] reads it again
-    /// to report that in its turn.
-    prepared: std::sync::OnceLock<Option<Result<eval::GroundTruth, String>>>,
+    files: Vec<PathBuf>,
+    lengths: Vec<usize>,
+    /// Sizes on disk, for the order of work (0 where unreadable).
+    sizes: Vec<u64>,
+    /// For each sequence the first earlier one of its size and length, if any.
+    leader: Vec<Option<usize>>,
+    /// Whether a sequence's file holds exactly its leader's bytes, once compared.
+    same_as_leader: Vec<std::sync::OnceLock<bool>>,
+    /// Each sequence's own preparation, made once by whoever needs it first (others wait for
+    /// it); `None` where the file could not be read or parsed: [`evaluate_sequence`] reads it
+    /// again to report that in its turn.
+    prepared: Vec<std::sync::OnceLock<Option<Result<eval::GroundTruth, String>>>>,
+    rule: MotBenchmark,
 }
 
 impl Truths {
-    /// Every distinct file's bytes (on all cores), and which are the same. A file is read whole
-    /// unless an earlier one has its size and length; those are compared with the first of their
-    /// size while being read, in small pieces, and kept only if different — so MOT17's 14
-    /// duplicated ground truths cost reading but no memory (fresh memory costs page faults).
-    fn read(files: &[PathBuf], lengths: &[usize], threads: usize, times: &std::sync::Mutex<StageTimes>) -> Truths {
+    fn new(files: Vec<PathBuf>, lengths: Vec<usize>, rule: MotBenchmark) -> Truths {
         let n = files.len();
         let sizes: Vec<Option<u64>> = files.iter().map(|f| std::fs::metadata(f).ok().map(|m| m.len())).collect();
-        let leader: Vec<Option<usize>> =
-            (0..n).map(|i| sizes[i].and_then(|size| (0..i).find(|&j| sizes[j] == Some(size) && lengths[j] == lengths[i]))).collect();
-        let size = |i: &usize| sizes[*i].unwrap_or(0);
-        let leaders: Vec<usize> = (0..n).filter(|&i| leader[i].is_none()).collect();
-        let read = |i: usize, mine: &mut StageTimes| {
-            let clock = std::time::Instant::now();
-            let b = crate::limits::read_file(&files[i]).ok();
-            mine.read += clock.elapsed();
-            b
-        };
-        let mut bytes: Vec<Option<Vec<u8>>> = (0..n).map(|_| None).collect();
-        for (i, b) in leaders.iter().zip(parallel_map(&leaders, threads, size, times, |&i, mine| read(i, mine))) {
-            bytes[*i] = b;
+        let leader = (0..n).map(|i| sizes[i].and_then(|size| (0..i).find(|&j| sizes[j] == Some(size) && lengths[j] == lengths[i]))).collect();
+        Truths {
+            files,
+            lengths,
+            sizes: sizes.iter().map(|s| s.unwrap_or(0)).collect(),
+            leader,
+            same_as_leader: (0..n).map(|_| std::sync::OnceLock::new()).collect(),
+            prepared: (0..n).map(|_| std::sync::OnceLock::new()).collect(),
+            rule,
         }
-        let followers: Vec<usize> = (0..n).filter(|&i| leader[i].is_some()).collect();
-        // Each follower: `None` if it holds its leader's bytes, else its own (if readable).
-        let theirs = parallel_map(&followers, threads, size, times, |&i, mine| {
-            let clock = std::time::Instant::now();
-            let same = bytes[leader[i].expect("a follower")].as_deref().is_some_and(|b| same_bytes(&files[i], b));
-            mine.read += clock.elapsed();
-            if same { None } else { Some(read(i, mine)) }
-        });
-        let mut same_as = vec![None; n];
-        for (&i, b) in followers.iter().zip(theirs) {
-            match b {
-                None => same_as[i] = leader[i],
-                Some(b) => bytes[i] = b,
-            }
-        }
-        let clock = std::time::Instant::now();
-        let (first, unique) = first_alike(n, |i, j| same_as[i] == Some(j) || (lengths[i] == lengths[j] && bytes[j].is_some() && bytes[j] == bytes[i]));
-        times.lock().expect("times").read += clock.elapsed();
-        let distinct = unique
-            .iter()
-            .map(|&i| Truth { file: files[i].clone(), length: lengths[i], bytes: std::sync::Mutex::new(bytes[i].take()), prepared: std::sync::OnceLock::new() })
-            .collect();
-        Truths { of_seq: first.iter().map(|f| unique.binary_search(f).expect("a unique one")).collect(), distinct }
     }
 
-    /// The distinct ground truths not prepared yet.
+    /// The sequences whose ground truth is surely needed on its own: those without a leader,
+    /// not prepared yet.
     fn pending(&self) -> impl Iterator<Item = usize> + '_ {
-        (0..self.distinct.len()).filter(|&k| self.distinct[k].prepared.get().is_none())
+        (0..self.files.len()).filter(|&i| self.leader[i].is_none() && self.prepared[i].get().is_none())
     }
 
-    fn size(&self, k: usize) -> u64 {
-        self.distinct[k].bytes.lock().expect("bytes").as_ref().map_or(0, |b| b.len() as u64)
+    /// Sequence `seq`'s own ground truth, parsed and preprocessed (once; whoever comes second
+    /// waits for the first).
+    fn prepare(&self, seq: usize, times: &mut StageTimes) -> Option<&Result<eval::GroundTruth, String>> {
+        self.prepared[seq]
+            .get_or_init(|| {
+                let clock = std::time::Instant::now();
+                let rows = mot::read_pieces_by::<mot::BoxRow>(&self.files[seq], GT_READING).ok();
+                times.read += clock.elapsed();
+                let clock = std::time::Instant::now();
+                let gt = rows.map(|r| eval::GroundTruth::new(&r, self.lengths[seq], Some(self.rule)));
+                times.prepare += clock.elapsed();
+                gt
+            })
+            .as_ref()
     }
 
-    /// Parse and preprocess distinct ground truth `k` (once; its bytes are dropped after).
-    fn prepare(&self, k: usize, rule: MotBenchmark, times: &mut StageTimes) {
-        let truth = &self.distinct[k];
-        let bytes = truth.bytes.lock().expect("bytes").take();
-        // Set even if this panics, so that no evaluation waits for it forever.
-        let prepared = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            let clock = std::time::Instant::now();
-            let rows = bytes.and_then(|b| mot::parse_bytes_by(&b, &truth.file, GT_READING).ok());
-            times.read += clock.elapsed();
-            let clock = std::time::Instant::now();
-            let gt = rows.map(|r| eval::GroundTruth::new(&r, truth.length, Some(rule)));
-            times.prepare += clock.elapsed();
-            gt
-        }));
-        match prepared {
-            Ok(gt) => _ = truth.prepared.set(gt),
-            Err(panic) => {
-                _ = truth.prepared.set(None);
-                std::panic::resume_unwind(panic);
+    /// Sequence `seq`'s ground truth: its leader's if the bytes are the same, else its own.
+    fn of(&self, seq: usize, times: &mut StageTimes) -> Option<&Result<eval::GroundTruth, String>> {
+        if let Some(first) = self.leader[seq] {
+            let same = *self.same_as_leader[seq].get_or_init(|| {
+                let clock = std::time::Instant::now();
+                let same = same_files(&self.files[seq], &self.files[first]);
+                times.read += clock.elapsed();
+                same
+            });
+            if same {
+                return self.of(first, times);
             }
         }
-    }
-
-    /// Sequence `seq`'s ground truth, waiting for whoever prepares it.
-    fn of(&self, seq: usize) -> Option<&Result<eval::GroundTruth, String>> {
-        self.distinct[self.of_seq[seq]].prepared.wait().as_ref()
+        self.prepare(seq, times)
     }
 }
 
-/// Whether the file at `path` holds exactly `expected`, read in pieces (any error: no).
-fn same_bytes(path: &Path, expected: &[u8]) -> bool {
-    use std::io::Read;
-    let Ok(mut file) = std::fs::File::open(path) else { return false };
-    let mut piece = vec![0u8; 64 << 10];
-    let mut at = 0;
+/// Whether the files at `a` and `b` hold the same bytes, read side by side in pieces (any
+/// error: no).
+fn same_files(a: &Path, b: &Path) -> bool {
+    let (Ok(mut a), Ok(mut b)) = (std::fs::File::open(a), std::fs::File::open(b)) else { return false };
+    let (mut x, mut y) = (vec![0u8; 64 << 10], vec![0u8; 64 << 10]);
     loop {
-        match file.read(&mut piece) {
-            Ok(0) => return at == expected.len(),
-            Ok(k) if expected.get(at..at + k) == Some(&piece[..k]) => at += k,
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-            _ => return false,
+        // The whole piece from each (`read` may return less), or what is left before the end.
+        let (Ok(n), Ok(m)) = (read_fully(&mut a, &mut x), read_fully(&mut b, &mut y)) else { return false };
+        if n != m || x[..n] != y[..m] {
+            return false;
+        }
+        if n < x.len() {
+            return true;
         }
     }
 }
 
-/// For each of `n` items the first one `same` as it (`same(i, j)`, j < i; itself if none), and
-/// the items that are their own first, ascending: the distinct ones, to be worked on once.
-fn first_alike(n: usize, same: impl Fn(usize, usize) -> bool) -> (Vec<usize>, Vec<usize>) {
-    let first: Vec<usize> = (0..n).map(|i| (0..i).find(|&j| same(i, j)).unwrap_or(i)).collect();
-    let unique = (0..n).filter(|&i| first[i] == i).collect();
-    (first, unique)
+/// Fill `buf` from `r` unless the end comes first; how many bytes were read.
+fn read_fully(r: &mut impl std::io::Read, buf: &mut [u8]) -> std::io::Result<usize> {
+    let mut at = 0;
+    while at < buf.len() {
+        match r.read(&mut buf[at..]) {
+            Ok(0) => break,
+            Ok(k) => at += k,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(at)
 }
 
 /// How the folder mode reads ground truth and tracker files: as TrackEval's reader, refusing
@@ -424,7 +403,7 @@ fn evaluate_sequence<'g>(
     tracker: &str,
     seq: &str,
     length: usize,
-    gt: impl FnOnce() -> Option<&'g Result<eval::GroundTruth, String>>,
+    gt: impl FnOnce(&mut StageTimes) -> Option<&'g Result<eval::GroundTruth, String>>,
     scoring: Scoring,
     times: &mut StageTimes,
 ) -> anyhow::Result<SequenceResult> {
@@ -432,7 +411,7 @@ fn evaluate_sequence<'g>(
     let read = std::time::Instant::now();
     let tracker_file = layout.tracker_file(tracker, seq);
     let tr = if tracker_file.exists() {
-        mot::read_pieces_by(&tracker_file, TRACKER_READING).map_err(anyhow::Error::from)
+        mot::read_pieces_by::<mot::BoxRow>(&tracker_file, TRACKER_READING).map_err(anyhow::Error::from)
     } else {
         Err(anyhow::anyhow!("Tracker file not found: {} ({})", layout.tracker_file_name(tracker, seq), tracker_file.display()))
     };
@@ -440,10 +419,10 @@ fn evaluate_sequence<'g>(
     // The ground truth's errors first, as TrackEval reads it first.
     let gt_file = layout.gt_file(seq);
     let reread;
-    let gt = match gt() {
+    let gt = match gt(times) {
         Some(prepared) => prepared,
         None => {
-            reread = eval::GroundTruth::new(&mot::read_by(&gt_file, GT_READING)?, length, Some(rule));
+            reread = eval::GroundTruth::new(&mot::read_as::<mot::BoxRow>(&gt_file, GT_READING)?, length, Some(rule));
             &reread
         }
     };
@@ -513,22 +492,22 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
     let times = std::sync::Mutex::new(StageTimes::default());
     let lengths = seqs.iter().map(|seq| sequence_length(&layout, seq)).collect::<anyhow::Result<Vec<usize>>>()?;
     let gt_files: Vec<PathBuf> = seqs.iter().map(|seq| layout.gt_file(seq)).collect();
-    let truths = Truths::read(&gt_files, &lengths, threads, &times);
+    let truths = Truths::new(gt_files, lengths.clone(), rule);
     for (t, name) in names.iter().enumerate() {
         // One pool and no barrier: the ground truths still to prepare (on the first tracker's
         // turn), then the sequences, each kind largest first so that the last to start is short.
         let mut jobs: Vec<Job> = truths.pending().map(Job::Prepare).collect();
         jobs.extend((0..seqs.len()).map(Job::Evaluate));
         let weight = |j: &Job| match *j {
-            Job::Prepare(k) => (1, truths.size(k)),
+            Job::Prepare(k) => (1, truths.sizes[k]),
             Job::Evaluate(i) => (0, std::fs::metadata(layout.tracker_file(name, &seqs[i])).map_or(0, |m| m.len())),
         };
         let done = parallel_map(&jobs, threads, weight, &times, |job, mine| match *job {
             Job::Prepare(k) => {
-                truths.prepare(k, rule, mine);
+                truths.prepare(k, mine);
                 None
             }
-            Job::Evaluate(i) => Some(evaluate_sequence(&layout, name, &seqs[i], lengths[i], || truths.of(i), Scoring { rule, vace }, mine)),
+            Job::Evaluate(i) => Some(evaluate_sequence(&layout, name, &seqs[i], lengths[i], |mine| truths.of(i, mine), Scoring { rule, vace }, mine)),
         });
         // The sequences' results in seqmap order; the first error in that order wins.
         let results = done.into_iter().flatten().collect::<anyhow::Result<Vec<SequenceResult>>>()?;
@@ -660,10 +639,11 @@ fn trackeval_tables(tracker: &str, metrics: &[&str], results: &[SequenceResult],
 mod tests {
     use crate::eval::trackeval_files::g5;
 
-    /// Files of one size are compared while read: equal ones share a ground truth, a file of the
-    /// same size with other bytes (or another sequence length) gets its own, an unreadable one too.
+    /// A file of an earlier one's size and length is compared with it: equal ones share one
+    /// preparation, one of the same size with other bytes (or another sequence length) gets its
+    /// own, an unreadable one none.
     #[test]
-    fn ground_truths_with_the_same_bytes_and_length_are_read_once() {
+    fn ground_truths_with_the_same_bytes_and_length_are_prepared_once() {
         let dir = tempfile::tempdir().unwrap();
         let file = |name: &str, text: &str| {
             let p = dir.path().join(name);
@@ -671,14 +651,27 @@ mod tests {
             p
         };
         let a = "1,1,1,2,3,4,1,1,1\n";
-        let files =
-            [file("a", a), file("b", a), file("c", "2,1,1,2,3,4,1,1,1\n"), file("d", "1,1,1,2,3,4,1,1\n"), file("e", a), dir.path().join("none"), file("f", a)];
-        let lengths = [10, 10, 10, 10, 10, 10, 11];
-        let truths = super::Truths::read(&files, &lengths, 2, &std::sync::Mutex::default());
-        assert_eq!(truths.of_seq, [0, 0, 1, 2, 0, 3, 4]);
-        let names: Vec<_> = truths.distinct.iter().map(|t| t.file.file_name().unwrap().to_string_lossy().into_owned()).collect();
-        assert_eq!(names, ["a", "c", "d", "none", "f"]);
-        assert!(truths.distinct[3].bytes.lock().unwrap().is_none());
+        let files = vec![
+            file("a", a),
+            file("b", a),
+            file("c", "2,1,1,2,3,4,1,1,1\n"),
+            file("d", "1,1,1,2,3,4,1,1\n"),
+            file("e", a),
+            dir.path().join("none"),
+            file("f", a),
+        ];
+        let truths = super::Truths::new(files, vec![10, 10, 10, 10, 10, 10, 11], crate::formats::mot::MotBenchmark::Mot17);
+        assert_eq!(truths.pending().collect::<Vec<_>>(), [0, 3, 5, 6]);
+        let mut times = super::StageTimes::default();
+        let of: Vec<_> = (0..7).map(|i| truths.of(i, &mut times).map(|g| g as *const _)).collect();
+        assert_eq!(of[1], of[0]);
+        assert_eq!(of[4], of[0]);
+        assert!(of[5].is_none());
+        let own = [of[0], of[2], of[3], of[6]];
+        assert!(own.iter().all(|p| p.is_some()) && (0..4).all(|x| (0..x).all(|y| own[x] != own[y])), "{own:?}");
+        // Only those with bytes of their own were prepared.
+        let prepared: Vec<usize> = (0..7).filter(|&i| truths.prepared[i].get().is_some()).collect();
+        assert_eq!(prepared, [0, 2, 3, 5, 6]);
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! sparse: TrackEval's matrices are nearly all zeros (a box overlaps a few others), and every
 //! metric only ever adds, compares or matches the nonzero entries.
 
-use crate::formats::mot::{MotBenchmark, MotRow};
+use crate::formats::mot::{BoxRow, MotBenchmark, MotRow};
 
 #[derive(Clone, Debug, Default)]
 pub struct SequenceData {
@@ -69,6 +69,64 @@ pub fn box_iou(a: &[f64; 4], b: &[f64; 4]) -> f64 {
     inter / union
 }
 
+/// What the evaluation reads of a MOT row: Footing's [`MotRow`], or the compact [`BoxRow`] the
+/// folder mode parses into (a third less memory to fill and read).
+pub trait EvalRow {
+    /// The row's columns the evaluation uses.
+    fn eval_row(&self) -> BoxRow;
+
+    #[inline(always)]
+    fn frame(&self) -> u32 {
+        self.eval_row().frame
+    }
+    #[inline(always)]
+    fn id(&self) -> i64 {
+        self.eval_row().id
+    }
+    /// left, top, width, height.
+    #[inline(always)]
+    fn bbox(&self) -> [f64; 4] {
+        self.eval_row().bbox
+    }
+    #[inline(always)]
+    fn conf(&self) -> f64 {
+        self.eval_row().conf
+    }
+    /// Column 8 (the class in MOT16/17/20 ground truth), if the row has one.
+    #[inline(always)]
+    fn class(&self) -> Option<f64> {
+        Some(self.eval_row().class).filter(|c| !c.is_nan())
+    }
+    /// 1-based line in the file.
+    fn line(&self) -> usize {
+        self.eval_row().line as usize
+    }
+}
+
+impl EvalRow for MotRow {
+    #[inline(always)]
+    fn eval_row(&self) -> BoxRow {
+        BoxRow {
+            frame: self.frame,
+            line: u32::try_from(self.line).unwrap_or(u32::MAX),
+            id: self.id,
+            bbox: [self.bbox.x, self.bbox.y, self.bbox.w, self.bbox.h],
+            conf: self.conf,
+            class: MotRow::class(self).unwrap_or(f64::NAN),
+        }
+    }
+    fn line(&self) -> usize {
+        self.line
+    }
+}
+
+impl EvalRow for BoxRow {
+    #[inline(always)]
+    fn eval_row(&self) -> BoxRow {
+        *self
+    }
+}
+
 /// Rows of one file that take part, grouped by frame without a vector per frame:
 /// frame `f`'s are `items[start[f]..start[f + 1]]`, in file order.
 struct Grouped {
@@ -89,7 +147,7 @@ impl Grouped {
 /// with the error the reading of file `what` stops at first in file order ([`first_error`]).
 /// The rows are read twice only (they are large and many: each pass over them is a pass over
 /// memory).
-fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, what: &str) -> Result<Grouped, String> {
+fn group_rows<R: EvalRow>(rows: &[R], t: usize, keep: impl Fn(&R) -> bool, what: &str) -> Result<Grouped, String> {
     // Rows per frame, the first past the sequence, the smallest id.
     let mut start = vec![0usize; t + 1];
     let mut first_past = None;
@@ -98,11 +156,11 @@ fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, what: &
         if !keep(r) {
             continue;
         }
-        match start.get_mut(r.frame as usize) {
+        match start.get_mut(r.frame() as usize) {
             Some(n) => *n += 1,
             None => _ = first_past.get_or_insert(k),
         }
-        min_id = min_id.min(r.id);
+        min_id = min_id.min(r.id());
     }
     for f in 1..=t {
         start[f] += start[f - 1];
@@ -113,12 +171,12 @@ fn group_rows(rows: &[MotRow], t: usize, keep: impl Fn(&MotRow) -> bool, what: &
     crate::pages::prefer_huge_pages_for(&mut items);
     items.resize(start[t], (0, [0.0; 4], 0));
     for (k, r) in rows.iter().enumerate() {
-        if (r.frame as usize) > t || !keep(r) {
+        if (r.frame() as usize) > t || !keep(r) {
             continue;
         }
-        let slot = &mut fill[r.frame as usize - 1];
+        let slot = &mut fill[r.frame() as usize - 1];
         // An unsigned difference: exact for any two i64 (id ≥ min_id).
-        items[*slot] = (r.id.wrapping_sub(min_id) as u64 as usize, [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h], k);
+        items[*slot] = (r.id().wrapping_sub(min_id) as u64 as usize, r.bbox(), k);
         *slot += 1;
     }
     let ids = renumber_ids(&mut items, |i| &mut i.0, min_id);
@@ -146,10 +204,10 @@ fn first_twice(start: &[usize], num_ids: usize, item: impl Fn(usize) -> (usize, 
 
 /// The error the reading of file `what` stops at first in file order: the row `first_past`
 /// past the sequence's `t` frames, or the row `first_twice` of an id twice in one frame.
-fn first_error(rows: &[MotRow], t: usize, first_past: Option<usize>, first_twice: Option<usize>, what: &str) -> Result<(), String> {
+fn first_error<R: EvalRow>(rows: &[R], t: usize, first_past: Option<usize>, first_twice: Option<usize>, what: &str) -> Result<(), String> {
     match (first_past, first_twice) {
-        (Some(p), d) if d.is_none_or(|d| p < d) => Err(format!("{what} line {}: frame {} is past the sequence's {t} frames", rows[p].line, rows[p].frame)),
-        (_, Some(d)) => Err(format!("{what} line {}: id {} appears twice in frame {}", rows[d].line, rows[d].id, rows[d].frame)),
+        (Some(p), d) if d.is_none_or(|d| p < d) => Err(format!("{what} line {}: frame {} is past the sequence's {t} frames", rows[p].line(), rows[p].frame())),
+        (_, Some(d)) => Err(format!("{what} line {}: id {} appears twice in frame {}", rows[d].line(), rows[d].id(), rows[d].frame())),
         _ => Ok(()),
     }
 }
@@ -386,7 +444,7 @@ fn iou_or_zero(a: &[f64; 4], b: &[f64; 4]) -> f64 {
 
 /// Build the evaluation data. GT rows with confidence 0 ("ignore") are dropped as TrackEval
 /// does; `num_timesteps` defaults to the last frame of either file.
-pub fn prepare(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usize>) -> Result<SequenceData, String> {
+pub fn prepare<R: EvalRow>(gt: &[R], tracker: &[R], num_timesteps: Option<usize>) -> Result<SequenceData, String> {
     prepare_with(gt, tracker, num_timesteps, None)
 }
 
@@ -400,8 +458,8 @@ pub fn prepare(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usize>) 
 /// 3. ids are relabelled after that, so a tracker id seen only in removed boxes is gone.
 ///
 /// MOT15 (no class column) and `None` only drop zero-marked GT rows (`int(conf) == 0`).
-pub fn prepare_with(gt: &[MotRow], tracker: &[MotRow], num_timesteps: Option<usize>, benchmark: Option<MotBenchmark>) -> Result<SequenceData, String> {
-    let last = gt.iter().chain(tracker).map(|r| r.frame as usize).max().unwrap_or(0);
+pub fn prepare_with<R: EvalRow>(gt: &[R], tracker: &[R], num_timesteps: Option<usize>, benchmark: Option<MotBenchmark>) -> Result<SequenceData, String> {
+    let last = gt.iter().chain(tracker).map(|r| r.frame() as usize).max().unwrap_or(0);
     let t = num_timesteps.unwrap_or(last);
     GroundTruth::new(gt, t, benchmark)?.against(tracker)
 }
@@ -439,14 +497,14 @@ pub struct GroundTruth {
 impl GroundTruth {
     /// The rows of `gt` as a `num_timesteps`-frame sequence under `benchmark`'s preprocessing
     /// ([`prepare_with`]); the error names the first row past the sequence or twice in a frame.
-    pub fn new(gt: &[MotRow], num_timesteps: usize, benchmark: Option<MotBenchmark>) -> Result<GroundTruth, String> {
+    pub fn new<R: EvalRow>(gt: &[R], num_timesteps: usize, benchmark: Option<MotBenchmark>) -> Result<GroundTruth, String> {
         let t = num_timesteps;
         // `int(conf) == 0` and `int(class)` as TrackEval reads them: casts truncate toward zero
         // as `trunc` does, without its libm call (x86-64's baseline has no rounding instruction).
-        let zero_marked = |r: &MotRow| r.conf > -1.0 && r.conf < 1.0;
+        let zero_marked = |r: &R| r.conf() > -1.0 && r.conf() < 1.0;
         let classes = benchmark.filter(|b| b.has_classes());
-        let class_of = |r: &MotRow| r.class().map_or(-1, |c| c as i64);
-        let kept = |r: &MotRow| !zero_marked(r) && classes.is_none_or(|_| class_of(r) == 1);
+        let class_of = |r: &R| r.class().map_or(-1, |c| c as i64);
+        let kept = |r: &R| !zero_marked(r) && classes.is_none_or(|_| class_of(r) == 1);
         // With classes every row of a frame takes part in the distractor match; without, the
         // kept ones only. Both are grouped by frame in one counting sort straight into their
         // final places (the rows are many: each pass and each copy is a pass over fresh memory).
@@ -458,9 +516,9 @@ impl GroundTruth {
         let mut first_past = None;
         let mut min_id = i64::MAX;
         for (k, r) in gt.iter().enumerate() {
-            let (f, keep) = (r.frame as usize, kept(r));
+            let (f, keep) = (r.frame() as usize, kept(r));
             if keep {
-                min_id = min_id.min(r.id);
+                min_id = min_id.min(r.id());
                 if f > t {
                     first_past.get_or_insert(k);
                 }
@@ -485,7 +543,7 @@ impl GroundTruth {
         // frame where the tracker has boxes too: kept, in file order, until a tracker is met.
         let mut invalid_classes = Vec::new();
         for (k, r) in gt.iter().enumerate() {
-            let (f, keep) = (r.frame as usize, kept(r));
+            let (f, keep) = (r.frame() as usize, kept(r));
             if f > t || !seen(keep) {
                 continue;
             }
@@ -493,7 +551,7 @@ impl GroundTruth {
                 let slot = kept_fill[f - 1];
                 kept_fill[f - 1] += 1;
                 // An unsigned difference: exact for any two i64 (id ≥ min_id).
-                kept_ids[slot] = r.id.wrapping_sub(min_id) as u64 as usize;
+                kept_ids[slot] = r.id().wrapping_sub(min_id) as u64 as usize;
                 kept_rows[slot] = k;
                 (slot - kept_start[f - 1]) as u32
             } else {
@@ -503,14 +561,14 @@ impl GroundTruth {
                 Some(b) => {
                     let class = class_of(r);
                     if !(1..=13).contains(&class) {
-                        invalid_classes.push((r.frame, r.line, class));
+                        invalid_classes.push((r.frame(), r.line(), class));
                     }
                     b.is_distractor(class)
                 }
                 None => false,
             };
             has_distractor[f - 1] |= distractor;
-            boxes[fill[f - 1]] = GtBox { bbox: [r.bbox.x, r.bbox.y, r.bbox.w, r.bbox.h], kept: place, distractor };
+            boxes[fill[f - 1]] = GtBox { bbox: r.bbox(), kept: place, distractor };
             fill[f - 1] += 1;
         }
         let original = renumber_ids(&mut kept_ids, |i| i, min_id);
@@ -530,7 +588,7 @@ impl GroundTruth {
     }
 
     /// The evaluation data of `tracker`'s rows against this ground truth.
-    pub fn against(&self, tracker: &[MotRow]) -> Result<SequenceData, String> {
+    pub fn against<R: EvalRow>(&self, tracker: &[R]) -> Result<SequenceData, String> {
         let t = self.num_timesteps;
         // TrackEval evaluates the pedestrian class only, and stops at the first frame with a
         // tracker row of a class above 1 (column 8, `astype(int)`), whatever the benchmark.
@@ -540,7 +598,7 @@ impl GroundTruth {
             t,
             |r| {
                 if let Some(c) = r.class().filter(|&c| c >= 2.0) {
-                    let here = (r.frame, r.line, c as i64);
+                    let here = (r.frame(), r.line(), c as i64);
                     if other_class.get().is_none_or(|o| here < o) {
                         other_class.set(Some(here));
                     }

@@ -12,6 +12,7 @@ use crate::model::{BBox, Dataset, Keyframe, MediaRef, PersonId, Sequence, Source
 use super::FormatError;
 use super::seqinfo::SeqInfo;
 
+mod decimal;
 mod scan;
 
 /// The columns after the confidence: up to three (class, visibility, MOT15's world
@@ -44,6 +45,59 @@ impl MotRow {
     }
 }
 
+/// A row as the evaluation reads it: the columns TrackEval's MOT reader uses and nothing
+/// else, in 64 bytes (a [`MotRow`] takes 96): the rows of a sequence are many, and each byte of
+/// them is written once and read twice while fresh in memory.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoxRow {
+    /// 1-based, as in the file.
+    pub frame: u32,
+    /// 1-based line in the file (past u32's range, its largest: such a file's rows would not
+    /// fit in memory anyway).
+    pub line: u32,
+    pub id: i64,
+    /// left, top, width, height.
+    pub bbox: [f64; 4],
+    pub conf: f64,
+    /// Column 8 (the class in MOT16/17/20 ground truth), NaN where the row has no such column
+    /// (values read are always finite).
+    pub class: f64,
+}
+
+/// A row type the readers build from a line's numbers once they are checked ([`row_of`]):
+/// the frame and id as the reader's rules read them, every value of the line, its number.
+pub trait ParsedRow: Sized {
+    fn from_checked(frame: u32, id: i64, values: &[f64], line: usize) -> Self;
+}
+
+impl ParsedRow for MotRow {
+    #[inline(always)]
+    fn from_checked(frame: u32, id: i64, values: &[f64], line: usize) -> MotRow {
+        MotRow {
+            frame,
+            id,
+            bbox: BBox::new(values[2], values[3], values[4], values[5]),
+            conf: values.get(6).copied().unwrap_or(1.0),
+            tail: values.get(7..).map(Tail::from_slice).unwrap_or_default(),
+            line,
+        }
+    }
+}
+
+impl ParsedRow for BoxRow {
+    #[inline(always)]
+    fn from_checked(frame: u32, id: i64, values: &[f64], line: usize) -> BoxRow {
+        BoxRow {
+            frame,
+            line: u32::try_from(line).unwrap_or(u32::MAX),
+            id,
+            bbox: [values[2], values[3], values[4], values[5]],
+            conf: values.get(6).copied().unwrap_or(1.0),
+            class: values.get(7).copied().unwrap_or(f64::NAN),
+        }
+    }
+}
+
 /// Which reader's rules a file is read by.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Reading {
@@ -66,7 +120,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Vec<MotRow>, FormatError> {
 
 /// [`parse`] over bytes: only lines the fast path declines need to be UTF-8 (the fast path
 /// reads ASCII alone), so a file is not validated as a whole first.
-fn parse_rows(bytes: &[u8], path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
+fn parse_rows<R: ParsedRow + Send>(bytes: &[u8], path: &Path, reading: Reading) -> Result<Vec<R>, FormatError> {
     // Long files (detections with appearance vectors run to hundreds of MB) are parsed as two
     // halves on two threads, split after a newline; the first half's error wins, as it would
     // reading in order, and line numbers count on across the cut.
@@ -92,7 +146,7 @@ fn parse_rows(bytes: &[u8], path: &Path, reading: Reading) -> Result<Vec<MotRow>
 
 /// Parse the lines of `text`, which starts after `lines_before` lines of the file. Lines end
 /// at `\n` (a `\r` before it dropped), as `str::lines` splits them.
-fn parse_lines(text: &[u8], lines_before: usize, path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
+fn parse_lines<R: ParsedRow>(text: &[u8], lines_before: usize, path: &Path, reading: Reading) -> Result<Vec<R>, FormatError> {
     // One allocation for the rows, of the right size (counting newlines is cheap next to
     // parsing), none per row. Blank and comment lines count too, so a file of newlines would
     // ask for ~96 bytes per byte: no more than the shortest rows (11 bytes) could fill.
@@ -103,7 +157,7 @@ fn parse_lines(text: &[u8], lines_before: usize, path: &Path, reading: Reading) 
 
 /// Room for `wanted` rows, on huge pages where the kernel gives them; where even that is
 /// refused the rows grow as they come (a refused reservation would abort).
-fn rows_for(wanted: usize) -> Vec<MotRow> {
+fn rows_for<R>(wanted: usize) -> Vec<R> {
     let mut rows = Vec::new();
     if rows.try_reserve_exact(wanted).is_err() {
         rows = Vec::new();
@@ -113,7 +167,7 @@ fn rows_for(wanted: usize) -> Vec<MotRow> {
 }
 
 /// [`parse_lines`] appending to `rows`; how many lines `text` held.
-fn parse_lines_into(text: &[u8], lines_before: usize, path: &Path, reading: Reading, rows: &mut Vec<MotRow>) -> Result<usize, FormatError> {
+fn parse_lines_into<R: ParsedRow>(text: &[u8], lines_before: usize, path: &Path, reading: Reading, rows: &mut Vec<R>) -> Result<usize, FormatError> {
     let mut values: Vec<f64> = Vec::with_capacity(16);
     let (mut at, mut line) = (0, lines_before);
     while at < text.len() {
@@ -148,7 +202,7 @@ fn parse_lines_into(text: &[u8], lines_before: usize, path: &Path, reading: Read
 /// small buffer, never a buffer the size of the file — fresh memory costs a page fault per
 /// 4 KiB (microseconds each on a virtual machine), and a piece is parsed while in cache.
 /// The rows, line numbers and errors are [`read_by`]'s (both parse with [`parse_lines_into`]).
-pub fn read_pieces_by(path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
+pub fn read_pieces_by<R: ParsedRow>(path: &Path, reading: Reading) -> Result<Vec<R>, FormatError> {
     use std::io::Read;
     const PIECE: usize = 256 << 10;
     let io = |e| FormatError::io(path, e);
@@ -230,10 +284,9 @@ fn number_fields(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Option<usi
                 return None;
             }
         }
-        // 19 digits cannot wrap a u64. Up to 2^53 both operands of the division are exact and
-        // it rounds once; beyond (32-bit floats printed in full have 17 digits) the quotient is
-        // rounded exactly by hand; past 19 digits or 10^22 std's parser reads the field.
-        if digits > 19 || decimals >= POW10.len() {
+        // 19 digits cannot wrap a u64 and are rounded exactly ([`decimal::decimal_value`]);
+        // past 19 digits or 10^22 std's parser reads the field.
+        if digits > 19 || decimals > decimal::MAX_DECIMALS {
             // The field is ASCII: `-`, digits, one `.`.
             let v = std::str::from_utf8(&buf[start..at]).ok()?.parse::<f64>().ok()?;
             // Past f64's range std gives infinity: the general reader names the field.
@@ -242,14 +295,7 @@ fn number_fields(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Option<usi
             }
             values.push(v);
         } else {
-            // Integers (most ground-truth columns) need no division (10^0 = 1 is exact anyway).
-            let v = if mantissa > 1 << 53 {
-                quotient_rounded(mantissa, decimals)
-            } else if decimals == 0 {
-                mantissa as f64
-            } else {
-                mantissa as f64 / POW10[decimals]
-            };
+            let v = decimal::decimal_value(mantissa, decimals);
             values.push(if negative { -v } else { v });
         }
         at = skip_blanks(at);
@@ -266,9 +312,6 @@ fn number_fields(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Option<usi
         }
     }
 }
-
-/// The powers of ten a double holds exactly.
-const POW10: [f64; 23] = [1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22];
 
 /// The decimal digits from `at` appended to `mantissa` (wrapping: past 19 digits the caller
 /// reads the field again); where they stop. Eight bytes at a time: the first non-digit found
@@ -339,55 +382,6 @@ const fn powers<const N: usize>(base: u64) -> [u64; N] {
 /// 10^k for k ≤ 19.
 const POW10_U64: [u64; 20] = powers(10);
 
-/// `mantissa / 10^decimals` rounded to nearest, ties to even (what std's parser gives the
-/// decimal), for a mantissa of 64 bits and `decimals ≤ 22`, where one division of doubles
-/// could round twice. m / 10^k = (m / 5^k) · 2^-k and 5^k is exact: a first quotient lies
-/// within an ulp or two of the answer, and exact 128-bit integer arithmetic picks the
-/// correctly rounded neighbour.
-fn quotient_rounded(mantissa: u64, decimals: usize) -> f64 {
-    const POW5: [u64; 23] = powers(5);
-    let d = POW5[decimals];
-    if mantissa == 0 {
-        return 0.0;
-    }
-    let guess = mantissa as f64 / d as f64;
-    // guess = big · 2^e, big in [2^52, 2^53) (mantissa ≥ 1 and d < 2^53 keep it normal).
-    let bits = guess.to_bits();
-    let mut big = (bits & ((1 << 52) - 1)) | (1 << 52);
-    let mut e = ((bits >> 52) & 0x7ff) as i32 - 1075;
-    loop {
-        // 2·d·2^-e·(m/d − big·2^e) against the half ulp d (both sides scaled to integers).
-        let (a, b, half) = if e <= 0 {
-            ((mantissa as u128) << (1 - e), 2 * big as u128 * d as u128, d as u128)
-        } else {
-            (2 * mantissa as u128, (big as u128 * d as u128) << (e + 1), (d as u128) << e)
-        };
-        let above = a >= b;
-        let off = if above { a - b } else { b - a };
-        // Below a power of two the next double down is half as far.
-        let off = if !above && big == 1 << 52 { 2 * off } else { off };
-        if off < half || (off == half && big.is_multiple_of(2)) {
-            break;
-        }
-        if above {
-            big += 1;
-            if big == 1 << 53 {
-                big = 1 << 52;
-                e += 1;
-            }
-        } else {
-            big -= 1;
-            if big < 1 << 52 {
-                big = (1 << 53) - 1;
-                e -= 1;
-            }
-        }
-    }
-    // big < 2^53 is exact, and so is the power of two (the result is far from subnormal:
-    // 2^-(52 + 22 · log2 10) at the least), built from its bits rather than by `powi`.
-    big as f64 * f64::from_bits(((1023 + e - decimals as i32) as u64) << 52)
-}
-
 /// Any line [`number_fields`] does not take: blank lines and `#` comments (`Ok(false)`: no
 /// row), whitespace-separated columns, exponents, `nan`/`inf` (refused), and the errors.
 fn fields_slowly(raw: &str, line: usize, path: &Path, reading: Reading, values: &mut Vec<f64>) -> Result<bool, FormatError> {
@@ -430,7 +424,7 @@ fn fields_slowly(raw: &str, line: usize, path: &Path, reading: Reading, values: 
 
 /// One row from a line's numbers, checked.
 #[inline(always)]
-fn row_of(values: &[f64], line: usize, path: &Path, reading: Reading) -> Result<MotRow, FormatError> {
+fn row_of<R: ParsedRow>(values: &[f64], line: usize, path: &Path, reading: Reading) -> Result<R, FormatError> {
     if values.len() < 6 {
         return Err(FormatError::at(path, line, None, format!("{} columns; a MOT row needs at least frame,id,left,top,width,height", values.len())));
     }
@@ -453,14 +447,7 @@ fn row_of(values: &[f64], line: usize, path: &Path, reading: Reading) -> Result<
     if !is_whole(id) {
         return Err(FormatError::at(path, line, None, format!("id {} is not a whole number", values[1])));
     }
-    Ok(MotRow {
-        frame: frame as u32,
-        id: id as i64,
-        bbox: BBox::new(values[2], values[3], values[4], values[5]),
-        conf: values.get(6).copied().unwrap_or(1.0),
-        tail: values.get(7..).map(Tail::from_slice).unwrap_or_default(),
-        line,
-    })
+    Ok(R::from_checked(frame as u32, id as i64, values, line))
 }
 
 /// `v.fract() == 0.0` without the libm call: from 2^52 on every double is whole.
@@ -479,13 +466,23 @@ pub fn parse_bytes(bytes: &[u8], path: &Path) -> Result<Vec<MotRow>, FormatError
 
 /// [`read`] by another reader's rules.
 pub fn read_by(path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
-    let bytes = crate::limits::read_file(path).map_err(|e| FormatError::io(path, e))?;
-    parse_bytes_by(&bytes, path, reading)
+    read_as(path, reading)
 }
 
 /// [`parse_bytes`] by another reader's rules.
 pub fn parse_bytes_by(bytes: &[u8], path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
     parse_rows(bytes, path, reading)
+}
+
+/// [`parse_bytes_by`] into another row type (the evaluation's [`BoxRow`]).
+pub fn parse_bytes_as<R: ParsedRow + Send>(bytes: &[u8], path: &Path, reading: Reading) -> Result<Vec<R>, FormatError> {
+    parse_rows(bytes, path, reading)
+}
+
+/// [`read_by`] into another row type.
+pub fn read_as<R: ParsedRow + Send>(path: &Path, reading: Reading) -> Result<Vec<R>, FormatError> {
+    let bytes = crate::limits::read_file(path).map_err(|e| FormatError::io(path, e))?;
+    parse_rows(&bytes, path, reading)
 }
 
 /// Which MOTChallenge benchmark's rule reads a ground-truth file, as TrackEval's `BENCHMARK`:
@@ -890,16 +887,36 @@ mod parallel_tests {
         let path = dir.path().join("pieces.txt");
         std::fs::write(&path, &text).unwrap();
         let reading = Reading::TrackEvalFolder { min_columns: 7 };
-        let pieces = read_pieces_by(&path, reading).unwrap();
+        let pieces = read_pieces_by::<MotRow>(&path, reading).unwrap();
         assert_eq!(pieces, parse_bytes_by(text.as_bytes(), &path, reading).unwrap());
         assert_eq!((pieces.len(), pieces.last().unwrap().line, pieces[30_000].tail.len()), (30_002, 30_002, 40_000));
         for bad_line in [2usize, 29_999] {
             let mut lines: Vec<&str> = text.split_inclusive('\n').collect();
             lines[bad_line - 1] = "1,1,x,2,3,4,1\n";
             std::fs::write(&path, lines.concat()).unwrap();
-            let err = read_pieces_by(&path, reading).unwrap_err().to_string();
+            let err = read_pieces_by::<MotRow>(&path, reading).unwrap_err().to_string();
             assert!(err.contains(&format!("pieces.txt:{bad_line}:")) && err.contains("'x' is not a number"), "{err}");
         }
+    }
+
+    /// The evaluation's compact rows hold what Footing's rows hold of the same lines: no
+    /// confidence is 1, no class is NaN; errors are the same.
+    #[test]
+    fn box_rows_are_the_columns_of_mot_rows() {
+        let text = "1,2,3.5,-4.25,5,6\n2,-3,1,2,3,4,0.5\n3,4.0,1,2,3,4,0,7\n4,5,1,2,3,4,1,1,0.25,-1\n5,6, 1 ,2,3,4,1,2.5,1,2,3,4\n";
+        let p = Path::new("t.txt");
+        let (full, boxes): (Vec<MotRow>, Vec<BoxRow>) =
+            (parse_bytes_as(text.as_bytes(), p, Reading::TrackEval).unwrap(), parse_bytes_as(text.as_bytes(), p, Reading::TrackEval).unwrap());
+        assert_eq!(full.len(), 5);
+        for (m, b) in full.iter().zip(&boxes) {
+            assert_eq!((m.frame, m.id, m.line as u32, [m.bbox.x, m.bbox.y, m.bbox.w, m.bbox.h], m.conf), (b.frame, b.id, b.line, b.bbox, b.conf));
+            assert_eq!(m.class().map(f64::to_bits), (!b.class.is_nan()).then_some(b.class.to_bits()));
+        }
+        let bad = "1,2,3,4,5\n";
+        assert_eq!(
+            parse_bytes_as::<MotRow>(bad.as_bytes(), p, Reading::TrackEval).unwrap_err().to_string(),
+            parse_bytes_as::<BoxRow>(bad.as_bytes(), p, Reading::TrackEval).unwrap_err().to_string()
+        );
     }
 }
 
@@ -1053,54 +1070,13 @@ mod fast_path_tests {
         }
     }
 
-    /// `m / 10^k` written out: `k` digits after the point.
-    fn decimal(m: u64, k: usize) -> String {
-        let digits = m.to_string();
-        if k == 0 {
-            return digits;
-        }
-        let cut = digits.len().saturating_sub(k);
-        format!("{}.{:0>k$}", if cut == 0 { "0" } else { &digits[..cut] }, &digits[cut..])
-    }
-
-    proptest! {
-        /// Past 2^53 the hand-rounded quotient is std's, ties included.
-        #[test]
-        fn long_mantissas_round_as_std(m in (1u64 << 53)..u64::MAX, k in 0usize..23) {
-            let text = decimal(m, k);
-            prop_assert_eq!(quotient_rounded(m, k).to_bits(), text.parse::<f64>().unwrap().to_bits(), "{}", text);
-        }
-    }
-
-    #[test]
-    fn halfway_mantissas_round_to_even() {
-        // 2^53 + 1 lies halfway between 2^53 and 2^53 + 2; 2^53 + 3 between + 2 and + 4.
-        for (m, k) in [
-            ((1u64 << 53) + 1, 0),
-            ((1 << 53) + 3, 0),
-            ((1 << 54) + 2, 0),
-            (18014398509481985, 1),
-            (u64::MAX, 0),
-            (u64::MAX, 22),
-            ((1 << 63) - 1, 0),
-            ((1 << 63) - 513, 0),
-            ((1 << 63) - 512, 0),
-            ((1 << 63) - 511, 0),
-            ((1 << 62) - 257, 3),
-            (10_000_000_000_000_000_000, 19),
-        ] {
-            let text = decimal(m, k);
-            assert_eq!(quotient_rounded(m, k).to_bits(), text.parse::<f64>().unwrap().to_bits(), "{text}");
-        }
-    }
-
     #[test]
     fn numbers_past_f64s_range_are_errors_and_blank_files_reserve_little() {
         let huge = format!("1,1,{},2,3,4", "9".repeat(400));
         let err = parse(&huge, Path::new("t.txt")).unwrap_err().to_string();
         assert!(err.contains("t.txt:1") && err.contains("not a finite number"), "{err}");
         let blank = "\n".repeat(100_000);
-        let rows = parse_lines(blank.as_bytes(), 0, Path::new("t.txt"), Reading::Footing).unwrap();
+        let rows = parse_lines::<MotRow>(blank.as_bytes(), 0, Path::new("t.txt"), Reading::Footing).unwrap();
         assert!(rows.is_empty() && rows.capacity() <= blank.len() / 11 + 1, "{}", rows.capacity());
     }
 

@@ -46,15 +46,8 @@ pub(super) fn plain_line(buf: &[u8], mut at: usize, values: &mut Vec<f64>) -> Op
             mantissa = mantissa * POW10_U64[decimals] + fraction;
             at += 1 + decimals;
         }
-        // At most 19 digits: the mantissa may pass 2^53 (then rounded by hand), never a u64.
-        // A whole number converts exactly rounded as it is; a decimal below 2^53 divides once.
-        let v = if decimals == 0 {
-            mantissa as f64
-        } else if mantissa > 1 << 53 {
-            super::quotient_rounded(mantissa, decimals)
-        } else {
-            mantissa as f64 / super::POW10[decimals]
-        };
+        // At most 19 digits: the mantissa may pass 2^53, never a u64.
+        let v = super::decimal::decimal_value(mantissa, decimals);
         values.push(if negative { -v } else { v });
         match buf[at] {
             b',' => {
