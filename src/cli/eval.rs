@@ -192,7 +192,7 @@ pub fn run(a: Args) -> super::CliResult {
     }
     let combined = eval::combine(&results);
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&results_json(&results, &combined))?);
+        print_json(&results_json(&results, &combined))?;
     } else {
         println!("{:<24} {:>7} {:>7} {:>7} {:>7} {:>7} {:>6}", "sequence", "HOTA", "DetA", "AssA", "IDF1", "MOTA", "IDSW");
         for r in results.iter().chain(std::iter::once(&combined)) {
@@ -222,13 +222,20 @@ pub fn run(a: Args) -> super::CliResult {
     Ok(ExitCode::SUCCESS)
 }
 
-fn results_json(results: &[SequenceResult], combined: &SequenceResult) -> serde_json::Value {
-    let mut out = serde_json::Map::new();
-    for r in results {
-        out.insert(r.name.clone(), r.to_json());
-    }
-    out.insert("COMBINED".into(), combined.to_json());
-    serde_json::Value::Object(out)
+fn results_json<'a>(results: &'a [SequenceResult], combined: &'a SequenceResult) -> eval::Json<'a> {
+    let mut out: Vec<(&str, eval::Json)> = results.iter().map(|r| (r.name.as_str(), r.json())).collect();
+    out.push(("COMBINED", combined.json()));
+    eval::Json::Map(out)
+}
+
+/// `json` pretty-printed to stdout, written as it is serialized.
+fn print_json(json: &eval::Json) -> anyhow::Result<()> {
+    use std::io::Write;
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    serde_json::to_writer_pretty(&mut out, json)?;
+    writeln!(out)?;
+    out.flush()?;
+    Ok(())
 }
 
 /// The sequences a TrackEval seqmap lists: a CSV whose first row is a header; rows with an
@@ -487,7 +494,8 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
         anyhow::bail!("{}: no tracker folders", layout.trackers_dir.display());
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(seqs.len().max(1));
-    let mut all = serde_json::Map::new();
+    // Each tracker's results, for `--json` at the end.
+    let mut all: Vec<(&str, Vec<SequenceResult>, SequenceResult)> = Vec::new();
     let mut tables = String::new();
     let times = std::sync::Mutex::new(StageTimes::default());
     let lengths = seqs.iter().map(|seq| sequence_length(&layout, seq)).collect::<anyhow::Result<Vec<usize>>>()?;
@@ -512,24 +520,24 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
         // The sequences' results in seqmap order; the first error in that order wins.
         let results = done.into_iter().flatten().collect::<anyhow::Result<Vec<SequenceResult>>>()?;
         let combined = eval::combine(&results);
+        // OUTPUT_EMPTY_CLASSES False: nothing printed or written for a tracker without boxes
+        // (its JSON stays).
+        if settings.output_empty || combined.count.dets > 0 {
+            if let Some(dir) = layout.output_dir(name) {
+                write_trackeval_files(&dir?, &settings, &results, &combined)?;
+            }
+            if !a.json && settings.print {
+                let shown = settings.display_names.get(t).unwrap_or(name);
+                let rows: &[SequenceResult] = if settings.only_combined { &[] } else { &results };
+                tables.push_str(&trackeval_tables(shown, &settings.metrics, rows, &combined));
+            }
+        }
         if a.json {
-            all.insert(name.clone(), results_json(&results, &combined));
-        }
-        // OUTPUT_EMPTY_CLASSES False: nothing printed or written for a tracker without boxes.
-        if !settings.output_empty && combined.count.dets == 0 {
-            continue;
-        }
-        if let Some(dir) = layout.output_dir(name) {
-            write_trackeval_files(&dir?, &settings, &results, &combined)?;
-        }
-        if !a.json && settings.print {
-            let shown = settings.display_names.get(t).unwrap_or(name);
-            let rows: &[SequenceResult] = if settings.only_combined { &[] } else { &results };
-            tables.push_str(&trackeval_tables(shown, &settings.metrics, rows, &combined));
+            all.push((name, results, combined));
         }
     }
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&serde_json::Value::Object(all))?);
+        print_json(&eval::Json::Map(all.iter().map(|(name, results, combined)| (*name, results_json(results, combined))).collect()))?;
     } else {
         print!("{tables}");
     }

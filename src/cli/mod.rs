@@ -108,13 +108,16 @@ fn open_app(_path: Option<PathBuf>, _proxies: bool) -> CliResult {
 /// per sequence): glibc would map each large buffer afresh and unmap it when freed, so every
 /// page is faulted in and zeroed again (measured: 18.5k page faults on MOT17 → 11.5k). Large
 /// blocks come from the heap instead and freed memory stays for the next one; the process
-/// ends soon after anyway. The app keeps glibc's defaults.
+/// ends soon after anyway. A heap grows 64 MiB of address space at a time (nothing is touched
+/// until used): a thread's heap otherwise grows by what each request lacks, one `mprotect`
+/// call each (MOT17: 441 calls → 12, 2–4 ms of its 90). The app keeps glibc's defaults.
 fn keep_freed_memory() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: mallopt only sets allocator parameters; called at start-up before any thread exists.
     unsafe {
         libc::mallopt(libc::M_MMAP_THRESHOLD, 32 << 20);
         libc::mallopt(libc::M_TRIM_THRESHOLD, 256 << 20);
+        libc::mallopt(libc::M_TOP_PAD, 64 << 20);
     }
 }
 

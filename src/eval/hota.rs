@@ -82,12 +82,11 @@ impl Hota {
                 pmc[g[i] * k_n + k[j]] += v;
             }
         }
-        let gas: Vec<f64> = (0..g_n * k_n)
-            .map(|x| {
-                let (gi, kj) = (x / k_n, x % k_n);
-                pmc[x] / (gt_count[gi] + tr_count[kj] - pmc[x])
-            })
-            .collect();
+        // Row by row: no integer division per entry.
+        let mut gas = Vec::with_capacity(g_n * k_n);
+        for (gi, row) in pmc.chunks_exact(k_n.max(1)).enumerate().take(g_n) {
+            gas.extend(row.iter().zip(&tr_count).map(|(&p, &tc)| p / (gt_count[gi] + tc - p)));
+        }
         // Per pair of ids, how many of its matches passed exactly 1, 2, … 19 alphas (a match
         // counts for every alpha up to the ones it passes: one write instead of up to 19).
         // Kept for the pairs that ever match only (most never do): `slot` points into `passed_counts`.
@@ -159,17 +158,22 @@ impl Hota {
         for (x, &at) in slot.iter().enumerate() {
             let Some(counts) = passed_counts.get(at as usize) else { continue };
             let (gi, kj) = (x / k_n, x % k_n);
-            // The matches at alpha a: those that passed more than a alphas.
+            // The matches at alpha a: those that passed more than a alphas. Where no match
+            // stopped at an alpha the count and its three terms are the next alpha's.
             let mut mc = 0u32;
+            let mut three = [0.0; 3];
             for a in (0..N_ALPHA).rev() {
-                mc += counts[a];
+                if counts[a] > 0 {
+                    mc += counts[a];
+                    let m = f64::from(mc);
+                    three = [m * (m / (gt_count[gi] + tr_count[kj] - m).max(1.0)), m * (m / gt_count[gi].max(1.0)), m * (m / tr_count[kj].max(1.0))];
+                }
                 if mc == 0 {
                     continue;
                 }
-                let m = f64::from(mc);
-                terms[a][0].push((x, m * (m / (gt_count[gi] + tr_count[kj] - m).max(1.0))));
-                terms[a][1].push((x, m * (m / gt_count[gi].max(1.0))));
-                terms[a][2].push((x, m * (m / tr_count[kj].max(1.0))));
+                for (f, &term) in three.iter().enumerate() {
+                    terms[a][f].push((x, term));
+                }
             }
         }
         let sum = |a: usize, f: usize| super::numpy::sparse_sum(g_n * k_n, &terms[a][f]);

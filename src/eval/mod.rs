@@ -17,7 +17,7 @@ pub use clear::{Clear, IdSwitch};
 pub use data::{GroundTruth, Overlap, SequenceData, prepare, prepare_with};
 pub use hota::{ALPHAS, Hota};
 pub use identity::Identity;
-pub use report::{Count, MetricTimes, SequenceResult, combine, evaluate, evaluate_timed};
+pub use report::{Count, Json, MetricTimes, SequenceResult, combine, evaluate, evaluate_timed};
 pub use vace::Vace;
 
 /// `np.finfo(float).eps`, the tolerance TrackEval puts on its thresholds.
