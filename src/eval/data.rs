@@ -293,6 +293,8 @@ fn merged_twice(frames: &[Vec<usize>], original: &[i64], labels: &[usize], what:
 /// the row's right edge and no further left than the widest box reaches.
 struct Overlaps {
     edges: Edges,
+    /// A frame's rows as edges, for [`Edges::overlaps_avx`].
+    row_edges: Vec<[f64; 4]>,
     order: Vec<usize>,
     lefts: Vec<f64>,
     row_hits: Vec<(usize, f64)>,
@@ -300,7 +302,7 @@ struct Overlaps {
 
 impl Overlaps {
     fn new() -> Overlaps {
-        Overlaps { edges: Edges::new(), order: Vec::new(), lefts: Vec::new(), row_hits: Vec::new() }
+        Overlaps { edges: Edges::new(), row_edges: Vec::new(), order: Vec::new(), lefts: Vec::new(), row_hits: Vec::new() }
     }
 
     fn find<R, B>(
@@ -320,9 +322,18 @@ impl Overlaps {
                 let b = box_box(b);
                 [b[0], b[0] + b[2], b[1], b[1] + b[3]]
             }));
+            let row_edges = |a: &[f64; 4]| [a[0], a[0] + a[2], a[1], a[1] + a[3]];
+            #[cfg(target_arch = "x86_64")]
+            if self.edges.wide {
+                self.row_edges.clear();
+                self.row_edges.extend(rows.iter().map(|a| row_edges(row_box(a))));
+                // SAFETY: `wide` is set only where the CPU has AVX.
+                unsafe { self.edges.overlaps_avx(&self.row_edges, out) };
+                return;
+            }
             for (i, a) in rows.iter().enumerate() {
                 let a = row_box(a);
-                let mut near = self.edges.near([a[0], a[0] + a[2], a[1], a[1] + a[3]]);
+                let mut near = self.edges.near(row_edges(a));
                 while near != 0 {
                     let j = near.trailing_zeros() as usize;
                     near &= near - 1;
@@ -396,14 +407,9 @@ impl Edges {
     }
 
     /// Bit `j` set where box `j` and the box of edges `[left, right, top, bottom]` overlap on
-    /// both axes (edges strictly crossing).
+    /// both axes (edges strictly crossing); one box a step ([`Self::overlaps_avx`] does four).
     #[inline]
     fn near(&self, row: [f64; 4]) -> u64 {
-        #[cfg(target_arch = "x86_64")]
-        if self.wide {
-            // SAFETY: `wide` is set only where the CPU has AVX.
-            return unsafe { self.near_avx(row) };
-        }
         let [l, r, t, b] = &self.sides;
         let mut near = 0u64;
         for j in 0..l.len() {
@@ -412,24 +418,63 @@ impl Edges {
         near
     }
 
-    /// [`Self::near`], four boxes a step.
+    /// Every pair of `rows` (as edges) × the loaded boxes with a positive IoU, as (row, box, IoU)
+    /// in row-major order: [`Self::near`]'s test and [`box_iou`] four boxes a step, the IoUs of
+    /// a step computed at once where any of its four overlaps the row (one division for four).
+    /// The same operations in the same order as [`box_iou`] on each lane, so the same IoUs: a
+    /// box's right edge is `left + width` as `box_iou` adds it, and the areas are differences of
+    /// edges as there. (Edges are never NaN but in the padding, which `near` leaves out; the
+    /// minimum and maximum of the vectors agree with `f64::min`/`max` on numbers.)
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
-    fn near_avx(&self, row: [f64; 4]) -> u64 {
+    fn overlaps_avx(&self, rows: &[[f64; 4]], out: &mut Vec<(usize, usize, f64)>) {
         use std::arch::x86_64::*;
         let [l, r, t, b] = &self.sides;
-        let (left, right, top, bottom) = (_mm256_set1_pd(row[0]), _mm256_set1_pd(row[1]), _mm256_set1_pd(row[2]), _mm256_set1_pd(row[3]));
-        let mut near = 0u64;
-        for k in (0..l.len()).step_by(4) {
-            // SAFETY: each side holds a multiple of four values, so `k..k + 4` is inside it.
-            let load = |side: &[f64]| unsafe { _mm256_loadu_pd(side[k..k + 4].as_ptr()) };
-            let crossing = _mm256_and_pd(
-                _mm256_and_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(load(l), right), _mm256_cmp_pd::<_CMP_LT_OQ>(left, load(r))),
-                _mm256_and_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(load(t), bottom), _mm256_cmp_pd::<_CMP_LT_OQ>(top, load(b))),
-            );
-            near |= (_mm256_movemask_pd(crossing) as u64) << k;
+        let (zero, one, eps) = (_mm256_setzero_pd(), _mm256_set1_pd(1.0), _mm256_set1_pd(super::EPS));
+        // SAFETY (every load): each side holds the same multiple of four values.
+        let load = |side: &[f64], k: usize| unsafe { _mm256_loadu_pd(side.as_ptr().add(k)) };
+        assert!(l.len() % 4 == 0 && [r.len(), t.len(), b.len()] == [l.len(); 3]);
+        for (i, row) in rows.iter().enumerate() {
+            let area_a = (row[1] - row[0]) * (row[3] - row[2]);
+            if area_a <= super::EPS {
+                // box_iou's `area_a <= eps`: every IoU of the row is 0.
+                continue;
+            }
+            let (left, right, top, bottom) = (_mm256_set1_pd(row[0]), _mm256_set1_pd(row[1]), _mm256_set1_pd(row[2]), _mm256_set1_pd(row[3]));
+            let area_a = _mm256_set1_pd(area_a);
+            for k in (0..l.len()).step_by(4) {
+                let (bl, br, bt, bb) = (load(l, k), load(r, k), load(t, k), load(b, k));
+                let crossing = _mm256_and_pd(
+                    _mm256_and_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(bl, right), _mm256_cmp_pd::<_CMP_LT_OQ>(left, br)),
+                    _mm256_and_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(bt, bottom), _mm256_cmp_pd::<_CMP_LT_OQ>(top, bb)),
+                );
+                let mut near = _mm256_movemask_pd(crossing) as u32;
+                if near == 0 {
+                    continue;
+                }
+                // box_iou: (min of right edges − max of left edges).max(0) times the same in y.
+                let w = _mm256_max_pd(_mm256_sub_pd(_mm256_min_pd(right, br), _mm256_max_pd(left, bl)), zero);
+                let h = _mm256_max_pd(_mm256_sub_pd(_mm256_min_pd(bottom, bb), _mm256_max_pd(top, bt)), zero);
+                let inter = _mm256_mul_pd(w, h);
+                let area_b = _mm256_mul_pd(_mm256_sub_pd(br, bl), _mm256_sub_pd(bb, bt));
+                let union = _mm256_sub_pd(_mm256_add_pd(area_a, area_b), inter);
+                // inter is 0 where a box is too small or the union is; the union 1 where it is.
+                let b_small = _mm256_cmp_pd::<_CMP_LE_OQ>(area_b, eps);
+                let u_small = _mm256_cmp_pd::<_CMP_LE_OQ>(union, eps);
+                let inter = _mm256_andnot_pd(_mm256_or_pd(b_small, u_small), inter);
+                let union = _mm256_blendv_pd(union, one, u_small);
+                let mut ious = [0.0f64; 4];
+                // SAFETY: `ious` holds four doubles.
+                unsafe { _mm256_storeu_pd(ious.as_mut_ptr(), _mm256_div_pd(inter, union)) };
+                while near != 0 {
+                    let lane = near.trailing_zeros() as usize;
+                    near &= near - 1;
+                    if ious[lane] > 0.0 {
+                        out.push((i, k + lane, ious[lane]));
+                    }
+                }
+            }
         }
-        near
     }
 }
 
@@ -735,16 +780,20 @@ mod tests {
     }
 
     proptest! {
-        /// Four boxes a step (AVX, where the CPU has it) and one a step mark the same pairs.
+        /// The pairs and IoUs found four boxes a step (AVX) are those found one pair at a time,
+        /// to the bit: degenerate, negative, tiny and huge boxes included.
         #[test]
-        fn edges_compared_four_at_a_time_or_one_agree(cols in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..=64),
-                                                      row in (-50i32..300, -50i32..300, -5i32..120, -5i32..120)) {
-            let edges = |(x, y, w, h): (i32, i32, i32, i32)| [f64::from(x), f64::from(x + w), f64::from(y), f64::from(y + h)];
-            let mut e = Edges::new();
-            e.load(cols.iter().map(|&c| edges(c)));
-            let wide = e.near(edges(row));
-            e.wide = false;
-            prop_assert_eq!(wide, e.near(edges(row)));
+        fn overlaps_found_four_at_a_time_or_one_agree(cols in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..=64),
+                                                      rows in prop::collection::vec((-50i32..300, -50i32..300, -5i32..120, -5i32..120), 0..8),
+                                                      scale in prop::sample::select(vec![1.0, 1e-9, 0.37, 1e150, 3e305])) {
+            let (rows, cols) = (boxes(&rows, scale), boxes(&cols, scale));
+            let mut finder = Overlaps::new();
+            let (mut wide, mut narrow) = (Vec::new(), Vec::new());
+            finder.find(&rows, &cols, |r| &r.1, |b| &b.1, &mut wide);
+            finder.edges.wide = false;
+            finder.find(&rows, &cols, |r| &r.1, |b| &b.1, &mut narrow);
+            let bits = |v: &[(usize, usize, f64)]| v.iter().map(|&(i, j, x)| (i, j, x.to_bits())).collect::<Vec<_>>();
+            prop_assert_eq!(bits(&wide), bits(&narrow));
         }
     }
 
