@@ -20,6 +20,8 @@ pub struct SequenceData {
     /// Original ids, indexed by the relabelled ones.
     pub gt_original: Vec<i64>,
     pub tracker_original: Vec<i64>,
+    /// [`Self::id_counts`], counted once for the metrics that read it (HOTA, Identity).
+    pub(crate) counts: std::sync::OnceLock<(Vec<f64>, Vec<f64>)>,
 }
 
 /// One nonzero entry of a frame's IoU matrix: indices into that frame's `gt_ids` and
@@ -40,15 +42,18 @@ impl SequenceData {
         frame.binary_search_by(|o| (o.gt, o.tracker).cmp(&key)).map_or(0.0, |x| frame[x].iou)
     }
 
-    /// How many frames each ground-truth id and each tracker id appears in.
-    pub fn id_counts(&self) -> (Vec<f64>, Vec<f64>) {
-        let mut gt = vec![0.0; self.num_gt_ids];
-        let mut tr = vec![0.0; self.num_tracker_ids];
-        for t in 0..self.num_timesteps {
-            self.gt_ids[t].iter().for_each(|&g| gt[g] += 1.0);
-            self.tracker_ids[t].iter().for_each(|&k| tr[k] += 1.0);
-        }
-        (gt, tr)
+    /// How many frames each ground-truth id and each tracker id appears in (counted on the
+    /// first call: the data is not to change after).
+    pub fn id_counts(&self) -> &(Vec<f64>, Vec<f64>) {
+        self.counts.get_or_init(|| {
+            let mut gt = vec![0.0; self.num_gt_ids];
+            let mut tr = vec![0.0; self.num_tracker_ids];
+            for t in 0..self.num_timesteps {
+                self.gt_ids[t].iter().for_each(|&g| gt[g] += 1.0);
+                self.tracker_ids[t].iter().for_each(|&k| tr[k] += 1.0);
+            }
+            (gt, tr)
+        })
     }
 }
 
@@ -741,6 +746,7 @@ impl GroundTruth {
             similarity,
             gt_original: self.original.clone(),
             tracker_original,
+            counts: Default::default(),
         })
     }
 }

@@ -85,7 +85,7 @@ impl Hota {
         // Row by row: no integer division per entry.
         let mut gas = Vec::with_capacity(g_n * k_n);
         for (gi, row) in pmc.chunks_exact(k_n.max(1)).enumerate().take(g_n) {
-            gas.extend(row.iter().zip(&tr_count).map(|(&p, &tc)| p / (gt_count[gi] + tc - p)));
+            gas.extend(row.iter().zip(tr_count).map(|(&p, &tc)| p / (gt_count[gi] + tc - p)));
         }
         // Per pair of ids, how many of its matches passed exactly 1, 2, … 19 alphas (a match
         // counts for every alpha up to the ones it passes: one write instead of up to 19).

@@ -152,6 +152,7 @@ mod tests {
             num_tracker_ids,
             gt_original: (0..num_gt_ids as i64).collect(),
             tracker_original: (0..num_tracker_ids as i64).collect(),
+            counts: Default::default(),
         }
     }
 
