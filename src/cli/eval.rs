@@ -319,12 +319,27 @@ impl Truths {
     }
 
     /// Sequence `seq`'s own ground truth, parsed and preprocessed (once; whoever comes second
-    /// waits for the first).
+    /// waits for the first). The files that may repeat it (`seq` their leader) are compared
+    /// with it as it is read, so that it is read once.
     fn prepare(&self, seq: usize, times: &mut StageTimes) -> Option<&Result<eval::GroundTruth, String>> {
         self.prepared[seq]
             .get_or_init(|| {
                 let clock = std::time::Instant::now();
-                let rows = mot::read_pieces_by::<mot::BoxRow>(&self.files[seq], GT_READING).ok();
+                let followers: Vec<usize> = (0..self.files.len()).filter(|&i| self.leader[i] == Some(seq)).collect();
+                let mut alike: Vec<(usize, std::fs::File)> =
+                    followers.iter().filter_map(|&i| std::fs::File::open(&self.files[i]).ok().map(|f| (i, f))).collect();
+                let mut theirs = Vec::new();
+                let rows = mot::read_pieces_seen_by::<mot::BoxRow>(&self.files[seq], GT_READING, |piece| {
+                    theirs.resize(piece.len(), 0);
+                    alike.retain_mut(|(_, f)| read_fully(f, &mut theirs).is_ok_and(|n| theirs[..n] == *piece));
+                })
+                .ok();
+                // Alike to the end only if read to the end (no error stopped the reading) and
+                // ending there too.
+                alike.retain_mut(|(_, f)| rows.is_some() && read_fully(f, &mut [0u8]).is_ok_and(|n| n == 0));
+                for i in followers {
+                    _ = self.same_as_leader[i].set(alike.iter().any(|a| a.0 == i));
+                }
                 times.read += clock.elapsed();
                 let clock = std::time::Instant::now();
                 let gt = rows.map(|r| eval::GroundTruth::new(&r, self.lengths[seq], Some(self.rule)));
@@ -334,17 +349,15 @@ impl Truths {
             .as_ref()
     }
 
-    /// Sequence `seq`'s ground truth: its leader's if the bytes are the same, else its own.
+    /// Sequence `seq`'s ground truth: its leader's if the bytes are the same (known once the
+    /// leader is prepared), else its own.
     fn of(&self, seq: usize, times: &mut StageTimes) -> Option<&Result<eval::GroundTruth, String>> {
         if let Some(first) = self.leader[seq] {
-            let same = *self.same_as_leader[seq].get_or_init(|| {
-                let clock = std::time::Instant::now();
-                let same = same_files(&self.files[seq], &self.files[first]);
-                times.read += clock.elapsed();
-                same
-            });
+            let theirs = self.prepare(first, times);
+            // Set by the leader's preparation; compared here should that have been cut short.
+            let same = *self.same_as_leader[seq].get_or_init(|| same_files(&self.files[seq], &self.files[first]));
             if same {
-                return self.of(first, times);
+                return theirs;
             }
         }
         self.prepare(seq, times)
@@ -671,6 +684,10 @@ mod tests {
         let truths = super::Truths::new(files, vec![10, 10, 10, 10, 10, 10, 11], crate::formats::mot::MotBenchmark::Mot17);
         assert_eq!(truths.pending().collect::<Vec<_>>(), [0, 3, 5, 6]);
         let mut times = super::StageTimes::default();
+        // The leader's preparation compares the files of its size and length as it reads.
+        truths.prepare(0, &mut times);
+        let compared: Vec<Option<bool>> = (0..7).map(|i| truths.same_as_leader[i].get().copied()).collect();
+        assert_eq!(compared, [None, Some(true), Some(false), None, Some(true), None, None]);
         let of: Vec<_> = (0..7).map(|i| truths.of(i, &mut times).map(|g| g as *const _)).collect();
         assert_eq!(of[1], of[0]);
         assert_eq!(of[4], of[0]);
@@ -680,6 +697,13 @@ mod tests {
         // Only those with bytes of their own were prepared.
         let prepared: Vec<usize> = (0..7).filter(|&i| truths.prepared[i].get().is_some()).collect();
         assert_eq!(prepared, [0, 2, 3, 5, 6]);
+        // Over many pieces: equal, or differing in the last byte only.
+        let long: String = (0..40_000).map(|k| format!("{},{},1,2,3,4,1,1,1\n", k / 20 + 1, k % 20 + 1)).collect();
+        let last = format!("{}2\n", &long[..long.len() - 2]);
+        let files = vec![file("long", &long), file("same", &long), file("last", &last)];
+        let truths = super::Truths::new(files, vec![2000; 3], crate::formats::mot::MotBenchmark::Mot17);
+        truths.prepare(0, &mut times);
+        assert_eq!([1, 2].map(|i| truths.same_as_leader[i].get().copied()), [Some(true), Some(false)]);
     }
 
     #[test]

@@ -203,6 +203,13 @@ fn parse_lines_into<R: ParsedRow>(text: &[u8], lines_before: usize, path: &Path,
 /// 4 KiB (microseconds each on a virtual machine), and a piece is parsed while in cache.
 /// The rows, line numbers and errors are [`read_by`]'s (both parse with [`parse_lines_into`]).
 pub fn read_pieces_by<R: ParsedRow>(path: &Path, reading: Reading) -> Result<Vec<R>, FormatError> {
+    read_pieces_seen_by(path, reading, |_| {})
+}
+
+/// [`read_pieces_by`], handing `seen` each run of bytes as it is read (every byte of the file
+/// once, in order, until the end or the first error): to compare other files with this one
+/// without reading it twice.
+pub fn read_pieces_seen_by<R: ParsedRow>(path: &Path, reading: Reading, mut seen: impl FnMut(&[u8])) -> Result<Vec<R>, FormatError> {
     use std::io::Read;
     const PIECE: usize = 256 << 10;
     let io = |e| FormatError::io(path, e);
@@ -218,6 +225,7 @@ pub fn read_pieces_by<R: ParsedRow>(path: &Path, reading: Reading) -> Result<Vec
             Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
             Err(e) => return Err(io(e)),
         };
+        seen(&buf[filled..filled + n]);
         filled += n;
         // Whole lines only, until the end: a line goes on into the next piece.
         let whole = if n == 0 { filled } else { memchr::memrchr(b'\n', &buf[..filled]).map_or(0, |k| k + 1) };
