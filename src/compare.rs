@@ -171,7 +171,7 @@ fn target_agreement(target: Target, d: &SequenceData) -> TargetAgreement {
         min: ious.first().copied().unwrap_or(0.0),
         histogram,
     };
-    let one_sided = |ids: &Vec<Vec<usize>>, original: &[i64], side: usize| {
+    let one_sided = |ids: &eval::Frames<usize>, original: &[i64], side: usize| {
         let mut by: BTreeMap<i64, (u64, u32)> = BTreeMap::new();
         for (t, frame_ids) in ids.iter().enumerate() {
             for &x in frame_ids {
@@ -184,7 +184,7 @@ fn target_agreement(target: Target, d: &SequenceData) -> TargetAgreement {
         }
         by.into_iter().map(|(person, (boxes, first_frame))| OneSided { person, boxes, first_frame }).collect::<Vec<_>>()
     };
-    let only_a = one_sided(&d.gt_ids, &d.gt_original, 0);
+    let only_a = one_sided(d.gt_ids.as_ref(), &d.gt_original, 0);
     let only_b = one_sided(&d.tracker_ids, &d.tracker_original, 1);
     let disagreements = disagreements(&result.idsw_events, &matched, d);
     // The very fields `footing eval` prints.

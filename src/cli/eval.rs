@@ -521,7 +521,9 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
         jobs.extend((0..seqs.len()).map(Job::Evaluate));
         let weight = |j: &Job| match *j {
             Job::Prepare(k) => (1, truths.sizes[k]),
-            Job::Evaluate(i) => (0, std::fs::metadata(layout.tracker_file(name, &seqs[i])).map_or(0, |m| m.len())),
+            // The work of an evaluation grows with both files (matching, then the metrics over
+            // every frame's ground truth and tracker boxes).
+            Job::Evaluate(i) => (0, std::fs::metadata(layout.tracker_file(name, &seqs[i])).map_or(0, |m| m.len()) + truths.sizes[i]),
         };
         let done = parallel_map(&jobs, threads, weight, &times, |job, mine| match *job {
             Job::Prepare(k) => {

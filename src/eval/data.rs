@@ -5,14 +5,93 @@
 
 use crate::formats::mot::{BoxRow, MotBenchmark, MotRow};
 
+/// A list per frame, all in one allocation: frame `t`'s items are `items[start[t]..start[t + 1]]`
+/// (`frames[t]` gives them as a slice). A sequence has thousands of frames, and a vector each
+/// was an allocation and a free each, for every tracker.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frames<T> {
+    start: Vec<usize>,
+    items: Vec<T>,
+}
+
+impl<T> Default for Frames<T> {
+    fn default() -> Frames<T> {
+        Frames { start: Vec::new(), items: Vec::new() }
+    }
+}
+
+impl<T> Frames<T> {
+    /// Room for `frames` frames and `items` items.
+    pub fn with_capacity(frames: usize, items: usize) -> Frames<T> {
+        let mut start = Vec::with_capacity(frames + 1);
+        start.push(0);
+        Frames { start, items: Vec::with_capacity(items) }
+    }
+
+    /// From the items in frame order and where each frame starts (`start[0] == 0`, one more
+    /// entry than frames, the last `items.len()`).
+    fn from_parts(start: Vec<usize>, items: Vec<T>) -> Frames<T> {
+        debug_assert!(start.first() == Some(&0) && start.last() == Some(&items.len()));
+        Frames { start, items }
+    }
+
+    /// The next frame's items.
+    pub fn push_frame(&mut self, items: impl IntoIterator<Item = T>) {
+        if self.start.is_empty() {
+            self.start.push(0);
+        }
+        self.items.extend(items);
+        self.start.push(self.items.len());
+    }
+
+    /// How many frames.
+    pub fn len(&self) -> usize {
+        self.start.len().saturating_sub(1)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Each frame's items.
+    pub fn iter(&self) -> impl Iterator<Item = &[T]> {
+        self.start.windows(2).map(|w| &self.items[w[0]..w[1]])
+    }
+
+    /// Every frame's items, one after the other.
+    pub fn items(&self) -> &[T] {
+        &self.items
+    }
+
+    pub fn items_mut(&mut self) -> &mut [T] {
+        &mut self.items
+    }
+}
+
+impl<T> std::ops::Index<usize> for Frames<T> {
+    type Output = [T];
+
+    fn index(&self, t: usize) -> &[T] {
+        &self.items[self.start[t]..self.start[t + 1]]
+    }
+}
+
+impl<T> From<Vec<Vec<T>>> for Frames<T> {
+    fn from(frames: Vec<Vec<T>>) -> Frames<T> {
+        let mut out = Frames::with_capacity(frames.len(), frames.iter().map(Vec::len).sum());
+        frames.into_iter().for_each(|f| out.push_frame(f));
+        out
+    }
+}
+
 #[derive(Clone, Debug, Default)]
 pub struct SequenceData {
     pub num_timesteps: usize,
     /// Shared with the [`GroundTruth`] it came from (every tracker meets the same).
-    pub gt_ids: std::sync::Arc<Vec<Vec<usize>>>,
-    pub tracker_ids: Vec<Vec<usize>>,
+    pub gt_ids: std::sync::Arc<Frames<usize>>,
+    pub tracker_ids: Frames<usize>,
     /// Per frame, the nonzero IoUs of TrackEval's `gt × tracker` matrix, in row-major order.
-    pub similarity: Vec<Vec<Overlap>>,
+    pub similarity: Frames<Overlap>,
     pub num_gt_ids: usize,
     pub num_tracker_ids: usize,
     pub num_gt_dets: usize,
@@ -274,7 +353,7 @@ fn trackeval_labels(ascending: &[i64], what: &str) -> Result<Option<Vec<usize>>,
 
 /// The error TrackEval's check after preprocessing gives when its relabelling
 /// ([`trackeval_labels`]) made two ids of one frame one: `None` if no frame has a label twice.
-fn merged_twice(frames: &[Vec<usize>], original: &[i64], labels: &[usize], what: &str) -> Option<String> {
+fn merged_twice(frames: &Frames<usize>, original: &[i64], labels: &[usize], what: &str) -> Option<String> {
     let mut seen = vec![usize::MAX; original.len()];
     for (f, ids) in frames.iter().enumerate() {
         for &id in ids {
@@ -536,7 +615,7 @@ pub struct GroundTruth {
     /// Whether frame `f` has a distractor row (only then is a match needed).
     has_distractor: Vec<bool>,
     /// Per frame, the dense ids of the kept rows, in file order.
-    ids: std::sync::Arc<Vec<Vec<usize>>>,
+    ids: std::sync::Arc<Frames<usize>>,
     /// The original ids of the kept rows, ascending.
     original: Vec<i64>,
     kept: usize,
@@ -623,14 +702,15 @@ impl GroundTruth {
         }
         let original = renumber_ids(&mut kept_ids, |i| i, min_id);
         first_error(gt, t, first_past, first_twice(&kept_start, original.len(), |x| (kept_ids[x], kept_rows[x])), "ground truth")?;
-        let mut ids: Vec<Vec<usize>> = (0..t).map(|f| kept_ids[kept_start[f]..kept_start[f + 1]].to_vec()).collect();
+        let mut ids = Frames::from_parts(kept_start, kept_ids);
         if let Some(labels) = trackeval_labels(&original, "ground-truth")? {
-            ids.iter_mut().flatten().for_each(|id| *id = labels[*id]);
+            ids.items_mut().iter_mut().for_each(|id| *id = labels[*id]);
             if let Some(e) = merged_twice(&ids, &original, &labels, "ground-truth") {
                 return Err(e);
             }
         }
-        Ok(GroundTruth { num_timesteps: t, start, boxes, has_distractor, ids: std::sync::Arc::new(ids), original, kept: kept_start[t], invalid_classes })
+        let kept = ids.items().len();
+        Ok(GroundTruth { num_timesteps: t, start, boxes, has_distractor, ids: std::sync::Arc::new(ids), original, kept, invalid_classes })
     }
 
     fn frame(&self, f: usize) -> &[GtBox] {
@@ -672,8 +752,8 @@ impl GroundTruth {
         let mut finder = Overlaps::new();
         let (mut overlaps, mut edges, mut chosen) = (Vec::new(), Vec::new(), Vec::new());
         let (mut removed, mut new_col) = (Vec::new(), Vec::new());
-        let mut tracker_ids: Vec<Vec<usize>> = Vec::with_capacity(t);
-        let mut similarity = Vec::with_capacity(t);
+        let mut tracker_ids = Frames::with_capacity(t, tracker.len());
+        let mut similarity = Frames::with_capacity(t, tracker.len() * 2);
         for f in 0..t {
             let rows = self.frame(f);
             let boxes = k.frame(f);
@@ -704,22 +784,17 @@ impl GroundTruth {
                 n += usize::from(!r);
                 if r { u32::MAX } else { n as u32 - 1 }
             }));
-            // Sized once (a filtered `collect` starts small and grows by reallocating).
-            let mut sim = Vec::with_capacity(overlaps.len());
-            sim.extend(overlaps.iter().filter(|&&(i, j, _)| rows[i].kept != u32::MAX && new_col[j] != u32::MAX).map(|&(i, j, iou)| Overlap {
+            similarity.push_frame(overlaps.iter().filter(|&&(i, j, _)| rows[i].kept != u32::MAX && new_col[j] != u32::MAX).map(|&(i, j, iou)| Overlap {
                 gt: rows[i].kept,
                 tracker: new_col[j],
                 iou,
             }));
             // Tracker ids as `k` numbers them for now; relabelled below.
-            let mut ids = Vec::with_capacity(n);
-            ids.extend(boxes.iter().zip(&removed).filter(|(_, r)| !**r).map(|(&(id, _, _), _)| id));
-            tracker_ids.push(ids);
-            similarity.push(sim);
+            tracker_ids.push_frame(boxes.iter().zip(&removed).filter(|(_, r)| !**r).map(|(&(id, _, _), _)| id));
         }
         // Tracker ids seen only in removed boxes are gone: relabel over what is left.
         let mut used = vec![false; k.ids.len()];
-        tracker_ids.iter().flatten().for_each(|&id| used[id] = true);
+        tracker_ids.items().iter().for_each(|&id| used[id] = true);
         let mut dense = vec![usize::MAX; k.ids.len()];
         let mut tracker_original = Vec::new();
         for (id, &u) in used.iter().enumerate() {
@@ -728,9 +803,9 @@ impl GroundTruth {
                 tracker_original.push(k.ids[id]);
             }
         }
-        tracker_ids.iter_mut().flatten().for_each(|id| *id = dense[*id]);
+        tracker_ids.items_mut().iter_mut().for_each(|id| *id = dense[*id]);
         if let Some(labels) = trackeval_labels(&tracker_original, "tracker")? {
-            tracker_ids.iter_mut().flatten().for_each(|id| *id = labels[*id]);
+            tracker_ids.items_mut().iter_mut().for_each(|id| *id = labels[*id]);
             if let Some(e) = merged_twice(&tracker_ids, &tracker_original, &labels, "tracker") {
                 return Err(e);
             }
@@ -738,7 +813,7 @@ impl GroundTruth {
         Ok(SequenceData {
             num_timesteps: t,
             num_gt_dets: self.kept,
-            num_tracker_dets: tracker_ids.iter().map(Vec::len).sum(),
+            num_tracker_dets: tracker_ids.items().len(),
             num_gt_ids: self.original.len(),
             num_tracker_ids: tracker_original.len(),
             gt_ids: self.ids.clone(),
@@ -841,7 +916,7 @@ mod tests {
         let gt = [row(1, 1, 0.0), row(2, 2, 200.0)];
         // -1 and 0: a table of one slot, which both read.
         let d = prepare(&gt, &[row(1, -1, 0.0), row(2, 0, 200.0)], None).unwrap();
-        assert_eq!((d.tracker_ids.clone(), d.num_tracker_ids), (vec![vec![1], vec![1]], 2));
+        assert_eq!((d.tracker_ids.clone(), d.num_tracker_ids), (Frames::from(vec![vec![1], vec![1]]), 2));
         let err = prepare(&gt, &[row(1, -1, 0.0), row(1, 0, 200.0)], None).unwrap_err();
         assert!(err.contains("tracker ids -1 and 0 are one id to TrackEval") && err.contains("frame 1"), "{err}");
         let err = prepare(&[row(1, -1, 0.0), row(1, 0, 200.0)], &[], None).unwrap_err();

@@ -14,7 +14,7 @@ mod vace;
 
 pub use assign::Assigner;
 pub use clear::{Clear, IdSwitch};
-pub use data::{GroundTruth, Overlap, SequenceData, prepare, prepare_with};
+pub use data::{Frames, GroundTruth, Overlap, SequenceData, prepare, prepare_with};
 pub use hota::{ALPHAS, Hota};
 pub use identity::Identity;
 pub use report::{Count, Json, MetricTimes, SequenceResult, combine, evaluate, evaluate_timed};
