@@ -6,7 +6,7 @@
 //! (Eisel and Lemire's method) places the value instead, with no division and no loop. The
 //! product's error is bounded, and the rare value it cannot place (within that bound of a
 //! halfway point, exact ties among them) is rounded exactly by [`quotient_rounded`].
-//! (The product for every length was measured slower than the division below 2^53.)
+//! (Measured slower: the product for every length, and both paths with a branch-free choice.)
 
 /// `m / 10^k` correctly rounded, for `k ≤ MAX_DECIMALS`.
 #[inline(always)]
