@@ -278,8 +278,8 @@ fn parallel_map<T: Sync, R: Send, W: Ord>(
 /// public detector (MOT17-02-DPM, -FRCNN and -SDP hold the same bytes), and every tracker is
 /// scored against the same ones. Files are read in pieces, never whole (fresh memory costs a
 /// page fault per 4 KiB), and there is no reading phase before the pool: a file of the size and
-/// length of an earlier one (its leader) is compared with it by the first evaluation that needs
-/// it, in pieces, and then shares the leader's preparation or is prepared itself.
+/// length of an earlier one (its leader) is compared with it while the leader is parsed, and
+/// then shares the leader's preparation or is prepared itself.
 struct Truths {
     files: Vec<PathBuf>,
     lengths: Vec<usize>,
@@ -287,7 +287,8 @@ struct Truths {
     sizes: Vec<u64>,
     /// For each sequence the first earlier one of its size and length, if any.
     leader: Vec<Option<usize>>,
-    /// Whether a sequence's file holds exactly its leader's bytes, once compared.
+    /// Whether a sequence's file holds exactly its leader's bytes: set by the leader's
+    /// preparation, before that is done.
     same_as_leader: Vec<std::sync::OnceLock<bool>>,
     /// Each sequence's own preparation, made once by whoever needs it first (others wait for
     /// it); `None` where the file could not be read or parsed: [`evaluate_sequence`] reads it
@@ -354,30 +355,11 @@ impl Truths {
     fn of(&self, seq: usize, times: &mut StageTimes) -> Option<&Result<eval::GroundTruth, String>> {
         if let Some(first) = self.leader[seq] {
             let theirs = self.prepare(first, times);
-            // Set by the leader's preparation; compared here should that have been cut short.
-            let same = *self.same_as_leader[seq].get_or_init(|| same_files(&self.files[seq], &self.files[first]));
-            if same {
+            if self.same_as_leader[seq].get() == Some(&true) {
                 return theirs;
             }
         }
         self.prepare(seq, times)
-    }
-}
-
-/// Whether the files at `a` and `b` hold the same bytes, read side by side in pieces (any
-/// error: no).
-fn same_files(a: &Path, b: &Path) -> bool {
-    let (Ok(mut a), Ok(mut b)) = (std::fs::File::open(a), std::fs::File::open(b)) else { return false };
-    let (mut x, mut y) = (vec![0u8; 64 << 10], vec![0u8; 64 << 10]);
-    loop {
-        // The whole piece from each (`read` may return less), or what is left before the end.
-        let (Ok(n), Ok(m)) = (read_fully(&mut a, &mut x), read_fully(&mut b, &mut y)) else { return false };
-        if n != m || x[..n] != y[..m] {
-            return false;
-        }
-        if n < x.len() {
-            return true;
-        }
     }
 }
 
@@ -513,7 +495,7 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
     let times = std::sync::Mutex::new(StageTimes::default());
     let lengths = seqs.iter().map(|seq| sequence_length(&layout, seq)).collect::<anyhow::Result<Vec<usize>>>()?;
     let gt_files: Vec<PathBuf> = seqs.iter().map(|seq| layout.gt_file(seq)).collect();
-    let truths = Truths::new(gt_files, lengths.clone(), rule);
+    let truths = Truths::new(gt_files, lengths, rule);
     for (t, name) in names.iter().enumerate() {
         // One pool and no barrier: the ground truths still to prepare (on the first tracker's
         // turn), then the sequences, each kind largest first so that the last to start is short.
@@ -530,7 +512,7 @@ fn run_folders(a: &Args, gt: &Path, trackers: &Path, clock: std::time::Instant) 
                 truths.prepare(k, mine);
                 None
             }
-            Job::Evaluate(i) => Some(evaluate_sequence(&layout, name, &seqs[i], lengths[i], |mine| truths.of(i, mine), Scoring { rule, vace }, mine)),
+            Job::Evaluate(i) => Some(evaluate_sequence(&layout, name, &seqs[i], truths.lengths[i], |mine| truths.of(i, mine), Scoring { rule, vace }, mine)),
         });
         // The sequences' results in seqmap order; the first error in that order wins.
         let results = done.into_iter().flatten().collect::<anyhow::Result<Vec<SequenceResult>>>()?;

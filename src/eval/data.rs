@@ -55,7 +55,12 @@ impl<T> Frames<T> {
 
     /// Each frame's items.
     pub fn iter(&self) -> impl Iterator<Item = &[T]> {
-        self.start.windows(2).map(|w| &self.items[w[0]..w[1]])
+        self.ranges().map(|r| &self.items[r])
+    }
+
+    /// Where each frame's items are in [`Self::items`].
+    fn ranges(&self) -> impl Iterator<Item = std::ops::Range<usize>> + '_ {
+        self.start.windows(2).map(|w| w[0]..w[1])
     }
 
     /// Every frame's items, one after the other.
@@ -214,17 +219,10 @@ impl EvalRow for BoxRow {
 /// Rows of one file that take part, grouped by frame without a vector per frame:
 /// frame `f`'s are `items[start[f]..start[f + 1]]`, in file order.
 struct Grouped {
-    start: Vec<usize>,
     /// (dense id, box, index of the row in the file's rows).
-    items: Vec<(usize, [f64; 4], usize)>,
+    frames: Frames<(usize, [f64; 4], usize)>,
     /// The original ids, ascending; the dense id indexes it.
     ids: Vec<i64>,
-}
-
-impl Grouped {
-    fn frame(&self, f: usize) -> &[(usize, [f64; 4], usize)] {
-        &self.items[self.start[f]..self.start[f + 1]]
-    }
 }
 
 /// The rows `keep` accepts, grouped by frame (counting sort: stable, no per-frame vectors),
@@ -264,18 +262,19 @@ fn group_rows<R: EvalRow>(rows: &[R], t: usize, keep: impl Fn(&R) -> bool, what:
         *slot += 1;
     }
     let ids = renumber_ids(&mut items, |i| &mut i.0, min_id);
-    first_error(rows, t, first_past, first_twice(&start, ids.len(), |x| (items[x].0, items[x].2)), what)?;
-    Ok(Grouped { start, items, ids })
+    let frames = Frames::from_parts(start, items);
+    first_error(rows, t, first_past, first_twice(&frames, ids.len(), |x| (frames.items()[x].0, frames.items()[x].2)), what)?;
+    Ok(Grouped { frames, ids })
 }
 
-/// Of the items grouped by frame (frame `f`'s are `start[f]..start[f + 1]`; `item(x)` gives
-/// item `x`'s dense id and row), the first row in file order whose id its frame already had.
-fn first_twice(start: &[usize], num_ids: usize, item: impl Fn(usize) -> (usize, usize)) -> Option<usize> {
+/// Of the items grouped by frame (`item(x)` gives item `x`'s dense id and row), the first row
+/// in file order whose id its frame already had.
+fn first_twice<T>(frames: &Frames<T>, num_ids: usize, item: impl Fn(usize) -> (usize, usize)) -> Option<usize> {
     // The stamp holds the frame an id was last seen in.
     let mut stamp = vec![usize::MAX; num_ids];
     let mut first: Option<usize> = None;
-    for f in 0..start.len() - 1 {
-        for x in start[f]..start[f + 1] {
+    for (f, range) in frames.ranges().enumerate() {
+        for x in range {
             let (id, row) = item(x);
             if stamp[id] == f {
                 first = Some(first.map_or(row, |m| m.min(row)));
@@ -608,17 +607,15 @@ struct GtBox {
 #[derive(Clone, Debug)]
 pub struct GroundTruth {
     num_timesteps: usize,
-    /// Frame `f`'s rows are `boxes[start[f]..start[f + 1]]`: with classes every row of the
-    /// frame (the distractor match sees them all), else the kept ones; in file order.
-    start: Vec<usize>,
-    boxes: Vec<GtBox>,
+    /// Frame by frame: with classes every row of the frame (the distractor match sees them
+    /// all), else the kept ones; in file order.
+    boxes: Frames<GtBox>,
     /// Whether frame `f` has a distractor row (only then is a match needed).
     has_distractor: Vec<bool>,
     /// Per frame, the dense ids of the kept rows, in file order.
     ids: std::sync::Arc<Frames<usize>>,
     /// The original ids of the kept rows, ascending.
     original: Vec<i64>,
-    kept: usize,
     /// (frame, line, class) of the rows whose class is none of MOTChallenge's 1–13, in file order.
     invalid_classes: Vec<(u32, usize, i64)>,
 }
@@ -701,20 +698,16 @@ impl GroundTruth {
             fill[f - 1] += 1;
         }
         let original = renumber_ids(&mut kept_ids, |i| i, min_id);
-        first_error(gt, t, first_past, first_twice(&kept_start, original.len(), |x| (kept_ids[x], kept_rows[x])), "ground truth")?;
         let mut ids = Frames::from_parts(kept_start, kept_ids);
+        first_error(gt, t, first_past, first_twice(&ids, original.len(), |x| (ids.items()[x], kept_rows[x])), "ground truth")?;
         if let Some(labels) = trackeval_labels(&original, "ground-truth")? {
             ids.items_mut().iter_mut().for_each(|id| *id = labels[*id]);
             if let Some(e) = merged_twice(&ids, &original, &labels, "ground-truth") {
                 return Err(e);
             }
         }
-        let kept = ids.items().len();
-        Ok(GroundTruth { num_timesteps: t, start, boxes, has_distractor, ids: std::sync::Arc::new(ids), original, kept, invalid_classes })
-    }
-
-    fn frame(&self, f: usize) -> &[GtBox] {
-        &self.boxes[self.start[f]..self.start[f + 1]]
+        let boxes = Frames::from_parts(start, boxes);
+        Ok(GroundTruth { num_timesteps: t, boxes, has_distractor, ids: std::sync::Arc::new(ids), original, invalid_classes })
     }
 
     /// The evaluation data of `tracker`'s rows against this ground truth.
@@ -742,7 +735,7 @@ impl GroundTruth {
                 "tracker line {line}: class {class} in column 8 (frame {frame}): TrackEval evaluates only the pedestrian class (1) and stops at a tracker row of another"
             ));
         }
-        let occupied = |f: u32| f >= 1 && k.start[f as usize] > k.start[f as usize - 1];
+        let occupied = |f: u32| f >= 1 && !k.frames[f as usize - 1].is_empty();
         if let Some(&(frame, line, class)) = self.invalid_classes.iter().filter(|c| occupied(c.0)).min_by_key(|c| (c.0, c.1)) {
             return Err(format!(
                 "ground truth line {line}: class {class} is none of MOTChallenge's classes 1–13 (TrackEval's preprocessing refuses it on frame {frame}, where the tracker has boxes)"
@@ -755,8 +748,7 @@ impl GroundTruth {
         let mut tracker_ids = Frames::with_capacity(t, tracker.len());
         let mut similarity = Frames::with_capacity(t, tracker.len() * 2);
         for f in 0..t {
-            let rows = self.frame(f);
-            let boxes = k.frame(f);
+            let (rows, boxes) = (&self.boxes[f], &k.frames[f]);
             // Each IoU once: the distractor match and the similarity read the same ones.
             finder.find(rows, boxes, |r| &r.bbox, |b| &b.1, &mut overlaps);
             removed.clear();
@@ -812,7 +804,7 @@ impl GroundTruth {
         }
         Ok(SequenceData {
             num_timesteps: t,
-            num_gt_dets: self.kept,
+            num_gt_dets: self.ids.items().len(),
             num_tracker_dets: tracker_ids.items().len(),
             num_gt_ids: self.original.len(),
             num_tracker_ids: tracker_original.len(),
