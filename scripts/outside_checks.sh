@@ -60,6 +60,9 @@ while IFS=$'\t' read -r file args refusal; do
   theirs=$("$py" "$here/cvat_count.py" "$xml" $args)
   [[ "$ours" == "$theirs" ]] || { echo "FAIL: $file: footing $ours, independent count $theirs"; exit 1; }
   echo "outside: $file with $args: $ours, as the independent count"
+  # CVAT for images: the same images and boxes as Datumaro, the format's reference, reads.
+  # shellcheck disable=SC2086
+  "$py" "$here/datumaro_cvat_images.py" "$bin" "$xml" $args || exit 1
 done < "$here/outside_cvat.tsv"
 
 # MOTChallenge ground truth as TrackEval reads it, and TrackEval's own numbers on MOT17.

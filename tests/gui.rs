@@ -485,6 +485,30 @@ fn cvat_file(dir: &std::path::Path, name: &str, label: &str, frames: u32) -> std
 }
 
 #[test]
+fn the_label_dialog_lists_the_empty_label_as_no_label_and_imports_it_as_chosen() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut h = harness(App::new(doc(Sequence::new("video", 640, 480, 50, 25.0))));
+    h.run();
+    // Datumaro writes unlabelled shapes as `label=""`.
+    let xml = "<annotations><version>1.1</version><meta><task><name>t</name><size>2</size></task></meta>\n\
+        <image id=\"0\" name=\"a.jpg\" width=\"320\" height=\"240\"><box label=\"\" xtl=\"1\" ytl=\"2\" xbr=\"31\" ybr=\"92\"/></image>\n\
+        <image id=\"1\" name=\"b.jpg\" width=\"320\" height=\"240\"><box label=\"\" xtl=\"3\" ytl=\"2\" xbr=\"33\" ybr=\"92\"/></image></annotations>\n";
+    let file = dir.path().join("datumaro.xml");
+    std::fs::write(&file, xml).unwrap();
+    h.state_mut().push(footing::gui::UiCommand::Open(file));
+    h.run();
+    let dialog = h.state().label_dialog.as_ref().expect("asks what the empty label becomes");
+    assert_eq!((dialog.rows[0].0.as_str(), dialog.rows[0].1.as_str()), ("", "2 box"));
+    let _shown = h.get_by_label("(no label)");
+    h.state_mut().label_dialog.as_mut().unwrap().rows[0].2 = footing::formats::LabelChoice::Body;
+    h.get_by_label("Import").click();
+    h.run();
+    assert!(h.state().label_dialog.is_none());
+    let seq = &h.state().doc.dataset.sequences[0];
+    assert_eq!((seq.frame_count, seq.box_count()), (2, 2), "two images, two boxes");
+}
+
+#[test]
 fn a_cvat_file_with_unknown_labels_asks_for_a_mapping_and_lands_as_one_undo_step() {
     let dir = tempfile::tempdir().unwrap();
     let mut seq = Sequence::new("video", 640, 480, 50, 25.0);

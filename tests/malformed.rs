@@ -9,7 +9,8 @@ use footing::model::Target;
 fn error_of(path: &Path) -> String {
     let name = path.file_name().unwrap().to_string_lossy();
     let result = std::panic::catch_unwind(|| {
-        if name.ends_with(".footing.json") {
+        // `import_*` files are what a user hands `footing import` by mistake (a project, JSON).
+        if name.ends_with(".footing.json") && !name.starts_with("import_") {
             footing::project::load(path).map(|_| ()).map_err(|e| e.to_string())
         } else {
             formats::import(path, Target::Body).map(|_| ()).map_err(|e| e.to_string())

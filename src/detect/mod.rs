@@ -13,6 +13,7 @@ mod onnx_dims;
 pub mod prefill;
 pub mod resumable;
 pub mod runtime;
+mod wheel_bytes;
 
 use std::path::PathBuf;
 
@@ -28,8 +29,8 @@ pub enum DetectError {
     RuntimeMissing { searched: String },
     #[error("ONNX Runtime at {path} could not be loaded: {cause}")]
     RuntimeLoad { path: PathBuf, cause: String },
-    #[error("model `{name}` ({file}) not found; looked in: {searched}.\n  Set FOOTING_MODELS to the folder that holds it, or pass the path of an .onnx file.")]
-    ModelMissing { name: String, file: String, searched: String },
+    #[error("model `{name}` ({file}) not found; looked in: {searched}.\n  {hint}")]
+    ModelMissing { name: String, file: String, searched: String, hint: String },
     #[error("`{arg}` is neither a known model ({names}) nor an .onnx file")]
     ModelNotAFile { arg: String, names: String },
     #[error("{path}: sha256 {actual} is not {name}'s ({expected}); the file is damaged or another model")]

@@ -96,6 +96,7 @@ struct RawBox {
     group_id: Option<u32>,
     /// Image boxes only (a track's boxes carry its label).
     label: Option<Box<str>>,
+    /// A track box's task; an image box's image group (`Scan::image_groups`).
     task: usize,
     /// Byte offset of the element (lines are counted only for error messages).
     at: usize,
@@ -205,13 +206,11 @@ struct Scan {
     stack: Vec<Cow<'static, str>>,
     tracks: Vec<RawTrack>,
     image_boxes: Vec<RawBox>,
-    /// The open `<image>`: its frame, task and offset.
+    /// The open `<image>`: its frame, image group and offset.
     image_frame: Option<(u32, usize, usize)>,
     images_seen: usize,
-    /// Images per task so far (a project export numbers frames within each task).
-    task_images: Vec<u32>,
-    /// The largest image size per task.
-    image_size: BTreeMap<usize, (u32, u32)>,
+    /// CVAT for images: the images of each (task, subset), in file order.
+    image_groups: Vec<ImageGroup>,
     current_box: Option<RawBox>,
     current_attr: Option<(BoxAttr, usize)>,
     /// Inside a shape Footing reads past: the stack depth of that element.
@@ -231,6 +230,19 @@ impl Scan {
     fn at_top_level(&self) -> bool {
         self.stack.len() == 1 && self.current_box.is_none() && self.current_attr.is_none() && self.image_frame.is_none() && self.skip_at.is_none()
     }
+}
+
+/// The images of one (task, subset) of a CVAT-for-images file: its frames are the `<image>`
+/// elements as listed (an id listed twice is one image, as Datumaro merges it). The task's
+/// `<size>` is not a limit: Datumaro writes tasks smaller than the images under them.
+#[derive(Clone, Debug, Default)]
+struct ImageGroup {
+    task: usize,
+    subset: Option<String>,
+    /// Image id → frame (its place in the listing).
+    frames: std::collections::HashMap<u32, u32>,
+    /// The largest image size listed.
+    size: Option<(u32, u32)>,
 }
 
 /// Below this size one thread is quick enough.
@@ -336,7 +348,8 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                     (Some("meta"), "project") => st.meta.project = Some(String::new()),
                     (Some("annotations"), "track") => {
                         let a = p.attrs(e, offset)?;
-                        let label = get(&a, "label").ok_or_else(|| p.err(offset, "missing label"))?.to_string();
+                        // No label reads as the empty one, as Datumaro reads it: mapped like any other.
+                        let label = get(&a, "label").unwrap_or_default().to_string();
                         let group_id = opt_u32(p, &a, "group_id", offset)?.filter(|g| *g != 0);
                         let task = task_of(p, st, &a, offset)?;
                         st.tracks.push(RawTrack { label, group_id, task, at: offset, boxes: Vec::new() });
@@ -344,18 +357,29 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                     (Some("annotations"), "image") => {
                         let a = p.attrs(e, offset)?;
                         let id = req_u32(p, &a, "id", offset)?;
-                        let task = task_of(p, st, &a, offset)?;
-                        let frame = relative(&st.meta.task(task), p, id, offset)?;
-                        if st.task_images.len() <= task {
-                            st.task_images.resize(task + 1, 0);
-                        }
-                        st.task_images[task] += 1;
-                        if let (Some(w), Some(h)) = (opt_u32(p, &a, "width", offset)?, opt_u32(p, &a, "height", offset)?) {
-                            let size = st.image_size.entry(task).or_insert((w, h));
-                            *size = (size.0.max(w), size.1.max(h));
+                        let subset = get(&a, "subset").map(str::to_string);
+                        let task = image_task(p, st, &a, subset.as_deref(), offset)?;
+                        let subset = subset.or_else(|| st.meta.task(task).subset.clone());
+                        let g = match st.image_groups.iter().position(|g| g.task == task && g.subset == subset) {
+                            Some(g) => g,
+                            None => {
+                                st.image_groups.push(ImageGroup { task, subset, ..ImageGroup::default() });
+                                st.image_groups.len() - 1
+                            }
+                        };
+                        let size = match (opt_u32(p, &a, "width", offset)?, opt_u32(p, &a, "height", offset)?) {
+                            (Some(w), Some(h)) => Some((w, h)),
+                            _ => None,
+                        };
+                        let group = &mut st.image_groups[g];
+                        let next = group.frames.len() as u32;
+                        let frame = *group.frames.entry(id).or_insert(next);
+                        if let Some((w, h)) = size {
+                            let at = group.size.get_or_insert((w, h));
+                            *at = (at.0.max(w), at.1.max(h));
                         }
                         st.images_seen += 1;
-                        st.image_frame = Some((frame, task, offset));
+                        st.image_frame = Some((frame, g, offset));
                     }
                     (Some("track"), "box") => {
                         let a = p.attrs(e, offset)?;
@@ -380,10 +404,10 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                     }
                     (Some("image"), "box") => {
                         let a = p.attrs(e, offset)?;
-                        let Some((frame, task, _)) = st.image_frame else {
+                        let Some((frame, group, _)) = st.image_frame else {
                             return Err(p.err(offset, "<box> inside an <image> that is not directly under <annotations>"));
                         };
-                        let label = get(&a, "label").ok_or_else(|| p.err(offset, "missing label"))?;
+                        let label = get(&a, "label").unwrap_or_default();
                         st.current_box = Some(RawBox {
                             frame,
                             keyframe: true,
@@ -394,7 +418,7 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                             track_id: None,
                             group_id: opt_u32(p, &a, "group_id", offset)?.filter(|g| *g != 0),
                             label: Some(label.into()),
-                            task,
+                            task: group,
                             at: offset,
                         });
                     }
@@ -407,7 +431,7 @@ fn scan(p: &Parser, st: &mut Scan, start: usize, end: usize, quick_xml_checks_en
                         };
                         // A shape of another kind directly under <annotations> is only a tag (video tags).
                         if parent != "annotations" || kind == ShapeKind::Tag {
-                            st.other_shapes.add(label.as_deref().unwrap_or("(no label)"), kind, 1);
+                            st.other_shapes.add(label.as_deref().unwrap_or_default(), kind, 1);
                         }
                         skipped = true;
                     }
@@ -517,6 +541,19 @@ fn attr_name(a: BoxAttr) -> &'static str {
     }
 }
 
+/// The task of an `<image>`: the one its `task_id` names, else in a project export the one task
+/// of its `subset` (Datumaro's project files tie images to tasks only by subset), else the first.
+fn image_task(p: &Parser, st: &Scan, a: &Attrs<'_>, subset: Option<&str>, offset: usize) -> Result<usize, FormatError> {
+    if a.iter().any(|(k, _)| *k == "task_id") || st.meta.tasks.len() < 2 {
+        return task_of(p, st, a, offset);
+    }
+    let mut of_subset = st.meta.tasks.iter().enumerate().filter(|(_, t)| subset.is_some() && t.subset.as_deref() == subset);
+    Ok(match (of_subset.next(), of_subset.next()) {
+        (Some((i, _)), None) => i,
+        _ => 0,
+    })
+}
+
 /// The task index of a track or image: its `task_id` attribute in a project export.
 fn task_of(p: &Parser, st: &Scan, a: &Attrs<'_>, offset: usize) -> Result<usize, FormatError> {
     let id = opt_u32(p, a, "task_id", offset)?;
@@ -594,55 +631,83 @@ fn finish(p: &Parser, st: Scan, labels: &LabelMap) -> Result<Parsed, FormatError
     if st.rotated > 0 {
         notes.push(format!("{}: {} rotated boxes imported as their axis-aligned bounds", p.path.display(), st.rotated));
     }
-    let task_count = st.meta.tasks.len().max(1);
-    let mut tracks: Vec<Vec<RawTrack>> = vec![Vec::new(); task_count];
-    for t in st.tracks.into_iter().filter(|t| target_of(&t.label).is_some()) {
-        tracks[t.task].push(t);
-    }
-    let mut image_boxes: Vec<Vec<RawBox>> = vec![Vec::new(); task_count];
-    for b in st.image_boxes {
-        if target_of(b.label.as_deref().unwrap_or_default()).is_some() {
-            image_boxes[b.task].push(b);
-        }
-    }
-    let mut sequences = Vec::with_capacity(task_count);
+    let mut sequences = Vec::new();
     let mut names_seen: BTreeSet<String> = BTreeSet::new();
-    for (i, (task_tracks, task_boxes)) in tracks.into_iter().zip(image_boxes).enumerate() {
-        let task = st.meta.task(i);
-        let images = st.task_images.get(i).copied().unwrap_or(if task_count == 1 { st.images_seen as u32 } else { 0 });
-        let max_frame = task_tracks.iter().flat_map(|t| t.boxes.iter()).chain(&task_boxes).map(|b| b.frame + 1).max().unwrap_or(0);
-        let frame_count = task.size.unwrap_or(max_frame.max(images)).max(max_frame);
-        if let Some(e) = crate::limits::frames_error(u64::from(frame_count)) {
-            return Err(FormatError::file(p.path, format!("task {}: {e}", task.name.as_deref().unwrap_or("?"))));
-        }
-        let (width, height) = match (task.width.or(st.meta.width), task.height.or(st.meta.height), st.image_size.get(&i)) {
-            (Some(w), Some(h), _) => (w, h),
-            (_, _, Some(wh)) => *wh,
-            _ => {
-                let all = task_tracks.iter().flat_map(|t| t.boxes.iter()).chain(&task_boxes);
-                let w = all.clone().map(|b| b.bbox.right()).fold(1.0f64, f64::max).ceil() as u32;
-                let h = all.map(|b| b.bbox.bottom()).fold(1.0f64, f64::max).ceil() as u32;
-                (w, h)
-            }
-        };
-        let mut name = task
-            .name
+    let base_name = |task: &TaskMeta| {
+        task.name
             .clone()
             .filter(|n| !n.trim().is_empty())
-            .unwrap_or_else(|| p.path.file_stem().map_or_else(|| "sequence".into(), |s| s.to_string_lossy().into_owned()));
-        if !names_seen.insert(name.clone()) {
-            name = format!("{name} (task {})", task.id.map_or_else(|| (i + 1).to_string(), |id| id.to_string()));
-            names_seen.insert(name.clone());
+            .unwrap_or_else(|| p.path.file_stem().map_or_else(|| "sequence".into(), |s| s.to_string_lossy().into_owned()))
+    };
+    let mut unique = |name: String, task: &TaskMeta, i: usize| {
+        if names_seen.insert(name.clone()) {
+            return name;
         }
-        let mut seq = Sequence::new(name, width, height, frame_count, 25.0);
-        if mode_images {
-            assemble_images(p, &mut seq, task_boxes, &target_of, &mut notes)?;
-        } else {
+        let name = format!("{name} (task {})", task.id.map_or_else(|| (i + 1).to_string(), |id| id.to_string()));
+        names_seen.insert(name.clone());
+        name
+    };
+    let check_frames = |task: &TaskMeta, frame_count: u32| match crate::limits::frames_error(u64::from(frame_count)) {
+        Some(e) => Err(FormatError::file(p.path, format!("task {}: {e}", task.name.as_deref().unwrap_or("?")))),
+        None => Ok(()),
+    };
+    if mode_images {
+        // One sequence per (task, subset), tasks in file order and a task's subsets as listed.
+        let groups = st.image_groups;
+        let mut boxes: Vec<Vec<RawBox>> = vec![Vec::new(); groups.len()];
+        for b in st.image_boxes.into_iter().filter(|b| target_of(b.label.as_deref().unwrap_or_default()).is_some()) {
+            boxes[b.task].push(b);
+        }
+        let mut order: Vec<usize> = (0..groups.len()).collect();
+        order.sort_by_key(|&g| groups[g].task);
+        for g in order {
+            let group = &groups[g];
+            let task = st.meta.task(group.task);
+            let frame_count = group.frames.len() as u32;
+            check_frames(&task, frame_count)?;
+            let (width, height) = frame_size(task.width.or(st.meta.width), task.height.or(st.meta.height), group.size, boxes[g].iter());
+            let mut name = base_name(&task);
+            let split = groups.iter().filter(|o| o.task == group.task).count() > 1;
+            if let (true, Some(subset)) = (split, &group.subset) {
+                name = format!("{name} ({subset})");
+            }
+            let mut seq = Sequence::new(unique(name, &task, group.task), width, height, frame_count, 25.0);
+            assemble_images(p, &mut seq, std::mem::take(&mut boxes[g]), &target_of, &mut notes)?;
+            sequences.push(seq);
+        }
+    } else {
+        let task_count = st.meta.tasks.len().max(1);
+        let mut tracks: Vec<Vec<RawTrack>> = vec![Vec::new(); task_count];
+        for t in st.tracks.into_iter().filter(|t| target_of(&t.label).is_some()) {
+            tracks[t.task].push(t);
+        }
+        for (i, task_tracks) in tracks.into_iter().enumerate() {
+            let task = st.meta.task(i);
+            let max_frame = task_tracks.iter().flat_map(|t| t.boxes.iter()).map(|b| b.frame + 1).max().unwrap_or(0);
+            let frame_count = task.size.unwrap_or(max_frame).max(max_frame);
+            check_frames(&task, frame_count)?;
+            let (width, height) =
+                frame_size(task.width.or(st.meta.width), task.height.or(st.meta.height), None, task_tracks.iter().flat_map(|t| t.boxes.iter()));
+            let mut seq = Sequence::new(unique(base_name(&task), &task, i), width, height, frame_count, 25.0);
             assemble_tracks(p, &mut seq, task_tracks, &target_of, &mut notes)?;
+            sequences.push(seq);
         }
-        sequences.push(seq);
     }
     Ok(Parsed { sequences, mode_images, project: st.meta.project.filter(|n| !n.is_empty()), notes, counts, skipped_boxes })
+}
+
+/// A sequence's frame size: `<original_size>`, else the largest image listed, else what holds
+/// every box.
+fn frame_size<'b>(width: Option<u32>, height: Option<u32>, images: Option<(u32, u32)>, boxes: impl Iterator<Item = &'b RawBox> + Clone) -> (u32, u32) {
+    match (width, height, images) {
+        (Some(w), Some(h), _) => (w, h),
+        (_, _, Some(wh)) => wh,
+        _ => {
+            let w = boxes.clone().map(|b| b.bbox.right()).fold(1.0f64, f64::max).ceil() as u32;
+            let h = boxes.map(|b| b.bbox.bottom()).fold(1.0f64, f64::max).ceil() as u32;
+            (w, h)
+        }
+    }
 }
 
 fn close(p: &Parser, name: &str, st: &mut Scan, offset: usize) -> Result<(), FormatError> {

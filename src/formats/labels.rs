@@ -80,15 +80,21 @@ impl LabelChoice {
 }
 
 /// `NAME=body|face|skip` as given on the command line (the name as written in the file,
-/// case-sensitive; it may itself hold `=`: the last one splits).
+/// case-sensitive; it may itself hold `=`: the last one splits). The name may be empty:
+/// `=skip` maps shapes whose label is empty (Datumaro writes `label=""` for unlabelled ones).
 pub fn parse_label_arg(arg: &str) -> Result<(String, LabelChoice), String> {
     let (name, choice) = arg.rsplit_once('=').ok_or_else(|| format!("'{arg}' is not NAME=body|face|skip"))?;
     let choice = LabelChoice::parse(choice.trim()).ok_or_else(|| format!("'{arg}': '{choice}' is not body, face or skip"))?;
-    if name.is_empty() {
-        return Err(format!("'{arg}': the label name is empty"));
-    }
     Ok((name.to_string(), choice))
 }
+
+/// How a label name is shown to people: the empty name as `(no label)`, every other as written.
+pub fn shown(label: &str) -> &str {
+    if label.is_empty() { NO_LABEL } else { label }
+}
+
+/// What [`shown`] prints for the empty label name.
+pub const NO_LABEL: &str = "(no label)";
 
 /// Label name → choice, as the user gave it.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -227,9 +233,9 @@ impl UnmappedLabels {
 impl fmt::Display for UnmappedLabels {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "labels that are neither body nor face need a mapping (--label NAME=body|face|skip):")?;
-        let width = self.0.iter().map(|u| u.label.chars().count()).max().unwrap_or(0);
+        let width = self.0.iter().map(|u| shown(&u.label).chars().count()).max().unwrap_or(0);
         for u in &self.0 {
-            writeln!(f, "  {:width$}  {}", u.label, u.counts_text())?;
+            writeln!(f, "  {:width$}  {}", shown(&u.label), u.counts_text())?;
         }
         write!(f, "to import, add for example: {}", self.suggested_args())
     }
@@ -244,6 +250,7 @@ mod tests {
         assert_eq!(parse_label_arg("person=body"), Ok(("person".into(), LabelChoice::Body)));
         assert_eq!(parse_label_arg("a=b=skip"), Ok(("a=b".into(), LabelChoice::Skip)));
         assert!(parse_label_arg("person").is_err());
+        assert_eq!(parse_label_arg("=skip"), Ok((String::new(), LabelChoice::Skip)), "the empty label is mappable");
         assert!(parse_label_arg("person=car").is_err());
         assert!(LabelMap::from_args(&["x=body".into(), "x=face".into()]).is_err());
         let mut counts = LabelCounts::default();
@@ -261,5 +268,18 @@ mod tests {
         assert!(text.contains("Person  3 box") && text.contains("z U k   2 polygon"), "{text}");
         let mapped = LabelMap::from_args(&["Person=body".into(), "z U k=skip".into()]).unwrap();
         assert!(counts.unmapped(&mapped).is_empty());
+    }
+
+    #[test]
+    fn the_empty_label_is_shown_named_and_its_suggested_argument_parses_back() {
+        let mut counts = LabelCounts::default();
+        counts.add("", ShapeKind::Box, 4);
+        let unmapped = UnmappedLabels(counts.unmapped(&LabelMap::default()));
+        assert!(unmapped.to_string().contains("(no label)  4 box"), "{unmapped}");
+        assert_eq!(unmapped.suggested_args(), "--label =skip");
+        let arg = unmapped.suggested_args().strip_prefix("--label ").unwrap().to_string();
+        let map = LabelMap::from_args(&[arg]).unwrap();
+        assert!(counts.unmapped(&map).is_empty(), "the suggestion is a fix that works");
+        assert_eq!(map.resolve(""), Some(LabelChoice::Skip));
     }
 }

@@ -176,7 +176,11 @@ pub fn import_with(input: &Path, opts: &ImportOptions) -> Result<Imported, Forma
 
 fn import_file(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatError> {
     let head = crate::limits::read_file(input).map_err(|e| FormatError::io(input, e))?;
-    let text_start = String::from_utf8_lossy(&head[..head.len().min(512)]).trim_start().to_string();
+    let text_start = String::from_utf8_lossy(&head[..head.len().min(512)]).trim_start_matches(|c: char| c.is_whitespace() || c == '\u{feff}').to_string();
+    let ext = input.extension().map(|e| e.to_string_lossy().to_ascii_lowercase()).unwrap_or_default();
+    if let Some(refusal) = not_importable(input, &text_start, &ext) {
+        return Err(refusal);
+    }
     if text_start.starts_with('<') {
         let extras = Extras::path_for(input);
         // The sidecar (tens of MB of JSON for a long sequence) parses beside the XML.
@@ -204,6 +208,10 @@ fn import_file(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatErr
     }
     let text = String::from_utf8(head).map_err(|e| FormatError::file(input, format!("not UTF-8 text: {e}")))?;
     let rows = mot::parse(&text, input)?;
+    if rows.is_empty() && !opts.allow_empty {
+        let what = if text.trim().is_empty() { "the file is empty" } else { "the file holds no rows (only comments)" };
+        return Err(FormatError::file(input, format!("0 boxes imported: {what} (pass --allow-empty to import the empty sequence anyway)")));
+    }
     let info_path = input.parent().and_then(Path::parent).map(|p| p.join("seqinfo.ini"));
     let info = match info_path.filter(|p| p.exists()) {
         Some(p) => Some((seqinfo::SeqInfo::read(&p)?, p)),
@@ -212,6 +220,29 @@ fn import_file(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatErr
     let name = info.as_ref().map(|(i, _)| i.name.clone()).unwrap_or_else(|| stem(input));
     let one = import_mot(&rows, &name, info, input, input.parent().and_then(Path::parent), opts)?;
     Ok(Imported { kind: InputKind::MotFile, ..one })
+}
+
+/// Files `import` must not read as MOT text although they do not start with `<`: an empty or
+/// non-XML `.xml` (not CVAT XML, whatever MOT would make of it), a Footing project, other JSON.
+fn not_importable(input: &Path, text_start: &str, ext: &str) -> Option<FormatError> {
+    if ext == "xml" && !text_start.starts_with('<') {
+        let what = if text_start.is_empty() { "the file is empty" } else { "it does not start with '<'" };
+        return Some(FormatError::file(input, format!("not CVAT XML: {what} (CVAT XML starts with <?xml or <annotations>)")));
+    }
+    if text_start.starts_with('{') || text_start.starts_with('[') {
+        let name = input.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let compact: String = text_start.chars().filter(|c| !c.is_whitespace()).collect();
+        let message = if name.ends_with(".footing.json") || compact.starts_with("{\"format\":\"footing-project\"") {
+            format!(
+                "this is a Footing project, not a file to import: open it (`footing open {name}`, or File → Open in the app), \
+                 or write it out as MOT or CVAT with `footing export {name} --format mot|cvat-video|cvat-images -o OUT`"
+            )
+        } else {
+            "JSON is not a format `footing import` reads (CVAT XML, MOT text, a MOT or TrackEval folder)".to_string()
+        };
+        return Some(FormatError::file(input, message));
+    }
+    None
 }
 
 /// Why a CVAT import read no box.
@@ -317,6 +348,9 @@ fn import_folder(dir: &Path, opts: &ImportOptions) -> Result<Imported, FormatErr
         }
         let name = info.as_ref().map(|(i, _)| i.name.clone()).unwrap_or_else(|| stem(dir));
         let rows = mot::read(&gt)?;
+        if rows.is_empty() && !opts.allow_empty {
+            return Err(FormatError::file(&gt, "0 boxes imported: the file holds no rows (pass --allow-empty to import the empty sequence anyway)"));
+        }
         let info = match info {
             Some(i) => Some(i),
             None => first_image_size(&dir.join("img1")).map(|(w, h)| {
@@ -359,7 +393,9 @@ fn import_folder(dir: &Path, opts: &ImportOptions) -> Result<Imported, FormatErr
             .collect();
         seqs.sort();
         for s in seqs {
-            let one = import_folder(&s, &ImportOptions { target: t, ..opts.clone() })?;
+            // One target of a sequence may have no boxes (a sequence without faces): only the
+            // whole layout must hold some.
+            let one = import_folder(&s, &ImportOptions { target: t, allow_empty: true, ..opts.clone() })?;
             notes.extend(one.notes);
             let incoming = one.dataset.sequences.into_iter().next().expect("one sequence");
             match dataset.sequence_index(&incoming.name) {
@@ -367,6 +403,9 @@ fn import_folder(dir: &Path, opts: &ImportOptions) -> Result<Imported, FormatErr
                 Some(i) => merge_target(&mut dataset.sequences[i], incoming, t),
             }
         }
+    }
+    if dataset.sequences.iter().all(|s| s.box_count() == 0) && !opts.allow_empty {
+        return Err(FormatError::file(dir, "0 boxes imported: every gt.txt of the layout is empty (pass --allow-empty to import the empty sequences anyway)"));
     }
     Ok(Imported { dataset, kind: InputKind::TrackEvalGt, notes })
 }

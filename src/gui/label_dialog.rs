@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use crate::formats::labels::{LabelChoice, LabelMap, UnmappedLabels};
+use crate::formats::labels::{self, LabelChoice, LabelMap, UnmappedLabels};
 
 pub struct LabelDialog {
     pub path: PathBuf,
@@ -56,11 +56,12 @@ impl LabelDialog {
                 ui.strong("becomes");
                 ui.end_row();
                 for (label, counts, choice) in &mut self.rows {
-                    ui.label(label.as_str());
+                    let shown = labels::shown(label);
+                    ui.label(shown);
                     ui.label(counts.as_str());
                     ui.horizontal(|ui| {
                         for c in LabelChoice::ALL {
-                            ui.selectable_value(choice, c, c.name()).on_hover_text(format!("{label} → {}", c.name()));
+                            ui.selectable_value(choice, c, c.name()).on_hover_text(format!("{shown} → {}", c.name()));
                         }
                     });
                     ui.end_row();

@@ -180,9 +180,33 @@ fn push_state(track: &mut Vec<Keyframe>, f: u32, state: Option<(BBox, bool)>) {
 /// make the file depend only on the frames and the ffmpeg build — the scaler's too: its SIMD
 /// kernels for RGB → YUV round differently from CPU to CPU (an AMD EPYC with AVX2 gave other
 /// bytes than the machine that first made the sample), its bit-exact path does not.
+///
+/// x264 too: its AVX-512 kernels (mbtree's float propagation among them) round differently
+/// from its AVX2 ones, so on an AVX-512 CPU one GOP of the sample came out other bytes. Where
+/// the CPU has AVX2, x264 is held to the AVX2 set, the same on both kinds of machine.
 fn start_encoder(path: &Path, fps: f64) -> anyhow::Result<std::process::Child> {
-    let encode = "-c:v libx264 -preset slow -crf 23 -g 50 -bf 2 -threads 1 -vf scale=out_range=tv:flags=bitexact+accurate_rnd,format=yuv420p -map_metadata -1 -fflags +bitexact -flags:v +bitexact";
-    crate::media::encode::rgb_encoder(path, WIDTH, HEIGHT, fps, encode)
+    let mut encode = "-c:v libx264 -preset slow -crf 23 -g 50 -bf 2 -threads 1 -vf scale=out_range=tv:flags=bitexact+accurate_rnd,format=yuv420p -map_metadata -1 -fflags +bitexact -flags:v +bitexact".to_string();
+    if let Some(asm) = x264_cpu_set() {
+        encode.push_str(&format!(" -x264-params asm={asm}"));
+    }
+    crate::media::encode::rgb_encoder(path, WIDTH, HEIGHT, fps, &encode)
+}
+
+/// x264's instruction sets up to AVX2, when this CPU has them all (naming one it lacks would
+/// crash the encoder); `None` elsewhere, where x264 picks for itself.
+fn x264_cpu_set() -> Option<&'static str> {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let avx2 = std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+            && std::arch::is_x86_feature_detected!("bmi2")
+            && std::arch::is_x86_feature_detected!("lzcnt")
+            && std::arch::is_x86_feature_detected!("sse4.2");
+        if avx2 {
+            return Some("MMX2,SSE,SSE2,SSE2Fast,LZCNT,SSE3,SSSE3,SSE4.2,AVX,FMA3,BMI2,AVX2");
+        }
+    }
+    None
 }
 
 /// What `write` produced.
