@@ -1,34 +1,18 @@
 //! Footing: ground truth for tracking people's bodies and faces in egocentric robot video.
 //!
-//! The library is GUI-free. `model` holds the data, `edit` is the only way to change it,
-//! `project` and `formats` read and write files, `track` and `eval` run and score trackers.
+//! This package is the `footing` command (`cli`) over the library crates in `crates/`, each of
+//! which may use only the ones below it (docs/architecture.md): `footing-fs` → `footing-model`
+//! → `footing-formats` → `footing-media` → `footing-eval` → `footing-detect` → `footing-app`.
+//! Their modules are re-exported here under the names the tests and the CLI use.
 
-pub mod anonymize;
 pub mod cli;
-pub mod compare;
-pub mod detect;
-pub mod edit;
-pub mod effort;
-pub mod eval;
-pub mod failures;
-pub mod fill;
-pub mod formats;
-pub mod generate;
-pub mod grid;
+
+pub use footing_detect::{anonymize, detect, open, setup, synth};
+pub use footing_eval::{compare, effort, eval, failures, grid, report, track};
+pub use footing_formats::{formats, project};
+pub use footing_fs::{limits, pages, paths};
+pub use footing_media::media;
+pub use footing_model::{edit, fill, generate, model, names, qa, suggest};
+
 #[cfg(feature = "gui")]
-pub mod gui;
-pub mod jobs;
-pub mod limits;
-pub mod media;
-pub mod model;
-pub mod names;
-pub mod open;
-pub mod pages;
-pub mod paths;
-pub mod project;
-pub mod qa;
-pub mod report;
-pub mod setup;
-pub mod suggest;
-pub mod synth;
-pub mod track;
+pub use footing_app::{gui, jobs};

@@ -3,7 +3,7 @@
 //! the leak check (independent face detectors on the written video) finds nothing on the
 //! anonymised sample but finds the face a deliberately shrunk box leaves open.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

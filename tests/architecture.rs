@@ -1,13 +1,23 @@
 //! The house rules that code review would otherwise have to remember (docs/architecture.md):
-//! no import cycle between top-level modules, the data and format layers never reach media,
-//! setup, detection or the app, GUI files stay small, panels never see the `App`, and the
-//! README's key table is the one the app shows.
+//! the crate table there is the crate graph `cargo metadata` reports, no crate uses one above
+//! it; inside the crates no import cycle between top-level modules, the data and format layers
+//! never reach media, setup, detection or the app; GUI files stay small, panels never see the
+//! `App`, and the user guide's key table is the one the app shows.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-fn src() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("src")
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Every source folder: the binary's `src/` and each library crate's `crates/*/src/`.
+fn source_roots() -> Vec<PathBuf> {
+    let mut roots = vec![root().join("src")];
+    let mut crates: Vec<PathBuf> = std::fs::read_dir(root().join("crates")).unwrap().flatten().map(|e| e.path().join("src")).filter(|p| p.is_dir()).collect();
+    crates.sort();
+    roots.extend(crates);
+    roots
 }
 
 fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
@@ -21,10 +31,11 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// The top-level modules, each with the files it is made of.
+/// The top-level modules of every crate (their names are unique across crates, and each crate
+/// re-exports the modules below it under the same names), each with the files it is made of.
 fn modules() -> BTreeMap<String, Vec<PathBuf>> {
     let mut m: BTreeMap<String, Vec<PathBuf>> = BTreeMap::new();
-    for e in std::fs::read_dir(src()).unwrap().flatten() {
+    for e in source_roots().iter().flat_map(|r| std::fs::read_dir(r).unwrap().flatten()) {
         let p = e.path();
         let name = p.file_stem().unwrap().to_string_lossy().into_owned();
         if name == "lib" || name == "main" {
@@ -114,7 +125,7 @@ fn reach(g: &BTreeMap<String, BTreeSet<String>>, from: &str) -> BTreeSet<String>
 #[test]
 fn no_import_cycle_between_top_level_modules() {
     let g = graph();
-    assert!(g.contains_key("formats") && g.contains_key("media") && g["cli"].contains("formats"), "the scan found the modules: {g:?}");
+    assert!(g.contains_key("formats") && g.contains_key("media") && g.contains_key("gui") && g["cli"].contains("formats"), "the scan found the modules: {g:?}");
     let cycles: Vec<String> = g.keys().filter(|m| reach(&g, m).contains(*m)).map(|m| format!("{m} -> {:?}", g[m])).collect();
     assert!(cycles.is_empty(), "modules in a cycle:\n{}", cycles.join("\n"));
 }
@@ -137,7 +148,7 @@ fn the_data_and_format_layers_never_reach_media_setup_detection_or_the_app() {
 #[test]
 fn gui_files_stay_small_and_panels_never_see_the_app() {
     let mut files = Vec::new();
-    rust_files(&src().join("gui"), &mut files);
+    rust_files(&root().join("crates/app/src/gui"), &mut files);
     assert!(files.len() > 10);
     for f in &files {
         let text = std::fs::read_to_string(f).unwrap();
@@ -154,11 +165,75 @@ fn gui_files_stay_small_and_panels_never_see_the_app() {
 
 #[cfg(feature = "gui")]
 #[test]
-fn the_readme_key_table_is_the_one_the_app_shows() {
-    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")).unwrap();
+fn the_guides_key_table_is_the_one_the_app_shows() {
+    let guide = std::fs::read_to_string(root().join(KEY_TABLE_FILE)).unwrap();
     let table = footing::gui::keymap::markdown_table();
-    let (begin, end) = ("<!-- keys: generated from src/gui/keymap.rs -->\n", "<!-- /keys -->");
-    let start = readme.find(begin).expect("the README marks its key table") + begin.len();
-    let stop = start + readme[start..].find(end).expect("the README ends its key table");
-    assert_eq!(readme[start..stop], table, "the README's key table drifted from keymap::BINDINGS; paste this:\n{table}");
+    let (begin, end) = ("<!-- keys: generated from crates/app/src/gui/keymap.rs -->\n", "<!-- /keys -->");
+    let start = guide.find(begin).expect("the guide marks its key table") + begin.len();
+    let stop = start + guide[start..].find(end).expect("the guide ends its key table");
+    assert_eq!(guide[start..stop], table, "{KEY_TABLE_FILE}'s key table drifted from keymap::BINDINGS; paste this:\n{table}");
+}
+
+/// Where the key table lives.
+const KEY_TABLE_FILE: &str = "README.md";
+
+/// The crates and what each depends on (normal dependencies among the workspace's crates), as
+/// `cargo metadata` reports them.
+fn crate_graph() -> BTreeMap<String, BTreeSet<String>> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let out = std::process::Command::new(cargo)
+        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+        .current_dir(root())
+        .output()
+        .expect("cargo metadata runs");
+    assert!(out.status.success(), "cargo metadata: {}", String::from_utf8_lossy(&out.stderr));
+    let meta: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let ours: BTreeSet<String> = meta["packages"].as_array().unwrap().iter().map(|p| p["name"].as_str().unwrap().to_string()).collect();
+    meta["packages"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            let deps = p["dependencies"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .filter(|d| d["kind"].is_null())
+                .map(|d| d["name"].as_str().unwrap().to_string())
+                .filter(|n| ours.contains(n))
+                .collect();
+            (p["name"].as_str().unwrap().to_string(), deps)
+        })
+        .collect()
+}
+
+/// docs/architecture.md's crate table, bottom layer first: (crate, the crates it uses).
+fn documented_crates() -> Vec<(String, BTreeSet<String>)> {
+    let doc = std::fs::read_to_string(root().join("docs/architecture.md")).unwrap();
+    let ticked = |cell: &str| -> Vec<String> { cell.split('`').skip(1).step_by(2).map(str::to_string).collect() };
+    doc.lines()
+        .filter(|l| l.starts_with("| `footing"))
+        .map(|l| {
+            let cells: Vec<&str> = l.split('|').collect();
+            let name = ticked(cells[1]).into_iter().next().unwrap();
+            (name, ticked(cells[3]).into_iter().filter(|c| c.starts_with("footing")).collect())
+        })
+        .collect()
+}
+
+#[test]
+fn the_crate_table_is_the_crate_graph_and_no_crate_uses_one_above_it() {
+    let graph = crate_graph();
+    let table = documented_crates();
+    let documented: BTreeMap<String, BTreeSet<String>> = table.iter().cloned().collect();
+    assert_eq!(documented.len(), table.len(), "a crate is listed twice in docs/architecture.md");
+    assert_eq!(documented, graph, "docs/architecture.md's crate table (left) is not the crate graph cargo metadata reports (right)");
+    // The table lists the layers bottom first: each crate uses only rows above it.
+    for (i, (name, deps)) in table.iter().enumerate() {
+        let below: BTreeSet<&String> = table[..i].iter().map(|(n, _)| n).collect();
+        for d in deps {
+            assert!(below.contains(d), "{name} uses {d}, which the table puts above it");
+        }
+    }
+    assert!(graph.len() >= 8, "the workspace's crates: {graph:?}");
 }

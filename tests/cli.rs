@@ -1,6 +1,7 @@
 //! The `footing` binary end to end: import → validate → export → eval, and exit codes 0/1/2.
 
-mod common;
+use crate::common;
+use crate::need;
 
 use std::process::Command;
 

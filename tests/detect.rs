@@ -3,7 +3,7 @@
 //! Our pre-processing must produce the same input tensors bit for bit (their sha256), and our
 //! decoding the same boxes, landmarks and scores.
 
-mod common;
+use crate::common;
 
 use std::path::PathBuf;
 

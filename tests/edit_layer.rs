@@ -1,8 +1,6 @@
 //! The edit layer: identity tools keep every box, refusals change nothing, and any sequence of
 //! commands undoes back to the exact start.
 
-mod common;
-
 use footing::edit::{Command, History};
 use footing::generate::Rng;
 use footing::model::{BBox, Consent, Dataset, Keyframe, Person, Sequence, Tag, TagCategory, TagTarget, Target, Track};

@@ -1,7 +1,7 @@
 //! Our evaluation against TrackEval's own fields for every shared reference run (1e-9), and
 //! the ID-switch events against the reference harness's trace of CLEAR's matching.
 
-mod common;
+use crate::common;
 
 use footing::eval;
 use footing::formats::mot::{self, MotRow};

@@ -2,7 +2,7 @@
 //! tools, timeline seek and range tagging, and the tracker preview with its ID-switch list.
 #![cfg(feature = "gui")]
 
-mod common;
+use crate::common;
 
 use egui::{Event, Modifiers, PointerButton, Pos2, vec2};
 use egui_kittest::Harness;

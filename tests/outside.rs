@@ -2,7 +2,7 @@
 //! from CVAT, Datumaro and users, MOT15/MOT17 ground truth with TrackEval's own numbers. Each is
 //! read in place (never copied here); without `../shared` the tests say they skipped.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -2,7 +2,7 @@
 //! export scores against the sample's exact ground truth, an interrupted run resumes, and a
 //! missing runtime or model is a clear error.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};

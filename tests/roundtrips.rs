@@ -1,6 +1,6 @@
 //! Format round trips on generated datasets: project, CVAT video (lossless), CVAT images, MOT.
 
-mod common;
+use crate::common;
 
 use footing::formats::{self, ExportFormat, InputKind};
 use footing::model::Target;

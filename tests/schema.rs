@@ -1,6 +1,6 @@
 //! Real project files validate against `schemas/project.schema.json`, and broken ones do not.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 

@@ -1,7 +1,7 @@
 //! Our ByteTrack and BoT-SORT against the official code's output on the shared TUD-Campus
 //! references: the same boxes (1e-6 px), the same ids, the same order.
 
-mod common;
+use crate::common;
 
 use footing::formats::mot;
 use footing::track::{self, EmptyFrames, TrackerConfig};

@@ -283,7 +283,7 @@ pub fn build(video: &Path, frames: u32, fps: f64, cfg: &ProxyConfig, cancel: &At
     words.extend(&offsets);
     let bytes: Vec<u8> = words.iter().flat_map(|w| w.to_le_bytes()).collect();
     // The index is written last and atomically: its presence means the proxy is complete.
-    crate::project::write_atomic(&idx, &bytes).map_err(|e| err(e.to_string()))?;
+    crate::atomic::write_atomic(&idx, &bytes).map_err(|e| err(e.to_string()))?;
     prune(cfg.cache_limit, &data);
     Proxy::open(&data, &idx, fps)
 }

@@ -1,9 +1,8 @@
 //! The project file `*.footing.json`: a versioned envelope around the dataset, saved atomically.
 
-mod atomic;
 pub mod lock;
 
-pub use atomic::{write_atomic, write_atomic_with};
+pub use crate::atomic::{write_atomic, write_atomic_with};
 pub use lock::{Fingerprint, LockInfo, ProjectLock};
 
 use std::path::{Path, PathBuf};

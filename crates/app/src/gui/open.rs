@@ -23,5 +23,6 @@ pub fn default_path() -> PathBuf {
     if here.is_dir() {
         return here;
     }
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("sample_data")
+    // This crate sits in `crates/app` of the source tree; the sample is at its top.
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../sample_data"))
 }

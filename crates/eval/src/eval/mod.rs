@@ -25,7 +25,7 @@ pub(crate) const EPS: f64 = f64::EPSILON;
 
 /// scipy's `linear_sum_assignment` minimising `cost` (row-major `rows × cols`): pairs in
 /// ascending row order. One-off calls; loops keep an [`Assigner`].
-pub(crate) fn lsa(cost: &[f64], rows: usize, cols: usize) -> Vec<(usize, usize)> {
+pub fn lsa(cost: &[f64], rows: usize, cols: usize) -> Vec<(usize, usize)> {
     let mut out = Vec::new();
     Assigner::default().minimise(cost, rows, cols, &mut out);
     out
