@@ -30,9 +30,9 @@ pub struct Args {
     pub dry_run: bool,
 }
 
-pub fn run(a: Args) -> super::CliResult {
+pub fn run(a: Args, g: super::Global) -> super::CliResult {
     let out = a.output.clone().unwrap_or_else(|| a.project.clone());
-    let _lock = if a.dry_run { None } else { Some(super::lock_project(&out, "footing fill")?) };
+    let _lock = if a.dry_run { None } else { Some(super::lock_project(&out, "footing fill", g.force)?) };
     let (mut ds, loaded) = crate::project::load_with_fingerprint(&a.project)?;
     let targets: Vec<Target> = match a.target.as_deref() {
         Some(t) => vec![Target::parse(t).expect("clap checked the value")],
@@ -84,7 +84,7 @@ pub fn run(a: Args) -> super::CliResult {
     }
     if !a.dry_run && gaps > 0 {
         if out == a.project {
-            super::save_project(&ds, &out, Some(&loaded))?;
+            super::save_project(&ds, &out, Some(&loaded), g.force)?;
         } else {
             crate::project::save(&ds, &out)?;
         }

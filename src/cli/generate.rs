@@ -21,10 +21,10 @@ pub struct Args {
     pub seed: u64,
 }
 
-pub fn run(a: Args) -> super::CliResult {
+pub fn run(a: Args, g: super::Global) -> super::CliResult {
     let spec = Spec { sequences: a.sequences, frames: a.frames, persons: a.persons, key_every: a.key_every, seed: a.seed, ..Spec::default() };
     let ds = dataset(&spec);
-    let _lock = super::lock_project(&a.output, "footing generate")?;
+    let _lock = super::lock_project(&a.output, "footing generate", g.force)?;
     crate::project::save(&ds, &a.output)?;
     let boxes: u64 = ds.sequences.iter().map(|s| s.box_count()).sum();
     println!("generated {} sequence(s), {boxes} boxes → {}", ds.sequences.len(), a.output.display());

@@ -25,16 +25,7 @@ pub struct Args {
 /// Run the grid (with a progress bar unless quiet), keeping the configurations `configs` names
 /// (all when empty); an unmatched pattern is an error that lists the names.
 pub(crate) fn run_grid(ds: &crate::model::Dataset, base: &std::path::Path, quiet: bool, configs: &[String]) -> anyhow::Result<Vec<GridResult>> {
-    let all = grid::cells(ds);
-    let names: Vec<String> = all.iter().map(|c| c.name()).collect();
-    for p in configs {
-        anyhow::ensure!(
-            names.iter().any(|n| super::report::glob(p, n)),
-            "--configs {p}: no configuration of this project is called that (there are: {})",
-            names.join(", ")
-        );
-    }
-    let chosen: Vec<grid::Cell> = all.into_iter().filter(|c| configs.is_empty() || configs.iter().any(|p| super::report::glob(p, &c.name()))).collect();
+    let chosen = grid::select(grid::cells(ds), configs).map_err(anyhow::Error::msg)?;
     let bar = if quiet { indicatif::ProgressBar::hidden() } else { indicatif::ProgressBar::new(0) };
     let results = grid::run_cells(ds, base, chosen, |i, n| {
         bar.set_length(n as u64);

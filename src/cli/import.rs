@@ -33,7 +33,8 @@ pub(crate) fn parse_benchmark(s: &str) -> Result<MotBenchmark, String> {
     MotBenchmark::parse(s).ok_or_else(|| format!("'{s}' is not one of {}", MotBenchmark::NAMES.join(", ")))
 }
 
-pub fn run(a: Args, quiet: bool) -> super::CliResult {
+pub fn run(a: Args, g: super::Global) -> super::CliResult {
+    let quiet = g.quiet;
     let target = Target::parse(&a.target).expect("clap checked the value");
     let labels = LabelMap::from_args(&a.labels).map_err(anyhow::Error::msg)?;
     let opts = ImportOptions { target, labels, mot_benchmark: a.mot_benchmark, allow_empty: a.allow_empty };
@@ -44,7 +45,7 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
     // Media found beside the annotations is stored the way the app stores it.
     let out_dir = a.output.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(std::path::Path::new("."));
     crate::open::relative_media(&mut imported.dataset, std::path::Path::new(""), out_dir);
-    let _lock = super::lock_project(&a.output, "footing import")?;
+    let _lock = super::lock_project(&a.output, "footing import", g.force)?;
     let bar = super::spinner(quiet, format!("writing {}", a.output.display()));
     project::save(&imported.dataset, &a.output)?;
     bar.finish_and_clear();

@@ -19,7 +19,6 @@ mod setup;
 mod suggest;
 mod synth;
 mod track;
-mod trackeval_layout;
 mod validate;
 
 use std::path::PathBuf;
@@ -143,26 +142,26 @@ pub fn main() -> ExitCode {
     }
     let cli = Cli::parse();
     let quiet = cli.quiet;
-    FORCE.store(cli.force, std::sync::atomic::Ordering::Relaxed);
+    let g = Global { quiet, force: cli.force };
     let result = match cli.command {
-        Some(Command::Import(a)) => import::run(a, quiet),
+        Some(Command::Import(a)) => import::run(a, g),
         Some(Command::Export(a)) => export::run(a, quiet),
         Some(Command::Validate(a)) => validate::run(a),
         Some(Command::Info(a)) => info::run(a),
         Some(Command::Track(a)) => track::run(a),
         Some(Command::Eval(a)) => eval::run(a),
-        Some(Command::Generate(a)) => generate::run(a),
+        Some(Command::Generate(a)) => generate::run(a, g),
         Some(Command::Synth(a)) => synth::run(a, quiet),
         Some(Command::Grid(a)) => grid::run(a, quiet),
-        Some(Command::Suggest(a)) => suggest::run(a),
-        Some(Command::Fill(a)) => fill::run(a),
+        Some(Command::Suggest(a)) => suggest::run(a, g),
+        Some(Command::Fill(a)) => fill::run(a, g),
         Some(Command::Effort(a)) => effort::run(a),
         Some(Command::Compare(a)) => compare::run(a),
         Some(Command::Report(a)) => report::run(a, quiet),
         Some(Command::Open(a)) => open_app(Some(a.path), !a.no_proxy),
         Some(Command::Frame(a)) => frame::run(a),
         Some(Command::Setup(a)) => setup::run(a),
-        Some(Command::Prefill(a)) => prefill::run(a, quiet),
+        Some(Command::Prefill(a)) => prefill::run(a, g),
         Some(Command::Bench(a)) => bench::run(a),
         Some(Command::Proxy(a)) => proxy::run(a, quiet),
         None => open_app(None, true),
@@ -183,19 +182,28 @@ pub(crate) fn spinner(quiet: bool, message: impl Into<String>) -> indicatif::Pro
     bar
 }
 
-/// `--force`, for the commands that write projects.
-static FORCE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+/// The options every command sees: `--quiet` and `--force` (for the commands that write projects).
+#[derive(Clone, Copy, Debug)]
+pub struct Global {
+    pub quiet: bool,
+    pub force: bool,
+}
 
 /// Hold the lock of the project `path` for as long as the command writes it: refused (exit 2,
-/// naming the holder) while another writer holds it, unless `--force`.
-pub(crate) fn lock_project(path: &std::path::Path, what: &str) -> anyhow::Result<crate::project::ProjectLock> {
-    Ok(crate::project::ProjectLock::acquire(path, what, FORCE.load(std::sync::atomic::Ordering::Relaxed))?)
+/// naming the holder) while another writer holds it, unless `force`.
+pub(crate) fn lock_project(path: &std::path::Path, what: &str, force: bool) -> anyhow::Result<crate::project::ProjectLock> {
+    Ok(crate::project::ProjectLock::acquire(path, what, force)?)
 }
 
 /// Save a project the command loaded (with `loaded` its fingerprint then); a file changed on
-/// disk meanwhile is not overwritten unless `--force`.
-pub(crate) fn save_project(ds: &footing_model::Dataset, path: &std::path::Path, loaded: Option<&crate::project::Fingerprint>) -> anyhow::Result<()> {
-    crate::project::save_checked(ds, path, loaded, FORCE.load(std::sync::atomic::Ordering::Relaxed))?;
+/// disk meanwhile is not overwritten unless `force`.
+pub(crate) fn save_project(
+    ds: &footing_model::Dataset,
+    path: &std::path::Path,
+    loaded: Option<&crate::project::Fingerprint>,
+    force: bool,
+) -> anyhow::Result<()> {
+    crate::project::save_checked(ds, path, loaded, force)?;
     Ok(())
 }
 

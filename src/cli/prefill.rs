@@ -159,11 +159,12 @@ fn pick_sequence(ds: &Dataset, which: Option<&str>) -> anyhow::Result<usize> {
     }
 }
 
-pub fn run(a: Args, quiet: bool) -> super::CliResult {
+pub fn run(a: Args, g: super::Global) -> super::CliResult {
+    let quiet = g.quiet;
     anyhow::ensure!(a.every >= 1, "--every must be at least 1");
     anyhow::ensure!(!(a.no_body && a.no_face), "--no-body and --no-face leave nothing to detect");
     // The project is held from before it is read until it is saved: a pre-fill runs for minutes.
-    let _lock = super::lock_project(&output_of(&a), "footing prefill")?;
+    let _lock = super::lock_project(&output_of(&a), "footing prefill", g.force)?;
     let mut input = open_input(&a)?;
     let seq_index = pick_sequence(&input.ds, a.sequence.as_deref())?;
     let seq = &input.ds.sequences[seq_index];
@@ -221,7 +222,7 @@ pub fn run(a: Args, quiet: bool) -> super::CliResult {
         crate::edit::apply(&mut input.ds, c).map_err(|e| anyhow::anyhow!("pre-fill could not land: {e}"))?;
     }
     if input.loaded.is_some() {
-        super::save_project(&input.ds, &input.output, input.loaded.as_ref())?;
+        super::save_project(&input.ds, &input.output, input.loaded.as_ref(), g.force)?;
     } else {
         project::save(&input.ds, &input.output)?;
     }

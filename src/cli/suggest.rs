@@ -17,10 +17,10 @@ pub struct Args {
     pub output: Option<PathBuf>,
 }
 
-pub fn run(a: Args) -> super::CliResult {
+pub fn run(a: Args, g: super::Global) -> super::CliResult {
     // --apply writes: hold the lock from before the load, so nobody saves in between.
     let out = a.output.clone().unwrap_or_else(|| a.project.clone());
-    let _lock = if a.apply { Some(super::lock_project(&out, "footing suggest --apply")?) } else { None };
+    let _lock = if a.apply { Some(super::lock_project(&out, "footing suggest --apply", g.force)?) } else { None };
     let (mut ds, loaded) = crate::project::load_with_fingerprint(&a.project)?;
     let found: Vec<(usize, Vec<crate::model::Tag>)> = ds.sequences.iter().enumerate().map(|(i, s)| (i, crate::suggest::suggest(s))).collect();
     if a.json {
@@ -64,7 +64,7 @@ pub fn run(a: Args) -> super::CliResult {
         }
         if out == a.project {
             // Another writer may have saved since the load: that is refused, not overwritten.
-            super::save_project(&ds, &out, Some(&loaded))?;
+            super::save_project(&ds, &out, Some(&loaded), g.force)?;
         } else {
             crate::project::save(&ds, &out)?;
         }

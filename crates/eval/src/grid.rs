@@ -92,6 +92,37 @@ pub fn shot_changes(seq: &Sequence, base: &std::path::Path) -> Vec<bool> {
     track::shot::shot_changes((0..n).map(|i| src.frame(i))).unwrap_or_default()
 }
 
+/// The cells `patterns` name (`*` matches any run of characters, e.g. `F-*-2500`), in their
+/// order; all of them when there is no pattern. A pattern that names no cell is an error that
+/// lists the names there are.
+pub fn select(cells: Vec<Cell>, patterns: &[String]) -> Result<Vec<Cell>, String> {
+    let names: Vec<String> = cells.iter().map(Cell::name).collect();
+    if let Some(p) = patterns.iter().find(|p| !names.iter().any(|n| glob(p, n))) {
+        return Err(format!("--configs {p}: no configuration of this project is called that (there are: {})", names.join(", ")));
+    }
+    Ok(cells.into_iter().filter(|c| patterns.is_empty() || patterns.iter().any(|p| glob(p, &c.name()))).collect())
+}
+
+/// `*`-glob match of a whole name.
+pub fn glob(pattern: &str, name: &str) -> bool {
+    let parts: Vec<&str> = pattern.split('*').collect();
+    if parts.len() == 1 {
+        return pattern == name;
+    }
+    let (first, last) = (parts[0], parts[parts.len() - 1]);
+    if !name.starts_with(first) || !name[first.len()..].ends_with(last) || name.len() < first.len() + last.len() {
+        return false;
+    }
+    let mut rest = &name[first.len()..name.len() - last.len()];
+    for p in &parts[1..parts.len() - 1] {
+        match rest.find(p) {
+            Some(i) => rest = &rest[i + p.len()..],
+            None => return false,
+        }
+    }
+    true
+}
+
 pub const BUFFERS: [u32; 3] = [30, 120, 2500];
 
 /// The ground truth of one target as MOT rows (1-based frames, id = person id).
@@ -242,4 +273,16 @@ pub fn run_cells(ds: &Dataset, base: &std::path::Path, cells: Vec<Cell>, mut pro
             GridResult { cell, sequences, combined, by_category, failures }
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn globs_match_whole_names() {
+        assert!(super::glob("B-GT-BT-30", "B-GT-BT-30"));
+        assert!(!super::glob("B-GT-BT-30", "B-GT-BT-300"));
+        assert!(super::glob("F-*-2500", "F-GT-BS-2500"));
+        assert!(!super::glob("F-*-2500", "B-GT-BS-2500"));
+        assert!(super::glob("*BT*", "B-YX-BT-30"));
+    }
 }

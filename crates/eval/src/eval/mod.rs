@@ -5,8 +5,10 @@
 mod assign;
 mod clear;
 mod data;
+pub mod folder;
 mod hota;
 mod identity;
+pub mod layout;
 pub mod numpy;
 mod report;
 pub mod trackeval_files;
