@@ -175,7 +175,7 @@ fn the_guides_key_table_is_the_one_the_app_shows() {
 }
 
 /// Where the key table lives.
-const KEY_TABLE_FILE: &str = "README.md";
+const KEY_TABLE_FILE: &str = "docs/guide.md";
 
 /// The crates and what each depends on (normal dependencies among the workspace's crates), as
 /// `cargo metadata` reports them.
@@ -236,4 +236,34 @@ fn the_crate_table_is_the_crate_graph_and_no_crate_uses_one_above_it() {
         }
     }
     assert!(graph.len() >= 8, "the workspace's crates: {graph:?}");
+}
+
+#[test]
+fn the_cli_reference_is_the_one_the_program_prints() {
+    let file = footing::cli::reference::FILE;
+    let kept = std::fs::read_to_string(root().join(file)).unwrap();
+    let made = footing::cli::reference::markdown();
+    assert!(kept == made, "{file} drifted from the clap definitions: run `footing --markdown-help > {file}`");
+    assert!(made.contains("## `footing import`") && made.contains("--label NAME=body|face|skip"), "the reference lists the commands and their options");
+}
+
+#[test]
+fn the_readme_is_read_in_five_minutes() {
+    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let lines = readme.lines().count();
+    assert!(lines <= 200, "README.md has {lines} lines; the details belong in docs/");
+    for (i, line) in readme.lines().enumerate().filter(|(_, l)| l.starts_with('|')) {
+        for cell in line.split('|') {
+            assert!(cell.chars().count() <= 200, "README.md:{}: a table cell of {} characters", i + 1, cell.chars().count());
+        }
+    }
+    // A clone has no ../shared: the README names it only where it says what CI reads there.
+    for (i, line) in readme.lines().enumerate().filter(|(_, l)| l.contains("../shared")) {
+        assert!(line.contains("CI"), "README.md:{}: points into ../shared, which a clone does not have: {line}", i + 1);
+    }
+    // Every document it links to exists.
+    for link in readme.split("](").skip(1).filter_map(|r| r.split(')').next()).filter(|l| !l.starts_with("http") && !l.starts_with('#')) {
+        let file = link.split('#').next().unwrap_or(link);
+        assert!(root().join(file).exists(), "README.md links to {link}, which is not there");
+    }
 }

@@ -14,6 +14,7 @@ mod import;
 mod info;
 mod prefill;
 mod proxy;
+pub mod reference;
 mod report;
 mod setup;
 mod suggest;
@@ -36,6 +37,9 @@ pub struct Cli {
     /// holds its lock: that writer's unsaved work may then be lost.
     #[arg(long, global = true)]
     pub force: bool,
+    /// Print the command-line reference (docs/cli.md) as Markdown.
+    #[arg(long, hide = true)]
+    pub markdown_help: bool,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -141,6 +145,10 @@ pub fn main() -> ExitCode {
         keep_freed_memory();
     }
     let cli = Cli::parse();
+    if cli.markdown_help {
+        print!("{}", reference::markdown());
+        return ExitCode::SUCCESS;
+    }
     let quiet = cli.quiet;
     let g = Global { quiet, force: cli.force };
     let result = match cli.command {

@@ -1,6 +1,6 @@
-//! Every key of the app, declared once: what it is (for the `?` help and the README's table,
+//! Every key of the app, declared once: what it is (for the `?` help and the user guide's table,
 //! both generated from [`BINDINGS`]) and what it does (the [`Action`] the key loop turns into a
-//! command). A test fails when the README's table drifts from this list.
+//! command). A test fails when the user guide's table (docs/guide.md) drifts from this list.
 
 use egui::{Key, KeyboardShortcut, Modifiers};
 
@@ -190,7 +190,7 @@ pub fn commands(ui: &egui::Ui, nav: &Nav, frames: u32) -> Vec<UiCommand> {
     out
 }
 
-/// The help table as Markdown (the README's copy is checked against it).
+/// The help table as Markdown (docs/guide.md's copy is checked against it).
 pub fn markdown_table() -> String {
     let mut s = String::from("| key | action |\n|---|---|\n");
     for b in BINDINGS {
