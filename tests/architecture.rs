@@ -267,3 +267,69 @@ fn the_readme_is_read_in_five_minutes() {
         assert!(root().join(file).exists(), "README.md links to {link}, which is not there");
     }
 }
+
+/// The app's state changes in one place: the frame loop (`gui/app.rs`) and the command handlers
+/// (`gui/command/`). Every other file of the app — panels, dialogs, jobs, views, the benchmark
+/// driver — reads it and pushes `UiCommand`s: no `impl App` elsewhere, no field of an `App`
+/// assigned or borrowed mutably from outside.
+#[test]
+fn app_state_changes_only_in_the_frame_loop_and_the_command_handlers() {
+    let gui = root().join("crates/app/src/gui");
+    let mut files = Vec::new();
+    rust_files(&gui, &mut files);
+    let fields = [
+        "doc",
+        "nav",
+        "status",
+        "panels",
+        "frames",
+        "jobs",
+        "results",
+        "derived",
+        "question",
+        "recover_offer",
+        "label_dialog",
+        "label_memory",
+        "recent",
+        "commands",
+        "ctx",
+        "close",
+        "title",
+        "proxies",
+    ];
+    let mut bad = Vec::new();
+    let mut handlers = 0;
+    for f in &files {
+        let rel = f.strip_prefix(&gui).unwrap();
+        let text = std::fs::read_to_string(f).unwrap();
+        let code: String = text.lines().map(|l| l.split("//").next().unwrap_or("")).collect::<Vec<_>>().join("\n");
+        if rel == Path::new("app.rs") || rel.starts_with("command") {
+            handlers += usize::from(code.contains("impl App"));
+            continue;
+        }
+        for pat in ["impl App", "impl super::app::App", "impl super::super::app::App", "impl crate::gui::App"] {
+            if code.contains(pat) {
+                bad.push(format!("{}: `{pat}`", rel.display()));
+            }
+        }
+        // `app.nav.frame = …`, `app.results.x = …`, `&mut app.doc`, `app.status.push_str(…)`.
+        for field in fields {
+            for (i, _) in code.match_indices(&format!("app.{field}")) {
+                let before = code[..i].chars().last().unwrap_or(' ');
+                if before.is_alphanumeric() || before == '_' {
+                    continue;
+                }
+                let rest = &code[i + 4 + field.len()..];
+                let stmt = rest.split([';', '\n', ')', ',']).next().unwrap_or("");
+                let assigns = stmt.contains(" = ") || stmt.contains("+=") || stmt.contains("-=");
+                let borrowed = code[..i].ends_with("&mut ");
+                let mutating = [".push", ".insert", ".remove", ".clear", ".take()", ".as_mut()", ".get_mut", ".extend"].iter().any(|m| stmt.contains(m));
+                if assigns || borrowed || mutating {
+                    bad.push(format!("{}: app.{field}{stmt}", rel.display()));
+                }
+            }
+        }
+    }
+    assert!(handlers >= 4, "the scan found the handlers ({handlers})");
+    assert!(bad.is_empty(), "app state changed outside gui/app.rs and gui/command/:\n{}", bad.join("\n"));
+}

@@ -12,8 +12,6 @@ use crate::anonymize::{Method, Params};
 use crate::jobs::{Job, Waker};
 use crate::model::{Dataset, PersonId};
 
-use super::app::App;
-
 #[derive(Clone, Debug, PartialEq)]
 pub struct Settings {
     pub method: Method,
@@ -63,44 +61,4 @@ pub fn start(ds: Dataset, base: PathBuf, s: &Settings, stage: StageFlag, wake: O
         });
         report.map(|report| Outcome { out: s.out.clone(), report }).map_err(|e| format!("{e:#}"))
     })
-}
-
-impl App {
-    pub(super) fn start_anonymize(&mut self, settings: &super::anonymize_job::Settings) {
-        if self.jobs.anonymize.is_some() {
-            return;
-        }
-        self.results.anonymize = None;
-        let stage = self.panels.anonymize.stage.clone();
-        stage.store(0, Ordering::Relaxed);
-        match start(self.doc.dataset.clone(), self.doc.base_dir.clone(), settings, stage, self.waker()) {
-            Ok(job) => {
-                self.jobs.anonymize = Some(job);
-                self.status = format!("anonymised export to {}...", settings.out.display());
-            }
-            Err(e) => self.status = format!("anonymised export: {e}"),
-        }
-        self.panels.anonymize.settings = settings.clone();
-    }
-
-    pub(super) fn poll_anonymize(&mut self) {
-        let Some(done) = self.jobs.anonymize.as_ref().and_then(Job::poll) else { return };
-        self.jobs.anonymize = None;
-        match done.and_then(|r| r) {
-            Ok(out) => {
-                let r = &out.report;
-                let checked = r.sequences.iter().any(|s| s.leak_check.is_some());
-                self.status = match (checked, r.leaks) {
-                    (false, _) => format!("anonymised export in {} (no leak check)", out.out.display()),
-                    (true, 0) => format!("anonymised export in {}: no leaks", out.out.display()),
-                    (true, n) => format!("anonymised export in {}: {n} leaks, listed in the export window", out.out.display()),
-                };
-                self.results.anonymize = Some(Ok(out));
-            }
-            Err(e) => {
-                self.status = format!("anonymised export: {}", e.lines().next().unwrap_or_default());
-                self.results.anonymize = Some(Err(e));
-            }
-        }
-    }
 }

@@ -6,8 +6,8 @@
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-use crate::formats::{LabelChoice, LabelMap};
-use crate::jobs::{Job, Waker};
+use crate::formats::LabelChoice;
+use crate::jobs::Waker;
 
 use super::command::UiCommand;
 use super::derived::Derived;
@@ -17,32 +17,10 @@ use super::label_dialog::LabelDialog;
 use super::nav::Nav;
 use super::panels::{PanelCtx, Panels};
 use super::project_dialogs::ProjectQuestion;
-use super::{anonymize_job, grid_job, prefill_job, preview};
+use super::state::{Jobs, Results};
 
 /// Seconds between autosaves.
 pub const AUTOSAVE_SECS: f64 = 30.0;
-
-/// Background jobs in flight.
-#[derive(Default)]
-pub struct Jobs {
-    pub preview: Option<Job<preview::Outcome>>,
-    pub grid: Option<Job<grid_job::Outcome>>,
-    pub prefill: Option<Job<Result<prefill_job::Finished, String>>>,
-    pub anonymize: Option<Job<Result<anonymize_job::Outcome, String>>>,
-}
-
-/// What finished jobs left to show.
-#[derive(Default)]
-pub struct Results {
-    pub preview: Option<preview::Outcome>,
-    pub grid: Option<grid_job::Outcome>,
-    /// What the last pre-fill did (or why it failed).
-    pub prefill_report: Option<String>,
-    /// The last anonymised export (or why it failed).
-    pub anonymize: Option<Result<anonymize_job::Outcome, String>>,
-    /// A second annotation compared with the document ("Compare with...").
-    pub compare: Option<super::compare_view::Loaded>,
-}
 
 pub struct App {
     pub doc: Document,
@@ -69,7 +47,7 @@ pub struct App {
     last_autosave: f64,
     play_clock: f64,
     /// Build intra-frame proxies of videos in the background (the window does; tests opt in).
-    proxies: bool,
+    pub(super) proxies: bool,
 }
 
 impl App {
@@ -167,116 +145,6 @@ impl App {
         self.frames.is_current((self.nav.seq, self.nav.frame))
     }
 
-    /// Open `p`; a CVAT file with labels nobody mapped asks first. An annotation file for the
-    /// sequence on screen (same length, one sequence) lands in it as one undo step, its persons
-    /// added beside the ones there; anything else opens as a new document.
-    pub(super) fn open_with(&mut self, p: PathBuf, labels: LabelMap) {
-        use super::open::OpenError;
-        let doc = match super::open::open_with(&p, &labels) {
-            Ok(doc) => doc,
-            Err(OpenError::Labels(u)) => {
-                self.label_dialog = Some(LabelDialog::new(p, &u, &self.label_memory, labels));
-                // Drawn on the next frame: ask for one (the command ran after this frame's windows).
-                self.request_repaint();
-                return;
-            }
-            Err(OpenError::Message(e)) => {
-                self.status = e;
-                return;
-            }
-        };
-        let is_annotations = doc.path.is_none() && !crate::open::is_video(&p) && p.is_file();
-        let here = self.doc.sequence(self.nav.seq).filter(|s| s.media != crate::model::MediaRef::None);
-        if let (true, [incoming], Some(here)) = (is_annotations, doc.dataset.sequences.as_slice(), here)
-            && let Some(cmd) = crate::edit::actions::import_persons(here, self.nav.seq, incoming)
-        {
-            let n = incoming.persons.len();
-            self.push(UiCommand::Edit(cmd));
-            self.status = format!("imported {n} persons from {} into this sequence (undo with Ctrl+Z)", p.display());
-            return;
-        }
-        let recent = std::mem::take(&mut self.recent);
-        let memory = std::mem::take(&mut self.label_memory);
-        let (ctx, proxies) = (self.ctx.clone(), self.proxies);
-        *self = App::new(doc);
-        self.ctx = ctx;
-        if proxies {
-            self.enable_proxies();
-        }
-        self.label_memory = memory;
-        let older: Vec<PathBuf> = recent.into_iter().filter(|r| !self.recent.contains(r)).collect();
-        self.recent.extend(older);
-        self.status = format!("opened {}", p.display());
-    }
-
-    pub(super) fn start_prefill(&mut self, settings: &prefill_job::Settings) {
-        if self.jobs.prefill.is_some() {
-            return;
-        }
-        let seq = self.nav.seq;
-        let Some(s) = self.doc.sequence(seq) else { return };
-        let Some(media) = self.doc.media_path(s) else {
-            self.results.prefill_report = Some("this sequence has no video or frames to detect in".into());
-            return;
-        };
-        let range = match (settings.selection_only, self.nav.range) {
-            (true, Some((a, b))) => (a.min(b), a.max(b)),
-            _ => (0, s.frame_count.saturating_sub(1)),
-        };
-        let checkpoint = prefill_job::checkpoint_for(self.doc.path.as_deref(), &media);
-        self.results.prefill_report = None;
-        match prefill_job::start((s, seq), media.clone(), range, settings, checkpoint, self.waker()) {
-            Ok(job) => {
-                self.jobs.prefill = Some(job);
-                self.status = "pre-fill running...".into();
-            }
-            Err(e) => self.status = format!("pre-fill: {e}"),
-        }
-        self.panels.prefill.settings = settings.clone();
-    }
-
-    fn poll_jobs(&mut self) {
-        self.poll_anonymize();
-        if let Some(done) = self.jobs.prefill.as_ref().and_then(Job::poll) {
-            self.jobs.prefill = None;
-            match done.and_then(|r| r) {
-                Ok(fin) => self.land_prefill(fin),
-                Err(e) => {
-                    self.status = format!("pre-fill: {}", e.lines().next().unwrap_or_default());
-                    self.results.prefill_report = Some(e);
-                }
-            }
-        }
-        if let Some(done) = self.jobs.preview.as_ref().and_then(Job::poll) {
-            self.jobs.preview = None;
-            match done {
-                Ok(out) => {
-                    let s = out.result.summary();
-                    self.status = format!(
-                        "{}: HOTA {:.1}  IDF1 {:.1}  MOTA {:.1}  IDSW {}",
-                        out.name,
-                        100.0 * s["HOTA"].as_f64().unwrap_or(0.0),
-                        100.0 * s["IDF1"].as_f64().unwrap_or(0.0),
-                        100.0 * s["MOTA"].as_f64().unwrap_or(0.0),
-                        s["IDSW"]
-                    );
-                    self.results.preview = Some(out);
-                }
-                Err(e) => self.status = format!("tracker preview: {e}"),
-            }
-        }
-        if let Some(done) = self.jobs.grid.as_ref().and_then(Job::poll) {
-            self.jobs.grid = None;
-            match done {
-                Ok(out) => {
-                    self.status = format!("experiment grid: {} configurations", out.results.len());
-                    self.results.grid = Some(out);
-                }
-                Err(e) => self.status = format!("experiment grid: {e}"),
-            }
-        }
-    }
-
     fn tick_playback(&mut self, ui: &egui::Ui) {
         let now = ui.input(|i| i.time);
         if self.nav.playing == 0 {
@@ -342,7 +210,8 @@ impl App {
             cmds: &mut self.commands,
         };
         self.panels.show(ui, &mut cx);
-        self.dialogs(ui);
+        let dialogs = super::dialogs::DialogCtx { doc: &self.doc, recover_offer: self.recover_offer.as_deref(), question: self.question.as_ref() };
+        super::dialogs::show(ui, &dialogs, &mut self.close, self.label_dialog.as_mut(), &mut self.commands);
         self.drain();
         self.tick_playback(ui);
         self.autosave(ui);

@@ -47,14 +47,25 @@ fn generated() -> Document {
 pub fn run_dataset(frames: usize) -> anyhow::Result<UiFrameTimes> {
     let mut app = App::new(generated());
     app.open_all_panels();
-    let outcome = super::preview::start(app.doc.dataset.sequences[0].clone(), std::path::PathBuf::new(), &Default::default(), 0, None)?
-        .wait()
-        .map_err(|e| anyhow::anyhow!("the tracker preview: {e}"))?;
-    app.results.preview = Some(outcome);
+    // The tracker preview shown, run as the panel runs it and landed as the frame loop lands it.
+    app.push(super::UiCommand::RunPreview(Default::default()));
+    app.drain();
+    let deadline = Instant::now() + Duration::from_secs(120);
+    while app.jobs.preview.is_some() && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(5));
+        app.poll_jobs();
+    }
+    anyhow::ensure!(app.results.preview.is_some(), "the tracker preview did not finish: {}", app.status);
     // The suggested-tags list open too (it is drawn on the timeline as well).
     app.push(super::UiCommand::ShowSuggestions(true));
     let n = app.sequence_len();
-    time_frames(&mut app, frames, |app, k| app.nav.frame = (k as u32 + 1) % n, false)
+    time_frames(&mut app, frames, |app, k| seek(app, (k as u32 + 1) % n), false)
+}
+
+/// Go to `frame` before the next UI frame, through the command a key would push.
+fn seek(app: &mut App, frame: u32) {
+    app.push(super::UiCommand::Seek(frame));
+    app.drain();
 }
 
 fn time_frames(app: &mut App, frames: usize, mut step: impl FnMut(&mut App, usize), paced: bool) -> anyhow::Result<UiFrameTimes> {
@@ -95,5 +106,5 @@ fn time_frames(app: &mut App, frames: usize, mut step: impl FnMut(&mut App, usiz
 pub fn run(video: &Path, frames: usize) -> anyhow::Result<UiFrameTimes> {
     let n = crate::media::open(video)?.len();
     let mut app = App::new(doc(video, n));
-    time_frames(&mut app, frames, |app, k| app.nav.frame = (k as u32 + 1) % n, true)
+    time_frames(&mut app, frames, |app, k| seek(app, (k as u32 + 1) % n), true)
 }

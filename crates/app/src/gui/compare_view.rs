@@ -4,17 +4,15 @@
 //! split where B starts a new identity), one undo step; the comparison is then computed again.
 
 use std::collections::BTreeSet;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use egui::{Align2, Color32, FontId, Shape, Stroke, vec2};
 
-use crate::compare::{Comparison, Disagreement, compare};
+use crate::compare::{Comparison, Disagreement};
 use crate::edit::Command;
 use crate::model::{Dataset, Sequence, Target};
 
-use super::app::App;
 use super::canvas::Transform;
-use super::command::UiCommand;
 use super::panels::PanelCtx;
 
 /// The colour of B's ghost boxes: none of the persons' palette is this pale.
@@ -98,72 +96,6 @@ pub fn draw_ghosts(cx: &PanelCtx, painter: &egui::Painter, t: &Transform) {
             let pts = [r.left_top(), r.right_top(), r.right_bottom(), r.left_bottom(), r.left_top()];
             painter.extend(Shape::dashed_line(&pts, Stroke::new(1.5, GHOST), 2.0, 4.0));
             painter.text(r.right_bottom() + vec2(-2.0, -2.0), Align2::RIGHT_BOTTOM, format!("B{}", p.id), FontId::monospace(11.0), GHOST);
-        }
-    }
-}
-
-impl App {
-    /// Open B and compare the document with it.
-    pub(super) fn compare_with(&mut self, path: &Path) {
-        let opened = match crate::open::open(path, &crate::formats::LabelMap::default()) {
-            Ok(o) => o,
-            Err(e) => {
-                self.status = format!("compare: {}: {e}", path.display());
-                return;
-            }
-        };
-        match compare(&self.doc.dataset, &opened.dataset) {
-            Ok(result) if !result.sequences.is_empty() => {
-                let loaded = Loaded { path: path.to_path_buf(), b: opened.dataset, result, kept: BTreeSet::new(), revision: self.doc.history.revision() };
-                let n = loaded.items(&self.doc.dataset).len();
-                self.status = format!("compared with {}: {n} identity disagreements", path.display());
-                self.results.compare = Some(loaded);
-                self.panels.compare.open = true;
-                // A command from outside a frame (a file dialog, a test): show the window now.
-                self.request_repaint();
-            }
-            Ok(_) => self.status = format!("compare: no sequence of {} pairs with this project's", path.display()),
-            Err(e) => self.status = format!("compare: {e}"),
-        }
-    }
-
-    /// Compare again after the document changed (an accepted item, any edit).
-    pub(super) fn recompare(&mut self) {
-        let Some(loaded) = self.results.compare.as_mut() else { return };
-        if let Ok(r) = compare(&self.doc.dataset, &loaded.b) {
-            loaded.result = r;
-            loaded.revision = self.doc.history.revision();
-        }
-    }
-
-    pub(super) fn run_compare_command(&mut self, c: UiCommand) {
-        match c {
-            UiCommand::CompareWith(p) => self.compare_with(&p),
-            UiCommand::Recompare => self.recompare(),
-            UiCommand::CloseCompare => {
-                self.results.compare = None;
-                self.panels.compare.open = false;
-            }
-            UiCommand::KeepA(key) => {
-                if let Some(l) = self.results.compare.as_mut() {
-                    l.kept.insert(key);
-                }
-            }
-            UiCommand::AcceptB { seq, target, frame, a_persons } => {
-                let Some(l) = self.results.compare.as_ref() else { return };
-                let Some(a) = self.doc.sequence(seq) else { return };
-                let found =
-                    l.items(&self.doc.dataset).into_iter().find(|i| i.seq == seq && i.target == target && i.d.frame == frame && i.d.a_persons == a_persons);
-                let Some(item) = found else { return };
-                match accept_b(seq, a, target, item.d) {
-                    Ok(cmd) => {
-                        self.edit(cmd);
-                        self.recompare();
-                    }
-                    Err(why) => self.status = format!("compare: {why}"),
-                }
-            }
-            _ => {}
         }
     }
 }

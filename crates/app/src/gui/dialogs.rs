@@ -1,9 +1,14 @@
-//! The app's modal questions: unsaved changes on close, recovering an autosave, what a CVAT
-//! file's labels become, and the project-file questions (`project_dialogs.rs`).
+//! The app's modal questions, drawn as views: unsaved changes on close, recovering an autosave,
+//! what a CVAT file's labels become, and the project-file questions (`project_dialogs.rs`).
+//! They read the document and push [`UiCommand`]s; what they keep is only their own UI state
+//! (whether the close question is open, the label choices shown).
 
-use super::app::App;
+use std::path::Path;
+
 use super::command::UiCommand;
-use super::label_dialog::Decision;
+use super::document::Document;
+use super::label_dialog::{Decision, LabelDialog};
+use super::project_dialogs::{self, ProjectQuestion};
 
 /// The close button asked while there are unsaved changes.
 #[derive(Default)]
@@ -13,78 +18,88 @@ pub struct CloseGuard {
     allowed: bool,
 }
 
-impl App {
-    pub(super) fn dialogs(&mut self, ui: &egui::Ui) {
-        self.recover_dialog(ui.ctx());
-        self.label_dialog(ui);
-        self.project_questions(ui);
-        self.close_guard(ui);
+impl CloseGuard {
+    /// The question is answered: the window may close.
+    pub fn done(&mut self) {
+        self.asking = false;
+        self.allowed = true;
     }
+}
 
-    fn recover_dialog(&mut self, ctx: &egui::Context) {
-        let Some(auto) = self.recover_offer.clone() else { return };
-        egui::Modal::new(egui::Id::unique("recover")).show(ctx, |ui| {
-            ui.heading("Recover unsaved work?");
-            ui.label(format!("{} is newer than the project: Footing may have stopped before saving.", auto.display()));
-            ui.horizontal(|ui| {
-                if ui.button("Recover").clicked() {
-                    self.push(UiCommand::Recover(true));
-                }
-                if ui.button("Discard autosave").clicked() {
-                    self.push(UiCommand::Recover(false));
-                }
-            });
-        });
+/// What the questions see.
+pub struct DialogCtx<'a> {
+    pub doc: &'a Document,
+    pub recover_offer: Option<&'a Path>,
+    pub question: Option<&'a ProjectQuestion>,
+}
+
+/// Draw whichever questions are open; their answers become commands in `out`.
+pub fn show(ui: &egui::Ui, cx: &DialogCtx, close: &mut CloseGuard, label: Option<&mut LabelDialog>, out: &mut Vec<UiCommand>) {
+    if let Some(auto) = cx.recover_offer {
+        recover_dialog(ui.ctx(), auto, out);
     }
+    if let Some(d) = label {
+        label_dialog(ui, d, out);
+    }
+    if let Some(q) = cx.question {
+        project_dialogs::show(ui.ctx(), cx.doc, q, out);
+    }
+    close_guard(ui, cx.doc, close, out);
+}
 
-    fn label_dialog(&mut self, ui: &egui::Ui) {
-        let Some(d) = self.label_dialog.as_mut() else { return };
-        match d.show(ui.ctx()) {
-            Some(Decision::Import(map)) => {
-                let path = d.path.clone();
-                self.label_dialog = None;
-                self.push(UiCommand::OpenWith(path, map));
-                ui.ctx().request_repaint();
+fn recover_dialog(ctx: &egui::Context, auto: &Path, out: &mut Vec<UiCommand>) {
+    egui::Modal::new(egui::Id::unique("recover")).show(ctx, |ui| {
+        ui.heading("Recover unsaved work?");
+        ui.label(format!("{} is newer than the project: Footing may have stopped before saving.", auto.display()));
+        ui.horizontal(|ui| {
+            if ui.button("Recover").clicked() {
+                out.push(UiCommand::Recover(true));
             }
-            Some(Decision::Cancel) => self.label_dialog = None,
-            None => {}
-        }
-    }
-
-    fn close_guard(&mut self, ui: &egui::Ui) {
-        if ui.input(|i| i.viewport().close_requested()) && self.doc.is_dirty() && !self.close.allowed {
-            ui.send_viewport_cmd(egui::ViewportCommand::CancelClose);
-            self.close.asking = true;
-        }
-        if !self.close.asking {
-            return;
-        }
-        let ctx = ui.ctx().clone();
-        let modal = egui::Modal::new(egui::Id::unique("unsaved_changes")).show(&ctx, |ui| {
-            ui.heading("Unsaved changes");
-            ui.label("Save them before closing?");
-            ui.horizontal(|ui| {
-                if ui.button("Save and quit").clicked() {
-                    match self.doc.save(None) {
-                        Ok(_) => {
-                            self.close.asking = false;
-                            ui.send_viewport_cmd(egui::ViewportCommand::Close);
-                        }
-                        Err(e) => self.status = e,
-                    }
-                }
-                if ui.button("Discard").clicked() {
-                    self.close.allowed = true;
-                    self.close.asking = false;
-                    ui.send_viewport_cmd(egui::ViewportCommand::Close);
-                }
-                if ui.button("Cancel").clicked() {
-                    self.close.asking = false;
-                }
-            });
+            if ui.button("Discard autosave").clicked() {
+                out.push(UiCommand::Recover(false));
+            }
         });
-        if modal.should_close() {
-            self.close.asking = false;
+    });
+}
+
+fn label_dialog(ui: &egui::Ui, d: &mut LabelDialog, out: &mut Vec<UiCommand>) {
+    match d.show(ui.ctx()) {
+        Some(Decision::Import(map)) => {
+            out.push(UiCommand::CloseLabelDialog);
+            out.push(UiCommand::OpenWith(d.path.clone(), map));
+            ui.ctx().request_repaint();
         }
+        Some(Decision::Cancel) => out.push(UiCommand::CloseLabelDialog),
+        None => {}
+    }
+}
+
+fn close_guard(ui: &egui::Ui, doc: &Document, close: &mut CloseGuard, out: &mut Vec<UiCommand>) {
+    if ui.input(|i| i.viewport().close_requested()) && doc.is_dirty() && !close.allowed {
+        ui.send_viewport_cmd(egui::ViewportCommand::CancelClose);
+        close.asking = true;
+    }
+    if !close.asking {
+        return;
+    }
+    let ctx = ui.ctx().clone();
+    let modal = egui::Modal::new(egui::Id::unique("unsaved_changes")).show(&ctx, |ui| {
+        ui.heading("Unsaved changes");
+        ui.label("Save them before closing?");
+        ui.horizontal(|ui| {
+            if ui.button("Save and quit").clicked() {
+                out.push(UiCommand::SaveAndQuit);
+            }
+            if ui.button("Discard").clicked() {
+                close.done();
+                ui.send_viewport_cmd(egui::ViewportCommand::Close);
+            }
+            if ui.button("Cancel").clicked() {
+                close.asking = false;
+            }
+        });
+    });
+    if modal.should_close() {
+        close.asking = false;
     }
 }

@@ -22,13 +22,15 @@ pub mod panels;
 pub mod prefill_job;
 pub mod preview;
 pub mod project_dialogs;
+mod state;
 pub mod timeline;
 
-pub use app::{AUTOSAVE_SECS, App, Jobs, Results};
+pub use app::{AUTOSAVE_SECS, App};
 pub use command::UiCommand;
 pub use document::Document;
 pub use nav::{Nav, Tool};
 pub use open::{default_path, open};
+pub use state::{Jobs, Results};
 
 /// Open `path` (or the bundled sample) in a window; `proxies`: build intra-frame proxies of
 /// videos in the background (`footing open --no-proxy` turns it off).

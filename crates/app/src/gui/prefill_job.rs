@@ -101,32 +101,3 @@ pub fn start(
         resumable::run(&req, progress.cancel_flag(), |done, total| progress.set(done, total)).map_err(|e| format!("{e:#}"))
     })
 }
-
-impl super::app::App {
-    /// Land finished detections through the edit layer, as one undo step.
-    pub(super) fn land_prefill(&mut self, fin: Finished) {
-        let Some(seq) = self.doc.sequence(fin.landing.seq) else { return };
-        let (cmds, sum) = crate::detect::prefill::land(seq, &fin.frames, &fin.landing);
-        self.doc.history.begin_group("Pre-fill");
-        for c in cmds {
-            self.edit(c);
-        }
-        self.doc.history.end_group();
-        // The detections are in the document (and its autosave): the checkpoint is spent.
-        fin.landed();
-        let secs = fin.stats.wall.as_secs_f64().max(1e-9);
-        let report = format!(
-            "pre-fill: {} frames ({:.1} fps){}: {} new persons ({} body+face), {} detector keyframes, {} proposals{}",
-            fin.stats.frames,
-            fin.stats.frames as f64 / secs,
-            if fin.resumed > 0 { format!(", {} resumed from the checkpoint", fin.resumed) } else { String::new() },
-            sum.new_persons,
-            sum.paired,
-            sum.keyframes,
-            sum.proposals,
-            if sum.kept_manual > 0 { format!("; {} detections left out where your boxes are", sum.kept_manual) } else { String::new() }
-        );
-        self.status = report.clone();
-        self.results.prefill_report = Some(report);
-    }
-}

@@ -3,9 +3,8 @@
 
 use std::path::PathBuf;
 
-use super::app::App;
 use super::command::UiCommand;
-use super::document::SaveError;
+use super::document::Document;
 
 /// Which question is open.
 #[derive(Clone, Debug, PartialEq)]
@@ -23,74 +22,50 @@ pub fn copy_path(path: &std::path::Path) -> PathBuf {
     path.with_file_name(format!("{stem}-mine{}", crate::project::EXTENSION))
 }
 
-impl App {
-    /// Save to the project's own file, turning a refusal into the matching question.
-    pub(super) fn save_own(&mut self, overwrite: bool) {
-        match self.doc.save_with(None, overwrite) {
-            Ok(p) => self.status = format!("saved {}", p.display()),
-            Err(SaveError::ChangedOnDisk(p)) => {
-                self.status = format!("{} changed on disk: not saved", p.display());
-                self.question = Some(ProjectQuestion::ChangedOnDisk(p));
-            }
-            Err(e @ SaveError::ReadOnly(_)) => {
-                self.status = e.to_string();
-                self.question = Some(ProjectQuestion::Held);
-            }
-            Err(e) => self.status = e.to_string(),
+/// The question `q` about the project file; the answer becomes commands in `out`.
+pub fn show(ctx: &egui::Context, doc: &Document, q: &ProjectQuestion, out: &mut Vec<UiCommand>) {
+    // The answer runs after the question is closed: "Overwrite" may ask again.
+    let (mut close, mut answer) = (false, None);
+    let modal = egui::Modal::new(egui::Id::unique("project_question")).show(ctx, |ui| match q {
+        ProjectQuestion::Held => {
+            ui.heading("Project in use");
+            let who = doc.read_only.as_ref().map_or_else(|| "another Footing".to_string(), ToString::to_string);
+            ui.label(format!("{who} is writing this project."));
+            ui.label("Open it read-only (your edits can be saved under another name), or take it over: whatever the other window has not saved may then be lost when it saves.");
+            ui.horizontal(|ui| {
+                if ui.button("Open read-only").clicked() {
+                    close = true;
+                }
+                if ui.button("Take over").clicked() {
+                    answer = Some(UiCommand::TakeOver);
+                    close = true;
+                }
+            });
         }
-        // A question set while commands drain is drawn on the next frame: ask for one.
-        if let (Some(_), Some(ctx)) = (&self.question, &self.ctx) {
-            ctx.request_repaint();
+        ProjectQuestion::ChangedOnDisk(path) => {
+            ui.heading("Changed on disk");
+            ui.label(format!("{} was saved by someone else since this window loaded it.", path.display()));
+            ui.horizontal(|ui| {
+                if ui.button("Reload from disk").on_hover_text("Your unsaved edits here are dropped").clicked() {
+                    answer = Some(UiCommand::Open(path.clone()));
+                    close = true;
+                }
+                if ui.button("Save a copy").on_hover_text(copy_path(path).display().to_string()).clicked() {
+                    answer = Some(UiCommand::SaveAs(copy_path(path)));
+                    close = true;
+                }
+                if ui.button("Overwrite").on_hover_text("Their changes on disk are replaced by yours").clicked() {
+                    answer = Some(UiCommand::Overwrite);
+                    close = true;
+                }
+                if ui.button("Cancel").clicked() {
+                    close = true;
+                }
+            });
         }
+    });
+    if close || modal.should_close() {
+        out.push(UiCommand::CloseQuestion);
     }
-
-    pub(super) fn project_questions(&mut self, ui: &egui::Ui) {
-        let Some(q) = self.question.clone() else { return };
-        let ctx = ui.ctx().clone();
-        let mut close = false;
-        let modal = egui::Modal::new(egui::Id::unique("project_question")).show(&ctx, |ui| match &q {
-            ProjectQuestion::Held => {
-                ui.heading("Project in use");
-                let who = self.doc.read_only.as_ref().map_or_else(|| "another Footing".to_string(), ToString::to_string);
-                ui.label(format!("{who} is writing this project."));
-                ui.label("Open it read-only (your edits can be saved under another name), or take it over: whatever the other window has not saved may then be lost when it saves.");
-                ui.horizontal(|ui| {
-                    if ui.button("Open read-only").clicked() {
-                        close = true;
-                    }
-                    if ui.button("Take over").clicked() {
-                        match self.doc.take_over() {
-                            Ok(()) => self.status = "took the project over: this window writes it now".into(),
-                            Err(e) => self.status = e,
-                        }
-                        close = true;
-                    }
-                });
-            }
-            ProjectQuestion::ChangedOnDisk(path) => {
-                ui.heading("Changed on disk");
-                ui.label(format!("{} was saved by someone else since this window loaded it.", path.display()));
-                ui.horizontal(|ui| {
-                    if ui.button("Reload from disk").on_hover_text("Your unsaved edits here are dropped").clicked() {
-                        self.push(UiCommand::Open(path.clone()));
-                        close = true;
-                    }
-                    if ui.button("Save a copy").on_hover_text(copy_path(path).display().to_string()).clicked() {
-                        self.push(UiCommand::SaveAs(copy_path(path)));
-                        close = true;
-                    }
-                    if ui.button("Overwrite").on_hover_text("Their changes on disk are replaced by yours").clicked() {
-                        self.save_own(true);
-                        close = true;
-                    }
-                    if ui.button("Cancel").clicked() {
-                        close = true;
-                    }
-                });
-            }
-        });
-        if (close || modal.should_close()) && self.question == Some(q) {
-            self.question = None;
-        }
-    }
+    out.extend(answer);
 }

@@ -18,13 +18,13 @@ mod tags;
 
 use std::path::PathBuf;
 
-use super::app::{Jobs, Results};
 use super::canvas::Canvas;
 use super::command::UiCommand;
 use super::derived::Derived;
 use super::document::Document;
 use super::frame_view::FrameView;
 use super::nav::Nav;
+use super::state::{Jobs, Results};
 use super::timeline::Timeline;
 use crate::model::Sequence;
 

@@ -11,6 +11,10 @@ use crate::model::{BBox, PersonId, Target};
 use super::app::App;
 use super::nav::Tool;
 
+mod compare;
+mod jobs;
+mod project;
+
 #[derive(Clone, Debug)]
 pub enum UiCommand {
     Edit(Command),
@@ -95,6 +99,16 @@ pub enum UiCommand {
     CopyPrevious,
     /// The project question "held by another Footing" again (the status bar's read-only button).
     AskHeld,
+    /// The project question answered or dismissed.
+    CloseQuestion,
+    /// Save over a file that changed on disk ("Overwrite").
+    Overwrite,
+    /// Take the project's lock over from the other writer ("Take over").
+    TakeOver,
+    /// Save, then close the window ("Save and quit" on close with unsaved changes).
+    SaveAndQuit,
+    /// The label question dismissed (its "Import" pushes `OpenWith` too).
+    CloseLabelDialog,
     Recover(bool),
 }
 
@@ -172,10 +186,12 @@ impl App {
                 }
             }
             UiCommand::Save => self.save_own(false),
-            UiCommand::SaveAs(p) => match self.doc.save(Some(p)) {
-                Ok(p) => self.status = format!("saved {}", p.display()),
-                Err(e) => self.status = e,
-            },
+            UiCommand::Overwrite => self.save_own(true),
+            UiCommand::SaveAs(p) => self.save_as(p),
+            UiCommand::TakeOver => self.take_over(),
+            UiCommand::SaveAndQuit => self.save_and_quit(),
+            UiCommand::CloseQuestion => self.question = None,
+            UiCommand::CloseLabelDialog => self.label_dialog = None,
             UiCommand::Open(p) => self.open_with(p, LabelMap::default()),
             UiCommand::OpenWith(p, labels) => {
                 for (l, c) in &labels.0 {
@@ -187,29 +203,8 @@ impl App {
                 Ok(s) => self.status = format!("exported {} tracks, {} boxes -> {}", s.tracks, s.boxes, p.display()),
                 Err(e) => self.status = e.to_string(),
             },
-            UiCommand::RunPreview(settings) => {
-                if let Some(s) = self.doc.sequence(seq) {
-                    let rev = self.doc.history.revision();
-                    match super::preview::start(s.clone(), self.doc.base_dir.clone(), &settings, rev, self.waker()) {
-                        Ok(job) => {
-                            self.jobs.preview = Some(job);
-                            self.status = format!("running {}...", settings.cell().name());
-                        }
-                        Err(e) => self.status = format!("tracker preview: {e}"),
-                    }
-                    self.panels.preview.settings = settings;
-                }
-            }
-            UiCommand::RunGrid => {
-                let rev = self.doc.history.revision();
-                match super::grid_job::start(self.doc.dataset.clone(), self.doc.base_dir.clone(), rev, self.waker()) {
-                    Ok(job) => {
-                        self.jobs.grid = Some(job);
-                        self.status = "running the experiment grid...".into();
-                    }
-                    Err(e) => self.status = format!("experiment grid: {e}"),
-                }
-            }
+            UiCommand::RunPreview(settings) => self.run_preview(settings),
+            UiCommand::RunGrid => self.run_grid(),
             UiCommand::WriteReport(dir) => {
                 self.status = match self.results.grid.as_ref().map(|g| crate::report::write(&self.doc.dataset, &g.results, &dir)) {
                     Some(Ok(w)) => format!("report: {} ({} files)", dir.join("index.html").display(), w.files.len()),
@@ -223,21 +218,7 @@ impl App {
             }
             UiCommand::ShowAnonymize(open) => self.panels.anonymize.open = open,
             UiCommand::RunAnonymize(settings) => self.start_anonymize(&settings),
-            UiCommand::CancelAnonymize => {
-                if let Some(j) = &self.jobs.anonymize {
-                    j.cancel();
-                }
-            }
-            UiCommand::CancelPrefill => {
-                if let Some(j) = &self.jobs.prefill {
-                    j.cancel();
-                }
-            }
-            UiCommand::CancelProxy => {
-                if let Some(j) = &self.frames.proxy_job {
-                    j.cancel();
-                }
-            }
+            c @ (UiCommand::CancelAnonymize | UiCommand::CancelPrefill | UiCommand::CancelProxy) => self.cancel(&c),
             UiCommand::AcceptProposals { person, target, range } => {
                 let (first, last) = range.unwrap_or((0, u32::MAX));
                 match self.doc.sequence(seq).and_then(|s| crate::detect::prefill::accept(s, seq, person, target, first, last)) {
@@ -308,25 +289,5 @@ impl App {
         }
         self.doc.history.end_group();
         self.nav.selection = Some((id, target));
-    }
-
-    fn recover(&mut self, accept: bool) {
-        let Some(auto) = self.recover_offer.take() else { return };
-        if !accept {
-            let _ = std::fs::remove_file(&auto);
-            return;
-        }
-        match crate::project::load(&auto) {
-            Ok(ds) => {
-                let cmds = actions::restore_all(&self.doc.dataset, ds);
-                self.doc.history.begin_group("Recover autosave");
-                for c in cmds {
-                    self.edit(c);
-                }
-                self.doc.history.end_group();
-                self.status = format!("recovered {}", auto.display());
-            }
-            Err(e) => self.status = e.to_string(),
-        }
     }
 }
