@@ -32,13 +32,13 @@ fn main() {
         let mut t = [0.0; 5];
         let c = Instant::now();
         let gr: Vec<_> =
-            gts.iter().step_by(3).map(|(b, _)| mot::parse_bytes_as::<mot::BoxRow>(b, p, Reading::TrackEvalFolder { min_columns: 8 }).unwrap()).collect();
+            gts.iter().step_by(3).map(|(b, _)| mot::MotReader::new(Reading::TrackEvalFolder { min_columns: 8 }).parse::<mot::BoxRow>(b, p).unwrap()).collect();
         t[0] = c.elapsed().as_secs_f64();
         let c = Instant::now();
         let g: Vec<_> = gr.iter().zip(gts.iter().step_by(3)).map(|(r, (_, len))| eval::GroundTruth::new(r, *len, Some(MotBenchmark::Mot17)).unwrap()).collect();
         t[1] = c.elapsed().as_secs_f64();
         let c = Instant::now();
-        let tr: Vec<_> = trs.iter().map(|b| mot::parse_bytes_as::<mot::BoxRow>(b, p, Reading::TrackEvalFolder { min_columns: 7 }).unwrap()).collect();
+        let tr: Vec<_> = trs.iter().map(|b| mot::MotReader::new(Reading::TrackEvalFolder { min_columns: 7 }).parse::<mot::BoxRow>(b, p).unwrap()).collect();
         t[2] = c.elapsed().as_secs_f64();
         let c = Instant::now();
         let d: Vec<_> = tr.iter().enumerate().map(|(i, r)| g[i / 3].against(r).unwrap()).collect();

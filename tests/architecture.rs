@@ -333,3 +333,29 @@ fn app_state_changes_only_in_the_frame_loop_and_the_command_handlers() {
     assert!(handlers >= 4, "the scan found the handlers ({handlers})");
     assert!(bad.is_empty(), "app state changed outside gui/app.rs and gui/command/:\n{}", bad.join("\n"));
 }
+
+/// Timings go stale where nobody re-measures them: they live in docs/benchmarks.md, beside the
+/// command that reproduces them, and comments point there.
+#[test]
+fn no_comment_holds_a_timing() {
+    let mut bad = Vec::new();
+    for f in source_roots().iter().flat_map(|r| {
+        let mut v = Vec::new();
+        rust_files(r, &mut v);
+        v
+    }) {
+        let text = std::fs::read_to_string(&f).unwrap();
+        for (i, line) in text.lines().enumerate() {
+            let Some((_, comment)) = line.split_once("//") else { continue };
+            let words: Vec<&str> = comment.split_whitespace().collect();
+            for w in words.windows(2) {
+                let number = w[0].trim_start_matches(['~', '(']).chars().next().is_some_and(|c| c.is_ascii_digit());
+                let unit = ["ms", "µs", "ns", "ms)", "ms,", "ms;", "faster", "faster,"].contains(&w[1]);
+                if number && unit {
+                    bad.push(format!("{}:{}: {}", f.display(), i + 1, line.trim()));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "timings in comments (put them in docs/benchmarks.md):\n{}", bad.join("\n"));
+}

@@ -79,12 +79,13 @@ fn track_reproduces_the_official_bytetrack_file() {
     let dets = need!(common::reference::tud_with("dets_jitter.txt", "track_reproduces_the_official_bytetrack_file"));
     let (code, _, err) = footing(&["track", dets.to_str().unwrap(), "-o", out.to_str().unwrap(), "--buffer", "30"]);
     assert_eq!(code, 0, "{err}");
-    let ours = footing::formats::mot::read(&out).unwrap();
-    let official = footing::formats::mot::read(&need!(common::reference::tud_with(
-        "official/bt_TUD-Campus_jitter_buf30.txt",
-        "track_reproduces_the_official_bytetrack_file"
-    )))
-    .unwrap();
+    let ours = footing::formats::mot::MotReader::footing().read::<footing::formats::mot::MotRow>(&out).unwrap();
+    let official = footing::formats::mot::MotReader::footing()
+        .read::<footing::formats::mot::MotRow>(&need!(common::reference::tud_with(
+            "official/bt_TUD-Campus_jitter_buf30.txt",
+            "track_reproduces_the_official_bytetrack_file"
+        )))
+        .unwrap();
     assert_eq!(ours.len(), official.len());
     assert!(ours.iter().zip(&official).all(|(a, b)| a.id == b.id && (a.bbox.x - b.bbox.x).abs() < 1e-6));
 }
@@ -137,8 +138,8 @@ fn track_runs_botfacesort_as_the_official_code_with_shot_changes_from_the_media(
     let e = emb.to_str().unwrap();
     let (code, _, err) = footing(&["track", e, "--emb-file", e, "--tracker", "botfacesort", "--buffer", "30", "--no-gating", "-o", out.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
-    let ours = footing::formats::mot::read(&out).unwrap();
-    let theirs = footing::formats::mot::read(&official).unwrap();
+    let ours = footing::formats::mot::MotReader::footing().read::<footing::formats::mot::MotRow>(&out).unwrap();
+    let theirs = footing::formats::mot::MotReader::footing().read::<footing::formats::mot::MotRow>(&official).unwrap();
     assert_eq!(ours.len(), theirs.len());
     assert!(ours.iter().zip(&theirs).all(|(a, b)| a.frame == b.frame && a.id == b.id && (a.bbox.x - b.bbox.x).abs() < 1e-6));
     // Shot changes read off a video with none (the sample scene is one shot) change nothing;

@@ -50,14 +50,14 @@ fn check_file(json_rel: &str) {
     let doc: Value = serde_json::from_slice(&std::fs::read(tud(json_rel)).unwrap()).unwrap();
     let (_, seq) = doc["sequences"].as_object().unwrap().iter().next().unwrap();
     let tracker_name = seq["tracker"].as_str().unwrap().rsplit('/').next().unwrap().to_string();
-    let gt = mot::read(&tud("gt.txt")).unwrap();
+    let gt = mot::MotReader::footing().read::<mot::MotRow>(&tud("gt.txt")).unwrap();
     let tracker = if tracker_name == "test.txt" {
-        mot::read(&tud("test.txt")).unwrap()
+        mot::MotReader::footing().read::<mot::MotRow>(&tud("test.txt")).unwrap()
     } else if json_rel.starts_with("emb/") {
-        mot::read(&tud(&format!("emb/{tracker_name}"))).unwrap()
+        mot::MotReader::footing().read::<mot::MotRow>(&tud(&format!("emb/{tracker_name}"))).unwrap()
     } else {
         // These runs were evaluated on output written with 2 decimals.
-        rounded(mot::read(&tud(&format!("official/{tracker_name}"))).unwrap())
+        rounded(mot::MotReader::footing().read::<mot::MotRow>(&tud(&format!("official/{tracker_name}"))).unwrap())
     };
     let data = eval::prepare(&gt, &tracker, Some(71)).unwrap();
     let res = eval::evaluate("TUD-Campus", &data);
@@ -91,8 +91,8 @@ fn combined_over_one_sequence_equals_the_sequence() {
     if !have_reference("combined_over_one_sequence_equals_the_sequence") {
         return;
     }
-    let gt = mot::read(&tud("gt.txt")).unwrap();
-    let tr = mot::read(&tud("test.txt")).unwrap();
+    let gt = mot::MotReader::footing().read::<mot::MotRow>(&tud("gt.txt")).unwrap();
+    let tr = mot::MotReader::footing().read::<mot::MotRow>(&tud("test.txt")).unwrap();
     let r = eval::evaluate("TUD-Campus", &eval::prepare(&gt, &tr, Some(71)).unwrap());
     let c = eval::combine(std::slice::from_ref(&r));
     compare(&Value::Object(c.summary()), &Value::Object(r.summary()), "combined");

@@ -25,7 +25,8 @@ fn feed(kind: &str, bytes: &[u8]) {
     let p = Path::new("fuzz.input");
     match kind {
         "mot" => {
-            let _ = footing::formats::mot::parse(&String::from_utf8_lossy(bytes), p)
+            let _ = footing::formats::mot::MotReader::footing()
+                .parse::<footing::formats::mot::MotRow>(bytes, p)
                 .map(|rows| footing::formats::mot::import_rows(&rows, footing::model::Target::Body, "s", None, p, None).ok());
         }
         "xml" => {

@@ -15,7 +15,7 @@ fn have_reference(test: &str) -> bool {
 }
 
 fn check(cfg: &TrackerConfig, input: &str, force_score_one: bool, features: bool, expected: &str) {
-    let mut rows = mot::read(&tud(input)).unwrap();
+    let mut rows = mot::MotReader::footing().read::<mot::MotRow>(&tud(input)).unwrap();
     if force_score_one {
         for r in &mut rows {
             r.conf = 1.0;
@@ -23,7 +23,7 @@ fn check(cfg: &TrackerConfig, input: &str, force_score_one: bool, features: bool
     }
     let frames = track::group_by_frame(&rows, features);
     let ours = track::run(cfg, &frames, EmptyFrames::Update);
-    let official = mot::read(&tud(expected)).unwrap();
+    let official = mot::MotReader::footing().read::<mot::MotRow>(&tud(expected)).unwrap();
     assert_eq!(ours.len(), official.len(), "{expected}: number of output rows");
     for (o, r) in ours.iter().zip(&official) {
         assert_eq!((o.0, o.1), (r.frame, r.id), "{expected} line {}: frame and id", r.line);

@@ -56,7 +56,7 @@ fn main() {
     }
     build.compile("footing_libav");
     // Headers only: the libraries themselves are loaded at run time by their sonames (see the
-    // shim's opening comment: linked, they cost every process ~40 ms before main).
+    // shim's opening comment: linked, every process would pay their loading before main).
     println!("cargo::rustc-link-lib=dl");
     println!("cargo::rustc-cfg=libav");
 }

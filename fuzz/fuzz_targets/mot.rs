@@ -8,7 +8,7 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let path = std::path::Path::new("fuzz.txt");
-    let Ok(rows) = mot::parse(&String::from_utf8_lossy(data), path) else { return };
+    let Ok(rows) = mot::MotReader::footing().parse::<mot::MotRow>(data, path) else { return };
     for rule in [None, Some(MotBenchmark::Mot15), Some(MotBenchmark::Mot17)] {
         if let Ok(imp) = mot::import_rows(&rows, footing::model::Target::Body, "s", None, path, rule) {
             footing::edit::invariants::check_sequence(&imp.sequence).expect("imports are valid");

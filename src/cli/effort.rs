@@ -93,7 +93,7 @@ pub fn run(a: Args) -> super::CliResult {
     }
     for (seq, path) in ds.sequences.iter_mut().zip(&files) {
         let Some(path) = path else { continue };
-        let rows = crate::formats::mot::read(path)?;
+        let rows = crate::formats::mot::MotReader::footing().read::<crate::formats::mot::MotRow>(path)?;
         // MOT frames are 1-based.
         let rows: Vec<_> = rows.iter().filter(|r| r.frame >= 1 && r.bbox.w > 0.0 && r.bbox.h > 0.0).collect();
         let scores = unit_scores(&rows.iter().map(|r| r.conf).collect::<Vec<f64>>());

@@ -146,8 +146,8 @@ pub fn run(a: Args) -> super::CliResult {
     for pair in a.files.chunks(2) {
         let (gt_path, tr_path) = (&pair[0], &pair[1]);
         let read = std::time::Instant::now();
-        let gt = mot::read_as::<mot::BoxRow>(gt_path, mot::Reading::TrackEval)?;
-        let tr = mot::read_as::<mot::BoxRow>(tr_path, mot::Reading::TrackEval)?;
+        let gt = mot::MotReader::new(mot::Reading::TrackEval).read::<mot::BoxRow>(gt_path)?;
+        let tr = mot::MotReader::new(mot::Reading::TrackEval).read::<mot::BoxRow>(tr_path)?;
         times.read += read.elapsed();
         let info = gt_path.parent().and_then(|p| p.parent()).map(|p| p.join("seqinfo.ini")).filter(|p| p.exists());
         let info = info.map(|p| SeqInfo::read(&p)).transpose()?;

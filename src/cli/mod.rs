@@ -109,11 +109,11 @@ fn open_app(_path: Option<PathBuf>, _proxies: bool) -> CliResult {
 
 /// Headless commands read files of tens of MB one after another (`footing eval` a tracker file
 /// per sequence): glibc would map each large buffer afresh and unmap it when freed, so every
-/// page is faulted in and zeroed again (measured: 18.5k page faults on MOT17 → 11.5k). Large
+/// page is faulted in and zeroed again (docs/benchmarks.md has the page faults saved). Large
 /// blocks come from the heap instead and freed memory stays for the next one; the process
 /// ends soon after anyway. A heap grows 64 MiB of address space at a time (nothing is touched
 /// until used): a thread's heap otherwise grows by what each request lacks, one `mprotect`
-/// call each (MOT17: 441 calls → 12, 2–4 ms of its 90). The app keeps glibc's defaults.
+/// call each (the calls saved on MOT17 are in docs/benchmarks.md). The app keeps glibc's defaults.
 fn keep_freed_memory() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     // SAFETY: mallopt only sets allocator parameters; called at start-up before any thread exists.

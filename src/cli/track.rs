@@ -90,9 +90,9 @@ pub fn run(a: Args) -> super::CliResult {
     }
     let clock = std::time::Instant::now();
     let source = a.emb_file.as_ref().unwrap_or(&a.dets);
-    let rows = mot::read(source)?;
+    let rows = mot::MotReader::footing().read::<mot::MotRow>(source)?;
     if a.emb_file.is_some() {
-        let dets = mot::read(&a.dets)?;
+        let dets = mot::MotReader::footing().read::<mot::MotRow>(&a.dets)?;
         if dets.len() != rows.len() {
             anyhow::bail!(
                 "{}: {} lines, but {} has {}: an embedding file needs one line per detection",

@@ -1,6 +1,6 @@
 //! Large buffers backed by 2 MiB pages where the kernel allows it. Filling fresh memory costs a
-//! page fault per 4 KiB page — on a virtual machine several microseconds each, and `footing
-//! eval` on MOT17 touched ~80 MB in 10,400 faults, a seventh of its CPU time. Linux's
+//! page fault per 4 KiB page — on a virtual machine several microseconds each, a large share
+//! of `footing eval`'s CPU time on MOT17 (docs/benchmarks.md). Linux's
 //! transparent huge pages in `madvise` mode (Debian's default) serve 2 MiB per fault to the
 //! ranges a process marks.
 

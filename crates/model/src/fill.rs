@@ -20,8 +20,8 @@
 //!
 //! The line term is what real crowds asked for: on the MOT17 training sequences (MPNTrack's
 //! boxes as proposals, `footing effort`) a fill free to follow any consistent chain of boxes
-//! followed other people through occlusions and needed 3–4× *more* keyframes than linear
-//! interpolation. Held near the line it refines the line where proposals agree with it — sway,
+//! followed other people through occlusions and needed several times *more* keyframes than
+//! linear interpolation (docs/benchmarks.md, "Annotation effort"). Held near the line it refines the line where proposals agree with it — sway,
 //! gait, a hand-held camera — and does not follow a U-turn between two keyframes at one place:
 //! that still takes a keyframe. Appearance features (pre-fill with a ReID model) let it follow
 //! further.
@@ -301,7 +301,7 @@ impl Convention {
 /// (the classic bandwidth choice, here on the gap's own proposals; see `TOLERANCE`).
 /// The largest σ whose leave-one-out error is within this factor of the smallest wins: real
 /// detector errors are correlated over frames, which makes leave-one-out undersmooth (on the
-/// MOT17 and TUD-Campus effort runs the smallest-error σ needed 3–8 % more keyframes).
+/// MOT17 and TUD-Campus effort runs the smallest-error σ needed more keyframes: docs/benchmarks.md).
 const TOLERANCE: f64 = 1.5;
 
 fn refine(a: u32, start: BBox, b: u32, end: BBox, out: &mut [Filled], p: &FillParams) {
@@ -403,11 +403,10 @@ pub fn keyframe_gain(prev: (u32, BBox), mid: (u32, BBox), next: (u32, BBox), pro
 
 /// IoU by which the proposals must beat the line per voting keyframe, on average, to fill a
 /// track ([`proposals_win`]): a near tie is weak evidence, and where the two predict the
-/// keyframes equally well the line is the safer guess (it cannot follow a wrong box). Measured
-/// on the 33 effort cases of docs/benchmarks.md: 0.005 keeps the line where ties had chosen a
-/// straying fill (the sample's bodies at IoU 0.7 31 keyframes instead of 33, as linear) for
-/// about 1 % of MOT17's gain; above 0.015 the line is kept where the fill was better
-/// (MOT17-04 at 0.9 past linear).
+/// keyframes equally well the line is the safer guess (it cannot follow a wrong box). Chosen on
+/// the effort cases of docs/benchmarks.md: this margin keeps the line where ties had chosen a
+/// straying fill at little of MOT17's gain; much larger ones keep the line where the fill was
+/// better.
 pub const VOTE_MARGIN: f64 = 0.005;
 
 /// Whether a track's gaps are filled from the proposals (else linearly): the track's own

@@ -135,11 +135,11 @@ impl Truths {
                 let mut alike: Vec<(usize, std::fs::File)> =
                     followers.iter().filter_map(|&i| std::fs::File::open(&self.files[i]).ok().map(|f| (i, f))).collect();
                 let mut theirs = Vec::new();
-                let rows = mot::read_pieces_seen_by::<mot::BoxRow>(&self.files[seq], GT_READING, |piece| {
+                let mut seen = |piece: &[u8]| {
                     theirs.resize(piece.len(), 0);
                     alike.retain_mut(|(_, f)| read_fully(f, &mut theirs).is_ok_and(|n| theirs[..n] == *piece));
-                })
-                .ok();
+                };
+                let rows = mot::MotReader::new(GT_READING).seen_by(&mut seen).read::<mot::BoxRow>(&self.files[seq]).ok();
                 // Alike to the end only if read to the end (no error stopped the reading) and
                 // ending there too.
                 alike.retain_mut(|(_, f)| rows.is_some() && read_fully(f, &mut [0u8]).is_ok_and(|n| n == 0));
@@ -218,7 +218,7 @@ fn evaluate_sequence<'g>(
     let read = std::time::Instant::now();
     let tracker_file = layout.tracker_file(tracker, seq);
     let tr = if tracker_file.exists() {
-        mot::read_pieces_by::<mot::BoxRow>(&tracker_file, TRACKER_READING).map_err(anyhow::Error::from)
+        mot::MotReader::new(TRACKER_READING).in_pieces().read::<mot::BoxRow>(&tracker_file).map_err(anyhow::Error::from)
     } else {
         Err(anyhow::anyhow!("Tracker file not found: {} ({})", layout.tracker_file_name(tracker, seq), tracker_file.display()))
     };
@@ -229,7 +229,7 @@ fn evaluate_sequence<'g>(
     let gt = match gt(times) {
         Some(prepared) => prepared,
         None => {
-            reread = eval::GroundTruth::new(&mot::read_as::<mot::BoxRow>(&gt_file, GT_READING)?, length, Some(rule));
+            reread = eval::GroundTruth::new(&mot::MotReader::new(GT_READING).read::<mot::BoxRow>(&gt_file)?, length, Some(rule));
             &reread
         }
     };

@@ -311,8 +311,12 @@ mod tests {
     /// key given twice the last.
     #[test]
     fn json_written_out_is_the_values_text() {
-        let gt = crate::formats::mot::parse("1,1,0,0,10,10,1\n2,1,0,0,10,10,1\n3,1,0,0,10,10,1\n", Path::new("gt")).unwrap();
-        let tr = crate::formats::mot::parse("1,5,0,0,10,10,1\n2,6,0,0,10,10,1\n3,6,1,0,10,10,1\n", Path::new("tr")).unwrap();
+        let gt = crate::formats::mot::MotReader::footing()
+            .parse::<crate::formats::mot::MotRow>("1,1,0,0,10,10,1\n2,1,0,0,10,10,1\n3,1,0,0,10,10,1\n".as_bytes(), Path::new("gt"))
+            .unwrap();
+        let tr = crate::formats::mot::MotReader::footing()
+            .parse::<crate::formats::mot::MotRow>("1,5,0,0,10,10,1\n2,6,0,0,10,10,1\n3,6,1,0,10,10,1\n".as_bytes(), Path::new("tr"))
+            .unwrap();
         let d = crate::eval::prepare(&gt, &tr, Some(4)).unwrap();
         let mut r = evaluate("s", &d).with_vace(&d);
         assert_eq!(r.idsw_events.len(), 1);

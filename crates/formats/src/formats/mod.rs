@@ -207,7 +207,7 @@ fn import_file(input: &Path, opts: &ImportOptions) -> Result<Imported, FormatErr
         return Ok(Imported { dataset: Dataset { name, sequences }, kind, notes });
     }
     let text = String::from_utf8(head).map_err(|e| FormatError::file(input, format!("not UTF-8 text: {e}")))?;
-    let rows = mot::parse(&text, input)?;
+    let rows = mot::MotReader::footing().parse::<mot::MotRow>(text.as_bytes(), input)?;
     if rows.is_empty() && !opts.allow_empty {
         let what = if text.trim().is_empty() { "the file is empty" } else { "the file holds no rows (only comments)" };
         return Err(FormatError::file(input, format!("0 boxes imported: {what} (pass --allow-empty to import the empty sequence anyway)")));
@@ -347,7 +347,7 @@ fn import_folder(dir: &Path, opts: &ImportOptions) -> Result<Imported, FormatErr
             notes.push(format!("{}: no seqinfo.ini: name from the folder, size from img1/ or the boxes, length from the rows, 25 fps", dir.display()));
         }
         let name = info.as_ref().map(|(i, _)| i.name.clone()).unwrap_or_else(|| stem(dir));
-        let rows = mot::read(&gt)?;
+        let rows = mot::MotReader::footing().read::<mot::MotRow>(&gt)?;
         if rows.is_empty() && !opts.allow_empty {
             return Err(FormatError::file(&gt, "0 boxes imported: the file holds no rows (pass --allow-empty to import the empty sequence anyway)"));
         }

@@ -113,12 +113,74 @@ pub enum Reading {
     TrackEvalFolder { min_columns: usize },
 }
 
-/// Parse a MOT file. Every row needs at least the 6 box columns; a 7th (confidence) defaults to 1.
-pub fn parse(text: &str, path: &Path) -> Result<Vec<MotRow>, FormatError> {
-    parse_rows(text.as_bytes(), path, Reading::Footing)
+/// The one way to read MOT rows: the rule ([`Reading`]), the columns kept (the row type: every
+/// column in [`MotRow`], the box alone in [`BoxRow`]), the source (a file, or bytes already in
+/// memory named by a path for the messages) and, for files, whole or in pieces.
+///
+/// ```no_run
+/// # use std::path::Path;
+/// use footing_formats::formats::mot::{BoxRow, MotReader, MotRow, Reading};
+/// let gt: Vec<MotRow> = MotReader::footing().read(Path::new("gt/gt.txt"))?;
+/// let tr: Vec<BoxRow> = MotReader::new(Reading::TrackEval).in_pieces().read(Path::new("tracker.txt"))?;
+/// # Ok::<(), footing_formats::formats::FormatError>(())
+/// ```
+///
+/// Every row needs at least the 6 box columns; a 7th (confidence) defaults to 1.
+pub struct MotReader<'s> {
+    reading: Reading,
+    pieces: bool,
+    seen: Option<&'s mut Seen<'s>>,
 }
 
-/// [`parse`] over bytes: only lines the fast path declines need to be UTF-8 (the fast path
+/// What [`MotReader::seen_by`] hands each run of bytes to.
+pub type Seen<'a> = dyn FnMut(&[u8]) + 'a;
+
+impl<'s> MotReader<'s> {
+    /// Rows by `reading`'s rules, a file read whole.
+    pub fn new(reading: Reading) -> Self {
+        MotReader { reading, pieces: false, seen: None }
+    }
+
+    /// Footing's own rule, as `footing import` reads.
+    pub fn footing() -> Self {
+        MotReader::new(Reading::Footing)
+    }
+
+    /// Read a file in pieces: each piece's whole lines parsed as soon as it is read into one
+    /// small buffer, never a buffer the size of the file — fresh memory costs a page fault per
+    /// 4 KiB, and a piece is parsed while in cache. Rows, line numbers and errors are the same.
+    pub fn in_pieces(mut self) -> Self {
+        self.pieces = true;
+        self
+    }
+
+    /// [`MotReader::in_pieces`], handing `seen` each run of bytes as it is read (every byte of
+    /// the file once, in order, until the end or the first error): to compare other files with
+    /// this one without reading it twice.
+    pub fn seen_by(mut self, seen: &'s mut Seen<'s>) -> Self {
+        self.pieces = true;
+        self.seen = Some(seen);
+        self
+    }
+
+    /// The rows of the file at `path`.
+    pub fn read<R: ParsedRow + Send>(self, path: &Path) -> Result<Vec<R>, FormatError> {
+        if self.pieces {
+            let mut none = |_: &[u8]| {};
+            return read_pieces(path, self.reading, self.seen.unwrap_or(&mut none));
+        }
+        let bytes = crate::limits::read_file(path).map_err(|e| FormatError::io(path, e))?;
+        parse_rows(&bytes, path, self.reading)
+    }
+
+    /// The rows of `bytes`, a file's contents (`path` names it in messages). Only lines the
+    /// fast path declines need to be UTF-8: a line that is not is an error naming it.
+    pub fn parse<R: ParsedRow + Send>(self, bytes: &[u8], path: &Path) -> Result<Vec<R>, FormatError> {
+        parse_rows(bytes, path, self.reading)
+    }
+}
+
+/// Rows of `bytes`: only lines the fast path declines need to be UTF-8 (the fast path
 /// reads ASCII alone), so a file is not validated as a whole first.
 fn parse_rows<R: ParsedRow + Send>(bytes: &[u8], path: &Path, reading: Reading) -> Result<Vec<R>, FormatError> {
     // Long files (detections with appearance vectors run to hundreds of MB) are parsed as two
@@ -198,18 +260,9 @@ fn parse_lines_into<R: ParsedRow>(text: &[u8], lines_before: usize, path: &Path,
     Ok(line - lines_before)
 }
 
-/// [`read_by`] in pieces: each piece's whole lines parsed as soon as it is read into one
-/// small buffer, never a buffer the size of the file — fresh memory costs a page fault per
-/// 4 KiB (microseconds each on a virtual machine), and a piece is parsed while in cache.
-/// The rows, line numbers and errors are [`read_by`]'s (both parse with [`parse_lines_into`]).
-pub fn read_pieces_by<R: ParsedRow>(path: &Path, reading: Reading) -> Result<Vec<R>, FormatError> {
-    read_pieces_seen_by(path, reading, |_| {})
-}
-
-/// [`read_pieces_by`], handing `seen` each run of bytes as it is read (every byte of the file
-/// once, in order, until the end or the first error): to compare other files with this one
-/// without reading it twice.
-pub fn read_pieces_seen_by<R: ParsedRow>(path: &Path, reading: Reading, mut seen: impl FnMut(&[u8])) -> Result<Vec<R>, FormatError> {
+/// [`MotReader::in_pieces`]: the same rows, line numbers and errors as a whole read (both parse
+/// with [`parse_lines_into`]).
+fn read_pieces<R: ParsedRow>(path: &Path, reading: Reading, seen: &mut Seen<'_>) -> Result<Vec<R>, FormatError> {
     use std::io::Read;
     const PIECE: usize = 256 << 10;
     let io = |e| FormatError::io(path, e);
@@ -461,36 +514,6 @@ fn row_of<R: ParsedRow>(values: &[f64], line: usize, path: &Path, reading: Readi
 /// `v.fract() == 0.0` without the libm call: from 2^52 on every double is whole.
 fn is_whole(v: f64) -> bool {
     v.is_finite() && (v.abs() >= 4_503_599_627_370_496.0 || (v as i64) as f64 == v)
-}
-
-pub fn read(path: &Path) -> Result<Vec<MotRow>, FormatError> {
-    read_by(path, Reading::Footing)
-}
-
-/// [`parse`] of a file's bytes: lines that are not UTF-8 text are errors naming their line.
-pub fn parse_bytes(bytes: &[u8], path: &Path) -> Result<Vec<MotRow>, FormatError> {
-    parse_rows(bytes, path, Reading::Footing)
-}
-
-/// [`read`] by another reader's rules.
-pub fn read_by(path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
-    read_as(path, reading)
-}
-
-/// [`parse_bytes`] by another reader's rules.
-pub fn parse_bytes_by(bytes: &[u8], path: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
-    parse_rows(bytes, path, reading)
-}
-
-/// [`parse_bytes_by`] into another row type (the evaluation's [`BoxRow`]).
-pub fn parse_bytes_as<R: ParsedRow + Send>(bytes: &[u8], path: &Path, reading: Reading) -> Result<Vec<R>, FormatError> {
-    parse_rows(bytes, path, reading)
-}
-
-/// [`read_by`] into another row type.
-pub fn read_as<R: ParsedRow + Send>(path: &Path, reading: Reading) -> Result<Vec<R>, FormatError> {
-    let bytes = crate::limits::read_file(path).map_err(|e| FormatError::io(path, e))?;
-    parse_rows(&bytes, path, reading)
 }
 
 /// Which MOTChallenge benchmark's rule reads a ground-truth file, as TrackEval's `BENCHMARK`:
@@ -809,7 +832,7 @@ pub fn results_text(rows: &[(u32, i64, BBox, f64)]) -> String {
 }
 
 /// Append `v` as `format!("{v}")` lays it out — the fewest digits that read back to `v`,
-/// never an exponent — ~10× faster: zmij finds the digits, this lays them out. Where two
+/// never an exponent — much faster (docs/benchmarks.md): zmij finds the digits, this lays them out. Where two
 /// such digit strings lie equally near `v` the two may pick differently in the last digit.
 pub fn push_f64(out: &mut String, v: f64) {
     if !v.is_finite() {
@@ -853,6 +876,11 @@ pub fn push_f64(out: &mut String, v: f64) {
 mod parallel_tests {
     use super::*;
 
+    // A shorthand of the builder for the cases below.
+    fn parse_bytes_by(bytes: &[u8], p: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
+        MotReader::new(reading).parse(bytes, p)
+    }
+
     /// Over 4 MB, so `parse` takes the two-thread path.
     fn long_file() -> String {
         (0..200_000).map(|i| format!("{},{},10.5,20.25,30,40,0.9,1,1\n", i / 4 + 1, i % 4 + 1)).collect()
@@ -863,7 +891,7 @@ mod parallel_tests {
         let text = long_file();
         assert!(text.len() > 4 << 20);
         let p = Path::new("long.txt");
-        let halves = parse(&text, p).unwrap();
+        let halves = MotReader::footing().parse::<MotRow>(text.as_bytes(), p).unwrap();
         let one = parse_lines(text.as_bytes(), 0, p, Reading::Footing).unwrap();
         assert_eq!(halves, one);
         assert_eq!(halves.last().unwrap().line, 200_000);
@@ -877,7 +905,7 @@ mod parallel_tests {
             lines[bad_line - 1] = "1,1,x,2,3,4".into();
             lines[199_999] = "1,1,y,2,3,4".into();
             let text = lines.join("\n");
-            let err = parse(&text, p).unwrap_err().to_string();
+            let err = MotReader::footing().parse::<MotRow>(text.as_bytes(), p).unwrap_err().to_string();
             assert!(err.contains(&format!("long.txt:{bad_line}:")) && err.contains("'x' is not a number"), "{err}");
         }
     }
@@ -895,14 +923,14 @@ mod parallel_tests {
         let path = dir.path().join("pieces.txt");
         std::fs::write(&path, &text).unwrap();
         let reading = Reading::TrackEvalFolder { min_columns: 7 };
-        let pieces = read_pieces_by::<MotRow>(&path, reading).unwrap();
+        let pieces = MotReader::new(reading).in_pieces().read::<MotRow>(&path).unwrap();
         assert_eq!(pieces, parse_bytes_by(text.as_bytes(), &path, reading).unwrap());
         assert_eq!((pieces.len(), pieces.last().unwrap().line, pieces[30_000].tail.len()), (30_002, 30_002, 40_000));
         for bad_line in [2usize, 29_999] {
             let mut lines: Vec<&str> = text.split_inclusive('\n').collect();
             lines[bad_line - 1] = "1,1,x,2,3,4,1\n";
             std::fs::write(&path, lines.concat()).unwrap();
-            let err = read_pieces_by::<MotRow>(&path, reading).unwrap_err().to_string();
+            let err = MotReader::new(reading).in_pieces().read::<MotRow>(&path).unwrap_err().to_string();
             assert!(err.contains(&format!("pieces.txt:{bad_line}:")) && err.contains("'x' is not a number"), "{err}");
         }
     }
@@ -914,7 +942,7 @@ mod parallel_tests {
         let text = "1,2,3.5,-4.25,5,6\n2,-3,1,2,3,4,0.5\n3,4.0,1,2,3,4,0,7\n4,5,1,2,3,4,1,1,0.25,-1\n5,6, 1 ,2,3,4,1,2.5,1,2,3,4\n";
         let p = Path::new("t.txt");
         let (full, boxes): (Vec<MotRow>, Vec<BoxRow>) =
-            (parse_bytes_as(text.as_bytes(), p, Reading::TrackEval).unwrap(), parse_bytes_as(text.as_bytes(), p, Reading::TrackEval).unwrap());
+            (MotReader::new(Reading::TrackEval).parse(text.as_bytes(), p).unwrap(), MotReader::new(Reading::TrackEval).parse(text.as_bytes(), p).unwrap());
         assert_eq!(full.len(), 5);
         for (m, b) in full.iter().zip(&boxes) {
             assert_eq!((m.frame, m.id, m.line as u32, [m.bbox.x, m.bbox.y, m.bbox.w, m.bbox.h], m.conf), (b.frame, b.id, b.line, b.bbox, b.conf));
@@ -922,8 +950,8 @@ mod parallel_tests {
         }
         let bad = "1,2,3,4,5\n";
         assert_eq!(
-            parse_bytes_as::<MotRow>(bad.as_bytes(), p, Reading::TrackEval).unwrap_err().to_string(),
-            parse_bytes_as::<BoxRow>(bad.as_bytes(), p, Reading::TrackEval).unwrap_err().to_string()
+            MotReader::new(Reading::TrackEval).parse::<MotRow>(bad.as_bytes(), p).unwrap_err().to_string(),
+            MotReader::new(Reading::TrackEval).parse::<BoxRow>(bad.as_bytes(), p).unwrap_err().to_string()
         );
     }
 }
@@ -931,6 +959,14 @@ mod parallel_tests {
 #[cfg(test)]
 mod fast_path_tests {
     use super::*;
+
+    // Shorthands of the builder for the many cases below.
+    fn parse(text: &str, p: &Path) -> Result<Vec<MotRow>, FormatError> {
+        MotReader::footing().parse(text.as_bytes(), p)
+    }
+    fn parse_bytes_by(bytes: &[u8], p: &Path, reading: Reading) -> Result<Vec<MotRow>, FormatError> {
+        MotReader::new(reading).parse(bytes, p)
+    }
 
     #[test]
     fn trackevals_reading_truncates_fractional_frames_and_ids_footings_refuses_them() {
@@ -1081,7 +1117,7 @@ mod fast_path_tests {
     #[test]
     fn numbers_past_f64s_range_are_errors_and_blank_files_reserve_little() {
         let huge = format!("1,1,{},2,3,4", "9".repeat(400));
-        let err = parse(&huge, Path::new("t.txt")).unwrap_err().to_string();
+        let err = MotReader::footing().parse::<MotRow>(huge.as_bytes(), Path::new("t.txt")).unwrap_err().to_string();
         assert!(err.contains("t.txt:1") && err.contains("not a finite number"), "{err}");
         let blank = "\n".repeat(100_000);
         let rows = parse_lines::<MotRow>(blank.as_bytes(), 0, Path::new("t.txt"), Reading::Footing).unwrap();
@@ -1099,7 +1135,7 @@ mod fast_path_tests {
         // A line that is not UTF-8 is an error naming it; the others are read.
         let mut bytes = b"1,2,3,4,5,6\n2,3,4,5,6,7\n# caf".to_vec();
         bytes.extend([0xe9, b'\n']);
-        let err = parse_bytes(&bytes, Path::new("t.txt")).unwrap_err().to_string();
+        let err = MotReader::footing().parse::<MotRow>(&bytes, Path::new("t.txt")).unwrap_err().to_string();
         assert!(err.contains("t.txt:3") && err.contains("not UTF-8"), "{err}");
     }
 

@@ -3,8 +3,8 @@
 //! loaded at run time, on the first frame decoded).
 //!
 //! Why in-process as well as the `ffmpeg` program: a far seek through a new process pays the
-//! program's start, the file's opening and a 6 MB pipe per 1080p frame before any decoding
-//! (~100 ms here); a decoder kept open seeks to the keyframe and decodes on, as OpenCV's
+//! program's start, the file's opening and a 6 MB pipe per 1080p frame before any decoding;
+//! a decoder kept open seeks to the keyframe and decodes on, as OpenCV's
 //! `VideoCapture` does (docs/media.md has the numbers). The shim takes plain integers and
 //! pointers only, so no FFmpeg struct layout is written down on the Rust side.
 
@@ -29,7 +29,7 @@ unsafe extern "C" {
     fn ft_version() -> u32;
 }
 
-/// Load FFmpeg's libraries (once per process; ~40 ms the first time): the loaded
+/// Load FFmpeg's libraries (once per process, the first time a frame is decoded): the loaded
 /// libavcodec's version as `major.minor.micro`, or why they could not be loaded.
 pub fn load() -> Result<&'static str, &'static str> {
     static LOADED: std::sync::OnceLock<Result<String, String>> = std::sync::OnceLock::new();

@@ -1,8 +1,8 @@
 //! Video files through the `ffmpeg` program on a pipe (raw RGB frames on stdout).
 //!
 //! Why a pipe and not the FFmpeg libraries: nothing to build against, one static binary from
-//! a registry package (`footing setup`), and measured here at 670–900 fps sequential decode of
-//! 640×480 H.264 with ~50 ms seeks (docs/media.md). Frame accuracy comes from probing every
+//! a registry package (`footing setup`), fast enough for sequential decode and seeks
+//! (docs/media.md has the measurements). Frame accuracy comes from probing every
 //! packet's presentation time once (`-f framecrc`, no decoding) and seeking to the midpoint
 //! before the wanted frame in two stages (input seek to the GOP's keyframe, output seek to the
 //! frame), which was exact on mp4, mkv, mpegts, avi (MPEG-4 with B-frames, MJPEG) and
