@@ -7,7 +7,7 @@ use crate::common;
 use egui::{Event, Modifiers, PointerButton, Pos2, vec2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use footing::gui::{App, Document};
+use footing::gui::{App, Document, UiCommand};
 use footing::model::{BBox, Dataset, Keyframe, Person, Sequence, Target, Track};
 
 fn doc(seq: Sequence) -> Document {
@@ -142,6 +142,103 @@ fn split_reassign_and_swap_from_the_current_frame() {
     h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
     h.run();
     assert_eq!(h.state().doc.dataset.sequences[0].persons.len(), 2);
+}
+
+fn right_click(h: &mut Harness<'_, App>, at: Pos2) {
+    h.event(Event::PointerMoved(at));
+    h.event(Event::PointerButton { pos: at, button: PointerButton::Secondary, pressed: true, modifiers: Modifiers::NONE });
+    h.event(Event::PointerButton { pos: at, button: PointerButton::Secondary, pressed: false, modifiers: Modifiers::NONE });
+    h.run();
+}
+
+/// The canvas menu's item (the Persons panel may show a button of the same words: the menu is
+/// drawn after it).
+fn menu_item<'h>(h: &'h Harness<'_, App>, label: &'h str) -> egui_kittest::Node<'h> {
+    h.get_all_by_label(label).last().unwrap_or_else(|| panic!("no menu item {label}"))
+}
+
+fn undo(h: &mut Harness<'_, App>) {
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::Z);
+    h.run();
+}
+
+/// P1 walks until frame 49; P3 is the same walker from frame 60 on (a fragment the linker made);
+/// P2 walks far away throughout.
+fn fragment_doc() -> Document {
+    let mut seq = Sequence::new("fragment", 640, 480, 100, 25.0);
+    for (id, frames, x) in [(1u32, (0u32, 49u32), 100.0), (2, (0, 99), 480.0), (3, (60, 99), 120.0)] {
+        let mut p = Person::new(id);
+        p.body = Some(Track::new(vec![Keyframe::new(frames.0, BBox::new(x, 100.0, 80.0, 200.0)), Keyframe::new(frames.1, BBox::new(x, 100.0, 80.0, 200.0))]));
+        seq.persons.push(p);
+    }
+    doc(seq)
+}
+
+#[test]
+fn identity_fixes_are_two_actions_on_the_canvas_and_one_undo_step_each() {
+    // Swap: right-click the box, click the other person: two actions.
+    let mut h = harness(App::new(crossing_doc()));
+    h.run();
+    h.state_mut().push(UiCommand::Seek(30));
+    h.run();
+    let (p1_29, p2_31) = (body(&h, 1, 29).unwrap(), body(&h, 2, 31).unwrap());
+    let c = p1_29.center();
+    let at = screen(&h, c.0, c.1);
+    right_click(&mut h, at);
+    assert_eq!(h.state().nav.selection, Some((1, Target::Body)), "the right-clicked box is selected");
+    menu_item(&h, "Swap with P2").click();
+    h.run();
+    assert_eq!(body(&h, 1, 29), Some(p1_29), "before the frame nothing changes");
+    assert!(close(body(&h, 1, 31).unwrap().x, p2_31.x), "from the frame on P1 has P2's boxes");
+    undo(&mut h);
+    assert!(close(body(&h, 1, 31).unwrap().x, p1_29.x + 2.0 * 440.0 / 119.0), "one undo step undoes the swap");
+    h.key_press_modifiers(Modifiers::COMMAND.plus(Modifiers::SHIFT), egui::Key::Z);
+    h.run();
+    // `.`: the same fix again, here for P1 at frame 90 (the two swap back from there).
+    h.state_mut().push(UiCommand::Seek(90));
+    h.run();
+    let p1_91 = body(&h, 1, 91).unwrap();
+    h.key_press(egui::Key::Period);
+    h.run();
+    assert!(close(body(&h, 2, 91).unwrap().x, p1_91.x), "repeated: P2 has P1's boxes again from frame 90");
+    // S splits the selected person here.
+    h.key_press(egui::Key::S);
+    h.run();
+    let seq = &h.state().doc.dataset.sequences[0];
+    assert_eq!(seq.persons.len(), 3, "S split P1 at frame 90");
+    assert!(seq.person(1).unwrap().box_at(Target::Body, 91).is_none() && seq.person(3).unwrap().box_at(Target::Body, 91).is_some());
+    undo(&mut h);
+    assert_eq!(h.state().doc.dataset.sequences[0].persons.len(), 2, "one undo step undoes the split");
+
+    // Merge a fragment into the walker it continues: the walker is offered though off screen.
+    let mut h = harness(App::new(fragment_doc()));
+    h.run();
+    h.state_mut().push(UiCommand::Seek(80));
+    h.run();
+    let c = body(&h, 3, 80).unwrap().center();
+    let at = screen(&h, c.0, c.1);
+    right_click(&mut h, at);
+    menu_item(&h, "Merge into P1").click();
+    h.run();
+    let seq = &h.state().doc.dataset.sequences[0];
+    assert!(seq.person(3).is_none() && seq.person(1).unwrap().box_at(Target::Body, 80).is_some(), "P3 is now P1");
+    undo(&mut h);
+    assert!(h.state().doc.dataset.sequences[0].person(3).is_some(), "one undo step undoes the merge");
+    // Reassign: P3's boxes from frame 80 on to P1 (who has none there).
+    let at = screen(&h, c.0, c.1);
+    right_click(&mut h, at);
+    menu_item(&h, "Reassign to P1").click();
+    h.run();
+    let seq = &h.state().doc.dataset.sequences[0];
+    assert!(seq.person(1).unwrap().box_at(Target::Body, 85).is_some() && seq.person(3).unwrap().box_at(Target::Body, 85).is_none());
+    assert!(seq.person(3).unwrap().box_at(Target::Body, 70).is_some(), "before the frame P3 keeps its boxes");
+    undo(&mut h);
+    assert!(h.state().doc.dataset.sequences[0].person(3).unwrap().box_at(Target::Body, 85).is_some());
+    // A right-click off every box opens no menu (the Persons panel's own "Split here" stays alone).
+    let panel_only = h.get_all_by_label("Split here").count();
+    let at = screen(&h, 5.0, 5.0);
+    right_click(&mut h, at);
+    assert_eq!(h.get_all_by_label("Split here").count(), panel_only);
 }
 
 #[test]

@@ -36,6 +36,8 @@ pub struct App {
     pub recover_offer: Option<PathBuf>,
     /// Asking what a CVAT file's labels become.
     pub label_dialog: Option<LabelDialog>,
+    /// The last identity fix, for `.` (the same fix again).
+    pub(super) last_fix: Option<crate::edit::actions::Fix>,
     /// The last choice per label name, offered again for the next file.
     pub label_memory: BTreeMap<String, LabelChoice>,
     pub recent: Vec<PathBuf>,
@@ -64,6 +66,7 @@ impl App {
             question: None,
             recover_offer: None,
             label_dialog: None,
+            last_fix: None,
             label_memory: BTreeMap::new(),
             recent: Vec::new(),
             commands: Vec::new(),

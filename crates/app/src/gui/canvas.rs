@@ -26,11 +26,13 @@ pub struct Canvas {
     /// The rectangle of the last frame, for hit tests (and tests).
     pub rect: Rect,
     pub cursor_image_pos: Option<Pos2>,
+    /// The box a right-click opened the identity menu on.
+    pub menu: Option<(PersonId, Target)>,
 }
 
 impl Default for Canvas {
     fn default() -> Self {
-        Self { view: View { zoom: 1.0, pan: Vec2::ZERO, fit: true }, drag: None, rect: Rect::NOTHING, cursor_image_pos: None }
+        Self { view: View { zoom: 1.0, pan: Vec2::ZERO, fit: true }, drag: None, rect: Rect::NOTHING, cursor_image_pos: None, menu: None }
     }
 }
 
@@ -274,6 +276,16 @@ impl Canvas {
                 }
                 Drag::Move { .. } | Drag::Resize { .. } => cx.push(UiCommand::EndGroup),
             }
+        }
+        if response.secondary_clicked() {
+            let p = t.to_image(response.interact_pointer_pos().unwrap_or_default());
+            self.menu = hit(cx, p);
+            if let Some(h) = self.menu {
+                cx.push(UiCommand::Select(Some(h)));
+            }
+        }
+        if let Some((person, target)) = self.menu {
+            response.context_menu(|ui| super::fix_menu::show(ui, cx, person, target));
         }
         if response.clicked_by(PointerButton::Primary) && cx.nav.tool == Tool::Select {
             let p = t.to_image(response.interact_pointer_pos().unwrap_or_default());

@@ -29,6 +29,10 @@ pub enum Action {
     NextUnchecked,
     AcceptSelected,
     LeastConfident,
+    /// S: split the selected person here (its boxes from this frame on become a new person).
+    SplitSelected,
+    /// `.`: the last identity fix again, for the selected person at this frame.
+    RepeatFix,
     Undo,
     Redo,
     Save,
@@ -94,6 +98,13 @@ pub const BINDINGS: &[Binding] = &[
     Binding { keys: "U", what: "next person with detector boxes to check (after pre-fill)", triggers: &[key(Key::U, Action::NextUnchecked)] },
     Binding { keys: "A", what: "accept the selected person's detector boxes", triggers: &[key(Key::A, Action::AcceptSelected)] },
     Binding { keys: "G", what: "go to the selected track's least confident filled frame", triggers: &[key(Key::G, Action::LeastConfident)] },
+    Binding {
+        keys: "right-click a box",
+        what: "identity fixes: swap with, reassign to, merge into (nearest first), split here",
+        triggers: &[(Trigger::None, Action::Pointer)],
+    },
+    Binding { keys: "S", what: "split the selected person here (new person from this frame on)", triggers: &[key(Key::S, Action::SplitSelected)] },
+    Binding { keys: ".", what: "the last identity fix again, for the selected person here", triggers: &[key(Key::Period, Action::RepeatFix)] },
     Binding { keys: "Ctrl+Z", what: "undo", triggers: &[(Trigger::Shortcut(UNDO), Action::Undo)] },
     Binding { keys: "Ctrl+Shift+Z", what: "redo", triggers: &[(Trigger::Shortcut(REDO), Action::Redo)] },
     Binding { keys: "Ctrl+S", what: "save", triggers: &[(Trigger::Shortcut(SAVE), Action::Save)] },
@@ -124,6 +135,8 @@ pub fn resolve(action: Action, nav: &Nav, frames: u32) -> Option<UiCommand> {
         Action::NextUnchecked => UiCommand::NextUnchecked,
         Action::AcceptSelected => UiCommand::AcceptProposals { person: nav.selection?.0, target: None, range: None },
         Action::LeastConfident => UiCommand::LeastConfident,
+        Action::SplitSelected => UiCommand::Fix { person: nav.selection?.0, fix: crate::edit::actions::Fix::Split },
+        Action::RepeatFix => UiCommand::RepeatFix,
         Action::Undo => UiCommand::Undo,
         Action::Redo => UiCommand::Redo,
         Action::Save => UiCommand::Save,

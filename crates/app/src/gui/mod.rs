@@ -11,6 +11,7 @@ pub mod compare_view;
 mod derived;
 mod dialogs;
 mod document;
+mod fix_menu;
 mod frame_view;
 pub mod grid_job;
 pub mod keymap;

@@ -143,6 +143,78 @@ pub fn fill_from_proposals(
     Some((Command::Restore { seq: index, persons: vec![(person, Some(p))], tags: None }, stats))
 }
 
+/// An identity fix of one person from a frame on — what the canvas's right-click menu and the
+/// split and repeat keys offer: the tools of the Persons panel, reached from the box itself.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Fix {
+    /// From the frame on, body and face become a new person.
+    Split,
+    /// From the frame on, the two exchange identities.
+    SwapWith(PersonId),
+    /// From the frame on, these boxes belong to the other person.
+    ReassignTo(PersonId),
+    /// All of this person's boxes join the other person.
+    MergeInto(PersonId),
+}
+
+impl Fix {
+    /// The other person of the fix, if it has one.
+    pub fn other(self) -> Option<PersonId> {
+        match self {
+            Fix::Split => None,
+            Fix::SwapWith(o) | Fix::ReassignTo(o) | Fix::MergeInto(o) => Some(o),
+        }
+    }
+}
+
+/// The command of `fix` for `person` of sequence `seq` (index `seq_index`) from `frame` on; `None`
+/// where it would do nothing or cannot be done (the other person is this one or is not there,
+/// the person is not there).
+pub fn fix_identity(s: &Sequence, seq_index: usize, person: PersonId, fix: Fix, frame: u32) -> Option<Command> {
+    s.person(person)?;
+    if let Some(o) = fix.other() {
+        if o == person || s.person(o).is_none() {
+            return None;
+        }
+    }
+    let seq = seq_index;
+    Some(match fix {
+        Fix::Split => Command::Split { seq, person, frame, new_id: s.next_person_id() },
+        Fix::SwapWith(b) => Command::SwapFrom { seq, a: person, b, frame, target: None },
+        Fix::ReassignTo(to) => Command::ReassignFrom { seq, from: person, to, frame, target: None },
+        Fix::MergeInto(keep) => Command::Merge { seq, keep, absorb: person },
+    })
+}
+
+/// The other persons a fix of `person`'s `target` box at `frame` most likely involves, nearest
+/// first: those with a box of that target at the frame by the distance of its centre from this
+/// box's, then those whose box of that target is nearest in time (a person who just left or is
+/// about to appear), then the rest by id.
+pub fn fix_candidates(s: &Sequence, person: PersonId, target: Target, frame: u32) -> Vec<PersonId> {
+    let here = s.person(person).and_then(|p| p.box_at(target, frame)).map(|b| b.bbox.center());
+    let mut ranked: Vec<((u8, f64), PersonId)> = s
+        .persons
+        .iter()
+        .filter(|p| p.id != person)
+        .map(|p| {
+            let rank = match (p.box_at(target, frame), here) {
+                (Some(b), Some((x, y))) => {
+                    let (bx, by) = b.bbox.center();
+                    (0, (bx - x).hypot(by - y))
+                }
+                (Some(_), None) => (0, 0.0),
+                (None, _) => match p.track(target).and_then(|t| t.keyframes.iter().map(|k| k.frame.abs_diff(frame)).min()) {
+                    Some(gap) => (1, f64::from(gap)),
+                    None => (2, 0.0),
+                },
+            };
+            (rank, p.id)
+        })
+        .collect();
+    ranked.sort_by(|(a, ia), (b, ib)| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)).then(ia.cmp(ib)));
+    ranked.into_iter().map(|(_, id)| id).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -257,5 +329,21 @@ mod tests {
         assert_eq!(h.sequence_revision(0), r0);
         h.undo(&mut ds).unwrap();
         assert!(h.sequence_revision(1) > r0 && h.sequence_revision(0) == r0);
+    }
+
+    #[test]
+    fn fix_candidates_put_the_nearest_box_first_and_fixes_refuse_what_does_nothing() {
+        let mut s = Sequence::new("s", 640, 480, 100, 25.0);
+        for (id, x, frames) in [(1, 100.0, 0..100), (2, 400.0, 0..100), (3, 160.0, 0..100), (4, 0.0, 60..70), (5, 0.0, 10..20)] {
+            let mut p = Person::new(id);
+            p.body = Some(crate::model::Track::new(frames.map(|f| Keyframe::new(f, BBox::new(x, 50.0, 40.0, 100.0))).collect()));
+            s.persons.push(p);
+        }
+        s.persons.push(Person::new(6));
+        assert_eq!(fix_candidates(&s, 1, Target::Body, 50), [3, 2, 4, 5, 6], "on screen by distance, then nearest in time, then the rest");
+        assert!(fix_identity(&s, 0, 1, Fix::SwapWith(1), 50).is_none(), "not with itself");
+        assert!(fix_identity(&s, 0, 1, Fix::MergeInto(9), 50).is_none(), "not with nobody");
+        assert!(matches!(fix_identity(&s, 0, 1, Fix::MergeInto(3), 50), Some(Command::Merge { keep: 3, absorb: 1, .. })));
+        assert!(matches!(fix_identity(&s, 0, 1, Fix::Split, 50), Some(Command::Split { person: 1, frame: 50, new_id: 7, .. })));
     }
 }

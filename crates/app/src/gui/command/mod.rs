@@ -91,6 +91,13 @@ pub enum UiCommand {
     NextUnchecked,
     /// A box drawn on the canvas: the selected person's, or a new person's.
     DrawBox(Target, BBox),
+    /// An identity fix of `person` from the current frame on (the canvas's right-click menu, S).
+    Fix {
+        person: PersonId,
+        fix: actions::Fix,
+    },
+    /// The last identity fix again, for the selected person at the current frame (`.`).
+    RepeatFix,
     /// Box keys on the selected track at the current frame.
     DeleteBox,
     ToggleOccluded,
@@ -261,6 +268,12 @@ impl App {
                 None => self.status = "no detector boxes left to check".into(),
             },
             UiCommand::DrawBox(target, bbox) => self.draw_box(target, bbox),
+            UiCommand::Fix { person, fix } => self.fix_identity(person, fix),
+            UiCommand::RepeatFix => match (self.last_fix, self.nav.selection) {
+                (Some(fix), Some((person, _))) => self.fix_identity(person, fix),
+                (None, _) => self.status = "no identity fix to repeat yet (right-click a box)".into(),
+                (_, None) => self.status = "select a person to repeat the last identity fix on".into(),
+            },
             UiCommand::DeleteBox => self.box_action(actions::delete_box),
             UiCommand::ToggleOccluded => self.box_action(actions::toggle_occluded),
             UiCommand::ToggleOutside => self.box_action(actions::toggle_outside),
@@ -276,6 +289,19 @@ impl App {
             UiCommand::AskHeld => self.question = Some(super::project_dialogs::ProjectQuestion::Held),
             UiCommand::Recover(accept) => self.recover(accept),
         }
+    }
+
+    /// `fix` for `person` from the frame on screen, one undo step; remembered for `.`.
+    fn fix_identity(&mut self, person: PersonId, fix: actions::Fix) {
+        let (seq, frame) = (self.nav.seq, self.nav.frame);
+        let Some(cmd) = self.doc.sequence(seq).and_then(|s| actions::fix_identity(s, seq, person, fix, frame)) else {
+            self.status = format!("P{person}: nothing to fix that way here");
+            return;
+        };
+        let what = cmd.label();
+        self.edit(cmd);
+        self.last_fix = Some(fix);
+        self.status = format!("P{person}: {} from frame {} (Ctrl+Z undoes it; . repeats it)", what.to_lowercase(), frame + 1);
     }
 
     /// A new person for a freshly drawn box, or the selected one; one undo step.
