@@ -316,6 +316,62 @@ fn autosave_is_offered_after_a_crash_and_restores_the_edits() {
     assert_eq!(footing::project::load(&path).unwrap().sequences[0].persons.len(), 1);
 }
 
+/// A project on disk with one person, for the lock and ending tests.
+fn saved_project(dir: &std::path::Path) -> std::path::PathBuf {
+    let path = dir.join("p.footing.json");
+    let mut seq = Sequence::new("s", 640, 480, 50, 25.0);
+    let mut p = Person::new(1);
+    p.body = Some(Track::new(vec![Keyframe::new(0, BBox::new(10.0, 10.0, 50.0, 120.0))]));
+    seq.persons.push(p);
+    footing::project::save(&Dataset { name: "t".into(), sequences: vec![seq] }, &path).unwrap();
+    path
+}
+
+#[test]
+fn sigterm_ends_the_app_as_closing_does_unsaved_work_to_the_autosave_and_the_lock_let_go() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = saved_project(dir.path());
+    let mut h = harness(App::new(Document::open_project(&path).unwrap()));
+    h.run();
+    let lock = footing::project::lock::lock_path(&path);
+    assert!(lock.exists(), "the open project is locked");
+    h.state_mut().push(UiCommand::DrawBox(Target::Face, BBox::new(20.0, 15.0, 20.0, 20.0)));
+    h.run();
+    assert!(h.state().doc.is_dirty());
+    // What the signal watcher does on SIGTERM or SIGINT.
+    h.state().end_flag().store(true, std::sync::atomic::Ordering::Relaxed);
+    h.run();
+    assert!(!lock.exists(), "the lock is let go");
+    assert!(h.query_by_label("Unsaved changes").is_none(), "no question: a signal cannot be answered");
+    let auto = footing::project::autosave_path(&path);
+    let saved = footing::project::load(&auto).expect("the unsaved edit is in the autosave");
+    assert!(saved.sequences[0].persons.iter().any(|p| p.face.is_some()), "with the face drawn after the last save");
+    assert!(h.state().status.contains("autosave"), "{}", h.state().status);
+}
+
+#[test]
+fn a_lock_left_by_a_process_that_is_gone_is_taken_over_with_a_note_naming_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = saved_project(dir.path());
+    let gone = footing::project::LockInfo {
+        owner: "ana".into(),
+        host: footing::project::lock::host_name(),
+        pid: u32::MAX - 7,
+        what: "footing app".into(),
+        since: 1_798_156_799,
+        refreshed: 1_798_156_799,
+    };
+    std::fs::write(footing::project::lock::lock_path(&path), serde_json::to_vec(&gone).unwrap()).unwrap();
+    let mut h = harness(App::new(Document::open_project(&path).unwrap()));
+    h.run();
+    let status = h.state().status.clone();
+    assert!(
+        status.contains("took over") && status.contains("ana@") && status.contains("2026-12-24 23:59:59 UTC") && status.contains("its process is gone"),
+        "{status}"
+    );
+    assert!(h.state().doc.read_only.is_none(), "this window writes the project now");
+}
+
 #[test]
 fn closing_with_unsaved_changes_asks_first() {
     let mut h = harness(App::new(crossing_doc()));

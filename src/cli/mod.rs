@@ -200,7 +200,11 @@ pub struct Global {
 /// Hold the lock of the project `path` for as long as the command writes it: refused (exit 2,
 /// naming the holder) while another writer holds it, unless `force`.
 pub(crate) fn lock_project(path: &std::path::Path, what: &str, force: bool) -> anyhow::Result<crate::project::ProjectLock> {
-    Ok(crate::project::ProjectLock::acquire(path, what, force)?)
+    let lock = crate::project::ProjectLock::acquire(path, what, force)?;
+    if let Some(note) = lock.taken_over() {
+        eprintln!("note: {}: {note}", path.display());
+    }
+    Ok(lock)
 }
 
 /// Save a project the command loaded (with `loaded` its fingerprint then); a file changed on

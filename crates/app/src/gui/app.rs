@@ -36,6 +36,10 @@ pub struct App {
     pub recover_offer: Option<PathBuf>,
     /// Asking what a CVAT file's labels become.
     pub label_dialog: Option<LabelDialog>,
+    /// Set by SIGTERM/SIGINT (gui/ending.rs): end as closing the window does.
+    pub(super) end: super::ending::EndFlag,
+    /// The end was asked for and is under way.
+    pub(super) ending: bool,
     /// The last identity fix, for `.` (the same fix again).
     pub(super) last_fix: Option<crate::edit::actions::Fix>,
     /// The last choice per label name, offered again for the next file.
@@ -67,6 +71,8 @@ impl App {
             recover_offer: None,
             label_dialog: None,
             last_fix: None,
+            end: Default::default(),
+            ending: false,
             label_memory: BTreeMap::new(),
             recent: Vec::new(),
             commands: Vec::new(),
@@ -92,6 +98,9 @@ impl App {
         if self.doc.read_only.is_some() {
             self.question = Some(ProjectQuestion::Held);
         }
+        if let Some(note) = self.doc.lock_note() {
+            self.status = note;
+        }
         if let Some(p) = &self.doc.path {
             self.recent.retain(|r| r != p);
             self.recent.insert(0, p.clone());
@@ -113,6 +122,11 @@ impl App {
 
     pub fn sequence_len(&self) -> u32 {
         self.doc.sequence(self.nav.seq).map_or(0, |s| s.frame_count)
+    }
+
+    /// The flag that ends the app as closing the window does (the signal watcher sets it).
+    pub fn end_flag(&self) -> super::ending::EndFlag {
+        self.end.clone()
     }
 
     pub fn push(&mut self, c: UiCommand) {
@@ -186,6 +200,10 @@ impl App {
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         if self.ctx.is_none() {
             self.ctx = Some(ui.ctx().clone());
+        }
+        if super::ending::requested(&self.end) && !self.ending {
+            self.ending = true;
+            self.push(UiCommand::EndSession);
         }
         self.poll_jobs();
         if let Some(note) = self.frames.poll_proxy() {

@@ -76,12 +76,23 @@ impl Document {
         doc
     }
 
+    /// How this document's lock was taken, when it replaced someone's (a holder that is gone):
+    /// the status line says so, naming who held it and since when.
+    pub fn lock_note(&self) -> Option<String> {
+        self.lock.as_ref().and_then(ProjectLock::taken_over)
+    }
+
     /// Take the lock from its holder (the user was warned that its unsaved work is at risk).
     pub fn take_over(&mut self) -> Result<(), String> {
         let path = self.path.clone().ok_or("no project file")?;
         self.lock = Some(ProjectLock::acquire(&path, "footing app", true).map_err(|e| e.to_string())?);
         self.read_only = None;
         Ok(())
+    }
+
+    /// Let the project's lock go (the app is ending); the document no longer writes the file.
+    pub fn release_lock(&mut self) {
+        self.lock = None;
     }
 
     /// Keep the lock fresh; if someone took it over, become read-only.

@@ -11,6 +11,7 @@ pub mod compare_view;
 mod derived;
 mod dialogs;
 mod document;
+pub mod ending;
 mod fix_menu;
 mod frame_view;
 pub mod grid_job;
@@ -71,5 +72,16 @@ pub fn run(path: Option<std::path::PathBuf>, proxies: bool) -> anyhow::Result<()
             .with_drag_and_drop(true),
         ..Default::default()
     };
-    eframe::run_native("footing", options, Box::new(move |_cc| Ok(Box::new(app)))).map_err(|e| anyhow::anyhow!("could not open a window: {e}"))
+    let end = app.end_flag();
+    eframe::run_native(
+        "footing",
+        options,
+        Box::new(move |cc| {
+            if let Err(e) = ending::watch(end, cc.egui_ctx.clone()) {
+                eprintln!("footing: SIGTERM will end the app without saving to the autosave: {e}");
+            }
+            Ok(Box::new(app))
+        }),
+    )
+    .map_err(|e| anyhow::anyhow!("could not open a window: {e}"))
 }

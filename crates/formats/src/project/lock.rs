@@ -38,10 +38,26 @@ impl std::fmt::Display for LockInfo {
             self.owner,
             self.host,
             self.pid,
-            self.since,
+            utc(self.since),
             now().saturating_sub(self.refreshed)
         )
     }
+}
+
+/// Unix seconds as `YYYY-MM-DD HH:MM:SS UTC` (the civil calendar from days since 1970,
+/// Howard Hinnant's algorithm), so a lock says when it was taken in words people read.
+pub fn utc(secs: u64) -> String {
+    let (days, rem) = (secs / 86_400, secs % 86_400);
+    let z = days as i64 + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1_460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!("{year:04}-{month:02}-{day:02} {:02}:{:02}:{:02} UTC", rem / 3_600, rem % 3_600 / 60, rem % 60)
 }
 
 fn now() -> u64 {
@@ -118,9 +134,23 @@ pub enum LockError {
 pub struct ProjectLock {
     path: PathBuf,
     info: LockInfo,
+    /// The lock this one replaced: a holder that was gone, or one taken over when told to.
+    taken_from: Option<LockInfo>,
 }
 
 impl ProjectLock {
+    /// The holder whose lock this one replaced, and why it could be taken: for the note that
+    /// says so (the app's status line, the CLI's stderr).
+    pub fn taken_over(&self) -> Option<String> {
+        let h = self.taken_from.as_ref()?;
+        let why = if h.is_stale() {
+            if h.host == host_name() { "its process is gone" } else { "it was not refreshed for a long time" }
+        } else {
+            "taken over as asked"
+        };
+        Some(format!("took over the project's lock from {h}: {why}"))
+    }
+
     /// Take the lock of `project` for `what`. A live holder refuses unless `take_over`.
     pub fn acquire(project: &Path, what: &str, take_over: bool) -> Result<ProjectLock, LockError> {
         let path = lock_path(project);
@@ -131,6 +161,7 @@ impl ProjectLock {
             std::fs::create_dir_all(dir).map_err(io)?;
         }
         // create_new is the atomic test-and-set; an existing lock is looked at first.
+        let mut taken_from = None;
         match std::fs::OpenOptions::new().write(true).create_new(true).open(&path) {
             Ok(mut f) => {
                 use std::io::Write;
@@ -138,14 +169,15 @@ impl ProjectLock {
             }
             Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
                 let current = holder(project);
-                if let Some(h) = current.filter(|h| !h.is_ours() && !h.is_stale() && !take_over) {
+                if let Some(h) = current.clone().filter(|h| !h.is_ours() && !h.is_stale() && !take_over) {
                     return Err(LockError::Held { path: project.to_path_buf(), holder: h });
                 }
                 super::write_atomic(&path, &bytes).map_err(io)?;
+                taken_from = current.filter(|h| !h.is_ours());
             }
             Err(e) => return Err(io(e)),
         }
-        Ok(ProjectLock { path, info })
+        Ok(ProjectLock { path, info, taken_from })
     }
 
     /// Say we are still here (the app calls it with its autosave tick). Returns false when
@@ -232,10 +264,19 @@ mod tests {
         assert!(!fresh_far.is_stale());
         std::fs::write(lock_path(&p), serde_json::to_vec(&dead).unwrap()).unwrap();
         let mut lock = ProjectLock::acquire(&p, "footing import", false).expect("a stale lock is taken");
+        let note = lock.taken_over().expect("taking a stale lock is said");
+        assert!(note.contains(&format!("pid {}", u32::MAX - 7)) && note.contains("its process is gone") && note.contains(" UTC"), "{note}");
         assert!(lock.refresh());
         std::fs::write(lock_path(&p), serde_json::to_vec(&fresh_far).unwrap()).unwrap();
         assert!(!lock.refresh(), "taken over by another host");
         drop(lock);
         assert!(lock_path(&p).exists(), "not ours any more: left alone");
+    }
+
+    #[test]
+    fn times_read_as_utc_dates() {
+        assert_eq!(utc(0), "1970-01-01 00:00:00 UTC");
+        assert_eq!(utc(951_782_400), "2000-02-29 00:00:00 UTC");
+        assert_eq!(utc(1_798_156_799), "2026-12-24 23:59:59 UTC");
     }
 }

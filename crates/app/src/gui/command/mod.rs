@@ -112,6 +112,9 @@ pub enum UiCommand {
     Overwrite,
     /// Take the project's lock over from the other writer ("Take over").
     TakeOver,
+    /// End as closing the window does, without asking (SIGTERM, SIGINT): unsaved work to the
+    /// autosave, the lock let go, the window closed.
+    EndSession,
     /// Save, then close the window ("Save and quit" on close with unsaved changes).
     SaveAndQuit,
     /// The label question dismissed (its "Import" pushes `OpenWith` too).
@@ -197,6 +200,7 @@ impl App {
             UiCommand::SaveAs(p) => self.save_as(p),
             UiCommand::TakeOver => self.take_over(),
             UiCommand::SaveAndQuit => self.save_and_quit(),
+            UiCommand::EndSession => self.end_session(),
             UiCommand::CloseQuestion => self.question = None,
             UiCommand::CloseLabelDialog => self.label_dialog = None,
             UiCommand::Open(p) => self.open_with(p, LabelMap::default()),

@@ -91,6 +91,21 @@ impl App {
         }
     }
 
+    /// SIGTERM/SIGINT: what closing the window does, without the question — unsaved work goes
+    /// to the autosave (offered at the next start), the lock is let go, the window closes.
+    pub(in crate::gui) fn end_session(&mut self) {
+        self.status = match self.doc.autosave() {
+            Some(Err(e)) => format!("ending: the autosave failed ({e}); unsaved edits are lost"),
+            Some(Ok(p)) => format!("ending: unsaved edits are in {}", p.display()),
+            None => "ending".into(),
+        };
+        self.doc.release_lock();
+        self.close.done();
+        if let Some(ctx) = &self.ctx {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+    }
+
     /// "Save and quit" of the unsaved-changes question: the window closes once saved.
     pub(in crate::gui) fn save_and_quit(&mut self) {
         match self.doc.save(None) {
