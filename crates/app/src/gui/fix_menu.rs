@@ -25,7 +25,9 @@ pub fn show(ui: &mut egui::Ui, cx: &mut PanelCtx, person: PersonId, target: Targ
     if ui.button("Split here").on_hover_text("From this frame on, body and face become a new person (S)").clicked() {
         chosen = Some(Fix::Split);
     }
-    let kinds: [(&str, fn(PersonId) -> Fix, &str); 3] = [
+    // (the words, the fix, what it does)
+    type Kind = (&'static str, fn(PersonId) -> Fix, &'static str);
+    let kinds: [Kind; 3] = [
         ("Swap with", Fix::SwapWith, "From this frame on, the two exchange identities"),
         ("Reassign to", Fix::ReassignTo, "From this frame on, these boxes belong to the other person"),
         ("Merge into", Fix::MergeInto, "All of this person's boxes join the other person"),

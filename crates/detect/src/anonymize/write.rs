@@ -90,7 +90,7 @@ fn start_encoder(path: &Path, width: u32, height: u32, fps: f64) -> anyhow::Resu
     // Near-lossless outside the covered regions (they are what a dataset is published for);
     // one frame in, one frame out, at the source's rate.
     let encode = "-c:v libx264 -preset veryfast -crf 17 -pix_fmt yuv420p -fps_mode passthrough -map_metadata -1";
-    media::encode::rgb_encoder(path, width, height, fps, encode)
+    Ok(media::encode::rgb_encoder(path, width, height, fps, encode)?)
 }
 
 /// Where each frame goes.

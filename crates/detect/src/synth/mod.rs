@@ -189,7 +189,7 @@ fn start_encoder(path: &Path, fps: f64) -> anyhow::Result<std::process::Child> {
     if let Some(asm) = x264_cpu_set() {
         encode.push_str(&format!(" -x264-params asm={asm}"));
     }
-    crate::media::encode::rgb_encoder(path, WIDTH, HEIGHT, fps, &encode)
+    Ok(crate::media::encode::rgb_encoder(path, WIDTH, HEIGHT, fps, &encode)?)
 }
 
 /// x264's instruction sets up to AVX2, when this CPU has them all (naming one it lacks would

@@ -8,8 +8,38 @@ use std::path::{Path, PathBuf};
 use super::layout::Layout;
 use super::trackeval_files;
 use crate::eval::{self, SequenceResult};
+use crate::formats::FormatError;
 use crate::formats::mot::{self, MotBenchmark};
 use crate::formats::seqinfo::SeqInfo;
+
+/// Why a folder evaluation stopped: a file of the layout (named), a reader's error (with its
+/// file:line), or a setting TrackEval would refuse too (in its words where it has them).
+#[derive(Debug, thiserror::Error)]
+pub enum FolderError {
+    #[error("{}: {cause}", path.display())]
+    Io { path: PathBuf, cause: String },
+    #[error(transparent)]
+    Format(#[from] FormatError),
+    #[error("{}: {cause} (no seqmap found)", path.display())]
+    NoSeqmap { path: PathBuf, cause: String },
+    #[error("{}: ini file does not exist (TrackEval needs seqLength for every sequence of the seqmap)", path.display())]
+    NoSeqinfo { path: PathBuf },
+    #[error("{}: no seqLength", path.display())]
+    NoSeqLength { path: PathBuf },
+    #[error("Tracker file not found: {name} ({})", path.display())]
+    TrackerMissing { name: String, path: PathBuf },
+    #[error("{}: no tracker folders", path.display())]
+    NoTrackers { path: PathBuf },
+    #[error("{} vs {}: {cause}", gt.display(), tracker.display())]
+    Pair { gt: PathBuf, tracker: PathBuf, cause: String },
+    /// A setting (METRICS, THRESHOLD, GT_LOC_FORMAT, …) that cannot be evaluated.
+    #[error("{0}")]
+    Setting(String),
+}
+
+fn io(path: &Path) -> impl Fn(std::io::Error) -> FolderError + '_ {
+    move |e| FolderError::Io { path: path.to_path_buf(), cause: e.to_string() }
+}
 
 /// Time per stage, summed over sequences (and so over threads in folder mode).
 #[derive(Default)]
@@ -45,8 +75,8 @@ impl StageTimes {
 
 /// The sequences a TrackEval seqmap lists: a CSV whose first row is a header; rows with an
 /// empty first cell are skipped.
-pub fn read_seqmap(path: &Path) -> anyhow::Result<Vec<String>> {
-    let text = std::fs::read_to_string(path).map_err(|e| anyhow::anyhow!("{}: {e} (no seqmap found)", path.display()))?;
+pub fn read_seqmap(path: &Path) -> Result<Vec<String>, FolderError> {
+    let text = std::fs::read_to_string(path).map_err(|e| FolderError::NoSeqmap { path: path.to_path_buf(), cause: e.to_string() })?;
     Ok(text.lines().skip(1).filter_map(|l| l.split(',').next().map(str::trim)).filter(|s| !s.is_empty()).map(str::to_string).collect())
 }
 
@@ -190,14 +220,14 @@ const TRACKER_READING: mot::Reading = mot::Reading::TrackEvalFolder { min_column
 
 /// The frame count a sequence's `seqinfo.ini` gives, which TrackEval needs for every sequence
 /// of the seqmap (and checks for all of them before anything else).
-fn sequence_length(layout: &Layout, seq: &str) -> anyhow::Result<usize> {
+fn sequence_length(layout: &Layout, seq: &str) -> Result<usize, FolderError> {
     let ini = layout.seqinfo(seq);
     if !ini.exists() {
-        anyhow::bail!("{}: ini file does not exist (TrackEval needs seqLength for every sequence of the seqmap)", ini.display());
+        return Err(FolderError::NoSeqinfo { path: ini });
     }
     let info = SeqInfo::read(&ini)?;
     if info.missing.contains(&"seqLength") {
-        anyhow::bail!("{}: no seqLength", ini.display());
+        return Err(FolderError::NoSeqLength { path: ini });
     }
     Ok(info.length as usize)
 }
@@ -213,14 +243,14 @@ fn evaluate_sequence<'g>(
     gt: impl FnOnce(&mut StageTimes) -> Option<&'g Result<eval::GroundTruth, String>>,
     scoring: Scoring,
     times: &mut StageTimes,
-) -> anyhow::Result<SequenceResult> {
+) -> Result<SequenceResult, FolderError> {
     let Scoring { rule, vace } = scoring;
     let read = std::time::Instant::now();
     let tracker_file = layout.tracker_file(tracker, seq);
     let tr = if tracker_file.exists() {
-        mot::MotReader::new(TRACKER_READING).in_pieces().read::<mot::BoxRow>(&tracker_file).map_err(anyhow::Error::from)
+        mot::MotReader::new(TRACKER_READING).in_pieces().read::<mot::BoxRow>(&tracker_file).map_err(FolderError::from)
     } else {
-        Err(anyhow::anyhow!("Tracker file not found: {} ({})", layout.tracker_file_name(tracker, seq), tracker_file.display()))
+        Err(FolderError::TrackerMissing { name: layout.tracker_file_name(tracker, seq), path: tracker_file.clone() })
     };
     times.read += read.elapsed();
     // The ground truth's errors first, as TrackEval reads it first.
@@ -235,11 +265,11 @@ fn evaluate_sequence<'g>(
     };
     let tr = tr?;
     let prepare = std::time::Instant::now();
-    let data = gt
-        .as_ref()
-        .map_err(String::clone)
-        .and_then(|g| g.against(&tr))
-        .map_err(|e| anyhow::anyhow!("{} vs {}: {e}", gt_file.display(), tracker_file.display()))?;
+    let data = gt.as_ref().map_err(String::clone).and_then(|g| g.against(&tr)).map_err(|cause| FolderError::Pair {
+        gt: gt_file.clone(),
+        tracker: tracker_file.clone(),
+        cause,
+    })?;
     drop(tr);
     times.prepare += prepare.elapsed();
     let result = eval::evaluate_timed(seq, &data, &mut times.metrics);
@@ -277,7 +307,7 @@ pub struct Evaluation {
 
 /// TrackEval's `run_mot_challenge.py` over `layout`: every tracker, sequences on all cores; the
 /// result files written where `layout` has an output folder.
-pub fn evaluate(layout: &Layout, settings: &Settings) -> anyhow::Result<Evaluation> {
+pub fn evaluate(layout: &Layout, settings: &Settings) -> Result<Evaluation, FolderError> {
     let vace = settings.metrics.contains(&"VACE");
     let seqs = match &settings.sequences {
         Some(s) => s.clone(),
@@ -286,7 +316,7 @@ pub fn evaluate(layout: &Layout, settings: &Settings) -> anyhow::Result<Evaluati
     let rule = settings.rule;
     let names: Vec<String> = if settings.trackers.is_empty() {
         let mut n: Vec<String> = std::fs::read_dir(&layout.trackers_dir)
-            .map_err(|e| anyhow::anyhow!("{}: {e}", layout.trackers_dir.display()))?
+            .map_err(io(&layout.trackers_dir))?
             .flatten()
             .filter(|e| e.path().is_dir())
             .map(|e| e.file_name().to_string_lossy().into_owned())
@@ -297,13 +327,13 @@ pub fn evaluate(layout: &Layout, settings: &Settings) -> anyhow::Result<Evaluati
         settings.trackers.clone()
     };
     if names.is_empty() {
-        anyhow::bail!("{}: no tracker folders", layout.trackers_dir.display());
+        return Err(FolderError::NoTrackers { path: layout.trackers_dir.clone() });
     }
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(seqs.len().max(1));
     let mut trackers = Vec::new();
     let mut tables = String::new();
     let times = std::sync::Mutex::new(StageTimes::default());
-    let lengths = seqs.iter().map(|seq| sequence_length(layout, seq)).collect::<anyhow::Result<Vec<usize>>>()?;
+    let lengths = seqs.iter().map(|seq| sequence_length(layout, seq)).collect::<Result<Vec<usize>, FolderError>>()?;
     let gt_files: Vec<PathBuf> = seqs.iter().map(|seq| layout.gt_file(seq)).collect();
     let truths = Truths::new(gt_files, lengths, rule);
     for (t, name) in names.iter().enumerate() {
@@ -325,7 +355,7 @@ pub fn evaluate(layout: &Layout, settings: &Settings) -> anyhow::Result<Evaluati
             Job::Evaluate(i) => Some(evaluate_sequence(layout, name, &seqs[i], truths.lengths[i], |mine| truths.of(i, mine), Scoring { rule, vace }, mine)),
         });
         // The sequences' results in seqmap order; the first error in that order wins.
-        let results = done.into_iter().flatten().collect::<anyhow::Result<Vec<SequenceResult>>>()?;
+        let results = done.into_iter().flatten().collect::<Result<Vec<SequenceResult>, FolderError>>()?;
         let combined = eval::combine(&results);
         // OUTPUT_EMPTY_CLASSES False: nothing printed or written for a tracker without boxes
         // (its scores stay).
@@ -390,7 +420,8 @@ pub struct Settings {
 }
 
 impl Settings {
-    pub fn check(c: &Config) -> anyhow::Result<Settings> {
+    pub fn check(c: &Config) -> Result<Settings, FolderError> {
+        let refuse = |why: String| Err(FolderError::Setting(why));
         // `run_mot_challenge.py` picks its metric classes by name, in its own order; a name it
         // has no class for selects nothing.
         let mut warnings = Vec::new();
@@ -402,21 +433,27 @@ impl Settings {
             }
             trackeval_files::METRICS.into_iter().filter(|m| c.metrics.iter().any(|x| x == m)).collect()
         };
-        anyhow::ensure!(!metrics.is_empty(), "METRICS: no metrics selected for evaluation (HOTA, CLEAR, Identity, VACE)");
+        if metrics.is_empty() {
+            return refuse("METRICS: no metrics selected for evaluation (HOTA, CLEAR, Identity, VACE)".into());
+        }
         if let Some(class) = c.classes.iter().find(|c| !c.eq_ignore_ascii_case("pedestrian")) {
-            anyhow::bail!("CLASSES_TO_EVAL: {class:?}: only the pedestrian class is valid on MOTChallenge (as TrackEval)");
+            return refuse(format!("CLASSES_TO_EVAL: {class:?}: only the pedestrian class is valid on MOTChallenge (as TrackEval)"));
         }
         if let Some(t) = &c.threshold {
             let ok = t.trim().parse::<f64>().is_ok_and(|x| x == 0.5);
-            anyhow::ensure!(ok, "THRESHOLD {t}: footing evaluates CLEAR and Identity at TrackEval's default, 0.5, only");
+            if !ok {
+                return refuse(format!("THRESHOLD {t}: footing evaluates CLEAR and Identity at TrackEval's default, 0.5, only"));
+            }
         }
-        anyhow::ensure!(c.input_as_zip != Some(true), "INPUT_AS_ZIP True: zipped ground truth and results are not read; unzip them first");
+        if c.input_as_zip == Some(true) {
+            return refuse("INPUT_AS_ZIP True: zipped ground truth and results are not read; unzip them first".into());
+        }
         if !c.tracker_display_names.is_empty() && c.tracker_display_names.len() != c.trackers.len() {
-            anyhow::bail!(
+            return refuse(format!(
                 "TRACKER_DISPLAY_NAMES: {} names for {} trackers to evaluate: List of tracker files and tracker display names do not match (TrackEval's words)",
                 c.tracker_display_names.len(),
                 c.trackers.len()
-            );
+            ));
         }
         // DO_PREPROC False is no preprocessing, whatever the benchmark or `mot_benchmark` says.
         let do_preproc = c.do_preproc.unwrap_or(true);
@@ -439,8 +476,8 @@ impl Settings {
 
 /// TrackEval's two result files (those `settings` asks for) in `out`, each written whole or
 /// not at all.
-fn write_trackeval_files(out: &Path, settings: &Settings, results: &[SequenceResult], combined: &SequenceResult) -> anyhow::Result<()> {
-    std::fs::create_dir_all(out).map_err(|e| anyhow::anyhow!("{}: {e}", out.display()))?;
+fn write_trackeval_files(out: &Path, settings: &Settings, results: &[SequenceResult], combined: &SequenceResult) -> Result<(), FolderError> {
+    std::fs::create_dir_all(out).map_err(io(out))?;
     let m = &settings.metrics;
     let files = [
         ("pedestrian_summary.txt", settings.summary.then(|| trackeval_files::summary_txt(combined, m))),
@@ -449,7 +486,7 @@ fn write_trackeval_files(out: &Path, settings: &Settings, results: &[SequenceRes
     for (file, text) in files {
         let Some(text) = text else { continue };
         let path = out.join(file);
-        crate::project::write_atomic(&path, text.as_bytes()).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+        crate::project::write_atomic(&path, text.as_bytes()).map_err(io(&path))?;
     }
     Ok(())
 }

@@ -6,6 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
+use super::folder::FolderError;
 use crate::formats::mot::MotBenchmark;
 
 /// TrackEval's default `GT_LOC_FORMAT`.
@@ -64,7 +65,7 @@ impl<'a> LayoutConfig<'a> {
 }
 
 impl Layout {
-    pub fn new(c: &LayoutConfig) -> anyhow::Result<Layout> {
+    pub fn new(c: &LayoutConfig) -> Result<Layout, FolderError> {
         let set = format!("{}-{}", c.benchmark, c.split);
         // `os.path.join(folder, '')` with SKIP_SPLIT_FOL: the folder itself.
         let split = |folder: &Path| if c.skip_split_folder { folder.to_path_buf() } else { folder.join(&set) };
@@ -120,7 +121,7 @@ impl Layout {
 
     /// Where the result files of `tracker` go: `OUTPUT_FOLDER/<tracker>/<OUTPUT_SUB_FOLDER>`, if
     /// result files were asked for. Names that would leave OUTPUT_FOLDER are refused.
-    pub fn output_dir(&self, tracker: &str) -> Option<anyhow::Result<PathBuf>> {
+    pub fn output_dir(&self, tracker: &str) -> Option<Result<PathBuf, FolderError>> {
         let (dir, sub) = self.output.as_ref()?;
         Some(below(dir, tracker, "tracker").and_then(|d| below(&d, sub, "OUTPUT_SUB_FOLDER")))
     }
@@ -128,16 +129,18 @@ impl Layout {
 
 /// `dir/name` if `name` stays below `dir` (no `..`, no root): the result files must not land
 /// anywhere a tracker's or a sub-folder's name points.
-fn below(dir: &Path, name: &str, what: &str) -> anyhow::Result<PathBuf> {
+fn below(dir: &Path, name: &str, what: &str) -> Result<PathBuf, FolderError> {
     use std::path::Component;
     let stays = Path::new(name).components().all(|c| matches!(c, Component::Normal(_) | Component::CurDir));
-    anyhow::ensure!(stays, "{what} {name:?}: a name that leaves {}, so no result files are written for it", dir.display());
+    if !stays {
+        return Err(FolderError::Setting(format!("{what} {name:?}: a name that leaves {}, so no result files are written for it", dir.display())));
+    }
     Ok(if name.is_empty() { dir.to_path_buf() } else { dir.join(name) })
 }
 
 /// Python's `str.format(gt_folder=…, seq=…)` for the two fields TrackEval passes; `{{` and `}}`
 /// are braces. Any other field is the KeyError Python would raise, said plainly.
-fn python_format(format: &str, gt_folder: &str, seq: &str) -> anyhow::Result<String> {
+fn python_format(format: &str, gt_folder: &str, seq: &str) -> Result<String, FolderError> {
     let mut out = String::with_capacity(format.len() + gt_folder.len() + seq.len());
     let mut rest = format;
     while let Some(k) = rest.find(['{', '}']) {
@@ -154,7 +157,9 @@ fn python_format(format: &str, gt_folder: &str, seq: &str) -> anyhow::Result<Str
             rest = t;
         } else {
             let field = tail.find('}').map_or(tail, |e| &tail[..=e]);
-            anyhow::bail!("GT_LOC_FORMAT {format:?}: {field:?} is neither {{gt_folder}} nor {{seq}} (the only fields TrackEval fills in)");
+            return Err(FolderError::Setting(format!(
+                "GT_LOC_FORMAT {format:?}: {field:?} is neither {{gt_folder}} nor {{seq}} (the only fields TrackEval fills in)"
+            )));
         }
     }
     out.push_str(rest);

@@ -23,14 +23,25 @@ pub struct Written {
 
 /// Write the report of `ds` and its grid results into `out` (created if needed; existing report
 /// files in it are replaced, each atomically).
-pub fn write(ds: &Dataset, results: &[GridResult], out: &Path) -> anyhow::Result<Written> {
-    std::fs::create_dir_all(out).map_err(|e| anyhow::anyhow!("{}: {e}", out.display()))?;
+/// Why the report was not written.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    #[error("{}: {cause}", path.display())]
+    Io { path: PathBuf, cause: String },
+    /// A figure that could not be drawn (plotters' own words).
+    #[error("{0}")]
+    Figure(String),
+}
+
+pub fn write(ds: &Dataset, results: &[GridResult], out: &Path) -> Result<Written, ReportError> {
+    std::fs::create_dir_all(out).map_err(|e| ReportError::Io { path: out.to_path_buf(), cause: e.to_string() })?;
     let mut tables = grid_tables(results);
     tables.extend(card_tables(ds));
-    let figs: Vec<charts::Figure> = figures(ds, results).iter().map(|b| b.render().map_err(anyhow::Error::msg)).collect::<anyhow::Result<_>>()?;
+    let figs: Vec<charts::Figure> = figures(ds, results).iter().map(|b| b.render().map_err(ReportError::Figure)).collect::<Result<_, _>>()?;
     let mut written = Written::default();
-    let mut put = |name: String, bytes: &[u8]| -> anyhow::Result<()> {
-        crate::project::write_atomic(&out.join(&name), bytes)?;
+    let mut put = |name: String, bytes: &[u8]| -> Result<(), ReportError> {
+        let path = out.join(&name);
+        crate::project::write_atomic(&path, bytes).map_err(|e| ReportError::Io { path, cause: e.to_string() })?;
         written.files.push(PathBuf::from(name));
         Ok(())
     };

@@ -172,10 +172,10 @@ impl Fix {
 /// the person is not there).
 pub fn fix_identity(s: &Sequence, seq_index: usize, person: PersonId, fix: Fix, frame: u32) -> Option<Command> {
     s.person(person)?;
-    if let Some(o) = fix.other() {
-        if o == person || s.person(o).is_none() {
-            return None;
-        }
+    if let Some(o) = fix.other()
+        && (o == person || s.person(o).is_none())
+    {
+        return None;
     }
     let seq = seq_index;
     Some(match fix {
