@@ -44,7 +44,7 @@ fn generated() -> Document {
 
 /// UI frames over [`generated`] with every panel and window open and a tracker preview shown,
 /// one frame further on each UI frame (what playback or holding → does).
-pub fn run_dataset(frames: usize) -> anyhow::Result<UiFrameTimes> {
+pub fn run_dataset(frames: usize) -> Result<UiFrameTimes, super::AppError> {
     let mut app = App::new(generated());
     app.open_all_panels();
     // The tracker preview shown, run as the panel runs it and landed as the frame loop lands it.
@@ -55,7 +55,9 @@ pub fn run_dataset(frames: usize) -> anyhow::Result<UiFrameTimes> {
         std::thread::sleep(Duration::from_millis(5));
         app.poll_jobs();
     }
-    anyhow::ensure!(app.results.preview.is_some(), "the tracker preview did not finish: {}", app.status);
+    if app.results.preview.is_none() {
+        return Err(super::AppError::Bench(format!("the tracker preview did not finish: {}", app.status)));
+    }
     // The suggested-tags list open too (it is drawn on the timeline as well).
     app.push(super::UiCommand::ShowSuggestions(true));
     let n = app.sequence_len();
@@ -68,7 +70,7 @@ fn seek(app: &mut App, frame: u32) {
     app.drain();
 }
 
-fn time_frames(app: &mut App, frames: usize, mut step: impl FnMut(&mut App, usize), paced: bool) -> anyhow::Result<UiFrameTimes> {
+fn time_frames(app: &mut App, frames: usize, mut step: impl FnMut(&mut App, usize), paced: bool) -> Result<UiFrameTimes, super::AppError> {
     let ctx = egui::Context::default();
     let input = || egui::RawInput { screen_rect: Some(egui::Rect::from_min_size(egui::Pos2::ZERO, egui::vec2(1400.0, 900.0))), ..Default::default() };
     let frame_once = |app: &mut App| {
@@ -103,7 +105,7 @@ fn time_frames(app: &mut App, frames: usize, mut step: impl FnMut(&mut App, usiz
     Ok(UiFrameTimes { frames, mean, p95: times[(times.len() * 95 / 100).min(times.len() - 1)], max: *times.last().unwrap_or(&Duration::ZERO), texture_updates })
 }
 
-pub fn run(video: &Path, frames: usize) -> anyhow::Result<UiFrameTimes> {
+pub fn run(video: &Path, frames: usize) -> Result<UiFrameTimes, super::AppError> {
     let n = crate::media::open(video)?.len();
     let mut app = App::new(doc(video, n));
     time_frames(&mut app, frames, |app, k| seek(app, (k as u32 + 1) % n), true)

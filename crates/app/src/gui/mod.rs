@@ -34,9 +34,23 @@ pub use nav::{Nav, Tool};
 pub use open::{default_path, open};
 pub use state::{Jobs, Results};
 
+/// Why the app did not run (or its benchmark did not finish).
+#[derive(Debug, thiserror::Error)]
+pub enum AppError {
+    /// What was given could not be opened (its reader's words).
+    #[error("{0}")]
+    Open(String),
+    #[error("could not open a window: {0}")]
+    Window(String),
+    #[error(transparent)]
+    Media(#[from] crate::media::MediaError),
+    #[error("{0}")]
+    Bench(String),
+}
+
 /// Open `path` (or the bundled sample) in a window; `proxies`: build intra-frame proxies of
 /// videos in the background (`footing open --no-proxy` turns it off).
-pub fn run(path: Option<std::path::PathBuf>, proxies: bool) -> anyhow::Result<()> {
+pub fn run(path: Option<std::path::PathBuf>, proxies: bool) -> Result<(), AppError> {
     let path = path.unwrap_or_else(default_path);
     let mut app = match open::open_with(&path, &crate::formats::LabelMap::default()) {
         Ok(doc) => App::new(doc),
@@ -46,7 +60,7 @@ pub fn run(path: Option<std::path::PathBuf>, proxies: bool) -> anyhow::Result<()
             app.push(UiCommand::Open(path.clone()));
             app
         }
-        Err(e) => anyhow::bail!("{e}"),
+        Err(e) => return Err(AppError::Open(e.to_string())),
     };
     if proxies {
         app.enable_proxies();
@@ -83,5 +97,5 @@ pub fn run(path: Option<std::path::PathBuf>, proxies: bool) -> anyhow::Result<()
             Ok(Box::new(app))
         }),
     )
-    .map_err(|e| anyhow::anyhow!("could not open a window: {e}"))
+    .map_err(|e| AppError::Window(e.to_string()))
 }

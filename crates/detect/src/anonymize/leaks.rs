@@ -6,7 +6,7 @@
 use std::collections::BTreeSet;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use anyhow::{Context, bail};
+use super::error::{AnonymizeError, Step as _, refused};
 use serde::Serialize;
 
 use crate::detect::model::{Model, ModelKind, resolve};
@@ -66,24 +66,26 @@ pub struct Checker {
 /// on one scale — CenterFace scores small faces far lower than RetinaFace does).
 /// A face detector given as `name[:score]`, loaded with its threshold (`what` names the step in
 /// errors: the leak check, the detector pass).
-pub(crate) fn load_face_detector(arg: &str, default: f64, what: &str) -> anyhow::Result<(Model, f64)> {
+pub(crate) fn load_face_detector(arg: &str, default: f64, what: &str) -> Result<(Model, f64), AnonymizeError> {
     let (name, threshold) = name_and_threshold(arg, default)?;
-    let file = resolve(name, None).with_context(|| {
+    let file = resolve(name, None).step(|| {
         format!("{what}: face detector '{name}' (run `footing setup`, which fetches centerface, and `footing setup --models DIR` for the others; or choose others with --leak-detectors / --detector-pass, or pass --no-leak-check)")
     })?;
     if !matches!(file.kind, ModelKind::RetinaFace | ModelKind::YuNet | ModelKind::CenterFace) {
-        bail!("{what}: '{name}' is a {} model, not a face detector", file.kind.name());
+        return Err(refused!("{what}: '{name}' is a {} model, not a face detector", file.kind.name()));
     }
-    let mut m = Model::load(&file, 2).with_context(|| format!("{what}: loading {}", file.path.display()))?;
+    let mut m = Model::load(&file, 2).step(|| format!("{what}: loading {}", file.path.display()))?;
     m.min_score = m.min_score.min(threshold);
     Ok((m, threshold))
 }
 
-fn name_and_threshold(arg: &str, default: f64) -> anyhow::Result<(&str, f64)> {
+fn name_and_threshold(arg: &str, default: f64) -> Result<(&str, f64), AnonymizeError> {
     match arg.rsplit_once(':') {
         Some((name, t)) if !name.is_empty() && t.parse::<f64>().is_ok() => {
-            let t: f64 = t.parse()?;
-            anyhow::ensure!(t > 0.0 && t <= 1.0, "leak check: '{arg}': a score threshold in (0, 1]");
+            let t: f64 = t.parse().step(|| format!("leak check: '{arg}'"))?;
+            if !(t > 0.0 && t <= 1.0) {
+                return Err(refused!("leak check: '{arg}': a score threshold in (0, 1]"));
+            }
             Ok((name, t))
         }
         _ => Ok((arg, default)),
@@ -93,13 +95,13 @@ fn name_and_threshold(arg: &str, default: f64) -> anyhow::Result<(&str, f64)> {
 impl Checker {
     /// Open the named face detectors (`footing setup --models` installs them); `name:score`
     /// gives one its own threshold.
-    pub fn load(names: &[String], threshold: f64) -> anyhow::Result<Checker> {
+    pub fn load(names: &[String], threshold: f64) -> Result<Checker, AnonymizeError> {
         let mut models = Vec::new();
         for arg in names {
             models.push(load_face_detector(arg, threshold, "leak check")?);
         }
         if models.is_empty() {
-            bail!("leak check: no detector named");
+            return Err(refused!("leak check: no detector named"));
         }
         Ok(Checker { models, threshold })
     }
@@ -116,7 +118,7 @@ impl Checker {
         step: u32,
         cancel: &AtomicBool,
         progress: &mut dyn FnMut(u32),
-    ) -> anyhow::Result<LeakReport> {
+    ) -> Result<LeakReport, AnonymizeError> {
         let mut report = LeakReport {
             detectors: self.models.iter().map(|(m, _)| m.file.name.clone()).collect(),
             detector_thresholds: self.models.iter().map(|(_, t)| *t).collect(),
@@ -126,9 +128,9 @@ impl Checker {
         let frames = source.len().min(seq.frame_count);
         for f in (0..frames).step_by(step.max(1) as usize) {
             if cancel.load(Ordering::Relaxed) {
-                bail!("leak check cancelled at frame {}", f + 1);
+                return Err(refused!("leak check cancelled at frame {}", f + 1));
             }
-            let img = source.frame(f).with_context(|| format!("leak check: '{}' frame {}", seq.name, f + 1))?;
+            let img = source.frame(f).step(|| format!("leak check: '{}' frame {}", seq.name, f + 1))?;
             report.frames_checked += 1;
             let kept_faces: Vec<crate::model::FrameBox> =
                 seq.persons.iter().filter(|p| kept.contains(&p.id)).filter_map(|p| p.box_at(Target::Face, f)).collect();

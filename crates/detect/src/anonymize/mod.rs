@@ -7,6 +7,7 @@
 //! ±`dilate` frames so a face entering view or a keyframe set a frame late never shows. A person
 //! with a body track but no face track gets the head region of the body box (`head_of`).
 
+pub mod error;
 pub mod leaks;
 pub mod paint;
 pub mod publish;

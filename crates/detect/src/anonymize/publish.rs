@@ -6,7 +6,7 @@
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
-use anyhow::Context;
+use super::error::{AnonymizeError, Step as _};
 
 use super::write::{self, Report};
 use super::{Params, leaks};
@@ -47,7 +47,7 @@ pub fn publish(
     leak: Option<&LeakOptions>,
     cancel: &AtomicBool,
     mut progress: impl FnMut(Stage, u64, u64),
-) -> anyhow::Result<Report> {
+) -> Result<Report, AnonymizeError> {
     let mut checker = leak.map(|l| leaks::Checker::load(&l.detectors, l.threshold)).transpose()?;
     let (mut report, published) = write::export(ds, base, out, p, cancel, |d, t| progress(Stage::Writing, d, t))?;
     if let (Some(checker), Some(leak)) = (checker.as_mut(), leak) {
@@ -55,12 +55,12 @@ pub fn publish(
         let total: u64 = report.sequences.iter().map(|s| u64::from(s.frames).div_ceil(every)).sum();
         let mut before = 0u64;
         for (seq, rep) in published.sequences.iter().zip(&mut report.sequences) {
-            let source = crate::media::open(&out.join(&rep.media)).with_context(|| format!("leak check: reading back {}", rep.media))?;
+            let source = crate::media::open(&out.join(&rep.media)).step(|| format!("leak check: reading back {}", rep.media))?;
             let kept = super::kept(seq, p);
             let covered = super::plan(seq, p);
             let check = checker
                 .check(seq, source.as_ref(), &kept, &covered, leak.every, cancel, &mut |n| progress(Stage::Checking, before + u64::from(n), total))
-                .with_context(|| format!("{} holds the export without its leak check", out.display()))?;
+                .step(|| format!("{} holds the export without its leak check", out.display()))?;
             before += u64::from(check.frames_checked);
             report.leaks += check.leaks.len();
             rep.leak_check = Some(check);

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use std::process::Child;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use anyhow::{Context, bail};
+use super::error::{AnonymizeError, Step as _, refused};
 use serde::Serialize;
 
 use super::{Params, paint, plan};
@@ -59,34 +59,34 @@ pub struct Report {
 }
 
 /// Check everything that can be checked before a byte is written.
-fn validate(ds: &Dataset, base: &Path, p: &Params) -> anyhow::Result<Vec<PathBuf>> {
+fn validate(ds: &Dataset, base: &Path, p: &Params) -> Result<Vec<PathBuf>, AnonymizeError> {
     if ds.sequences.is_empty() {
-        bail!("the project has no sequences");
+        return Err(refused!("the project has no sequences"));
     }
     for id in &p.keep {
         if !ds.sequences.iter().any(|s| s.person(*id).is_some()) {
-            bail!("--keep {id}: no person P{id} in any sequence");
+            return Err(refused!("--keep {id}: no person P{id} in any sequence"));
         }
     }
     let mut media = Vec::new();
     for seq in &ds.sequences {
         if !seq.persons.iter().any(|x| x.face.as_ref().is_some_and(|t| !t.is_empty())) {
-            bail!(
+            return Err(refused!(
                 "sequence '{}' has no face tracks: anonymisation follows the verified face tracks (pre-fill faces, or draw them); \
                  persons without one are covered by their body's head region, but a sequence with none at all is refused",
                 seq.name
-            );
+            ));
         }
-        let Some(path) = seq.media.resolve(base) else { bail!("sequence '{}' has no media to anonymise", seq.name) };
+        let Some(path) = seq.media.resolve(base) else { return Err(refused!("sequence '{}' has no media to anonymise", seq.name)) };
         if !path.exists() {
-            bail!("sequence '{}': media {} not found", seq.name, path.display());
+            return Err(refused!("sequence '{}': media {} not found", seq.name, path.display()));
         }
         media.push(path);
     }
     Ok(media)
 }
 
-fn start_encoder(path: &Path, width: u32, height: u32, fps: f64) -> anyhow::Result<Child> {
+fn start_encoder(path: &Path, width: u32, height: u32, fps: f64) -> Result<Child, AnonymizeError> {
     // Near-lossless outside the covered regions (they are what a dataset is published for);
     // one frame in, one frame out, at the source's rate.
     let encode = "-c:v libx264 -preset veryfast -crf 17 -pix_fmt yuv420p -fps_mode passthrough -map_metadata -1";
@@ -100,11 +100,11 @@ enum Sink {
 }
 
 impl Sink {
-    fn put(&mut self, index: u32, img: &image::RgbImage) -> anyhow::Result<()> {
+    fn put(&mut self, index: u32, img: &image::RgbImage) -> Result<(), AnonymizeError> {
         match self {
             Sink::Video(child, path) => {
                 let stdin = child.stdin.as_mut().expect("piped");
-                stdin.write_all(img.as_raw()).with_context(|| format!("writing frame {} to ffmpeg for {}", index + 1, path.display()))
+                stdin.write_all(img.as_raw()).step(|| format!("writing frame {} to ffmpeg for {}", index + 1, path.display()))
             }
             Sink::Folder(dir, names) => {
                 let path = dir.join(&names[index as usize]);
@@ -117,17 +117,17 @@ impl Sink {
                 } else {
                     img.save(&path)
                 };
-                written.with_context(|| format!("writing {}", path.display()))
+                written.step(|| format!("writing {}", path.display()))
             }
         }
     }
 
-    fn finish(self) -> anyhow::Result<()> {
+    fn finish(self) -> Result<(), AnonymizeError> {
         if let Sink::Video(mut child, path) = self {
             drop(child.stdin.take());
             let out = child.wait_with_output()?;
             if !out.status.success() {
-                bail!("ffmpeg failed writing {}: {}", path.display(), String::from_utf8_lossy(&out.stderr).trim());
+                return Err(refused!("ffmpeg failed writing {}: {}", path.display(), String::from_utf8_lossy(&out.stderr).trim()));
             }
         }
         Ok(())
@@ -145,10 +145,10 @@ fn sequence(
     mut pass: Option<&mut (crate::detect::Model, f64)>,
     cancel: &AtomicBool,
     progress: &mut dyn FnMut(u32),
-) -> anyhow::Result<(SequenceReport, MediaRef)> {
+) -> Result<(SequenceReport, MediaRef), AnonymizeError> {
     let (width, height) = source.size();
     if (width, height) != (seq.width, seq.height) {
-        bail!("sequence '{}': the media is {width}x{height}, the annotations {}x{}", seq.name, seq.width, seq.height);
+        return Err(refused!("sequence '{}': the media is {width}x{height}, the annotations {}x{}", seq.name, seq.width, seq.height));
     }
     let frames = source.len().min(seq.frame_count);
     let regions = plan(seq, p);
@@ -171,9 +171,9 @@ fn sequence(
     let kept = super::kept(seq, p);
     for f in 0..frames {
         if cancel.load(Ordering::Relaxed) {
-            bail!("cancelled after {f} of {frames} frames");
+            return Err(refused!("cancelled after {f} of {frames} frames"));
         }
-        let mut img = source.frame(f).with_context(|| format!("sequence '{}', frame {}", seq.name, f + 1))?;
+        let mut img = source.frame(f).step(|| format!("sequence '{}', frame {}", seq.name, f + 1))?;
         // The detector sees the source frame, before any cover.
         let mut extra = Vec::new();
         if let Some((model, threshold)) = pass.as_deref_mut() {
@@ -223,19 +223,25 @@ fn sequence(
 
 /// The whole export (relative media resolved against `base`, the project's folder).
 /// `progress(done, total)` counts frames over all sequences.
-pub fn export(ds: &Dataset, base: &Path, out: &Path, p: &Params, cancel: &AtomicBool, mut progress: impl FnMut(u64, u64)) -> anyhow::Result<(Report, Dataset)> {
+pub fn export(
+    ds: &Dataset,
+    base: &Path,
+    out: &Path,
+    p: &Params,
+    cancel: &AtomicBool,
+    mut progress: impl FnMut(u64, u64),
+) -> Result<(Report, Dataset), AnonymizeError> {
     let clock = std::time::Instant::now();
     let media_paths = validate(ds, base, p)?;
     // The detector pass's model loads before anything is written, as the leak check's do.
     let mut pass = p.detector_pass.as_deref().map(|arg| super::leaks::load_face_detector(arg, 0.5, "detector pass")).transpose()?;
     if out.exists() && std::fs::read_dir(out).map(|mut d| d.next().is_some()).unwrap_or(true) {
-        bail!("{}: exists and is not empty (an anonymised export writes a fresh folder)", out.display());
+        return Err(refused!("{}: exists and is not empty (an anonymised export writes a fresh folder)", out.display()));
     }
     let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent).with_context(|| format!("creating {}", parent.display()))?;
-    let stage =
-        tempfile::Builder::new().prefix(".footing-anonymize-").tempdir_in(parent).with_context(|| format!("a staging folder in {}", parent.display()))?;
-    let sources: Vec<Box<dyn FrameSource>> = media_paths.iter().map(|m| media::open(m).map_err(anyhow::Error::from)).collect::<anyhow::Result<_>>()?;
+    std::fs::create_dir_all(parent).step(|| format!("creating {}", parent.display()))?;
+    let stage = tempfile::Builder::new().prefix(".footing-anonymize-").tempdir_in(parent).step(|| format!("a staging folder in {}", parent.display()))?;
+    let sources: Vec<Box<dyn FrameSource>> = media_paths.iter().map(|m| media::open(m).map_err(AnonymizeError::from)).collect::<Result<_, _>>()?;
     let total: u64 = ds.sequences.iter().zip(&sources).map(|(s, src)| u64::from(src.len().min(s.frame_count))).sum();
     let folders = crate::names::unique_components(ds.sequences.iter().map(|s| s.name.as_str()));
     let mut published = ds.clone();
@@ -266,15 +272,15 @@ pub fn export(ds: &Dataset, base: &Path, out: &Path, p: &Params, cancel: &Atomic
     };
     // Into place: the staging folder becomes the output.
     if out.exists() {
-        std::fs::remove_dir(out).with_context(|| format!("replacing the empty folder {}", out.display()))?;
+        std::fs::remove_dir(out).step(|| format!("replacing the empty folder {}", out.display()))?;
     }
     let staged = stage.keep();
-    std::fs::rename(&staged, out).with_context(|| format!("moving {} to {}", staged.display(), out.display()))?;
+    std::fs::rename(&staged, out).step(|| format!("moving {} to {}", staged.display(), out.display()))?;
     Ok((report, published))
 }
 
 /// Write the report beside the export.
-pub fn write_report(out: &Path, report: &Report) -> anyhow::Result<()> {
+pub fn write_report(out: &Path, report: &Report) -> Result<(), AnonymizeError> {
     let bytes = serde_json::to_vec_pretty(report)?;
     crate::project::write_atomic(&out.join("anonymize-report.json"), &bytes)?;
     Ok(())

@@ -28,6 +28,12 @@ pub enum PrefillError {
     Cancelled { done: usize, total: usize },
     #[error("{0}")]
     Options(String),
+    /// The media of the sequence named could not be opened.
+    #[error("sequence `{sequence}`: {source}")]
+    Sequence { sequence: String, source: MediaError },
+    /// Stopped, with what was detected so far in the checkpoint.
+    #[error("{cause}; {frames} frames kept in {}: run it again to resume", checkpoint.display())]
+    Kept { cause: Box<PrefillError>, frames: usize, checkpoint: std::path::PathBuf },
 }
 
 /// The models of one pre-fill job, each opened once.

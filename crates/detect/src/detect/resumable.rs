@@ -9,7 +9,7 @@ use std::sync::atomic::AtomicBool;
 use serde::{Deserialize, Serialize};
 
 use super::model::ModelFile;
-use super::prefill::{self, FrameDets, Landing, ModelChoice, Models, RunStats};
+use super::prefill::{self, FrameDets, Landing, ModelChoice, Models, PrefillError, RunStats};
 use crate::model::Sequence;
 
 /// One pre-fill to run.
@@ -85,7 +85,7 @@ impl Finished {
 /// Run `req`; `progress(done, total)` after every frame (resumed frames count as done).
 /// Stopped by `cancel` or an error, the detections so far stay in the checkpoint and the error
 /// says so: the same request resumes there.
-pub fn run(req: &Request, cancel: &AtomicBool, mut progress: impl FnMut(usize, usize)) -> anyhow::Result<Finished> {
+pub fn run(req: &Request, cancel: &AtomicBool, mut progress: impl FnMut(usize, usize)) -> Result<Finished, PrefillError> {
     let frames = prefill::frame_list(req.first, req.last, req.every);
     let mut models = Models::load(&req.choice, req.threads)?;
     if let (Some(m), Some(s)) = (models.body.as_mut(), req.body_min_score) {
@@ -94,7 +94,7 @@ pub fn run(req: &Request, cancel: &AtomicBool, mut progress: impl FnMut(usize, u
     if let (Some(m), Some(s)) = (models.face.as_mut(), req.face_min_score) {
         m.min_score = s;
     }
-    let source = crate::media::open(&req.media).map_err(|e| anyhow::anyhow!("sequence `{}`: {e}", req.seq.name))?;
+    let source = crate::media::open(&req.media).map_err(|source| PrefillError::Sequence { sequence: req.seq.name.clone(), source })?;
     let key = checkpoint_key(&req.seq, &req.choice, &models, &frames);
     let mut notes = Vec::new();
     let mut all: Vec<FrameDets> = Vec::new();
@@ -130,10 +130,10 @@ pub fn run(req: &Request, cancel: &AtomicBool, mut progress: impl FnMut(usize, u
         Ok((_, stats)) => stats,
         Err(e) => {
             if !all.is_empty() && save(&all) {
-                let path = req.checkpoint.as_deref().unwrap_or(Path::new("")).display();
-                anyhow::bail!("{e}; {} frames kept in {path}: run it again to resume", all.len());
+                let checkpoint = req.checkpoint.clone().unwrap_or_default();
+                return Err(PrefillError::Kept { cause: Box::new(e), frames: all.len(), checkpoint });
             }
-            return Err(e.into());
+            return Err(e);
         }
     };
     all.sort_by_key(|d| d.frame);
@@ -174,7 +174,7 @@ pub struct ModelNames {
 }
 
 impl ModelNames {
-    pub fn resolve(&self) -> anyhow::Result<ModelChoice> {
+    pub fn resolve(&self) -> Result<ModelChoice, PrefillError> {
         use super::model::resolve;
         let one = |x: &Option<(String, Option<super::ModelKind>)>| x.as_ref().map(|(n, k)| resolve(n, *k)).transpose();
         let choice = ModelChoice {
@@ -183,13 +183,8 @@ impl ModelNames {
             face_embedder: one(&self.face_embedder)?,
             reid: self.reid.as_ref().map(|p| resolve(p, Some(super::ModelKind::Reid))).transpose()?,
         };
-        if let Some(f) = &choice.face {
-            anyhow::ensure!(
-                matches!(f.kind, super::ModelKind::RetinaFace | super::ModelKind::YuNet),
-                "{}: the face model must be a face detector (RetinaFace or YuNet), not {:?}",
-                f.name,
-                f.kind
-            );
+        if let Some(f) = choice.face.as_ref().filter(|f| !matches!(f.kind, super::ModelKind::RetinaFace | super::ModelKind::YuNet)) {
+            return Err(PrefillError::Options(format!("{}: the face model must be a face detector (RetinaFace or YuNet), not {:?}", f.name, f.kind)));
         }
         Ok(choice)
     }

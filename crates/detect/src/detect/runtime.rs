@@ -103,7 +103,7 @@ pub fn environment() -> Result<Environment, DetectError> {
 }
 
 /// Fetch the library from the PyPI wheel into the cache; returns what was done.
-pub fn ensure_runtime(force: bool) -> anyhow::Result<String> {
+pub fn ensure_runtime(force: bool) -> Result<String, crate::setup::SetupError> {
     // One download at a time: tests run in threads of one process, and the unpacked file's
     // temporary name carries only the process id.
     static ONE_AT_A_TIME: Mutex<()> = Mutex::new(());
@@ -116,6 +116,6 @@ pub fn ensure_runtime(force: bool) -> anyhow::Result<String> {
     std::fs::create_dir_all(&dir)?;
     let dest = dir.join("libonnxruntime.so.1.32.0");
     crate::setup::from_wheel(ORT_WHEEL, "onnxruntime/capi/libonnxruntime.so", &dest)?;
-    let version = probe(&dest).ok_or_else(|| anyhow::anyhow!("{} is not a loadable ONNX Runtime", dest.display()))?;
+    let version = probe(&dest).ok_or_else(|| crate::setup::SetupError::NotLoadable { path: dest.clone() })?;
     Ok(format!("onnxruntime: installed {} (version {version}, from the PyPI package {ORT_WHEEL})", dest.display()))
 }

@@ -184,12 +184,12 @@ fn push_state(track: &mut Vec<Keyframe>, f: u32, state: Option<(BBox, bool)>) {
 /// x264 too: its AVX-512 kernels (mbtree's float propagation among them) round differently
 /// from its AVX2 ones, so on an AVX-512 CPU one GOP of the sample came out other bytes. Where
 /// the CPU has AVX2, x264 is held to the AVX2 set, the same on both kinds of machine.
-fn start_encoder(path: &Path, fps: f64) -> anyhow::Result<std::process::Child> {
+fn start_encoder(path: &Path, fps: f64) -> Result<std::process::Child, crate::media::encode::EncodeError> {
     let mut encode = "-c:v libx264 -preset slow -crf 23 -g 50 -bf 2 -threads 1 -vf scale=out_range=tv:flags=bitexact+accurate_rnd,format=yuv420p -map_metadata -1 -fflags +bitexact -flags:v +bitexact".to_string();
     if let Some(asm) = x264_cpu_set() {
         encode.push_str(&format!(" -x264-params asm={asm}"));
     }
-    Ok(crate::media::encode::rgb_encoder(path, WIDTH, HEIGHT, fps, &encode)?)
+    crate::media::encode::rgb_encoder(path, WIDTH, HEIGHT, fps, &encode)
 }
 
 /// x264's instruction sets up to AVX2, when this CPU has them all (naming one it lacks would
@@ -226,10 +226,29 @@ pub struct Output {
     pub video: bool,
 }
 
+/// Why the scene was not written.
+#[derive(Debug, thiserror::Error)]
+pub enum SynthError {
+    #[error("nothing to write: ask for frames, a video or both")]
+    Nothing,
+    #[error(transparent)]
+    Image(#[from] image::ImageError),
+    #[error(transparent)]
+    Io(#[from] std::io::Error),
+    #[error(transparent)]
+    Encoder(#[from] crate::media::encode::EncodeError),
+    #[error("ffmpeg could not encode {}: {stderr}", path.display())]
+    Encode { path: std::path::PathBuf, stderr: String },
+    #[error(transparent)]
+    Project(#[from] crate::project::ProjectError),
+}
+
 /// Render the scene into `dir`: frames (`img1/000001.jpg…` and/or `<name>.mp4`), `seqinfo.ini`,
 /// `<name>.footing.json`, and the MOT (`mot/`) and CVAT (`cvat/`) exports of its ground truth.
-pub fn write(script: &Script, dir: &Path, output: Output, mut progress: impl FnMut(u32, u32)) -> anyhow::Result<Written> {
-    anyhow::ensure!(output.frames || output.video, "nothing to write: ask for frames, a video or both");
+pub fn write(script: &Script, dir: &Path, output: Output, mut progress: impl FnMut(u32, u32)) -> Result<Written, SynthError> {
+    if !(output.frames || output.video) {
+        return Err(SynthError::Nothing);
+    }
     let sprite = Sprite::load_default()?;
     let bg = background(script.seed);
     let img_dir = dir.join("img1");
@@ -252,7 +271,9 @@ pub fn write(script: &Script, dir: &Path, output: Output, mut progress: impl FnM
     if let Some(mut child) = encoder {
         drop(child.stdin.take());
         let out = child.wait_with_output()?;
-        anyhow::ensure!(out.status.success(), "ffmpeg could not encode {}: {}", video_path.display(), String::from_utf8_lossy(&out.stderr));
+        if !out.status.success() {
+            return Err(SynthError::Encode { path: video_path, stderr: String::from_utf8_lossy(&out.stderr).into_owned() });
+        }
     }
     let mut seq = ground_truth(script, &sprite);
     seq.media = if output.video { MediaRef::Video { path: format!("{}.mp4", script.name) } } else { MediaRef::ImageFolder { path: "img1".into() } };

@@ -24,7 +24,7 @@ fn ellipse_inside(x: f64, y: f64, (cx, cy, rx, ry): (f64, f64, f64, f64)) -> f64
 }
 
 impl Sprite {
-    pub fn load_default() -> anyhow::Result<Sprite> {
+    pub fn load_default() -> image::ImageResult<Sprite> {
         let bytes = include_bytes!("../../../../assets/people/astronaut.png");
         let rgb = image::load_from_memory(bytes)?.into_rgb8();
         Ok(Self::from_image(rgb))
