@@ -373,6 +373,23 @@ fn a_lock_left_by_a_process_that_is_gone_is_taken_over_with_a_note_naming_it() {
 }
 
 #[test]
+fn another_hosts_lock_not_refreshed_for_three_periods_is_offered_for_take_over_saying_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = saved_project(dir.path());
+    let old = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap().as_secs() - 3 * footing::project::lock::REFRESH_SECS - 60;
+    let far = footing::project::LockInfo { owner: "bo".into(), host: "lab-pc-7".into(), pid: 4242, what: "footing app".into(), since: old, refreshed: old };
+    std::fs::write(footing::project::lock::lock_path(&path), serde_json::to_vec(&far).unwrap()).unwrap();
+    let mut h = harness(App::new(Document::open_project(&path).unwrap()));
+    h.run();
+    assert!(h.state().doc.read_only.is_some(), "never taken silently: another host cannot be asked whether it is alive");
+    let _asked = h.get_by_label("Project in use");
+    let _told = h.get_by_label_contains("it has probably stopped");
+    h.get_by_label("Take over").click();
+    h.run();
+    assert!(h.state().doc.read_only.is_none() && h.state().status.contains("took the project over"), "{}", h.state().status);
+}
+
+#[test]
 fn closing_with_unsaved_changes_asks_first() {
     let mut h = harness(App::new(crossing_doc()));
     h.run();

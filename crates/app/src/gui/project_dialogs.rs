@@ -31,6 +31,13 @@ pub fn show(ctx: &egui::Context, doc: &Document, q: &ProjectQuestion, out: &mut 
             ui.heading("Project in use");
             let who = doc.read_only.as_ref().map_or_else(|| "another Footing".to_string(), ToString::to_string);
             ui.label(format!("{who} is writing this project."));
+            if let Some(h) = doc.read_only.as_ref().filter(|h| h.probably_gone()) {
+                ui.label(format!(
+                    "It has not refreshed its lock for {} s (a Footing refreshes it every {} s): it has probably stopped, or lost this drive. Take it over if nobody is working there.",
+                    h.unrefreshed_secs(),
+                    crate::project::lock::REFRESH_SECS
+                ));
+            }
             ui.label("Open it read-only (your edits can be saved under another name), or take it over: whatever the other window has not saved may then be lost when it saves.");
             ui.horizontal(|ui| {
                 if ui.button("Open read-only").clicked() {

@@ -2,8 +2,10 @@
 //! while it runs) holds `<project>.lock` beside it: who, on which host, which process, since
 //! when, refreshed while open. Another writer refuses (the CLI, exit 2, naming the holder) or
 //! opens read-only (the app) unless told to take over. A lock whose process is gone (same host)
-//! or that was not refreshed for [`STALE_AFTER_SECS`] (another host: a crashed machine on a
-//! shared drive) is stale and taken without asking.
+//! is stale and taken with a note naming its holder. Another host's process cannot be looked
+//! at: its lock is never taken silently, but one not refreshed for [`GONE_AFTER_SECS`] (three of
+//! the app's refresh periods: a crashed machine, a lost shared drive) is offered for take-over
+//! with that said.
 //!
 //! Saves also check that the file on disk is still the one that was loaded ([`Fingerprint`]),
 //! so that a writer who did not hold the lock never loses silently.
@@ -14,8 +16,12 @@ use std::time::{SystemTime, UNIX_EPOCH};
 use serde::{Deserialize, Serialize};
 use sha2::Digest;
 
-/// A lock of another host not refreshed for this long is stale (the app refreshes every 30 s).
-pub const STALE_AFTER_SECS: u64 = 10 * 60;
+/// How often the app refreshes its lock (with the autosave).
+pub const REFRESH_SECS: u64 = 30;
+
+/// A lock of another host not refreshed for this long (three refresh periods) is probably its
+/// holder's that is gone: offered for take-over, saying so.
+pub const GONE_AFTER_SECS: u64 = 3 * REFRESH_SECS;
 
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct LockInfo {
@@ -101,9 +107,20 @@ impl LockInfo {
         self.pid == std::process::id() && self.host == host_name()
     }
 
-    /// Its holder is gone: a dead process of this host, or a lock no one refreshed.
+    /// Its holder is surely gone: a dead process of this host (another host's cannot be told).
     pub fn is_stale(&self) -> bool {
-        if self.host == host_name() { !alive(self.pid) } else { now().saturating_sub(self.refreshed) > STALE_AFTER_SECS }
+        self.host == host_name() && !alive(self.pid)
+    }
+
+    /// Another host's lock not refreshed for [`GONE_AFTER_SECS`]: its holder has probably
+    /// stopped; the user may take it over, told so.
+    pub fn probably_gone(&self) -> bool {
+        self.host != host_name() && self.unrefreshed_secs() > GONE_AFTER_SECS
+    }
+
+    /// Seconds since its holder last refreshed it.
+    pub fn unrefreshed_secs(&self) -> u64 {
+        now().saturating_sub(self.refreshed)
     }
 }
 
@@ -121,9 +138,18 @@ pub fn holder(project: &Path) -> Option<LockInfo> {
     }))
 }
 
+/// What a refusal adds about a holder that has probably stopped.
+fn gone_note(h: &LockInfo) -> String {
+    if h.probably_gone() {
+        format!(" — not refreshed for {} s (it refreshes every {REFRESH_SECS} s): probably gone", h.unrefreshed_secs())
+    } else {
+        String::new()
+    }
+}
+
 #[derive(Debug, thiserror::Error)]
 pub enum LockError {
-    #[error("{path} is being written by {holder}; wait for it, or pass --force to take it over")]
+    #[error("{path} is being written by {holder}{}; wait for it, or pass --force to take it over", gone_note(holder))]
     Held { path: PathBuf, holder: LockInfo },
     #[error("{path}: {source}")]
     Io { path: PathBuf, source: std::io::Error },
@@ -144,7 +170,9 @@ impl ProjectLock {
     pub fn taken_over(&self) -> Option<String> {
         let h = self.taken_from.as_ref()?;
         let why = if h.is_stale() {
-            if h.host == host_name() { "its process is gone" } else { "it was not refreshed for a long time" }
+            "its process is gone"
+        } else if h.probably_gone() {
+            "taken over as asked; it had not been refreshed for a long time"
         } else {
             "taken over as asked"
         };
@@ -258,8 +286,15 @@ mod tests {
         // A dead process of this host, and an old lock of another host, are stale.
         let dead = LockInfo { pid: u32::MAX - 7, ..other.clone() };
         assert!(dead.is_stale());
-        let far = LockInfo { host: "elsewhere".into(), refreshed: now() - STALE_AFTER_SECS - 5, ..other.clone() };
-        assert!(far.is_stale());
+        // Another host's old lock is not taken silently: offered, saying it is probably gone.
+        let far = LockInfo { host: "elsewhere".into(), refreshed: now() - GONE_AFTER_SECS - 5, ..other.clone() };
+        assert!(!far.is_stale() && far.probably_gone());
+        std::fs::write(lock_path(&p), serde_json::to_vec(&far).unwrap()).unwrap();
+        let err = ProjectLock::acquire(&p, "footing import", false).unwrap_err().to_string();
+        assert!(err.contains("@elsewhere") && err.contains("probably gone") && err.contains("--force"), "{err}");
+        let taken = ProjectLock::acquire(&p, "footing import", true).unwrap();
+        assert!(taken.taken_over().unwrap().contains("had not been refreshed"), "{:?}", taken.taken_over());
+        drop(taken);
         let fresh_far = LockInfo { host: "elsewhere".into(), ..other };
         assert!(!fresh_far.is_stale());
         std::fs::write(lock_path(&p), serde_json::to_vec(&dead).unwrap()).unwrap();
