@@ -174,6 +174,9 @@ pub fn apply(ds: &mut Dataset, cmd: Command) -> Result<Command, EditError> {
 /// What a command changes, computed on copies so that a refusal leaves the sequence untouched.
 enum Plan {
     Persons { persons: Vec<(PersonId, Option<Person>)>, tags: Option<Vec<Tag>> },
+    /// One tag added, replaced or removed: checked alone and changed in place, so that landing
+    /// many tags (`suggest --apply`, the app's "Add all") costs each one its own work only.
+    Tag(TagChange),
     Meta(SequenceMeta),
     Proposals(Vec<Proposal>),
 }
@@ -309,21 +312,17 @@ fn plan(seq: &Sequence, cmd: Command) -> Result<Plan, String> {
             if seq.tag(tag.id).is_some() {
                 return Err(format!("tag {} exists already", tag.id));
             }
-            let mut tags = seq.tags.clone();
-            let at = tags.partition_point(|t| t.id < tag.id);
-            tags.insert(at, tag);
-            Plan::Persons { persons: vec![], tags: Some(tags) }
+            check_one_tag(seq, &tag)?;
+            Plan::Tag(TagChange::Add(tag))
         }
         Command::EditTag { tag, .. } => {
-            let mut tags = seq.tags.clone();
-            let slot = tags.iter_mut().find(|t| t.id == tag.id).ok_or_else(|| format!("no tag {}", tag.id))?;
-            *slot = tag;
-            Plan::Persons { persons: vec![], tags: Some(tags) }
+            seq.tag(tag.id).ok_or_else(|| format!("no tag {}", tag.id))?;
+            check_one_tag(seq, &tag)?;
+            Plan::Tag(TagChange::Edit(tag))
         }
         Command::RemoveTag { id, .. } => {
             seq.tag(id).ok_or_else(|| format!("no tag {id}"))?;
-            let tags = seq.tags.iter().filter(|t| t.id != id).cloned().collect();
-            Plan::Persons { persons: vec![], tags: Some(tags) }
+            Plan::Tag(TagChange::Remove(id))
         }
         Command::SetSequenceMeta { meta, .. } => Plan::Meta(meta),
         Command::Restore { persons, tags, .. } => Plan::Persons { persons, tags },
@@ -337,8 +336,44 @@ fn plan(seq: &Sequence, cmd: Command) -> Result<Plan, String> {
 }
 
 /// Check the plan against the invariants, then swap it in; returns the inverse.
+/// A change of one tag, planned.
+enum TagChange {
+    Add(Tag),
+    Edit(Tag),
+    Remove(u32),
+}
+
+/// What the whole-list check checks, for one tag against the sequence as it is.
+fn check_one_tag(seq: &Sequence, tag: &Tag) -> Result<(), String> {
+    if let Some(id) = tag.persons.iter().find(|id| seq.person(**id).is_none()) {
+        return Err(format!("tag {} names P{id}, who does not exist", tag.id));
+    }
+    let mut probe = tag.clone();
+    probe.persons.clear();
+    invariants::check_tag(seq, &probe)
+}
+
 fn commit(seq: &mut Sequence, seq_index: usize, plan: Plan) -> Result<Command, String> {
     match plan {
+        Plan::Tag(change) => {
+            let at = |seq: &Sequence, id: u32| seq.tags.binary_search_by_key(&id, |t| t.id);
+            Ok(match change {
+                TagChange::Add(tag) => {
+                    let id = tag.id;
+                    let i = at(seq, id).expect_err("planned: the id is free");
+                    seq.tags.insert(i, tag);
+                    Command::RemoveTag { seq: seq_index, id }
+                }
+                TagChange::Edit(tag) => {
+                    let i = at(seq, tag.id).expect("planned: the tag exists");
+                    Command::EditTag { seq: seq_index, tag: std::mem::replace(&mut seq.tags[i], tag) }
+                }
+                TagChange::Remove(id) => {
+                    let i = at(seq, id).expect("planned: the tag exists");
+                    Command::AddTag { seq: seq_index, tag: seq.tags.remove(i) }
+                }
+            })
+        }
         Plan::Meta(meta) => {
             let old = std::mem::replace(&mut seq.meta, meta);
             Ok(Command::SetSequenceMeta { seq: seq_index, meta: old })
