@@ -90,6 +90,37 @@ fn h264_with_b_frames_is_frame_accurate() {
 }
 
 #[test]
+fn a_reopened_video_reads_its_packet_index_from_the_cache_instead_of_probing() {
+    let dir = tempfile::tempdir().unwrap();
+    let probes = dir.path().join("probes");
+    let p = dir.path().join("idx.mp4");
+    encode(&p, 40, &["-c:v", "libx264", "-g", "10", "-bf", "2", "-pix_fmt", "yuv420p"]);
+    let first = media::Video::open_cached(&p, media::Backend::Best, Some(&probes)).unwrap();
+    let stored: Vec<_> = std::fs::read_dir(&probes).unwrap().flatten().map(|e| e.path()).collect();
+    assert_eq!(stored.len(), 1, "the first open keeps its probe");
+    // The second open reads it: a probe edited on disk is what it reports (no ffmpeg ran).
+    let text = std::fs::read_to_string(&stored[0]).unwrap();
+    let mut json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(json["probe"]["pts"].as_array().unwrap().len(), 40);
+    json["probe"]["fps"] = serde_json::json!(12.5);
+    std::fs::write(&stored[0], serde_json::to_vec(&json).unwrap()).unwrap();
+    let again = media::Video::open_cached(&p, media::Backend::Best, Some(&probes)).unwrap();
+    assert_eq!((again.fps(), again.len(), again.size()), (12.5, first.len(), first.size()));
+    for k in [0, 17, 39] {
+        assert_eq!(read_index(&again.frame(k).unwrap()), k, "frame {k} through the cached index");
+    }
+    // Other content is another key; a broken cache file is probed again, not an error.
+    encode(&p, 30, &["-c:v", "libx264", "-g", "10", "-pix_fmt", "yuv420p"]);
+    assert_eq!(media::Video::open_cached(&p, media::Backend::Best, Some(&probes)).unwrap().len(), 30);
+    assert_eq!(std::fs::read_dir(&probes).unwrap().count(), 2);
+    for f in std::fs::read_dir(&probes).unwrap().flatten() {
+        std::fs::write(f.path(), b"{not json").unwrap();
+    }
+    let reprobed = media::Video::open_cached(&p, media::Backend::Best, Some(&probes)).unwrap();
+    assert_eq!((reprobed.len(), reprobed.fps()), (30, 25.0));
+}
+
+#[test]
 fn mpeg4_avi_with_b_frames_and_mjpeg_are_frame_accurate() {
     let dir = tempfile::tempdir().unwrap();
     let a = dir.path().join("idx.avi");

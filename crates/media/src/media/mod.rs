@@ -6,6 +6,7 @@ pub mod encode;
 mod folder;
 #[cfg(libav)]
 mod libav;
+pub mod probe_cache;
 pub mod proxy;
 mod video;
 

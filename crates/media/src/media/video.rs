@@ -157,13 +157,35 @@ impl Video {
     }
 
     pub fn open_with(path: &Path, backend: Backend) -> Result<Video, MediaError> {
-        #[cfg(not(libav))]
-        let _ = backend;
+        Video::open_cached(path, backend, Some(&super::probe_cache::folder()))
+    }
+
+    /// [`Video::open_with`], with the packet index read from and kept in `probes` (`None`:
+    /// always probe).
+    pub fn open_cached(path: &Path, backend: Backend, probes: Option<&Path>) -> Result<Video, MediaError> {
         let err = |message: String| MediaError::Open { path: path.to_path_buf(), message };
         if !path.is_file() {
             return Err(err("no such file".into()));
         }
         let ffmpeg = find_ffmpeg().ok_or_else(|| err(NO_FFMPEG.into()))?;
+        let cached = probes.and_then(|dir| super::probe_cache::path_for(dir, path, &ffmpeg));
+        let probe = match cached.as_deref().and_then(super::probe_cache::read) {
+            Some(p) => p,
+            None => {
+                let p = Video::probe(path, &ffmpeg)?;
+                if let Some(c) = &cached {
+                    super::probe_cache::write(c, &p);
+                }
+                p
+            }
+        };
+        Ok(Video::from_probe(path, ffmpeg, probe, backend))
+    }
+
+    /// Every packet's presentation time and keyframe flag, by the `ffmpeg` program.
+    fn probe(path: &Path, ffmpeg: &Path) -> Result<super::probe_cache::Probe, MediaError> {
+        let err = |message: String| MediaError::Open { path: path.to_path_buf(), message };
+        let ffmpeg = ffmpeg.to_path_buf();
         let p = path.to_string_lossy();
         let out = run(&ffmpeg, &["-hide_banner", "-nostdin", "-nostats", "-i", &p, "-map", "0:v:0", "-c", "copy", "-f", "framecrc", "-"])
             .map_err(|e| err(format!("could not run {}: {e}", ffmpeg.display())))?;
@@ -273,7 +295,14 @@ impl Video {
             .find(|l| l.contains("Video:"))
             .and_then(|l| l.split(',').find_map(|c| c.trim().strip_suffix(" fps").and_then(|v| v.trim().parse::<f64>().ok())))
             .unwrap_or_else(|| if pts.len() > 1 { (pts.len() - 1) as f64 / (pts[pts.len() - 1] - pts[0]).max(1e-9) } else { 25.0 });
-        Ok(Video {
+        Ok(super::probe_cache::Probe { width, height, fps, codec, pts, keys, indexed })
+    }
+
+    fn from_probe(path: &Path, ffmpeg: PathBuf, p: super::probe_cache::Probe, backend: Backend) -> Video {
+        #[cfg(not(libav))]
+        let _ = backend;
+        let super::probe_cache::Probe { width, height, fps, codec, pts, keys, indexed } = p;
+        Video {
             path: path.to_path_buf(),
             ffmpeg,
             width,
@@ -289,7 +318,7 @@ impl Video {
             program_frames: AtomicU32::new(0),
             #[cfg(libav)]
             native: Mutex::new(if backend.allows_in_process() { NativeSlot::Unopened } else { NativeSlot::Off }),
-        })
+        }
     }
 
     /// Which decoder serves frame requests: the in-process one (FFmpeg's libraries) or the

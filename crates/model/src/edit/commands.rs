@@ -173,7 +173,10 @@ pub fn apply(ds: &mut Dataset, cmd: Command) -> Result<Command, EditError> {
 
 /// What a command changes, computed on copies so that a refusal leaves the sequence untouched.
 enum Plan {
-    Persons { persons: Vec<(PersonId, Option<Person>)>, tags: Option<Vec<Tag>> },
+    Persons {
+        persons: Vec<(PersonId, Option<Person>)>,
+        tags: Option<Vec<Tag>>,
+    },
     /// One tag added, replaced or removed: checked alone and changed in place, so that landing
     /// many tags (`suggest --apply`, the app's "Add all") costs each one its own work only.
     Tag(TagChange),
