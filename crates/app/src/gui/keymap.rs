@@ -95,7 +95,11 @@ pub const BINDINGS: &[Binding] = &[
     Binding { keys: "O", what: "toggle occluded", triggers: &[key(Key::O, Action::ToggleOccluded)] },
     Binding { keys: "X", what: "toggle outside (hide from this frame on)", triggers: &[key(Key::X, Action::ToggleOutside)] },
     Binding { keys: "C", what: "copy the previous frame's box", triggers: &[key(Key::C, Action::CopyPrevious)] },
-    Binding { keys: "U", what: "next person with detector boxes to check (after pre-fill)", triggers: &[key(Key::U, Action::NextUnchecked)] },
+    Binding {
+        keys: "U",
+        what: "next track to check after pre-fill, likeliest mistakes first (switches, short tracks, fragments)",
+        triggers: &[key(Key::U, Action::NextUnchecked)],
+    },
     Binding { keys: "A", what: "accept the selected person's detector boxes", triggers: &[key(Key::A, Action::AcceptSelected)] },
     Binding { keys: "G", what: "go to the selected track's least confident filled frame", triggers: &[key(Key::G, Action::LeastConfident)] },
     Binding {

@@ -78,17 +78,75 @@ pub fn draw_box(s: &Sequence, seq: usize, selected: Option<PersonId>, target: Ta
     (cmds, id)
 }
 
-/// U: the next track (after `after`, wrapping) that still holds detector keyframes, the first
-/// frame of one, and how many tracks hold some.
-pub fn next_unchecked(s: &Sequence, after: Option<(PersonId, Target)>) -> Option<((PersonId, Target, u32), usize)> {
-    let is_det = |k: &Keyframe| !k.outside && matches!(k.source, Source::Detector { .. });
-    let order: Vec<(PersonId, Target, u32)> =
-        s.persons.iter().flat_map(|p| p.tracks().filter_map(move |(t, tr)| tr.keyframes.iter().find(|k| is_det(k)).map(|k| (p.id, t, k.frame)))).collect();
-    if order.is_empty() {
-        return None;
+/// A track with detector boxes still to check, and why it is looked at when it is.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Review {
+    pub person: PersonId,
+    pub target: Target,
+    /// Where to look first: the likeliest mistake's frame.
+    pub frame: u32,
+    /// How likely the track needs a correction (higher first).
+    pub doubt: f64,
+    pub why: String,
+}
+
+/// Boxes of one track further apart than this fraction of the box's size, a few frames apart,
+/// are likely two people under one identity (the linker switched).
+const JUMP: f64 = 0.5;
+/// Tracks shorter than this are likely a false person or a fragment of one.
+const SHORT_FRAMES: u64 = 25;
+
+/// The tracks with detector boxes to check (after pre-fill), the one most likely to need a
+/// correction first: likely identity switches (a jump between close frames), short tracks
+/// (false persons, fragments), fragmented ones (several runs), low detector scores.
+pub fn review_order(s: &Sequence) -> Vec<Review> {
+    let mut out = Vec::new();
+    for p in &s.persons {
+        for (target, track) in p.tracks() {
+            let dets: Vec<(&Keyframe, f64)> = track
+                .keyframes
+                .iter()
+                .filter(|k| !k.outside)
+                .filter_map(|k| match &k.source {
+                    Source::Detector { score, .. } => Some((k, *score)),
+                    _ => None,
+                })
+                .collect();
+            let Some(first) = dets.first() else { continue };
+            let jump = dets.windows(2).find(|w| {
+                let (a, b) = (&w[0].0, &w[1].0);
+                let ((ax, ay), (bx, by)) = (a.bbox.center(), b.bbox.center());
+                b.frame - a.frame <= 5 && (bx - ax).hypot(by - ay) > JUMP * a.bbox.w.max(a.bbox.h)
+            });
+            let present = track.present_frames();
+            let runs = track.present_runs().len();
+            let mean = dets.iter().map(|d| d.1).sum::<f64>() / dets.len() as f64;
+            let short = present < SHORT_FRAMES;
+            let doubt =
+                2.0 * f64::from(u8::from(jump.is_some())) + 0.5 * runs.saturating_sub(1) as f64 + (1.0 - mean.clamp(0.0, 1.0)) + f64::from(u8::from(short));
+            let (frame, why) = match jump {
+                Some(w) => (w[1].0.frame, format!("a jump between frames {} and {}: a possible identity switch", w[0].0.frame + 1, w[1].0.frame + 1)),
+                None if short => (first.0.frame, format!("a short track ({present} frames): a false person or a fragment?")),
+                None if runs > 1 => (first.0.frame, format!("{runs} separate runs: fragments to merge?")),
+                None => {
+                    let weakest = dets.iter().min_by(|a, b| a.1.total_cmp(&b.1)).expect("not empty");
+                    (weakest.0.frame, format!("detector boxes to check (mean score {mean:.2})"))
+                }
+            };
+            out.push(Review { person: p.id, target, frame, doubt, why });
+        }
     }
-    let at = after.and_then(|sel| order.iter().position(|(p, t, _)| (*p, *t) == sel)).map_or(0, |i| (i + 1) % order.len());
-    Some((order[at], order.len()))
+    out.sort_by(|a, b| b.doubt.total_cmp(&a.doubt).then(a.person.cmp(&b.person)).then(a.target.cmp(&b.target)));
+    out
+}
+
+/// U: the next track to review after the selected one (in [`review_order`], wrapping), and how
+/// many tracks hold detector boxes to check.
+pub fn next_to_review(s: &Sequence, after: Option<(PersonId, Target)>) -> Option<(Review, usize)> {
+    let order = review_order(s);
+    let at = after.and_then(|sel| order.iter().position(|r| (r.person, r.target) == sel)).map_or(0, |i| (i + 1) % order.len().max(1));
+    let n = order.len();
+    order.into_iter().nth(at).map(|r| (r, n))
 }
 
 /// Another file's persons for the sequence `here` (same length), added beside its own under new
@@ -285,19 +343,29 @@ mod tests {
     }
 
     #[test]
-    fn next_unchecked_walks_the_tracks_with_detector_boxes_and_wraps() {
+    fn review_goes_first_to_likely_switches_then_short_tracks_and_wraps() {
         let mut ds = one();
         let s = &mut ds.sequences[0];
-        let mut p2 = Person::new(2);
-        let det = Source::Detector { model: "m".into(), score: 0.9 };
-        p2.face = Some(Track::new(vec![Keyframe { frame: 4, bbox: BBox::new(0.0, 0.0, 4.0, 4.0), occluded: false, outside: false, source: det.clone() }]));
-        let mut p3 = Person::new(3);
-        p3.body = Some(Track::new(vec![Keyframe { frame: 9, bbox: BBox::new(0.0, 0.0, 4.0, 4.0), occluded: false, outside: false, source: det }]));
-        s.persons.extend([p2, p3]);
-        assert_eq!(next_unchecked(s, None), Some(((2, Target::Face, 4), 2)));
-        assert_eq!(next_unchecked(s, Some((2, Target::Face))), Some(((3, Target::Body, 9), 2)));
-        assert_eq!(next_unchecked(s, Some((3, Target::Body))), Some(((2, Target::Face, 4), 2)));
-        assert_eq!(next_unchecked(&one().sequences[0], None), None);
+        let det = |frame: u32, x: f64, score: f64| Keyframe {
+            frame,
+            bbox: BBox::new(x, 10.0, 10.0, 20.0),
+            occluded: false,
+            outside: false,
+            source: Source::Detector { model: "m".into(), score },
+        };
+        let mut steady = Person::new(2);
+        steady.body = Some(Track::new((0..40).map(|f| det(f, 10.0 + f64::from(f) * 0.2, 0.9)).collect()));
+        let mut switched = Person::new(3);
+        switched.body = Some(Track::new((0..40).map(|f| det(f, if f < 20 { 50.0 } else { 90.0 }, 0.9)).collect()));
+        let mut short = Person::new(4);
+        short.face = Some(Track::new(vec![det(30, 5.0, 0.8), det(31, 5.0, 0.8)]));
+        s.persons.extend([steady, switched, short]);
+        let order: Vec<(PersonId, Target, u32)> = review_order(s).iter().map(|r| (r.person, r.target, r.frame)).collect();
+        assert_eq!(order, [(3, Target::Body, 20), (4, Target::Face, 30), (2, Target::Body, 0)], "switch, short, steady");
+        let (first, left) = next_to_review(s, None).unwrap();
+        assert!(first.why.contains("identity switch") && left == 3, "{first:?}");
+        assert_eq!(next_to_review(s, Some((2, Target::Body))).unwrap().0.person, 3, "wraps");
+        assert_eq!(next_to_review(&one().sequences[0], None), None);
     }
 
     #[test]

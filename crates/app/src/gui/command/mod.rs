@@ -263,11 +263,11 @@ impl App {
                     None => self.status = format!("P{person} {target}: no filled frames"),
                 }
             }
-            UiCommand::NextUnchecked => match self.doc.sequence(seq).and_then(|s| actions::next_unchecked(s, self.nav.selection)) {
-                Some(((p, t, f), tracks)) => {
-                    self.nav.selection = Some((p, t));
-                    self.nav.frame = f;
-                    self.status = format!("P{p} {t}: detector boxes to check ({tracks} tracks hold some)");
+            UiCommand::NextUnchecked => match self.doc.sequence(seq).and_then(|s| actions::next_to_review(s, self.nav.selection)) {
+                Some((r, left)) => {
+                    self.nav.selection = Some((r.person, r.target));
+                    self.nav.frame = r.frame;
+                    self.status = format!("P{} {}: {} — {left} tracks with detector boxes left to check (U: next, A: accept)", r.person, r.target, r.why);
                 }
                 None => self.status = "no detector boxes left to check".into(),
             },
