@@ -242,6 +242,25 @@ fn identity_fixes_are_two_actions_on_the_canvas_and_one_undo_step_each() {
 }
 
 #[test]
+fn a_face_alone_in_a_bodys_head_is_offered_and_joined_in_one_click_and_one_undo_step() {
+    let mut seq = Sequence::new("s", 640, 480, 60, 25.0);
+    let track = |b: BBox| Track::new(vec![Keyframe::new(0, b), Keyframe::new(59, b)]);
+    let (mut body, mut face) = (Person::new(1), Person::new(2));
+    body.body = Some(track(BBox::new(100.0, 100.0, 80.0, 200.0)));
+    face.face = Some(track(BBox::new(125.0, 110.0, 30.0, 30.0)));
+    seq.persons.extend([body, face]);
+    let mut h = harness(App::new(doc(seq)));
+    h.run();
+    h.get_by_label("Join P2's face to P1 (100 % of 60 frames)").click();
+    h.run();
+    let s = &h.state().doc.dataset.sequences[0];
+    assert!(s.person(2).is_none() && s.person(1).is_some_and(|p| p.face.is_some() && p.body.is_some()), "one person with body and face");
+    assert!(h.query_by_label_contains("Join P2").is_none(), "nothing left to offer");
+    undo(&mut h);
+    assert_eq!(h.state().doc.dataset.sequences[0].persons.len(), 2, "one undo step");
+}
+
+#[test]
 fn clicking_the_timeline_seeks_and_dragging_tags_a_range() {
     let mut h = harness(App::new(crossing_doc()));
     h.run();

@@ -12,6 +12,7 @@ mod generate;
 mod grid;
 mod import;
 mod info;
+mod join;
 mod prefill;
 mod proxy;
 pub mod reference;
@@ -82,6 +83,8 @@ pub enum Command {
     Report(report::Args),
     /// Suggest failure-event tags (the study's taxonomy) from the ground truth, to confirm in the app or add with --apply.
     Suggest(suggest::Args),
+    /// Join face-only persons to the body-only persons whose head they sit in (one person each).
+    Join(join::Args),
     /// Render the synthetic sample scene (frames, exact GT, tags, project, MOT and CVAT exports).
     Synth(synth::Args),
     /// Write a generated project (annotations only, deterministic for a seed) for tests and benchmarks.
@@ -162,6 +165,7 @@ pub fn main() -> ExitCode {
         Some(Command::Synth(a)) => synth::run(a, quiet),
         Some(Command::Grid(a)) => grid::run(a, quiet),
         Some(Command::Suggest(a)) => suggest::run(a, g),
+        Some(Command::Join(a)) => join::run(a, g),
         Some(Command::Fill(a)) => fill::run(a, g),
         Some(Command::Effort(a)) => effort::run(a),
         Some(Command::Compare(a)) => compare::run(a),

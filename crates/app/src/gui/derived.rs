@@ -20,6 +20,11 @@ fn refresh<T>(slot: &mut Option<Cached<T>>, key: (usize, u64), make: impl FnOnce
     }
 }
 
+/// A face is offered as a body's when it sits in the body's head on this share of the frames
+/// both are present, and on at least this many frames.
+pub const JOIN_SHARE: f64 = 0.8;
+pub const JOIN_FRAMES: u32 = 3;
+
 /// Present frame runs per track.
 type Runs = HashMap<(PersonId, Target), Vec<(u32, u32)>>;
 
@@ -51,6 +56,8 @@ pub struct Derived {
     dataset: Vec<Option<Cached<DatasetRow>>>,
     suggestions_open: bool,
     suggestions: Option<Cached<Vec<Tag>>>,
+    /// Face-only persons that are body-only persons' faces (`edit::actions::face_body_joins`).
+    joins: Option<Cached<Vec<crate::edit::actions::Join>>>,
     /// Configurations of the experiment grid (they depend on the proposals of every sequence),
     /// with the dataset revision they were counted at.
     grid_cells: Option<(u64, usize)>,
@@ -67,6 +74,7 @@ impl Derived {
             let key = (seq, revision(seq));
             refresh(&mut self.qa, key, || Rc::new(crate::qa::check_sequence(s)));
             refresh(&mut self.persons, key, || person_rows(s));
+            refresh(&mut self.joins, key, || crate::edit::actions::face_body_joins(s, JOIN_SHARE, JOIN_FRAMES));
             refresh(&mut self.runs, key, || s.persons.iter().flat_map(|p| p.tracks().map(|(t, tr)| ((p.id, t), tr.present_runs()))).collect());
             if self.suggestions_open {
                 refresh(&mut self.suggestions, key, || crate::suggest::suggest(s));
@@ -90,6 +98,11 @@ impl Derived {
 
     pub fn qa(&self) -> &[Finding] {
         self.qa.as_ref().map_or(&[], |c| c.value.as_slice())
+    }
+
+    /// The face ↔ body joins offered on the sequence on screen.
+    pub fn joins(&self) -> &[crate::edit::actions::Join] {
+        self.joins.as_ref().map_or(&[], |c| &c.value)
     }
 
     pub fn person(&self, id: PersonId) -> Option<&PersonRow> {

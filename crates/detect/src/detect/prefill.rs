@@ -273,11 +273,9 @@ pub fn default_min_track_len(frames_detected: usize) -> usize {
     if frames_detected <= 1 { 1 } else { 2 }
 }
 
-/// Is the face's centre inside the top half of the body box?
-fn face_in_body(face: &BBox, body: &BBox) -> bool {
-    let (cx, cy) = face.center();
-    cx >= body.x && cx <= body.right() && cy >= body.y && cy <= body.y + 0.5 * body.h && face.area() < body.area()
-}
+/// Is the face's centre inside the top half of the body box? (The rule the app's face ↔ body
+/// joins use too.)
+use crate::edit::actions::face_in_body;
 
 /// Pair face tracks with body tracks: an assignment maximising, over the frames both tracks have,
 /// how often the face sits in the top half of the body. A pair needs that on at least half of

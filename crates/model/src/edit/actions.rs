@@ -78,6 +78,81 @@ pub fn draw_box(s: &Sequence, seq: usize, selected: Option<PersonId>, target: Ta
     (cmds, id)
 }
 
+/// A face-only person who is most likely a body-only person's face: joined by one merge.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Join {
+    pub face: PersonId,
+    pub body: PersonId,
+    /// Frames where both have a box, and of them those where the face sits in the body's head.
+    pub shared: u32,
+    pub in_head: u32,
+}
+
+impl Join {
+    pub fn share(&self) -> f64 {
+        f64::from(self.in_head) / f64::from(self.shared.max(1))
+    }
+
+    /// The merge that joins them: the body's person keeps its id and takes the face.
+    pub fn command(&self, seq: usize) -> Command {
+        Command::Merge { seq, keep: self.body, absorb: self.face }
+    }
+}
+
+/// Pre-fill's rule, on any boxes: the face's centre in the top half of the body box, the face
+/// the smaller of the two.
+pub fn face_in_body(face: &BBox, body: &BBox) -> bool {
+    let (cx, cy) = face.center();
+    cx >= body.x && cx <= body.right() && cy >= body.y && cy <= body.y + 0.5 * body.h && face.area() < body.area()
+}
+
+/// Face-only persons whose face sits in the head of a person's body on at least `min_share` of
+/// the frames both are present (and `min_frames` of them), where that person has no face of its
+/// own (a face track fragmented by the linker joins the person its other part is on): each
+/// offered as one join, the best pairs first and every face in at most one.
+pub fn face_body_joins(s: &Sequence, min_share: f64, min_frames: u32) -> Vec<Join> {
+    let faces: Vec<(PersonId, &crate::model::Track)> =
+        s.persons.iter().filter(|p| p.body.is_none()).filter_map(|p| p.face.as_ref().map(|t| (p.id, t))).collect();
+    let hosts: Vec<&Person> = s.persons.iter().filter(|p| p.body.is_some()).collect();
+    let mut all = Vec::new();
+    for (fid, ft) in &faces {
+        let face_boxes: std::collections::HashMap<u32, BBox> = ft.boxes().map(|b| (b.frame, b.bbox)).collect();
+        for host in &hosts {
+            // Its own face must not be seen where this one is: one person, one face per frame.
+            if host.face.as_ref().is_some_and(|own| own.boxes().any(|b| face_boxes.contains_key(&b.frame))) {
+                continue;
+            }
+            let (bid, bt) = (&host.id, host.body.as_ref().expect("filtered"));
+            let (mut shared, mut in_head) = (0u32, 0u32);
+            for b in bt.boxes() {
+                if let Some(f) = face_boxes.get(&b.frame) {
+                    shared += 1;
+                    in_head += u32::from(face_in_body(f, &b.bbox));
+                }
+            }
+            let j = Join { face: *fid, body: *bid, shared, in_head };
+            if shared >= min_frames && j.share() >= min_share {
+                all.push(j);
+            }
+        }
+    }
+    all.sort_by(|a, b| b.share().total_cmp(&a.share()).then(b.in_head.cmp(&a.in_head)).then(a.face.cmp(&b.face)));
+    // Each face joins one person; a person may take several face fragments that do not overlap.
+    let mut taken: Vec<Join> = Vec::new();
+    for j in all {
+        let overlaps = |other: &Join| {
+            other.body == j.body && {
+                let (a, b) = (s.person(j.face).and_then(|p| p.face.as_ref()), s.person(other.face).and_then(|p| p.face.as_ref()));
+                a.zip(b).is_some_and(|(a, b)| a.boxes().any(|x| b.box_at(x.frame).is_some()))
+            }
+        };
+        if !taken.iter().any(|t| t.face == j.face || overlaps(t)) {
+            taken.push(j);
+        }
+    }
+    taken
+}
+
 /// A track with detector boxes still to check, and why it is looked at when it is.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Review {
@@ -413,5 +488,36 @@ mod tests {
         assert!(fix_identity(&s, 0, 1, Fix::MergeInto(9), 50).is_none(), "not with nobody");
         assert!(matches!(fix_identity(&s, 0, 1, Fix::MergeInto(3), 50), Some(Command::Merge { keep: 3, absorb: 1, .. })));
         assert!(matches!(fix_identity(&s, 0, 1, Fix::Split, 50), Some(Command::Split { person: 1, frame: 50, new_id: 7, .. })));
+    }
+
+    #[test]
+    fn a_face_only_person_in_a_body_only_persons_head_is_offered_as_one_join() {
+        let mut s = Sequence::new("s", 640, 480, 50, 25.0);
+        let track = |x: f64, y: f64, w: f64, h: f64| crate::model::Track::new((0..50).map(|f| Keyframe::new(f, BBox::new(x, y, w, h))).collect());
+        let (mut body, mut face, mut far, mut other) = (Person::new(1), Person::new(2), Person::new(3), Person::new(4));
+        body.body = Some(track(100.0, 100.0, 80.0, 200.0));
+        face.face = Some(track(125.0, 110.0, 30.0, 30.0));
+        far.face = Some(track(400.0, 110.0, 30.0, 30.0));
+        other.body = Some(track(300.0, 100.0, 80.0, 200.0));
+        s.persons.extend([body, face, far, other]);
+        let joins = face_body_joins(&s, 0.8, 5);
+        assert_eq!(joins, [Join { face: 2, body: 1, shared: 50, in_head: 50 }], "only the face in a head, joined once");
+        let mut ds = crate::model::Dataset { name: String::new(), sequences: vec![s] };
+        crate::edit::apply(&mut ds, joins[0].command(0)).unwrap();
+        let p = ds.sequences[0].person(1).unwrap();
+        assert!(p.body.is_some() && p.face.is_some() && ds.sequences[0].person(2).is_none(), "one person with both");
+        assert!(face_body_joins(&ds.sequences[0], 0.8, 5).is_empty());
+        // A face track the linker cut in two: the part without a body joins the person the
+        // other part is on, where the two do not overlap.
+        let s = &mut ds.sequences[0];
+        let frag = |first: u32, last: u32| {
+            crate::model::Track::new(vec![Keyframe::new(first, BBox::new(125.0, 110.0, 30.0, 30.0)), Keyframe::new(last, BBox::new(125.0, 110.0, 30.0, 30.0))])
+        };
+        s.person_entry(1).face = Some(frag(0, 20));
+        s.person_entry(5).face = Some(frag(30, 49));
+        let joins = face_body_joins(s, 0.8, 5);
+        assert_eq!(joins.iter().map(|j| (j.face, j.body)).collect::<Vec<_>>(), [(5, 1)]);
+        crate::edit::apply(&mut ds, joins[0].command(0)).expect("the fragments do not overlap");
+        assert!(ds.sequences[0].person(1).unwrap().box_at(Target::Face, 40).is_some());
     }
 }

@@ -66,6 +66,7 @@ impl PersonsPanel {
                 ui.end_row();
             }
         });
+        self.joins(ui, cx, &mut cmds);
         ui.separator();
         match cx.nav.selection {
             None => {
@@ -74,6 +75,29 @@ impl PersonsPanel {
             Some((id, target)) => self.identity_tools(ui, cx, id, target, &mut cmds),
         }
         cx.cmds.extend(cmds);
+    }
+
+    /// Face-only persons in a body-only person's head: one click joins them (one undo step).
+    fn joins(&self, ui: &mut egui::Ui, cx: &PanelCtx, cmds: &mut Vec<UiCommand>) {
+        let joins = cx.derived.joins();
+        if joins.is_empty() {
+            return;
+        }
+        let seq = cx.nav.seq;
+        ui.separator();
+        ui.label(format!("{} faces sit in a body's head (face with body):", joins.len()))
+            .on_hover_text("a person with a face but no body whose face is in the head of a person with a body but no face, on most frames both are seen");
+        for j in joins.iter().take(8) {
+            let text = format!("Join P{}'s face to P{} ({:.0} % of {} frames)", j.face, j.body, 100.0 * j.share(), j.shared);
+            if ui.button(RichText::new(text).color(palette::person(j.body))).clicked() {
+                cmds.push(UiCommand::Edit(j.command(seq)));
+            }
+        }
+        if joins.len() > 1 && ui.button(format!("Join all {}", joins.len())).on_hover_text("one undo step").clicked() {
+            cmds.push(UiCommand::BeginGroup("Join faces and bodies"));
+            cmds.extend(joins.iter().map(|j| UiCommand::Edit(j.command(seq))));
+            cmds.push(UiCommand::EndGroup);
+        }
     }
 
     fn identity_tools(&mut self, ui: &mut egui::Ui, cx: &PanelCtx, id: PersonId, target: Target, cmds: &mut Vec<UiCommand>) {
