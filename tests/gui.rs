@@ -409,6 +409,70 @@ fn another_hosts_lock_not_refreshed_for_three_periods_is_offered_for_take_over_s
 }
 
 #[test]
+fn an_unwritable_project_folder_sends_the_autosave_to_the_cache_said_and_offered_on_reopen() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = saved_project(dir.path());
+    let mut h = harness(App::new(Document::open_project(&path).unwrap()));
+    h.run();
+    // Something in the way of the autosave beside the project (a full disk, a read-only folder
+    // behave alike: the write fails); tests run as root, whom permissions do not stop.
+    let beside = footing::project::autosave_path(&path);
+    std::fs::create_dir_all(beside.join("in-the-way")).unwrap();
+    h.state_mut().push(UiCommand::DrawBox(Target::Face, BBox::new(20.0, 15.0, 20.0, 20.0)));
+    h.run();
+    // Losing focus autosaves, as every 30 s does.
+    h.input_mut().focused = false;
+    h.run();
+    let status = h.state().status.clone();
+    let fallback = footing::project::fallback_autosave_path(&path);
+    assert!(status.contains("cannot be written") && status.contains(&fallback.display().to_string()), "{status}");
+    let kept = footing::project::load(&fallback).expect("the edits are in the fallback autosave");
+    assert!(kept.sequences[0].persons.iter().any(|p| p.face.is_some()));
+    // The window goes away without saving (a crash); the next start offers the fallback.
+    drop(h);
+    let mut h = harness(App::new(Document::open_project(&path).unwrap()));
+    h.run();
+    assert_eq!(h.state().recover_offer.as_deref(), Some(fallback.as_path()));
+    h.get_by_label("Recover").click();
+    h.run();
+    assert!(h.state().doc.dataset.sequences[0].persons.iter().any(|p| p.face.is_some()), "nothing lost once the fault is gone");
+    std::fs::remove_dir_all(&beside).unwrap();
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::S);
+    h.run();
+    assert!(!fallback.exists(), "a save leaves no autosave behind: {}", h.state().status);
+}
+
+#[test]
+fn a_video_truncated_while_open_is_said_and_the_annotations_stay_editable_and_savable() {
+    footing::setup::ensure_ffmpeg(false).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let video = dir.path().join("clip.mp4");
+    std::fs::copy(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("sample_data/sample.mp4"), &video).unwrap();
+    let mut seq = Sequence::new("clip", 640, 480, 500, 25.0);
+    seq.media = footing::model::MediaRef::Video { path: "clip.mp4".into() };
+    let path = dir.path().join("clip.footing.json");
+    footing::project::save(&Dataset { name: "t".into(), sequences: vec![seq] }, &path).unwrap();
+    let mut h = harness(App::new(Document::open_project(&path).unwrap()));
+    h.run();
+    // Another program cuts the file to a tenth while it is open.
+    let len = std::fs::metadata(&video).unwrap().len();
+    std::fs::OpenOptions::new().write(true).open(&video).unwrap().set_len(len / 10).unwrap();
+    h.state_mut().push(UiCommand::Seek(480));
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(30);
+    while !h.state().status.contains("clip.mp4") && std::time::Instant::now() < deadline {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    assert!(h.state().status.contains("frame 480"), "the status line says the frame could not be read: {}", h.state().status);
+    h.state_mut().push(UiCommand::DrawBox(Target::Body, BBox::new(100.0, 100.0, 50.0, 120.0)));
+    h.run();
+    h.key_press_modifiers(Modifiers::COMMAND, egui::Key::S);
+    h.run();
+    let saved = footing::project::load(&path).unwrap();
+    assert_eq!(saved.sequences[0].persons.len(), 1, "the edit is saved: {}", h.state().status);
+}
+
+#[test]
 fn closing_with_unsaved_changes_asks_first() {
     let mut h = harness(App::new(crossing_doc()));
     h.run();

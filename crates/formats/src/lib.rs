@@ -5,5 +5,5 @@ pub mod formats;
 pub mod project;
 
 // The layers below, under the names the modules use (`crate::model::…`).
-pub use footing_fs::{atomic, limits, pages};
+pub use footing_fs::{atomic, limits, pages, paths};
 pub use footing_model::{edit, generate, model, names};

@@ -190,8 +190,10 @@ impl App {
         if now - self.last_autosave >= AUTOSAVE_SECS || lost_focus {
             self.last_autosave = now;
             self.doc.refresh_lock();
-            if let Some(Err(e)) = self.doc.autosave() {
-                self.status = format!("autosave failed: {e}");
+            match self.doc.autosave() {
+                Some(Err(e)) => self.status = format!("autosave failed: {e}; your edits are only in memory: save them elsewhere (File, Save As)"),
+                Some(Ok(_)) if self.doc.autosave_problem.is_some() => self.status = self.doc.autosave_problem.clone().unwrap_or_default(),
+                _ => {}
             }
         }
     }

@@ -42,11 +42,24 @@ pub struct Document {
     pub read_only: Option<LockInfo>,
     /// The file as this document last read or wrote it.
     disk: Option<Fingerprint>,
+    /// Why the last autosave went to the cache instead of beside the project (`None`: it did not).
+    pub autosave_problem: Option<String>,
 }
 
 impl Document {
     pub fn new(dataset: Dataset, path: Option<PathBuf>, base_dir: PathBuf) -> Self {
-        Self { dataset, history: History::new(), path, base_dir, saved_revision: 0, autosaved_revision: 0, lock: None, read_only: None, disk: None }
+        Self {
+            dataset,
+            history: History::new(),
+            path,
+            base_dir,
+            saved_revision: 0,
+            autosaved_revision: 0,
+            lock: None,
+            read_only: None,
+            disk: None,
+            autosave_problem: None,
+        }
     }
 
     /// Open a project file: take its lock, or open read-only when another writer holds it.
@@ -175,6 +188,8 @@ impl Document {
         }
         self.disk = Some(written);
         let _ = std::fs::remove_file(project::autosave_path(&path));
+        let _ = std::fs::remove_file(project::fallback_autosave_path(&path));
+        self.autosave_problem = None;
         self.path = Some(path.clone());
         self.saved_revision = self.history.revision();
         self.autosaved_revision = self.saved_revision;
@@ -187,11 +202,34 @@ impl Document {
             return None;
         }
         let target = self.autosave_target();
-        let result = project::write_atomic(&target, &project::to_json(&self.dataset)).map(|_| target).map_err(|e| e.to_string());
+        let bytes = project::to_json(&self.dataset);
+        let fallback = project::fallback_autosave_path(&self.project_or_untitled());
+        let result = match project::write_atomic(&target, &bytes) {
+            Ok(()) => {
+                // Beside the project again: a fallback from before is older now.
+                let _ = std::fs::remove_file(&fallback);
+                self.autosave_problem = None;
+                Ok(target)
+            }
+            // The project's folder cannot be written (read-only, full, something in the way):
+            // the edits go to the cache instead, and the status line says where.
+            Err(e) => match project::write_atomic(&fallback, &bytes) {
+                Ok(()) => {
+                    self.autosave_problem = Some(format!("{} cannot be written ({e}): your edits are autosaved in {}", target.display(), fallback.display()));
+                    Ok(fallback)
+                }
+                Err(e2) => Err(format!("{}: {e}; and the fallback {}: {e2}", target.display(), fallback.display())),
+            },
+        };
         if result.is_ok() {
             self.autosaved_revision = self.history.revision();
         }
         Some(result)
+    }
+
+    /// The project file, or where an untitled document's autosave is named from.
+    fn project_or_untitled(&self) -> PathBuf {
+        self.path.clone().unwrap_or_else(|| self.base_dir.join(format!("untitled{}", project::EXTENSION)))
     }
 
     pub fn autosave_target(&self) -> PathBuf {

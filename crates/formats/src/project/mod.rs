@@ -186,12 +186,26 @@ pub fn autosave_path(path: &Path) -> PathBuf {
     PathBuf::from(s)
 }
 
-/// The recovered state after a crash: an autosave newer than the project it belongs to.
+/// Where the autosave of `path` goes when the project's own folder cannot be written (made
+/// read-only, full, a file in the way): the cache's `autosave/`, named by the project's
+/// absolute path so that each project has its own.
+pub fn fallback_autosave_path(path: &Path) -> PathBuf {
+    use sha2::Digest as _;
+    let abs = std::path::absolute(path).unwrap_or_else(|_| path.to_path_buf());
+    let digest = sha2::Sha256::digest(abs.to_string_lossy().as_bytes());
+    let key: String = digest[..8].iter().map(|b| format!("{b:02x}")).collect();
+    let stem = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    crate::paths::cache_dir().join("autosave").join(format!("{key}-{}.autosave", crate::names::component(&stem)))
+}
+
+/// The recovered state after a crash: the newest autosave (beside the project, or the fallback
+/// in the cache) that is newer than the project it belongs to.
 pub fn recoverable(path: &Path) -> Option<PathBuf> {
-    let auto = autosave_path(path);
-    let auto_time = std::fs::metadata(&auto).ok()?.modified().ok()?;
-    match std::fs::metadata(path).and_then(|m| m.modified()) {
-        Ok(saved) if saved >= auto_time => None,
-        _ => Some(auto),
-    }
+    let saved = std::fs::metadata(path).and_then(|m| m.modified()).ok();
+    [autosave_path(path), fallback_autosave_path(path)]
+        .into_iter()
+        .filter_map(|a| std::fs::metadata(&a).and_then(|m| m.modified()).ok().map(|t| (t, a)))
+        .filter(|(t, _)| saved.is_none_or(|s| s < *t))
+        .max_by_key(|(t, _)| *t)
+        .map(|(_, a)| a)
 }
