@@ -30,7 +30,7 @@ fn crossing_doc() -> Document {
 }
 
 fn harness(app: App) -> Harness<'static, App> {
-    Harness::builder().with_size(vec2(1400.0, 900.0)).with_max_steps(20).build_ui_state(|ui, app: &mut App| app.ui(ui), app)
+    Harness::builder().with_size(vec2(1400.0, 900.0)).with_max_steps(40).build_ui_state(|ui, app: &mut App| app.ui(ui), app)
 }
 
 fn drag(h: &mut Harness<'_, App>, from: Pos2, to: Pos2) {
@@ -420,9 +420,13 @@ fn an_unwritable_project_folder_sends_the_autosave_to_the_cache_said_and_offered
     std::fs::create_dir_all(beside.join("in-the-way")).unwrap();
     h.state_mut().push(UiCommand::DrawBox(Target::Face, BBox::new(20.0, 15.0, 20.0, 20.0)));
     h.run();
-    // Losing focus autosaves, as every 30 s does.
+    // Losing focus autosaves, as every 30 s does (written on a thread of its own).
     h.input_mut().focused = false;
-    h.run();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(30);
+    while !h.state().status.contains("cannot be written") && std::time::Instant::now() < deadline {
+        h.step();
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
     let status = h.state().status.clone();
     let fallback = footing::project::fallback_autosave_path(&path);
     assert!(status.contains("cannot be written") && status.contains(&fallback.display().to_string()), "{status}");

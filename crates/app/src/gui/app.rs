@@ -190,11 +190,36 @@ impl App {
         if now - self.last_autosave >= AUTOSAVE_SECS || lost_focus {
             self.last_autosave = now;
             self.doc.refresh_lock();
-            match self.doc.autosave() {
-                Some(Err(e)) => self.status = format!("autosave failed: {e}; your edits are only in memory: save them elsewhere (File, Save As)"),
-                Some(Ok(_)) if self.doc.autosave_problem.is_some() => self.status = self.doc.autosave_problem.clone().unwrap_or_default(),
-                _ => {}
+            // The UI thread copies the dataset; serialising and writing (seconds on an hours-long
+            // project) run on a thread of their own, one autosave at a time.
+            if self.jobs.autosave.is_none()
+                && let Some(snapshot) = self.doc.autosave_snapshot()
+            {
+                self.jobs.autosave = crate::jobs::Job::spawn("autosave", 1, self.waker(), move |_| snapshot.write()).ok();
             }
+        }
+        self.poll_autosave();
+    }
+
+    /// Wait for an autosave being written, and land it (before one written here and now: two
+    /// writers must not race to the same file).
+    pub(super) fn finish_autosave(&mut self) {
+        if let Some(job) = self.jobs.autosave.take() {
+            let written = job.wait().unwrap_or_else(|panic| super::document::Written::Failed(format!("the autosave stopped: {panic}")));
+            let _ = self.doc.autosave_done(written);
+        }
+    }
+
+    /// Land a finished autosave: the revision it holds, and a word in the status line when it
+    /// went to the cache or failed.
+    pub(super) fn poll_autosave(&mut self) {
+        let Some(done) = self.jobs.autosave.as_ref().and_then(crate::jobs::Job::poll) else { return };
+        self.jobs.autosave = None;
+        let written = done.unwrap_or_else(|panic| super::document::Written::Failed(format!("the autosave stopped: {panic}")));
+        match self.doc.autosave_done(written) {
+            Err(e) => self.status = format!("autosave failed: {e}; your edits are only in memory: save them elsewhere (File, Save As)"),
+            Ok(_) if self.doc.autosave_problem.is_some() => self.status = self.doc.autosave_problem.clone().unwrap_or_default(),
+            Ok(_) => {}
         }
     }
 
@@ -265,6 +290,7 @@ impl eframe::App for App {
 
     fn on_exit(&mut self) {
         // Leave nothing behind: the autosave holds any unsaved work for the next start.
+        self.finish_autosave();
         let _ = self.doc.autosave();
     }
 }

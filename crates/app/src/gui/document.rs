@@ -196,35 +196,52 @@ impl Document {
         Ok(path)
     }
 
-    /// Write the autosave sidecar if anything changed since the last one.
+    /// Write the autosave sidecar if anything changed since the last one, here and now (the
+    /// app ends, a test); the app's timed autosaves go through [`Document::autosave_snapshot`].
     pub fn autosave(&mut self) -> Option<Result<PathBuf, String>> {
+        let snapshot = self.autosave_snapshot()?;
+        let written = snapshot.write();
+        Some(self.autosave_done(written))
+    }
+
+    /// What an autosave writes, taken from the document now (the UI thread's only part: a copy
+    /// of the dataset); `None` when nothing changed since the last one. [`AutosaveSnapshot::write`]
+    /// serialises and writes it (on a thread of its own, in the app).
+    pub fn autosave_snapshot(&self) -> Option<AutosaveSnapshot> {
         if self.history.revision() == self.autosaved_revision || !self.is_dirty() {
             return None;
         }
-        let target = self.autosave_target();
-        let bytes = project::to_json(&self.dataset);
-        let fallback = project::fallback_autosave_path(&self.project_or_untitled());
-        let result = match project::write_atomic(&target, &bytes) {
-            Ok(()) => {
-                // Beside the project again: a fallback from before is older now.
-                let _ = std::fs::remove_file(&fallback);
-                self.autosave_problem = None;
-                Ok(target)
-            }
-            // The project's folder cannot be written (read-only, full, something in the way):
-            // the edits go to the cache instead, and the status line says where.
-            Err(e) => match project::write_atomic(&fallback, &bytes) {
-                Ok(()) => {
-                    self.autosave_problem = Some(format!("{} cannot be written ({e}): your edits are autosaved in {}", target.display(), fallback.display()));
-                    Ok(fallback)
-                }
-                Err(e2) => Err(format!("{}: {e}; and the fallback {}: {e2}", target.display(), fallback.display())),
-            },
-        };
-        if result.is_ok() {
-            self.autosaved_revision = self.history.revision();
+        Some(AutosaveSnapshot {
+            dataset: self.dataset.clone(),
+            revision: self.history.revision(),
+            target: self.autosave_target(),
+            fallback: project::fallback_autosave_path(&self.project_or_untitled()),
+        })
+    }
+
+    /// Note what an autosave wrote; its result, for the status line.
+    pub fn autosave_done(&mut self, written: Written) -> Result<PathBuf, String> {
+        // Written after a save that holds as much: an autosave no newer than the project would be
+        // offered for recovery over it at the next start.
+        if let Written::Beside { path, revision } | Written::Fallback { path, revision, .. } = &written
+            && *revision <= self.saved_revision
+        {
+            let _ = std::fs::remove_file(path);
+            return Ok(path.clone());
         }
-        Some(result)
+        match written {
+            Written::Beside { path, revision } => {
+                self.autosave_problem = None;
+                self.autosaved_revision = self.autosaved_revision.max(revision);
+                Ok(path)
+            }
+            Written::Fallback { path, revision, problem } => {
+                self.autosave_problem = Some(problem);
+                self.autosaved_revision = self.autosaved_revision.max(revision);
+                Ok(path)
+            }
+            Written::Failed(e) => Err(e),
+        }
     }
 
     /// The project file, or where an untitled document's autosave is named from.
@@ -281,6 +298,54 @@ fn same_place(a: &Path, b: &Path) -> bool {
         std::fs::canonicalize(dir).ok().map(|d| d.join(p.file_name().unwrap_or_default()))
     };
     a == b || resolved(a).is_some_and(|r| Some(r) == resolved(b))
+}
+
+/// What one autosave writes: the dataset as it was at `revision`, where it goes.
+pub struct AutosaveSnapshot {
+    dataset: crate::model::Dataset,
+    revision: u64,
+    target: PathBuf,
+    fallback: PathBuf,
+}
+
+/// Where an autosave went.
+#[derive(Debug)]
+pub enum Written {
+    Beside {
+        path: PathBuf,
+        revision: u64,
+    },
+    /// The project's folder could not be written: the cache holds it, and `problem` says so.
+    Fallback {
+        path: PathBuf,
+        revision: u64,
+        problem: String,
+    },
+    Failed(String),
+}
+
+impl AutosaveSnapshot {
+    /// Serialise and write, beside the project or — when its folder cannot be written
+    /// (read-only, full, something in the way) — in the cache.
+    pub fn write(self) -> Written {
+        let bytes = project::to_json(&self.dataset);
+        let revision = self.revision;
+        match project::write_atomic(&self.target, &bytes) {
+            Ok(()) => {
+                // Beside the project again: a fallback from before is older now.
+                let _ = std::fs::remove_file(&self.fallback);
+                Written::Beside { path: self.target, revision }
+            }
+            Err(e) => match project::write_atomic(&self.fallback, &bytes) {
+                Ok(()) => Written::Fallback {
+                    problem: format!("{} cannot be written ({e}): your edits are autosaved in {}", self.target.display(), self.fallback.display()),
+                    path: self.fallback,
+                    revision,
+                },
+                Err(e2) => Written::Failed(format!("{}: {e}; and the fallback {}: {e2}", self.target.display(), self.fallback.display())),
+            },
+        }
+    }
 }
 
 #[cfg(test)]

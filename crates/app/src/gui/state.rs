@@ -12,6 +12,8 @@ pub struct Jobs {
     pub grid: Option<Job<grid_job::Outcome>>,
     pub prefill: Option<Job<Result<prefill_job::Finished, String>>>,
     pub anonymize: Option<Job<Result<anonymize_job::Outcome, String>>>,
+    /// The autosave being written (serialised off the UI thread).
+    pub autosave: Option<Job<super::document::Written>>,
 }
 
 /// What finished jobs left to show.

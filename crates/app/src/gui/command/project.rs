@@ -94,6 +94,7 @@ impl App {
     /// SIGTERM/SIGINT: what closing the window does, without the question — unsaved work goes
     /// to the autosave (offered at the next start), the lock is let go, the window closes.
     pub(in crate::gui) fn end_session(&mut self) {
+        self.finish_autosave();
         self.status = match self.doc.autosave() {
             Some(Err(e)) => format!("ending: the autosave failed ({e}); unsaved edits are lost"),
             Some(Ok(p)) => format!("ending: unsaved edits are in {}", p.display()),
