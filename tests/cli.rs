@@ -380,3 +380,26 @@ fn eval_reads_trackevals_default_folders_from_where_it_runs() {
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr.contains("data/gt/mot_challenge") && stderr.contains("--gt-folder"), "{stderr}");
 }
+
+#[test]
+fn join_lists_the_faces_in_a_bodys_head_and_apply_makes_them_one_person() {
+    use footing::model::{BBox, Dataset, Keyframe, Person, Sequence, Track};
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("p.footing.json");
+    let mut seq = Sequence::new("s", 640, 480, 40, 25.0);
+    let track = |b: BBox| Track::new(vec![Keyframe::new(0, b), Keyframe::new(39, b)]);
+    let (mut body, mut face, mut stranger) = (Person::new(1), Person::new(2), Person::new(3));
+    body.body = Some(track(BBox::new(100.0, 100.0, 80.0, 200.0)));
+    face.face = Some(track(BBox::new(125.0, 110.0, 30.0, 30.0)));
+    stranger.face = Some(track(BBox::new(500.0, 110.0, 30.0, 30.0)));
+    seq.persons.extend([body, face, stranger]);
+    footing::project::save(&Dataset { name: "t".into(), sequences: vec![seq] }, &p).unwrap();
+    let (code, out, err) = footing(&["join", p.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("P2's face into P1") && !out.contains("P3") && err.contains("1 join"), "{out}{err}");
+    let (code, _, err) = footing(&["join", p.to_str().unwrap(), "--apply"]);
+    assert_eq!(code, 0, "{err}");
+    let s = &footing::project::load(&p).unwrap().sequences[0];
+    assert!(s.person(2).is_none() && s.person(1).unwrap().face.is_some() && s.person(3).is_some(), "P2 joined P1; the stranger stays");
+    assert_eq!(footing(&["join", p.to_str().unwrap(), "--min-share", "2"]).0, 2, "a share above 1 is refused");
+}

@@ -545,9 +545,11 @@ fn prefill_runs_in_the_background_then_its_persons_are_checked_and_accepted() {
     assert!(persons >= 2, "{report}");
     let unchecked = |h: &Harness<'_, App>, id: u32| footing::detect::prefill::unchecked(h.state().doc.dataset.sequences[0].person(id).unwrap());
 
-    // U: the next person to check is selected and shown at one of its detector boxes.
+    // U: the next person to check is selected and shown at one of its detector boxes (the
+    // frame it seeks to may still be decoding: wait for it, as the window would).
     h.key_press(egui::Key::U);
-    h.run();
+    h.step();
+    wait_until(&mut h, |app| app.nav.selection.is_some() && app.texture_is_current());
     let (id, target) = h.state().nav.selection.expect("a person to check");
     assert!(unchecked(&h, id) > 0);
     assert!(h.state().doc.dataset.sequences[0].person(id).unwrap().box_at(target, h.state().nav.frame).is_some());
