@@ -83,11 +83,7 @@ pub fn run(a: Args, g: super::Global) -> super::CliResult {
         eprintln!("  {linear} gap(s) filled linearly: there the line predicted the track's own keyframes better than the proposals");
     }
     if !a.dry_run && gaps > 0 {
-        if out == a.project {
-            super::save_project(&ds, &out, Some(&loaded), g.force)?;
-        } else {
-            crate::project::save(&ds, &out)?;
-        }
+        super::save_loaded(&ds, &a.project, &out, &loaded, g.force)?;
         eprintln!("saved {}", out.display());
     }
     Ok(ExitCode::SUCCESS)

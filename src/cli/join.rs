@@ -50,11 +50,7 @@ pub fn run(a: Args, g: super::Global) -> super::CliResult {
                 edit::apply(&mut ds, j.command(*seq))?;
             }
         }
-        if out == a.project {
-            super::save_project(&ds, &out, Some(&loaded), g.force)?;
-        } else {
-            crate::project::save(&ds, &out)?;
-        }
+        super::save_loaded(&ds, &a.project, &out, &loaded, g.force)?;
         eprintln!("joined {total} face(s) to their bodies -> {}", out.display());
     } else {
         eprintln!("{total} join(s); `--apply` makes each face and body one person");

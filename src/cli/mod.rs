@@ -223,6 +223,23 @@ pub(crate) fn save_project(
     Ok(())
 }
 
+/// Save a project loaded from `project` (with `loaded` its fingerprint then) to `out`: over
+/// the loaded file only if nobody saved it meanwhile (unless `force`), anywhere else plainly.
+pub(crate) fn save_loaded(
+    ds: &footing_model::Dataset,
+    project: &std::path::Path,
+    out: &std::path::Path,
+    loaded: &crate::project::Fingerprint,
+    force: bool,
+) -> anyhow::Result<()> {
+    if out == project {
+        // Another writer may have saved since the load: that is refused, not overwritten.
+        save_project(ds, out, Some(loaded), force)
+    } else {
+        Ok(crate::project::save(ds, out)?)
+    }
+}
+
 pub(crate) fn load_project(path: &std::path::Path) -> anyhow::Result<footing_model::Dataset> {
     Ok(crate::project::load(path)?)
 }

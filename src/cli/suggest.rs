@@ -62,12 +62,7 @@ pub fn run(a: Args, g: super::Global) -> super::CliResult {
                 edit::apply(&mut ds, Command::AddTag { seq, tag })?;
             }
         }
-        if out == a.project {
-            // Another writer may have saved since the load: that is refused, not overwritten.
-            super::save_project(&ds, &out, Some(&loaded), g.force)?;
-        } else {
-            crate::project::save(&ds, &out)?;
-        }
+        super::save_loaded(&ds, &a.project, &out, &loaded, g.force)?;
         eprintln!("added {total} tag(s) -> {}", out.display());
     } else {
         eprintln!("{total} suggestion(s); frames are 1-based here, `--apply` adds them as tags");
