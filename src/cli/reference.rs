@@ -47,7 +47,7 @@ fn options(cmd: &clap::Command, out: &mut String, globals: bool) {
             (None, Some(s)) => format!("-{s}"),
             (None, None) => value.clone(),
         };
-        if takes_value && arg.get_long().or(arg.get_short().map(|_| "")).is_some() {
+        if takes_value && (arg.get_long().is_some() || arg.get_short().is_some()) {
             form.push_str(&format!(" {value}"));
         }
         let aliases = arg.get_visible_aliases().unwrap_or_default();

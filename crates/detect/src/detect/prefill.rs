@@ -14,6 +14,9 @@ use super::DetectError;
 use super::decode::RawDet;
 use super::model::{Input, Model, ModelFile, Preprocessor};
 use crate::edit::Command;
+// A face belongs to a body when its centre is in the body's top half: the rule the app's
+// face ↔ body joins use too.
+use crate::edit::actions::face_in_body;
 use crate::media::{FrameSource, MediaError};
 use crate::model::{BBox, Keyframe, Person, PersonId, Proposal, Sequence, Source, Target, Track};
 use crate::track::{Detection, Tracker, TrackerConfig};
@@ -272,10 +275,6 @@ pub fn keep_singletons(frames: &[FrameDets], target: Target, tracks: &mut Vec<Li
 pub fn default_min_track_len(frames_detected: usize) -> usize {
     if frames_detected <= 1 { 1 } else { 2 }
 }
-
-/// Is the face's centre inside the top half of the body box? (The rule the app's face ↔ body
-/// joins use too.)
-use crate::edit::actions::face_in_body;
 
 /// Pair face tracks with body tracks: an assignment maximising, over the frames both tracks have,
 /// how often the face sits in the top half of the body. A pair needs that on at least half of
